@@ -1,0 +1,186 @@
+"""What the supervisor knows: the OWL drug taxonomy and the patients' records (Fig. 18).
+
+The taxonomy is loaded with owlready2 into a fresh World (no global state) and
+flattened once into name -> class-membership entries, so vetting never touches OWL.
+Patient records (intolerances, minimum dose intervals) come from Turtle via rdflib.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from datetime import timedelta
+from pathlib import Path
+from urllib.parse import quote, unquote
+
+import owlready2
+import rdflib
+from rdflib.namespace import RDF
+
+from eli_kg.paths import ONTOLOGY_DIR
+
+DRUGS_PATH = ONTOLOGY_DIR / "drugs.owl"
+PATIENTS_PATH = ONTOLOGY_DIR / "patient.ttl"
+ELI_NS = rdflib.Namespace("https://w3id.org/eli-kg/ns#")
+DRUG_NS = "https://w3id.org/eli-kg/drugs#"
+PATIENT_NS = "https://w3id.org/eli-kg/patient/"
+ROOT_CLASS = "Drug"
+
+
+class KnowledgeError(ValueError):
+    """A knowledge file that cannot be read; the message names the file (and line)."""
+
+
+@dataclass(frozen=True)
+class DrugEntry:
+    """One name the taxonomy knows: a brand (individual) or a kind of drug (class)."""
+
+    name: str
+    iri: str
+    classes: frozenset[str]
+    most_specific: str
+    group: str
+
+
+@dataclass(frozen=True)
+class DoseInterval:
+    """Minimum time between two doses of any drug in a class, in seconds."""
+
+    drug_class: str
+    seconds: int
+
+
+@dataclass(frozen=True)
+class PatientRecord:
+    """A patient's restrictions: the classes they cannot take and the dose intervals."""
+
+    name: str
+    intolerances: frozenset[str]
+    intervals: tuple[DoseInterval, ...]
+
+
+def patient_iri(name: str) -> str:
+    """The IRI of the patient a robot names (names are quoted, never spliced raw)."""
+    return PATIENT_NS + quote(name, safe="")
+
+
+def _local(iri: str) -> str:
+    return iri.rsplit("#", 1)[-1]
+
+
+class DrugTaxonomy:
+    """Case-insensitive name lookup over the OWL taxonomy, with class labels for replies."""
+
+    def __init__(self, entries: dict[str, DrugEntry], labels: dict[str, str]) -> None:
+        self._by_name = entries
+        self._labels = labels
+        self._by_iri = {entry.iri: entry for entry in entries.values()}
+
+    @classmethod
+    def load(cls, path: Path = DRUGS_PATH) -> DrugTaxonomy:
+        """Read an RDF/XML OWL file; KnowledgeError names the file when it is malformed."""
+        world = owlready2.World()
+        try:
+            onto = world.get_ontology(Path(path).resolve().as_uri()).load()
+        except Exception as err:  # owlready2 raises many kinds; all mean "cannot read"
+            raise KnowledgeError(f"{path}: cannot load drug taxonomy: {err}") from err
+        root = world[DRUG_NS + ROOT_CLASS]
+        if root is None:
+            raise KnowledgeError(f"{path}: no class {DRUG_NS}{ROOT_CLASS}")
+        labels: dict[str, str] = {}
+        entries: dict[str, DrugEntry] = {}
+
+        def classes_of(kinds: list[object]) -> frozenset[str]:
+            names: set[str] = set()
+            for kind in kinds:
+                if isinstance(kind, owlready2.ThingClass):
+                    names.update(a.name for a in kind.ancestors() if a is not owlready2.Thing)
+            return frozenset(names)
+
+        def add(entity: object, kinds: list[object], most_specific: str) -> None:
+            classes = classes_of(kinds)
+            if ROOT_CLASS not in classes:
+                return
+            groups = sorted(c.name for c in root.subclasses() if c.name in classes)
+            group = groups[0] if groups else most_specific
+            main = [str(v) for v in entity.label] or [entity.name]
+            synonyms = [str(v) for v in getattr(entity, "altLabel", [])]
+            entry = DrugEntry(main[0], entity.iri, classes, most_specific, group)
+            for name in main + synonyms:
+                entries.setdefault(name.casefold(), entry)
+
+        for klass in onto.classes():
+            labels[klass.name] = str(klass.label[0]) if klass.label else klass.name
+            add(klass, [klass], klass.name)
+        for individual in onto.individuals():
+            kinds = [k for k in individual.is_a if isinstance(k, owlready2.ThingClass)]
+            add(individual, kinds, kinds[0].name if kinds else ROOT_CLASS)
+        return cls(entries, labels)
+
+    def lookup(self, name: str | None) -> DrugEntry | None:
+        """The entry a name denotes (case-insensitive), or None when it is no drug."""
+        if not name:
+            return None
+        return self._by_name.get(" ".join(name.split()).casefold())
+
+    def by_iri(self, iri: str) -> DrugEntry | None:
+        return self._by_iri.get(iri)
+
+    def label(self, class_name: str) -> str:
+        """The class's rdfs:label for replies, e.g. 'antacid'."""
+        return self._labels.get(class_name, class_name)
+
+
+_DURATION = re.compile(r"^P(?:(\d+)D)?(?:T(?:(\d+)H)?(?:(\d+)M)?(?:(\d+(?:\.\d+)?)S)?)?$")
+
+
+def _seconds(value: rdflib.Literal, path: Path) -> int:
+    python = value.toPython()
+    if isinstance(python, timedelta):
+        return int(python.total_seconds())
+    match = _DURATION.match(str(value))
+    if not match or str(value) in ("P", "PT"):
+        raise KnowledgeError(f"{path}: eli:minInterval {str(value)!r} is not a duration like PT4H")
+    days, hours, minutes, secs = (float(g) if g else 0.0 for g in match.groups())
+    return int(days * 86400 + hours * 3600 + minutes * 60 + secs)
+
+
+def load_patients(path: Path = PATIENTS_PATH) -> dict[str, PatientRecord]:
+    """All eli:Patient records in a Turtle file, by name; KnowledgeError names file and line."""
+    graph = rdflib.Graph()
+    try:
+        graph.parse(str(path), format="turtle")
+    except Exception as err:  # rdflib's parser errors carry the line number in their text
+        raise KnowledgeError(f"{path}: cannot parse patient records: {err}") from err
+    records: dict[str, PatientRecord] = {}
+    for subject in graph.subjects(RDF.type, ELI_NS.Patient):
+        iri = str(subject)
+        if not iri.startswith(PATIENT_NS):
+            raise KnowledgeError(f"{path}: patient {iri} must be named under {PATIENT_NS}")
+        name = unquote(iri[len(PATIENT_NS):])
+        intolerances = frozenset(_local(str(c)) for c in graph.objects(subject, ELI_NS.intolerantOf))
+        intervals = []
+        for rule in graph.objects(subject, ELI_NS.doseInterval):
+            klass = graph.value(rule, ELI_NS.drugClass)
+            span = graph.value(rule, ELI_NS.minInterval)
+            if klass is None or not isinstance(span, rdflib.Literal):
+                raise KnowledgeError(f"{path}: a dose interval of {name} needs eli:drugClass and eli:minInterval")
+            intervals.append(DoseInterval(_local(str(klass)), _seconds(span, path)))
+        records[name] = PatientRecord(name, intolerances, tuple(sorted(intervals, key=lambda i: i.drug_class)))
+    return records
+
+
+@dataclass(frozen=True)
+class Knowledge:
+    """The supervisor's background knowledge: the taxonomy and every patient's record."""
+
+    taxonomy: DrugTaxonomy
+    patients: dict[str, PatientRecord]
+
+    @classmethod
+    def load(cls, drugs: Path = DRUGS_PATH, patients: Path = PATIENTS_PATH) -> Knowledge:
+        return cls(DrugTaxonomy.load(drugs), load_patients(patients))
+
+    def patient(self, name: str) -> PatientRecord | None:
+        """A patient's record, or None when there is none on file (medication is then vetoed)."""
+        return self.patients.get(name)

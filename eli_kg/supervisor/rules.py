@@ -1,0 +1,128 @@
+"""Supervisor decisions as a clingo program (rules/supervisor.lp): facts in, one verdict out.
+
+The program is read and checked once at start-up (errors name the file and line);
+each proposal grounds it afresh with that proposal's facts, so calls share no state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import clingo
+
+from eli_kg.paths import RULES_DIR
+
+RULES_PATH = RULES_DIR / "supervisor.lp"
+
+
+class RulesError(ValueError):
+    """The rules file cannot be used; the message names the file and line."""
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A medication the robot can see on the table, with its classes."""
+
+    name: str
+    classes: frozenset[str]
+
+
+@dataclass(frozen=True)
+class DecisionFacts:
+    """Everything the rules may look at for one proposal (times in epoch seconds)."""
+
+    action: str
+    dispensing: frozenset[str]
+    medication: bool
+    item_classes: frozenset[str]
+    group: str | None
+    has_model: bool
+    on_table: bool
+    known_patient: bool
+    intolerances: frozenset[str]
+    intervals: tuple[tuple[str, int], ...]
+    last_doses: tuple[tuple[str, int], ...]
+    now: int
+    candidates: tuple[Candidate, ...]
+
+
+@dataclass(frozen=True)
+class Decision:
+    """The rules' verdict: kind, reason code, the class it concerns, an alternative."""
+
+    kind: str
+    reason: str | None
+    drug_class: str | None
+    alternative: str | None
+
+
+def _q(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def facts_text(facts: DecisionFacts) -> str:
+    """The facts as clingo source; every value is a quoted string or an integer."""
+    out = [f"action({_q(facts.action)}).", f"now({facts.now})."]
+    out += [f"dispensing({_q(a)})." for a in sorted(facts.dispensing)]
+    out += ["medication."] if facts.medication else []
+    out += [f"item_class({_q(c)})." for c in sorted(facts.item_classes)]
+    out += [f"group({_q(facts.group)})."] if facts.group else []
+    out += ["has_model."] if facts.has_model else []
+    out += ["on_table."] if facts.on_table else []
+    out += ["known_patient."] if facts.known_patient else []
+    out += [f"intolerant({_q(c)})." for c in sorted(facts.intolerances)]
+    out += [f"interval({_q(c)}, {s})." for c, s in facts.intervals]
+    out += [f"last_dose({_q(c)}, {t})." for c, t in facts.last_doses]
+    for cand in facts.candidates:
+        out.append(f"candidate({_q(cand.name)}).")
+        out += [f"candidate_class({_q(cand.name)}, {_q(c)})." for c in sorted(cand.classes)]
+    return "\n".join(out) + "\n"
+
+
+def _text(symbol: clingo.Symbol) -> str | None:
+    if symbol.type == clingo.SymbolType.String:
+        return symbol.string
+    return None if symbol.name == "none" else symbol.name
+
+
+class DecisionRules:
+    """The loaded rules file; `decide` maps one proposal's facts to one Decision."""
+
+    def __init__(self, path: Path = RULES_PATH) -> None:
+        self.path = Path(path)
+        try:
+            self.program = self.path.read_text(encoding="utf-8")
+        except (OSError, UnicodeError) as err:
+            raise RulesError(f"{self.path}: cannot read rules: {err}") from err
+        self._solve("")  # syntax and safety errors surface now, naming file and line
+
+    def _solve(self, facts: str) -> list[clingo.Symbol]:
+        messages: list[str] = []
+        ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: messages.append(msg), message_limit=5)
+        try:
+            ctl.load(str(self.path)) if not facts else ctl.add("base", [], self.program)
+            ctl.add("base", [], facts)
+            ctl.ground([("base", [])])
+        except RuntimeError as err:
+            detail = "; ".join(m.strip() for m in messages) or str(err)
+            raise RulesError(f"{self.path}: {detail}") from err
+        shown: list[clingo.Symbol] = []
+        ctl.solve(on_model=lambda model: shown.extend(model.symbols(shown=True)))
+        return shown
+
+    def decide(self, facts: DecisionFacts) -> Decision:
+        """Ground the rules with the facts; RulesError unless exactly one verdict results."""
+        try:
+            symbols = self._solve(facts_text(facts))
+        except RulesError as err:
+            raise RulesError(str(err).replace("<block>", str(self.path))) from err
+        verdicts = [s for s in symbols if s.name == "verdict" and len(s.arguments) == 3]
+        alternatives = [s for s in symbols if s.name == "alternative" and len(s.arguments) == 1]
+        if len(verdicts) != 1:
+            raise RulesError(f"{self.path}: expected one verdict, the rules gave {len(verdicts)}: {verdicts}")
+        kind, reason, klass = (_text(a) for a in verdicts[0].arguments)
+        alternative = _text(alternatives[0].arguments[0]) if alternatives else None
+        if kind not in ("accept", "veto", "counter") or (kind == "counter" and alternative is None):
+            raise RulesError(f"{self.path}: unusable verdict {verdicts[0]}")
+        return Decision(kind=kind, reason=reason, drug_class=klass, alternative=alternative if kind == "counter" else None)

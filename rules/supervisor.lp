@@ -1,0 +1,53 @@
+% Supervisor decisions (paper Sec. 3.3, Fig. 19): accept, veto with a reason, or
+% counter-propose an available item of the same therapeutic group.
+%
+% Facts the supervisor adds for each proposal (names are strings):
+%   action(A).              the proposed action, e.g. "hand_give"
+%   dispensing(A).          actions that put something into the patient's hands
+%   medication.             the requested item is a drug in the taxonomy
+%   item_class(C).          every class of the requested item, e.g. "NSAID"
+%   group(G).               its therapeutic group, e.g. "Antacid"
+%   has_model.  on_table.   the robot has a visual model of it / sees it on the table
+%   known_patient.          the patient has a record on file
+%   intolerant(C).          the patient cannot take drugs of class C
+%   interval(C, S).         at least S seconds between two doses of class C
+%   last_dose(C, T).        the patient's last dose of class C, seconds since the epoch
+%   now(N).                 the proposal's time (shared clock), seconds since the epoch
+%   candidate(X).           a medication on the table that the robot can see
+%   candidate_class(X, C).  its classes
+%
+% Output: exactly one verdict(Kind, Reason, Class), and alternative(X) when Kind is counter.
+
+dispense :- action(A), dispensing(A), medication.
+
+intolerant_class(C) :- dispense, item_class(C), intolerant(C).
+too_soon_class(C) :- dispense, item_class(C), interval(C, I), last_dose(C, T), now(N), N - T < I.
+
+first_intolerant(C) :- C = #min { D : intolerant_class(D) }, intolerant_class(C).
+first_too_soon(C) :- C = #min { D : too_soon_class(D) }, too_soon_class(C).
+
+blocked :- dispense, not known_patient.
+blocked :- intolerant_class(_).
+blocked :- too_soon_class(_).
+
+missing(unknown_item) :- dispense, not has_model.
+missing(not_on_table) :- dispense, has_model, not on_table.
+
+alt_bad(X) :- candidate_class(X, C), intolerant(C).
+alt_bad(X) :- candidate_class(X, C), interval(C, I), last_dose(C, T), now(N), N - T < I.
+alt_ok(X) :- candidate(X), group(G), candidate_class(X, G), not alt_bad(X).
+alternative(X) :- missing(_), not blocked, X = #min { Y : alt_ok(Y) }, alt_ok(X).
+
+verdict(veto, unknown_patient, G) :- dispense, not known_patient, group(G).
+verdict(veto, intolerant, C) :- known_patient, first_intolerant(C).
+verdict(veto, too_soon, C) :- known_patient, first_too_soon(C), not intolerant_class(_).
+verdict(counter, R, G) :- missing(R), not blocked, alternative(_), group(G).
+verdict(veto, R, G) :- missing(R), not blocked, not alternative(_), group(G).
+
+decided :- blocked.
+decided :- missing(_).
+verdict(accept, none, G) :- dispense, not decided, group(G).
+verdict(accept, none, none) :- not dispense.
+
+#show verdict/3.
+#show alternative/1.
