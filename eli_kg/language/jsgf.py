@@ -1,0 +1,140 @@
+"""Export the live grammar (learned words included) as JSGF for the speech recognizer.
+
+Pocketsphinx can only hear words in its pronouncing dictionary, so `+` and `~` are drawn
+from `grammar/dictation.words` (likely but unknown object and verb words); words the
+dictionary lacks are left out, and `missing_words` says which.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Collection, Sequence
+from pathlib import Path
+
+from eli_kg.language.grammar import (
+    FREE_WORD_LIMIT,
+    REPLY_RULE,
+    START_RULE,
+    Dictation,
+    Element,
+    FreeWords,
+    Grammar,
+    OneWord,
+    Opt,
+    Ref,
+    Word,
+    normalize_word,
+)
+from eli_kg.language.lexicon import Lexicon
+from eli_kg.paths import GRAMMAR_DIR
+
+TOP_RULE = "top"
+DICTATION_RULE = "dictation"
+_JSGF_TOKEN = re.compile(r"^[a-z0-9][a-z0-9'\-.]*$")
+
+
+def load_dictation_words(path: Path | str = GRAMMAR_DIR / "dictation.words") -> list[str]:
+    """The likely-but-unknown words, one a line, `#` comments allowed, first spelling kept."""
+    seen: dict[str, str] = {}
+    for raw in Path(path).read_text(encoding="utf-8").splitlines():
+        word = raw.split("#", 1)[0].strip()
+        if word and normalize_word(word) not in seen:
+            seen[normalize_word(word)] = word
+    return list(seen.values())
+
+
+def load_pronouncing_words(path: Path | str | None = None) -> frozenset[str]:
+    """Words pocketsphinx can pronounce: the keys of its cmudict (alternates folded)."""
+    if path is None:
+        import pocketsphinx
+
+        path = Path(pocketsphinx.get_model_path()) / "en-us" / "cmudict-en-us.dict"
+    words: set[str] = set()
+    with open(path, encoding="utf-8", errors="replace") as handle:
+        for line in handle:
+            head = line.split(" ", 1)[0]
+            if head:
+                words.add(head.split("(", 1)[0].lower())
+    return frozenset(words)
+
+
+def _rule_names(grammar: Grammar) -> dict[str, str]:
+    names: dict[str, str] = {}
+    taken = {TOP_RULE, DICTATION_RULE}
+    for name in grammar.rules:
+        base = re.sub(r"[^A-Za-z0-9_]", "_", name)
+        candidate, n = base, 1
+        while candidate in taken:
+            n += 1
+            candidate = f"{base}_{n}"
+        taken.add(candidate)
+        names[name] = candidate
+    return names
+
+
+def _usable(word: str, dictionary: Collection[str] | None) -> bool:
+    return bool(_JSGF_TOKEN.match(word)) and (dictionary is None or word in dictionary)
+
+
+def export_jsgf(
+    grammar: Grammar,
+    lexicon: Lexicon,
+    dictation_words: Sequence[str],
+    *,
+    dictionary: Collection[str] | None = None,
+    max_free_words: int = FREE_WORD_LIMIT,
+) -> str:
+    """The grammar as a JSGF document with public rule `<top>`; words lowercased.
+
+    With `dictionary`, words it lacks are dropped (an expansion needing one becomes <VOID>).
+    """
+    names = _rule_names(grammar)
+    learned: dict[str, list[tuple[str, ...]]] = {}
+    for category, words in lexicon.by_category().items():
+        for word in words:
+            for label in (word.label,) + word.hidden:
+                tokens = tuple(normalize_word(t) for t in label.split() if normalize_word(t))
+                if tokens:
+                    learned.setdefault(category, []).append(tokens)
+
+    def element(item: Element) -> str:
+        if isinstance(item, Word):
+            return item.text if _usable(item.text, dictionary) else "<VOID>"
+        if isinstance(item, Ref):
+            return f"<{names[item.name]}>"
+        if isinstance(item, Opt):
+            return "[" + " ".join(element(i) for i in item.items) + "]"
+        if isinstance(item, Dictation):
+            return f"<{DICTATION_RULE}>+"
+        if isinstance(item, OneWord):
+            return f"<{DICTATION_RULE}>"
+        if isinstance(item, FreeWords):
+            limit = min(item.limit, max_free_words)
+            text = ""
+            for _ in range(limit):
+                text = f"[<{DICTATION_RULE}> {text}]".replace(" ]", "]")
+            return text or "<NULL>"
+        return "<VOID>"
+
+    lines = ["#JSGF V1.0;", "", "grammar eli;", ""]
+    lines.append(f"public <{TOP_RULE}> = <{names[START_RULE]}> | <{names[REPLY_RULE]}>;")
+    for name, rule in grammar.rules.items():
+        alternatives = [" ".join(element(i) for i in exp.items) for exp in rule.expansions]
+        for tokens in learned.get(name, ()):
+            alternatives.append(" ".join(t if _usable(t, dictionary) else "<VOID>" for t in tokens))
+        body = " | ".join(f"( {a} )" for a in alternatives) if alternatives else "<VOID>"
+        lines.append(f"<{names[name]}> = {body};")
+    heard = [w for w in dict.fromkeys(normalize_word(w) for w in dictation_words) if w and _usable(w, dictionary)]
+    lines.append(f"<{DICTATION_RULE}> = {' | '.join(heard) if heard else '<VOID>'};")
+    return "\n".join(lines) + "\n"
+
+
+def missing_words(
+    grammar: Grammar, lexicon: Lexicon, dictation_words: Sequence[str], dictionary: Collection[str]
+) -> list[str]:
+    """Grammar, learned and dictation words the recognizer cannot hear, sorted."""
+    wanted = set(grammar.vocabulary) | {normalize_word(w) for w in dictation_words}
+    for word in lexicon.words:
+        for label in (word.label,) + word.hidden:
+            wanted |= {normalize_word(t) for t in label.split()}
+    return sorted(w for w in wanted if w and not _usable(w, dictionary))

@@ -1,0 +1,310 @@
+"""Parse an utterance with the semantic grammar and learned words into a tree and slots.
+
+A memoized top-down chart parser (one chart cell per rule and start word, as in Earley's
+completion but without left recursion, which the grammar loader rejects). Every
+dictated or free word costs and must be a word the grammar does not know; the cheapest
+complete parse wins, so known words beat dictation and a misplaced known word is an error. Learned words are looked up in a dict by first word, not scanned.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+from eli_kg.language.grammar import (
+    ATTENTION_RULE,
+    REPLY_RULE,
+    START_RULE,
+    Dictation,
+    Element,
+    FreeWords,
+    Grammar,
+    OneWord,
+    Opt,
+    Ref,
+    Word,
+    normalize_word,
+    nullable_rules,
+)
+from eli_kg.language.lexicon import CATEGORIES, Lexicon
+from eli_kg.language.messages import message
+from eli_kg.language.slots import extract_slots
+
+DICTATION_COST = 1.0  # per dictated word: a known word always wins over dictation
+FREE_WORD_COST = 0.9  # per filler word of `*`: extra unknown words go to fillers before dictation
+
+_WORD = re.compile(r"[^\W_]+(?:['\u2019\-][^\W_]+)*")
+
+
+@dataclass(frozen=True)
+class ParseTree:
+    """A node of the parse: the rule (or `+`, `~`, `*`), its slot value, the words it covers."""
+
+    label: str
+    value: str | None
+    words: tuple[str, ...]
+    children: tuple["ParseTree", ...]
+
+    def pretty(self, indent: int = 0) -> str:
+        """The tree as indented lines, one node per line, for people editing the grammar."""
+        value = f" = {self.value}" if self.value is not None else ""
+        line = f"{'  ' * indent}<{self.label}>{value}  \"{' '.join(self.words)}\""
+        return "\n".join([line] + [child.pretty(indent + 1) for child in self.children])
+
+
+@dataclass(frozen=True)
+class ParseResult:
+    """What an utterance meant: slots if it parsed, else why not and the first word that did not fit."""
+
+    text: str
+    ok: bool
+    ignored: bool
+    slots: Mapping[str, str]
+    tree: ParseTree | None
+    error: str | None
+    first_bad_word: str | None
+    attention: bool
+
+
+@dataclass(frozen=True)
+class _Starts:
+    """What can begin a rule: literal first words, an unknown word, any word, learned words."""
+
+    words: frozenset[str]
+    unknown: bool
+    anything: bool
+    categories: frozenset[str]
+    nullable: bool
+
+
+def tokenize(text: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Split text into words ignoring punctuation: (normalized words, words as typed)."""
+    typed = tuple(w for w in _WORD.findall(text) if normalize_word(w))
+    return tuple(normalize_word(w) for w in typed), typed
+
+
+class Parser:
+    """Parses text against one grammar and one lexicon; `with_lexicon` is cheap."""
+
+    def __init__(self, grammar: Grammar, lexicon: Lexicon | None = None) -> None:
+        self.grammar = grammar
+        self.lexicon = lexicon if lexicon is not None else Lexicon()
+        self._starts = _first_sets(grammar)
+        self._index = _lexicon_index(self.lexicon)
+
+    def with_lexicon(self, lexicon: Lexicon) -> "Parser":
+        """The same grammar with another lexicon, reusing the compiled grammar."""
+        clone = object.__new__(Parser)
+        clone.grammar = self.grammar
+        clone.lexicon = lexicon
+        clone._starts = self._starts
+        clone._index = _lexicon_index(lexicon)
+        return clone
+
+    def parse(self, text: str, expecting_answer: bool = False) -> ParseResult:
+        """Parse one utterance; never raises. Without the attention word only an answer may parse."""
+        try:
+            words, typed = tokenize(str(text))
+        except (TypeError, ValueError):
+            words, typed = (), ()
+        if not words:
+            return ParseResult(text, False, False, MappingProxyType({}), None, message("empty"), None, False)
+        chart = _Chart(self.grammar, self._starts, self._index, words, typed)
+        attention = chart.has_attention()
+        starts = ([START_RULE] if attention else []) + ([REPLY_RULE] if expecting_answer or attention else [])
+        if not starts:
+            return ParseResult(text, False, True, MappingProxyType({}), None, message("no_attention"), None, False)
+        best: tuple[float, tuple] | None = None
+        for start in starts:
+            found = chart.rule(start, 0).get(len(words))
+            if found is not None and (best is None or found[0] < best[0]):
+                best = found
+        if best is None:
+            if chart.furthest >= len(words):
+                return ParseResult(
+                    text, False, False, MappingProxyType({}), None, message("unfinished", typed[-1]), None, attention
+                )
+            bad = typed[chart.furthest]
+            return ParseResult(text, False, False, MappingProxyType({}), None, message("bad_word", bad), bad, attention)
+        tree = _to_tree(best[1], typed)
+        return ParseResult(text, True, False, MappingProxyType(extract_slots(tree)), tree, None, None, attention)
+
+
+class _Chart:
+    """One parse: memoized cells (rule, start) -> {end: (cost, node)} over a token list."""
+
+    def __init__(
+        self,
+        grammar: Grammar,
+        starts: Mapping[str, _Starts],
+        index: Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]],
+        words: tuple[str, ...],
+        typed: tuple[str, ...],
+    ) -> None:
+        self.rules = grammar.rules
+        self.vocabulary = grammar.vocabulary
+        self.starts = starts
+        self.index = index
+        self.words = words
+        self.typed = typed
+        self.n = len(words)
+        self.memo: dict[tuple[str, int], dict[int, tuple[float, tuple]]] = {}
+        self.furthest = 0
+        self.unknown = tuple(w not in self.vocabulary for w in words)
+
+    def has_attention(self) -> bool:
+        """Whether an attention word opens or closes the utterance."""
+        if self.rule(ATTENTION_RULE, 0):
+            return True
+        return any(self.n in self.rule(ATTENTION_RULE, i) for i in range(max(0, self.n - 3), self.n))
+
+    def _may_start(self, name: str, pos: int) -> bool:
+        start = self.starts[name]
+        if start.nullable:
+            return True
+        if pos >= self.n:
+            return False
+        word = self.words[pos]
+        if word in start.words or ((start.unknown or start.anything) and self.unknown[pos]):
+            return True
+        return any(word in self.index.get(cat, {}) for cat in start.categories)
+
+    def rule(self, name: str, pos: int) -> dict[int, tuple[float, tuple]]:
+        key = (name, pos)
+        cached = self.memo.get(key)
+        if cached is not None:
+            return cached
+        results: dict[int, tuple[float, tuple]] = {}
+        self.memo[key] = results
+        if not self._may_start(name, pos):
+            return results
+        for exp in self.rules[name].expansions:
+            for end, (cost, kids) in self.sequence(exp.items, pos).items():
+                if end not in results or cost < results[end][0]:
+                    results[end] = (cost, (name, exp.value, pos, end, kids))
+        if pos < self.n:
+            for tokens, canonical in self.index.get(name, {}).get(self.words[pos], ()):
+                end = pos + len(tokens)
+                if self.words[pos:end] == tokens:
+                    self.furthest = max(self.furthest, end)
+                    if end not in results or results[end][0] > 0.0:
+                        results[end] = (0.0, (name, canonical, pos, end, ()))
+        return results
+
+    def sequence(self, items: tuple[Element, ...], pos: int) -> dict[int, tuple[float, tuple]]:
+        states: dict[int, tuple[float, tuple]] = {pos: (0.0, ())}
+        for item in items:
+            following: dict[int, tuple[float, tuple]] = {}
+            for start, (cost, kids) in states.items():
+                for end, (more, node) in self.element(item, start).items():
+                    total = cost + more
+                    if end not in following or total < following[end][0]:
+                        following[end] = (total, kids + node)
+            if not following:
+                return following
+            states = following
+        return states
+
+    def element(self, item: Element, pos: int) -> dict[int, tuple[float, tuple]]:
+        """Ends reachable by one element from `pos`, each with its cost and child nodes."""
+        if isinstance(item, Word):
+            if pos < self.n and self.words[pos] == item.text:
+                if pos + 1 > self.furthest:
+                    self.furthest = pos + 1
+                return {pos + 1: (0.0, ())}
+            return {}
+        if isinstance(item, Ref):
+            return {end: (cost, (node,)) for end, (cost, node) in self.rule(item.name, pos).items()}
+        if isinstance(item, Opt):
+            found = dict(self.sequence(item.items, pos))
+            if pos not in found or found[pos][0] > 0.0:
+                found[pos] = (0.0, ())
+            return found
+        if isinstance(item, OneWord):
+            if pos < self.n and self.unknown[pos]:
+                return {pos + 1: (DICTATION_COST, (("~", None, pos, pos + 1, ()),))}
+            return {}
+        if isinstance(item, Dictation):
+            found: dict[int, tuple[float, tuple]] = {}
+            end = pos
+            while end < self.n and self.unknown[end]:
+                end += 1
+                found[end] = (DICTATION_COST * (end - pos), (("+", None, pos, end, ()),))
+            return found
+        if isinstance(item, FreeWords):
+            found = {pos: (0.0, ())}
+            end = pos
+            while end < min(self.n, pos + item.limit) and self.unknown[end]:
+                end += 1
+                found[end] = (FREE_WORD_COST * (end - pos), (("*", None, pos, end, ()),))
+            return found
+        return {}
+
+
+def _to_tree(node: tuple, typed: tuple[str, ...]) -> ParseTree:
+    label, value, start, end, kids = node
+    return ParseTree(label, value, typed[start:end], tuple(_to_tree(kid, typed) for kid in kids))
+
+
+def _lexicon_index(lexicon: Lexicon) -> Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]]:
+    """category -> first word -> ((words, canonical spelling), ...), longest first."""
+    index: dict[str, dict[str, list[tuple[tuple[str, ...], str]]]] = {}
+    for category, words in lexicon.by_category().items():
+        table = index.setdefault(category, {})
+        for word in words:
+            for label in (word.label,) + word.hidden:
+                tokens, _typed = tokenize(label)
+                if tokens:
+                    table.setdefault(tokens[0], []).append((tokens, word.label))
+    return {
+        cat: {first: tuple(sorted(entries, key=lambda e: -len(e[0]))) for first, entries in table.items()}
+        for cat, table in index.items()
+    }
+
+
+def _first_sets(grammar: Grammar) -> Mapping[str, _Starts]:
+    """For each rule, what its first word may be (fixed point over the expansions)."""
+    nullable = nullable_rules(grammar.rules)
+    words: dict[str, set[str]] = {name: set() for name in grammar.rules}
+    unknown: dict[str, bool] = {name: False for name in grammar.rules}
+    anything: dict[str, bool] = {name: False for name in grammar.rules}
+    categories: dict[str, set[str]] = {name: ({name} if name in CATEGORIES else set()) for name in grammar.rules}
+
+    def leading(items: tuple[Element, ...]) -> list[Element]:
+        out: list[Element] = []
+        for item in items:
+            if isinstance(item, Opt):
+                out.extend(leading(item.items))
+                continue
+            out.append(item)
+            if isinstance(item, FreeWords) or (isinstance(item, Ref) and item.name in nullable):
+                continue
+            break
+        return out
+
+    changed = True
+    while changed:
+        changed = False
+        for name, rule in grammar.rules.items():
+            for exp in rule.expansions:
+                for item in leading(exp.items):
+                    before = (len(words[name]), unknown[name], anything[name], len(categories[name]))
+                    if isinstance(item, Word):
+                        words[name].add(item.text)
+                    elif isinstance(item, (Dictation, OneWord)):
+                        unknown[name] = True
+                    elif isinstance(item, FreeWords):
+                        anything[name] = True
+                    elif isinstance(item, Ref):
+                        words[name] |= words[item.name]
+                        unknown[name] |= unknown[item.name]
+                        anything[name] |= anything[item.name]
+                        categories[name] |= categories[item.name]
+                    after = (len(words[name]), unknown[name], anything[name], len(categories[name]))
+                    changed |= before != after
+    return {
+        name: _Starts(frozenset(words[name]), unknown[name], anything[name], frozenset(categories[name]), name in nullable)
+        for name in grammar.rules
+    }
