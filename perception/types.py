@@ -1,0 +1,143 @@
+"""Plain frozen dataclasses that perception hands to the rest of ELI.
+
+Pixel coordinates are (x, y) = (column, row) with the origin at the top-left of the
+image; table coordinates are metres in the table frame (x to the user's right, y away).
+No masks or images leave perception: only these records.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+COLOR_CLASSES: tuple[str, ...] = (
+    "red", "orange", "yellow", "green", "blue", "violet", "black", "gray", "white",
+)
+
+
+@dataclass(frozen=True)
+class BBox:
+    """Axis-parallel box in pixels: x0 <= x < x1, y0 <= y < y1 (inclusive-exclusive)."""
+
+    x0: int
+    y0: int
+    x1: int
+    y1: int
+
+    @property
+    def width(self) -> int:
+        """Number of columns covered."""
+        return self.x1 - self.x0
+
+    @property
+    def height(self) -> int:
+        """Number of rows covered."""
+        return self.y1 - self.y0
+
+    def contains(self, x: float, y: float) -> bool:
+        """Whether pixel position (x, y) lies inside the box."""
+        return self.x0 <= x < self.x1 and self.y0 <= y < self.y1
+
+    def distance_to(self, x: float, y: float) -> float:
+        """Euclidean distance in pixels from (x, y) to the box (0 inside)."""
+        dx = max(self.x0 - x, 0.0, x - (self.x1 - 1))
+        dy = max(self.y0 - y, 0.0, y - (self.y1 - 1))
+        return float((dx * dx + dy * dy) ** 0.5)
+
+
+@dataclass(frozen=True)
+class ColorHistogram:
+    """Fractions of an object's pixels in each of the 9 colour classes (Fig. 6)."""
+
+    fractions: tuple[float, ...]
+    description: str
+
+    def share(self, name: str) -> float:
+        """Fraction of pixels of colour `name` (one of COLOR_CLASSES)."""
+        if name not in COLOR_CLASSES:
+            raise ValueError(f"unknown colour {name!r}; expected one of {', '.join(COLOR_CLASSES)}")
+        return self.fractions[COLOR_CLASSES.index(name)]
+
+    @property
+    def dominant(self) -> str:
+        """The colour with the largest bin."""
+        best = max(range(len(COLOR_CLASSES)), key=lambda i: self.fractions[i])
+        return COLOR_CLASSES[best]
+
+
+@dataclass(frozen=True)
+class VisualFeatures:
+    """A visual model (section 3.2): coarse size and shape, then the colour histogram.
+
+    vector = (size, elongation, fill, *colour fractions); size is the square root of the
+    object's area in centimetres when a homography is known, else in pixels.
+    """
+
+    vector: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class NameMatch:
+    """The best stored model for a view: its name and how far it was."""
+
+    name: str
+    distance: float
+
+
+@dataclass(frozen=True)
+class DetectedObject:
+    """One object blob on the table and its properties (Fig. 5)."""
+
+    index: int
+    pixels: int
+    bbox: BBox
+    centroid_px: tuple[float, float]
+    axis_angle: float
+    base_px: tuple[float, float]
+    table_xy: tuple[float, float] | None
+    approach_angle: float | None
+    width_m: float | None
+    colors: ColorHistogram
+    features: VisualFeatures
+
+
+@dataclass(frozen=True)
+class ColorTableModel:
+    """Table colour as ranges of the boosted opponent values R-G and Y-B (Fig. 3)."""
+
+    rg_peak: float
+    rg_low: float
+    rg_high: float
+    yb_peak: float
+    yb_low: float
+    yb_high: float
+
+
+@dataclass(frozen=True)
+class DepthTableModel:
+    """Table plane from depth (Fig. 4): inverse depth 1/d = a*x + b*y + c over pixels."""
+
+    a: float
+    b: float
+    c: float
+    strips_used: int
+    tolerance_m: float
+
+
+@dataclass(frozen=True)
+class Percept:
+    """Everything one camera frame showed: the table model and the objects on it."""
+
+    objects: tuple[DetectedObject, ...]
+    table: ColorTableModel | DepthTableModel
+    width: int
+    height: int
+    table_pixels: int
+
+
+@dataclass(frozen=True)
+class Click:
+    """A pointing gesture turned into a mouse click (Figs. 7, 8)."""
+
+    x: float
+    y: float
+    in_transfer_zone: bool
