@@ -25,6 +25,7 @@ from eli_kg.language.grammar import (
     Opt,
     Ref,
     Word,
+    is_slot_name,
     normalize_word,
     nullable_rules,
 )
@@ -49,9 +50,19 @@ class ParseTree:
 
     def pretty(self, indent: int = 0) -> str:
         """The tree as indented lines, one node per line, for people editing the grammar."""
-        value = f" = {self.value}" if self.value is not None else ""
+        shown = self.value if self.value is not None else " ".join(self.words)
+        value = f" = {shown}" if is_slot_name(self.label) else ""
         line = f"{'  ' * indent}<{self.label}>{value}  \"{' '.join(self.words)}\""
         return "\n".join([line] + [child.pretty(indent + 1) for child in self.children])
+
+    def as_json(self) -> dict[str, object]:
+        """The tree as plain JSON data: label, value, words, children."""
+        return {
+            "label": self.label,
+            "value": self.value,
+            "words": list(self.words),
+            "children": [child.as_json() for child in self.children],
+        }
 
 
 @dataclass(frozen=True)

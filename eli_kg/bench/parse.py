@@ -1,0 +1,73 @@
+"""`eli bench parse`: median parse time of typical 6 to 14 word utterances, lexicon of 500 names.
+
+The names are made-up words so they cannot collide with the grammar; half the utterances
+use one of them, so the learned-word index is exercised, not just the fixed grammar.
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import statistics
+import time
+
+from eli_kg.language.grammar import Grammar
+from eli_kg.language.lexicon import LearnedWord, Lexicon
+from eli_kg.language.parser import Parser, tokenize
+
+TEMPLATES = (
+    "Eli, please grab the blue bottle now.",
+    "Quickly pick up a dark blue thing, robot",
+    "Eli, what color is the object on the left?",
+    "Eli, the object on the right is called {name}.",
+    "Eli, give me some {name} instead.",
+    "Eli, how many {name} do you see?",
+    "Eli, let me show you how to nudge something.",
+    "Eli, that is how you poke the thing on the left.",
+    "Eli, please grab the big white object in the middle now.",
+    "Eli, where is the bottle of {name}?",
+    "Robot, could you point at the small red thing on the right please",
+    "Eli, just give me a bottle of {name} for me please.",
+)
+_SYLLABLES = ("ka", "zo", "ri", "mu", "te", "lo", "vi", "sa", "ne", "pu", "gra", "dex")
+
+
+def made_up_names(count: int, rng: random.Random) -> list[str]:
+    """`count` distinct pseudo-words like 'Kazomu'."""
+    names: set[str] = set()
+    while len(names) < count:
+        names.add("".join(rng.choice(_SYLLABLES) for _ in range(rng.randint(2, 4))).capitalize())
+    return sorted(names)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of the parse benchmark."""
+    parser.add_argument("--names", type=int, default=500, help="learned names in the lexicon (default: %(default)s)")
+    parser.add_argument("--repeat", type=int, default=300, help="parses per utterance (default: %(default)s)")
+    parser.add_argument("--seed", type=int, default=5, help="random seed for the made-up names")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Time every utterance, print per-utterance and overall medians in milliseconds."""
+    rng = random.Random(args.seed)
+    names = made_up_names(args.names, rng)
+    lexicon = Lexicon(names=tuple(LearnedWord(n, "NAME") for n in names))
+    parser = Parser(Grammar.load(), lexicon)
+    utterances = [t.format(name=rng.choice(names)) for t in TEMPLATES]
+    overall: list[float] = []
+    print(f"parse benchmark: {len(names)} learned names, {args.repeat} parses per utterance")
+    for text in utterances:
+        result = parser.parse(text)
+        if not result.ok:
+            print(f"  NOT PARSED: {text!r}: {result.error}")
+            return 1
+        times = []
+        for _ in range(args.repeat):
+            start = time.perf_counter()
+            parser.parse(text)
+            times.append(time.perf_counter() - start)
+        overall.extend(times)
+        print(f"  {statistics.median(times) * 1e3:7.3f} ms  {len(tokenize(text)[0]):2d} words  {text}")
+    cuts = statistics.quantiles(overall, n=100)
+    print(f"median {statistics.median(overall) * 1e3:.3f} ms, p90 {cuts[89] * 1e3:.3f} ms, p99 {cuts[98] * 1e3:.3f} ms (target: median <= 1 ms)")
+    return 0
