@@ -3,15 +3,15 @@
 from datetime import datetime, timedelta, timezone
 
 from eli_kg.supervisor.knowledge import patient_iri
-from eli_kg.supervisor.lifelog import LIFELOG_FILE, DoseEvent, Lifelog, load_lifelog, new_event_iri, read_lifelog, robot_iri
+from eli_kg.supervisor.lifelog import LIFELOG_FILE, DoseEvent, Lifelog, load_lifelog, new_event_iri, read_lifelog
 
 T0 = datetime(2026, 1, 1, 9, tzinfo=timezone.utc)
 
 
 def dose(name="Tylenol", minutes=0, patient="patient"):
-    return DoseEvent(iri=new_event_iri(), patient=patient_iri(patient), drug_name=name,
-                     drug=f"https://w3id.org/eli-kg/drugs#{name}", drug_class="https://w3id.org/eli-kg/drugs#Paracetamol",
-                     time=T0 + timedelta(minutes=minutes), robot=robot_iri("eli"))
+    return DoseEvent(iri=new_event_iri(), patient=patient_iri(patient), drug=name,
+                     drug_class="https://w3id.org/eli-kg/drugs#Paracetamol",
+                     time=T0 + timedelta(minutes=minutes), robot="eli")
 
 
 def test_appended_doses_are_read_back_in_time_order(tmp_path):
@@ -34,7 +34,7 @@ def test_a_torn_last_line_is_skipped_and_reported_and_earlier_doses_survive(tmp_
         f.write(b'<https://w3id.org/eli-kg/lifelog/dose/x> <https://w3id.org/eli-kg/ns#pati')
     reading = read_lifelog(tmp_path)
     assert reading.events == (kept,)
-    assert [s.line for s in reading.skipped] == [8]
+    assert [s.line for s in reading.skipped] == [7]
 
 
 def test_an_incomplete_dose_block_is_not_counted_as_a_dose(tmp_path):
@@ -66,10 +66,9 @@ def test_the_lifelog_answers_sparql_for_the_last_dose(tmp_path):
     rows = list(load_lifelog(tmp_path).query("""
         PREFIX eli: <https://w3id.org/eli-kg/ns#>
         PREFIX prov: <http://www.w3.org/ns/prov#>
-        PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>
         SELECT ?name ?t WHERE {
           ?e a eli:DoseEvent ; eli:patient <https://w3id.org/eli-kg/patient/patient> ;
-             rdfs:label ?name ; prov:atTime ?t .
+             eli:drug ?name ; prov:atTime ?t .
         } ORDER BY DESC(?t) LIMIT 1"""))
     assert [(str(r.name), r.t.toPython()) for r in rows] == [("Panadol", T0 + timedelta(minutes=30))]
 

@@ -18,10 +18,10 @@ import rdflib
 from rdflib.namespace import RDF
 
 from eli_kg.paths import ONTOLOGY_DIR
+from eli_kg.vocab import ELI
 
 DRUGS_PATH = ONTOLOGY_DIR / "drugs.owl"
 PATIENTS_PATH = ONTOLOGY_DIR / "patient.ttl"
-ELI_NS = rdflib.Namespace("https://w3id.org/eli-kg/ns#")
 DRUG_NS = "https://w3id.org/eli-kg/drugs#"
 PATIENT_NS = "https://w3id.org/eli-kg/patient/"
 ROOT_CLASS = "Drug"
@@ -153,16 +153,16 @@ def load_patients(path: Path = PATIENTS_PATH) -> dict[str, PatientRecord]:
     except Exception as err:  # rdflib's parser errors carry the line number in their text
         raise KnowledgeError(f"{path}: cannot parse patient records: {err}") from err
     records: dict[str, PatientRecord] = {}
-    for subject in graph.subjects(RDF.type, ELI_NS.Patient):
+    for subject in graph.subjects(RDF.type, ELI.Patient):
         iri = str(subject)
         if not iri.startswith(PATIENT_NS):
             raise KnowledgeError(f"{path}: patient {iri} must be named under {PATIENT_NS}")
         name = unquote(iri[len(PATIENT_NS):])
-        intolerances = frozenset(_local(str(c)) for c in graph.objects(subject, ELI_NS.intolerantOf))
+        intolerances = frozenset(_local(str(c)) for c in graph.objects(subject, ELI.intolerantOf))
         intervals = []
-        for rule in graph.objects(subject, ELI_NS.doseInterval):
-            klass = graph.value(rule, ELI_NS.drugClass)
-            span = graph.value(rule, ELI_NS.minInterval)
+        for rule in graph.objects(subject, ELI.doseInterval):
+            klass = graph.value(rule, ELI.drugClass)
+            span = graph.value(rule, ELI.minInterval)
             if klass is None or not isinstance(span, rdflib.Literal):
                 raise KnowledgeError(f"{path}: a dose interval of {name} needs eli:drugClass and eli:minInterval")
             intervals.append(DoseInterval(_local(str(klass)), _seconds(span, path)))

@@ -10,33 +10,30 @@ from __future__ import annotations
 import os
 import uuid
 from dataclasses import dataclass
-from datetime import datetime
+from datetime import datetime, timezone
 from pathlib import Path
-from urllib.parse import quote
 
 import pyoxigraph as ox
 import rdflib
 
 from eli_kg.supervisor.knowledge import patient_iri
 from eli_kg.supervisor.protocol import parse_time
+from eli_kg.vocab import ELI
 
 LIFELOG_FILE = "doses.nt"
-ELI = "https://w3id.org/eli-kg/ns#"
 PROV_AT_TIME = "http://www.w3.org/ns/prov#atTime"
 RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
-RDFS_LABEL = "http://www.w3.org/2000/01/rdf-schema#label"
 XSD_DATETIME = "http://www.w3.org/2001/XMLSchema#dateTime"
 EVENT_NS = "https://w3id.org/eli-kg/lifelog/dose/"
-ROBOT_NS = "https://w3id.org/eli-kg/robot/"
+DOSE_EVENT, PATIENT, DRUG, DRUG_CLASS, GIVEN_BY = (str(t) for t in (ELI.DoseEvent, ELI.patient, ELI.drug, ELI.drugClass, ELI.givenBy))
 
 
 @dataclass(frozen=True)
 class DoseEvent:
-    """One dose handed over: patient, drug, class and robot as IRIs; the name as given."""
+    """One dose handed over: the patient's IRI, the drug as named, its class IRI, when, which robot."""
 
     iri: str
     patient: str
-    drug_name: str
     drug: str
     drug_class: str
     time: datetime
@@ -64,19 +61,13 @@ class LifelogReading:
 def _event_triples(event: DoseEvent) -> list[ox.Triple]:
     node = ox.NamedNode(event.iri)
     return [
-        ox.Triple(node, ox.NamedNode(RDF_TYPE), ox.NamedNode(ELI + "DoseEvent")),
-        ox.Triple(node, ox.NamedNode(ELI + "patient"), ox.NamedNode(event.patient)),
-        ox.Triple(node, ox.NamedNode(ELI + "drug"), ox.NamedNode(event.drug)),
-        ox.Triple(node, ox.NamedNode(ELI + "drugClass"), ox.NamedNode(event.drug_class)),
-        ox.Triple(node, ox.NamedNode(RDFS_LABEL), ox.Literal(event.drug_name)),
-        ox.Triple(node, ox.NamedNode(PROV_AT_TIME), ox.Literal(event.time.isoformat(), datatype=ox.NamedNode(XSD_DATETIME))),
-        ox.Triple(node, ox.NamedNode(ELI + "givenBy"), ox.NamedNode(event.robot)),
+        ox.Triple(node, ox.NamedNode(RDF_TYPE), ox.NamedNode(DOSE_EVENT)),
+        ox.Triple(node, ox.NamedNode(PATIENT), ox.NamedNode(event.patient)),
+        ox.Triple(node, ox.NamedNode(DRUG), ox.Literal(event.drug)),
+        ox.Triple(node, ox.NamedNode(DRUG_CLASS), ox.NamedNode(event.drug_class)),
+        ox.Triple(node, ox.NamedNode(PROV_AT_TIME), ox.Literal(event.time.astimezone(timezone.utc).isoformat(), datatype=ox.NamedNode(XSD_DATETIME))),
+        ox.Triple(node, ox.NamedNode(GIVEN_BY), ox.Literal(event.robot)),
     ]
-
-
-def robot_iri(name: str) -> str:
-    """The IRI of a robot by the name it reports."""
-    return ROBOT_NS + quote(name, safe="")
 
 
 def new_event_iri() -> str:
@@ -107,9 +98,9 @@ def read_lifelog(directory: Path) -> LifelogReading:
         fields.setdefault(key, {})[quad.predicate.value] = quad.object
         lines_of.setdefault(key, []).append((number, text))
     events: list[DoseEvent] = []
-    needed = (ELI + "patient", ELI + "drug", ELI + "drugClass", RDFS_LABEL, PROV_AT_TIME, ELI + "givenBy")
+    needed = (PATIENT, DRUG, DRUG_CLASS, PROV_AT_TIME, GIVEN_BY)
     for key, props in fields.items():
-        complete = props.get(RDF_TYPE) == ox.NamedNode(ELI + "DoseEvent") and all(p in props for p in needed)
+        complete = props.get(RDF_TYPE) == ox.NamedNode(DOSE_EVENT) and all(p in props for p in needed)
         try:
             time = parse_time(props[PROV_AT_TIME].value) if complete else None
         except ValueError:
@@ -120,12 +111,11 @@ def read_lifelog(directory: Path) -> LifelogReading:
         good.extend(t for _n, t in lines_of[key])
         events.append(DoseEvent(
             iri=key,
-            patient=props[ELI + "patient"].value,
-            drug_name=props[RDFS_LABEL].value,
-            drug=props[ELI + "drug"].value,
-            drug_class=props[ELI + "drugClass"].value,
+            patient=props[PATIENT].value,
+            drug=props[DRUG].value,
+            drug_class=props[DRUG_CLASS].value,
             time=time,
-            robot=props[ELI + "givenBy"].value,
+            robot=props[GIVEN_BY].value,
         ))
     events.sort(key=lambda e: e.time)
     return LifelogReading(tuple(events), tuple(sorted(skipped, key=lambda s: s.line)), "\n".join(good) + ("\n" if good else ""))
@@ -134,7 +124,7 @@ def read_lifelog(directory: Path) -> LifelogReading:
 def load_lifelog(directory: Path) -> rdflib.Graph:
     """The lifelog folder as an rdflib Graph (complete events only), for `eli sparql`."""
     graph = rdflib.Graph()
-    graph.bind("eli", ELI)
+    graph.bind("eli", str(ELI))
     graph.bind("prov", "http://www.w3.org/ns/prov#")
     reading = read_lifelog(directory)
     if reading.ntriples:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.knowledge import DRUGS_PATH, PATIENTS_PATH, DrugEntry, Knowledge, patient_iri
-from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri, robot_iri
+from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.protocol import (
     DISPENSING_ACTIONS,
     MAX_FRAME_BYTES,
@@ -69,8 +69,8 @@ class Supervisor:
         """Load taxonomy, patient records, rules and lifelog; errors name the file."""
         return cls(Knowledge.load(config.drugs_path, config.patients_path), DecisionRules(config.rules_path), Lifelog(config.lifelog_dir))
 
-    def _classes_of(self, drug_iri: str) -> frozenset[str]:
-        entry = self.knowledge.taxonomy.by_iri(drug_iri)
+    def _classes_of(self, drug_class_iri: str) -> frozenset[str]:
+        entry = self.knowledge.taxonomy.by_iri(drug_class_iri)
         return entry.classes if entry else frozenset()
 
     def vet(self, proposal: Proposal) -> Verdict:
@@ -83,7 +83,7 @@ class Supervisor:
         intervals = tuple((i.drug_class, i.seconds) for i in record.intervals) if record else ()
         latest: dict[str, DoseEvent] = {}
         for event in self.lifelog.doses_for(proposal.patient):
-            for klass in self._classes_of(event.drug):
+            for klass in self._classes_of(event.drug_class):
                 if event.time <= proposal.time and (klass not in latest or event.time >= latest[klass].time):
                     latest[klass] = event
         candidates = []
@@ -110,7 +110,7 @@ class Supervisor:
         last = latest[decision.drug_class].time if decision.reason == "too_soon" and decision.drug_class in latest else None
         drug = proposal.item if entry else None
         if decision.reason == "too_soon" and decision.drug_class in latest:
-            drug = latest[decision.drug_class].drug_name
+            drug = latest[decision.drug_class].drug
         return Verdict(
             kind=decision.kind,  # type: ignore[arg-type]
             reason=decision.reason,
@@ -128,11 +128,10 @@ class Supervisor:
         event = DoseEvent(
             iri=new_event_iri(),
             patient=patient_iri(dose.patient),
-            drug_name=dose.drug,
-            drug=entry.iri,
+            drug=dose.drug,
             drug_class=DRUG_NS + entry.most_specific,
             time=dose.time,
-            robot=robot_iri(dose.robot),
+            robot=dose.robot,
         )
         try:
             self.lifelog.append(event)
