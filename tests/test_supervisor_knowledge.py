@@ -1,8 +1,12 @@
 """The drug taxonomy maps the names people use to drug classes; bad files are named."""
 
 import pytest
+from rdflib import RDF
 
+from eli_kg.memory.ontology import ontology_files, parse_ontology_file
+from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.supervisor.knowledge import DrugTaxonomy, Knowledge, KnowledgeError, load_patients
+from eli_kg.vocab import ELI
 
 
 @pytest.fixture(scope="module")
@@ -54,3 +58,9 @@ def test_a_malformed_patient_file_is_reported_with_its_file_and_line(tmp_path):
     with pytest.raises(KnowledgeError) as err:
         load_patients(bad)
     assert str(bad) in str(err.value) and "line 3" in str(err.value)
+
+
+def test_the_robots_ontology_folder_holds_no_patient_record():
+    robot_sees = [t for path in ontology_files(ONTOLOGY_DIR) for t in parse_ontology_file(path)]
+    assert robot_sees and not [t for t in robot_sees if t[1] == RDF.type and t[2] == ELI.Patient]
+    assert not [t for t in robot_sees if t[1] in (ELI.intolerantOf, ELI.doseInterval)]

@@ -21,7 +21,9 @@ from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import ELI
 
 DRUGS_PATH = ONTOLOGY_DIR / "drugs.owl"
-PATIENTS_PATH = ONTOLOGY_DIR / "patient.ttl"
+# In a subfolder: the robot's memory loads the top of ontology/, and patient records
+# must never reach a robot.
+PATIENTS_PATH = ONTOLOGY_DIR / "supervisor" / "patient.ttl"
 DRUG_NS = "https://w3id.org/eli-kg/drugs#"
 PATIENT_NS = "https://w3id.org/eli-kg/patient/"
 ROOT_CLASS = "Drug"
