@@ -86,7 +86,7 @@ def export_jsgf(
 ) -> str:
     """The grammar as a JSGF document with public rule `<top>`; words lowercased.
 
-    With `dictionary`, words it lacks are dropped (an expansion needing one becomes <VOID>).
+    With `dictionary`, words it lacks are dropped with every expansion that needs them.
     """
     names = _rule_names(grammar)
     learned: dict[str, list[tuple[str, ...]]] = {}
@@ -97,36 +97,83 @@ def export_jsgf(
                 if tokens:
                     learned.setdefault(category, []).append(tokens)
 
-    def element(item: Element) -> str:
+    heard = [
+        w
+        for w in dict.fromkeys(normalize_word(w) for w in dictation_words)
+        if w and w not in grammar.vocabulary and _usable(w, dictionary)
+    ]
+    learned_ok = {
+        name: [" ".join(tokens) for tokens in entries if all(_usable(t, dictionary) for t in tokens)]
+        for name, entries in learned.items()
+    }
+    alive = _alive_rules(grammar, learned_ok, bool(heard), dictionary)
+
+    def element(item: Element) -> str | None:
+        """JSGF for one element, or None if the recognizer could never hear it."""
         if isinstance(item, Word):
-            return item.text if _usable(item.text, dictionary) else "<VOID>"
+            return item.text if _usable(item.text, dictionary) else None
         if isinstance(item, Ref):
-            return f"<{names[item.name]}>"
+            return f"<{names[item.name]}>" if item.name in alive else None
         if isinstance(item, Opt):
-            return "[" + " ".join(element(i) for i in item.items) + "]"
+            inner = sequence(item.items)
+            return f"[{inner}]" if inner else ""
         if isinstance(item, Dictation):
-            return f"<{DICTATION_RULE}>+"
+            return f"<{DICTATION_RULE}>+" if heard else None
         if isinstance(item, OneWord):
-            return f"<{DICTATION_RULE}>"
+            return f"<{DICTATION_RULE}>" if heard else None
         if isinstance(item, FreeWords):
-            limit = min(item.limit, max_free_words)
             text = ""
-            for _ in range(limit):
+            for _ in range(min(item.limit, max_free_words) if heard else 0):
                 text = f"[<{DICTATION_RULE}> {text}]".replace(" ]", "]")
-            return text or "<NULL>"
-        return "<VOID>"
+            return text
+        return None
+
+    def sequence(items: tuple[Element, ...]) -> str | None:
+        parts = [element(i) for i in items]
+        if any(p is None for p in parts):
+            return None
+        return " ".join(p for p in parts if p)
 
     lines = ["#JSGF V1.0;", "", "grammar eli;", ""]
     lines.append(f"public <{TOP_RULE}> = <{names[START_RULE]}> | <{names[REPLY_RULE]}>;")
     for name, rule in grammar.rules.items():
-        alternatives = [" ".join(element(i) for i in exp.items) for exp in rule.expansions]
-        for tokens in learned.get(name, ()):
-            alternatives.append(" ".join(t if _usable(t, dictionary) else "<VOID>" for t in tokens))
-        body = " | ".join(f"( {a} )" for a in alternatives) if alternatives else "<VOID>"
-        lines.append(f"<{names[name]}> = {body};")
-    heard = [w for w in dict.fromkeys(normalize_word(w) for w in dictation_words) if w and _usable(w, dictionary)]
-    lines.append(f"<{DICTATION_RULE}> = {' | '.join(heard) if heard else '<VOID>'};")
+        if name not in alive:
+            continue
+        alternatives = [seq for seq in (sequence(exp.items) for exp in rule.expansions) if seq]
+        alternatives.extend(learned_ok.get(name, ()))
+        lines.append(f"<{names[name]}> = {' | '.join(f'( {a} )' for a in alternatives)};")
+    if heard:
+        lines.append(f"<{DICTATION_RULE}> = {' | '.join(heard)};")
     return "\n".join(lines) + "\n"
+
+
+def _alive_rules(
+    grammar: Grammar, learned: dict[str, list[str]], dictation: bool, dictionary: Collection[str] | None
+) -> frozenset[str]:
+    """Rules with at least one expansion made only of hearable words (fixed point).
+
+    Pocketsphinx rejects a whole rule that mentions <VOID>, so dead parts are left out instead.
+    """
+    alive: set[str] = {name for name, entries in learned.items() if entries and name in grammar.rules}
+
+    def ok(items: tuple[Element, ...]) -> bool:
+        for item in items:
+            if isinstance(item, Word) and not _usable(item.text, dictionary):
+                return False
+            if isinstance(item, Ref) and item.name not in alive:
+                return False
+            if isinstance(item, (Dictation, OneWord)) and not dictation:
+                return False
+        return True
+
+    changed = True
+    while changed:
+        changed = False
+        for name, rule in grammar.rules.items():
+            if name not in alive and any(ok(exp.items) for exp in rule.expansions):
+                alive.add(name)
+                changed = True
+    return frozenset(alive)
 
 
 def missing_words(
