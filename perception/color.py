@@ -7,6 +7,7 @@ the colours above 30% of the dominant bin are added ("white with a little red").
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import cv2
@@ -24,13 +25,12 @@ def classify_pixels(pixels: np.ndarray, config: PerceptionConfig) -> np.ndarray:
     """Colour class index (into COLOR_CLASSES) of each RGB pixel of an (N, 3) uint8 array."""
     rgb = pixels.astype(np.float32)
     r, g, b = rgb[:, 0], rgb[:, 1], rgb[:, 2]
-    intensity = (r + g + b) / 3.0
-    saturation = 1.0 - np.min(rgb, axis=1) / np.maximum(intensity, 1e-6)
-    hue = np.degrees(np.arctan2(np.sqrt(3.0) * (g - b), 2.0 * r - g - b)) % 360.0
-    classes = np.full(len(pixels), _GRAY, dtype=np.int64)
-    for band in config.hue_bands:
-        in_band = (hue >= band.start) & (hue < band.end)
-        classes[in_band] = COLOR_CLASSES.index(band.name)
+    intensity = (r + g + b) * np.float32(1.0 / 3.0)
+    saturation = 1.0 - np.minimum(np.minimum(r, g), b) / np.maximum(intensity, np.float32(1e-6))
+    hue = np.degrees(np.arctan2(np.float32(math.sqrt(3.0)) * (g - b), 2.0 * r - g - b)) % 360.0
+    ends = np.array([band.end for band in config.hue_bands], np.float32)
+    names = np.array([COLOR_CLASSES.index(band.name) for band in config.hue_bands] + [_GRAY], np.int64)
+    classes = names[np.searchsorted(ends, hue, side="right")]
     classes[saturation < config.gray_saturation] = _GRAY
     classes[intensity >= config.white_intensity] = _WHITE
     classes[intensity < config.black_intensity] = _BLACK

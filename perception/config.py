@@ -76,6 +76,14 @@ class PerceptionConfig:
     motion_threshold: int = 40
     motion_min_pixels: int = 150
     still_px: float = 3.0
-    still_frames: int = 3
+    still_frames: int = 2
     retreat_px: float = 12.0
     transfer_zone: BBox | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        edges = [0.0] + [band.end for band in self.hue_bands]
+        starts = [band.start for band in self.hue_bands]
+        if starts != edges[:-1] or edges[-1] != 360.0:
+            raise ValueError("hue_bands must be contiguous, in order, from 0 to 360 degrees")
+        if self.table_source not in ("color", "depth"):
+            raise ValueError(f"table_source must be 'color' or 'depth', not {self.table_source!r}")

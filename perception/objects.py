@@ -113,13 +113,12 @@ def blob_geometry(blob: Blob, nadir: tuple[float, float], config: PerceptionConf
     obliquely from the user's side, so that end was the lowest in the image).
     """
     bbox = blob.bbox
+    m = cv2.moments(blob.mask, binaryImage=True)
+    cx, cy = bbox.x0 + m["m10"] / m["m00"], bbox.y0 + m["m01"] / m["m00"]
+    theta = 0.5 * math.atan2(2.0 * m["mu11"], m["mu20"] - m["mu02"])
     ys, xs = np.nonzero(blob.mask)
-    xs = xs.astype(np.float64) + bbox.x0
-    ys = ys.astype(np.float64) + bbox.y0
-    cx, cy = float(xs.mean()), float(ys.mean())
-    dx, dy = xs - cx, ys - cy
-    mu20, mu02, mu11 = float((dx * dx).mean()), float((dy * dy).mean()), float((dx * dy).mean())
-    theta = 0.5 * math.atan2(2.0 * mu11, mu20 - mu02)
+    dx = xs.astype(np.float32) + np.float32(bbox.x0 - cx)
+    dy = ys.astype(np.float32) + np.float32(bbox.y0 - cy)
     ux, uy = math.cos(theta), math.sin(theta)
     if uy < 0 or (uy == 0 and ux < 0):
         ux, uy = -ux, -uy  # point the axis down the image, towards the user
@@ -134,7 +133,7 @@ def blob_geometry(blob: Blob, nadir: tuple[float, float], config: PerceptionConf
         base=base,
         width_px=width,
         elongation=long_side / short_side,
-        fill=min(1.0, xs.size / (long_side * short_side)),
+        fill=min(1.0, blob.pixels / (long_side * short_side)),
     )
 
 

@@ -6,6 +6,7 @@ This is the single entry point the agent calls every perception cycle (`perceive
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -21,9 +22,23 @@ from perception.types import ColorHistogram, ColorTableModel, DepthTableModel, D
 _CM2_PER_M2 = 1.0e4
 
 
+@dataclass(frozen=True)
+class Detection:
+    """A percept together with each object's outline (image contour), for drawing only."""
+
+    percept: Percept
+    outlines: tuple[np.ndarray, ...]
+
+
 def perceive(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndarray | None = None,
              config: PerceptionConfig = PerceptionConfig()) -> Percept:
     """Find the table and the objects on it in one RGB frame (and optional depth, metres)."""
+    return detect(rgb, homography, depth, config).percept
+
+
+def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndarray | None = None,
+           config: PerceptionConfig = PerceptionConfig()) -> Detection:
+    """`perceive`, also keeping the outline of each object (in the same order) for drawing."""
     _check_frame(rgb, depth)
     table: ColorTableModel | DepthTableModel
     if config.table_source == "depth":
@@ -44,7 +59,8 @@ def perceive(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.nd
     nadir = config.nadir_px or (rgb.shape[1] / 2.0, rgb.shape[0] / 2.0)
     objects = tuple(_describe(i, blob, c, nadir, homography, config) for i, (blob, c) in enumerate(zip(ordered, colors)))
     h, w = rgb.shape[:2]
-    return Percept(objects=objects, table=table, width=w, height=h, table_pixels=blobs.table_pixels)
+    percept = Percept(objects=objects, table=table, width=w, height=h, table_pixels=blobs.table_pixels)
+    return Detection(percept=percept, outlines=tuple(b.contour for b in ordered))
 
 
 def _check_frame(rgb: np.ndarray, depth: np.ndarray | None) -> None:

@@ -27,7 +27,7 @@ class OpponentImages:
 
 def boost(rgb: np.ndarray, max_boost: float = 5.0) -> np.ndarray:
     """Colourfulness boost of Fig. 2: scale each pixel so its largest channel is 255."""
-    factor = _boost_factor(rgb, max_boost)
+    factor = _boost_factor(*cv2.split(rgb), max_boost)
     out = rgb.astype(np.float32) * factor[:, :, None]
     return np.clip(out + 0.5, 0, 255).astype(np.uint8)
 
@@ -35,7 +35,7 @@ def boost(rgb: np.ndarray, max_boost: float = 5.0) -> np.ndarray:
 def opponent_images(rgb: np.ndarray, max_boost: float = 5.0) -> OpponentImages:
     """R-G and Y-B = R+G-2B of the boosted image (computed without building it)."""
     r, g, b = cv2.split(rgb)
-    factor = _boost_factor(rgb, max_boost)
+    factor = _boost_factor(r, g, b, max_boost)
     rg = cv2.multiply(cv2.subtract(r, g, dtype=cv2.CV_32F), factor)
     yellow = cv2.add(r, g, dtype=cv2.CV_32F)
     blue2 = cv2.add(b, b, dtype=cv2.CV_32F)
@@ -43,12 +43,11 @@ def opponent_images(rgb: np.ndarray, max_boost: float = 5.0) -> OpponentImages:
     return OpponentImages(rg=rg, yb=yb)
 
 
-def _boost_factor(rgb: np.ndarray, max_boost: float) -> np.ndarray:
+def _boost_factor(r: np.ndarray, g: np.ndarray, b: np.ndarray, max_boost: float) -> np.ndarray:
     """Per-pixel factor min(255 / largest channel, max_boost), float32, via a 256-entry table."""
-    r, g, b = cv2.split(rgb)
     largest = cv2.max(cv2.max(r, g), b)
     table = np.minimum(255.0 / np.maximum(np.arange(256), 1e-3), max_boost).astype(np.float32)
-    return np.take(table, largest)
+    return cv2.LUT(largest, table.reshape(1, 256))
 
 
 @dataclass(frozen=True)
@@ -61,9 +60,10 @@ class PeakBounds:
 
 
 def peak_bounds(values: np.ndarray, lowest: int, highest: int, fraction: float, smoothing: int) -> PeakBounds:
-    """Peak of the integer histogram of `values` over [lowest, highest] and its bounds."""
-    bins = np.clip(np.rint(values).astype(np.int32) - lowest, 0, highest - lowest)
-    hist = np.bincount(bins.ravel(), minlength=highest - lowest + 1).astype(np.float64)
+    """Peak of the unit-bin histogram of float32 `values` over [lowest, highest] and its bounds."""
+    bins = highest - lowest + 1
+    hist = cv2.calcHist([np.ascontiguousarray(values, np.float32)], [0], None, [bins],
+                        [lowest - 0.5, highest + 0.5]).ravel().astype(np.float64)
     if smoothing > 1:
         hist = np.convolve(hist, np.ones(smoothing) / smoothing, mode="same")
     top = int(np.argmax(hist))
@@ -83,8 +83,9 @@ def central_band(height: int) -> slice:
 def fit_table_color(opponent: OpponentImages, config: PerceptionConfig) -> ColorTableModel:
     """Table colour model from the histograms of the central third (Fig. 3, left)."""
     band = central_band(opponent.rg.shape[0])
-    rg = peak_bounds(opponent.rg[band], -255, 255, config.peak_fraction, config.histogram_smoothing)
-    yb = peak_bounds(opponent.yb[band], -510, 510, config.peak_fraction, config.histogram_smoothing)
+    # every other row and column of the band: the same histogram shape at a quarter the work
+    rg = peak_bounds(opponent.rg[band][::2, ::2], -255, 255, config.peak_fraction, config.histogram_smoothing)
+    yb = peak_bounds(opponent.yb[band][::2, ::2], -510, 510, config.peak_fraction, config.histogram_smoothing)
     m = config.bound_margin
     return ColorTableModel(
         rg_peak=rg.peak, rg_low=rg.low - m, rg_high=rg.high + m,
