@@ -1,0 +1,16 @@
+"""ELI's memory: one RDF dataset of named graphs over an interchangeable store.
+
+`Memory.open(setting)` picks the store: a folder (embedded Oxigraph, the default), `memory:`
+(rdflib in-process), or `sparql:URL` (a SPARQL 1.1 endpoint).
+"""
+
+from eli_kg.memory.answer import QueryAnswer
+from eli_kg.memory.core import Memory
+from eli_kg.memory.errors import MemoryError_, OntologyError, QuerySyntaxError
+from eli_kg.memory.graphs import GraphName
+from eli_kg.memory.settings import StoreSetting, default_folder, parse_setting
+
+__all__ = [
+    "GraphName", "Memory", "MemoryError_", "OntologyError", "QueryAnswer", "QuerySyntaxError",
+    "StoreSetting", "default_folder", "parse_setting",
+]

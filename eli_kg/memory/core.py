@@ -1,0 +1,244 @@
+"""Memory: ELI's one RDF dataset, with its named graphs, over whichever store the setting names.
+
+Writes inside `transaction()` apply together or not at all: each change records its inverse
+(the triples it really added, removed or replaced), and an escaping exception plays them back.
+Ontology files live one named graph per file (`<…/graph/ontology/FILE>`); the ONTOLOGY graph is
+their union, rebuilt whenever a file is (re)loaded, so `GRAPH <…/graph/ontology>` sees them all.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+import pyoxigraph as ox
+from rdflib import Graph
+from rdflib.term import Node, URIRef
+
+from eli_kg.memory.answer import QueryAnswer
+from eli_kg.memory.backend import Backend, Pattern, Triple
+from eli_kg.memory.errors import MemoryError_, OntologyError
+from eli_kg.memory.graphs import GraphName, is_ontology_file_graph, ontology_file_graph
+from eli_kg.memory.ontology import ontology_files, parse_ontology_file
+from eli_kg.memory.settings import StoreSetting, parse_setting
+from eli_kg.memory.sparql_text import graphs_named
+from eli_kg.memory.terms import from_ox, from_ox_graph
+from eli_kg.paths import ONTOLOGY_DIR
+from eli_kg.vocab import GRAPH_NS
+
+IMPORT_FORMATS: dict[str, ox.RdfFormat] = {
+    ".trig": ox.RdfFormat.TRIG, ".nq": ox.RdfFormat.N_QUADS, ".ttl": ox.RdfFormat.TURTLE,
+    ".nt": ox.RdfFormat.N_TRIPLES, ".owl": ox.RdfFormat.RDF_XML, ".rdf": ox.RdfFormat.RDF_XML,
+}
+
+
+@dataclass(frozen=True)
+class _Undo:
+    """The inverse of one change: triples to take out again, put back, or a graph's old content."""
+
+    kind: Literal["added", "removed", "replaced"]
+    graph: URIRef | None
+    triples: tuple[Triple, ...]
+
+
+def _open_backend(setting: StoreSetting) -> Backend:
+    if setting.kind == "memory":
+        from eli_kg.memory.rdflib_backend import RdflibMemoryBackend
+
+        return RdflibMemoryBackend()
+    if setting.kind == "sparql":
+        from eli_kg.memory.rdflib_backend import SparqlEndpointBackend
+
+        return SparqlEndpointBackend(setting.location)
+    from eli_kg.memory.oxigraph_backend import OxigraphBackend
+
+    return OxigraphBackend.open_folder(Path(setting.location))
+
+
+class Memory:
+    """Everything the robot knows, as named graphs of one dataset; see DESIGN.md, Memory."""
+
+    def __init__(self, backend: Backend, setting: StoreSetting) -> None:
+        self._backend = backend
+        self.setting = setting
+        self._depth = 0
+        self._undo: list[_Undo] = []
+        self.ontology_problems: tuple[OntologyError, ...] = ()
+
+    @classmethod
+    def open(cls, setting: str | None = None, *, ontology: Path | None = ONTOLOGY_DIR) -> "Memory":
+        """Open the store the setting names (None: $ELI_MEMORY or the default folder) and load
+        the ontology folder; files that do not parse are kept in `ontology_problems`."""
+        parsed = parse_setting(setting)
+        memory = cls(_open_backend(parsed), parsed)
+        if ontology is not None:
+            memory.ontology_problems = memory.load_ontology(ontology)
+        return memory
+
+    def describe(self) -> str:
+        """Where this memory lives, for messages."""
+        return {"folder": f"embedded store in {self.setting.location}", "memory": "in-process memory",
+                "sparql": f"SPARQL endpoint {self.setting.location}"}[self.setting.kind]
+
+    # reading
+    def graph(self, name: GraphName) -> Graph:
+        """A live rdflib view of one named graph (the ONTOLOGY view is rebuilt from the files)."""
+        return Graph(store=self._backend.rdflib_store(), identifier=name.iri)
+
+    def query(self, sparql: str, bindings: Mapping[str, Node] | None = None) -> QueryAnswer:
+        """Run SELECT/ASK/CONSTRUCT/DESCRIBE; without GRAPH the default graph is every graph's union.
+        Values from people go in `bindings` (name without '?' -> rdflib term), never into the text."""
+        return self._backend.query(sparql, bindings or {})
+
+    def count(self, name: GraphName | None = None) -> int:
+        """Triples in one graph, or in the whole store (per-file ontology graphs included)."""
+        return self._backend.count_all() if name is None else self._backend.count(name.iri)
+
+    # writing
+    def update(self, sparql: str, bindings: Mapping[str, Node] | None = None) -> None:
+        """Run a SPARQL 1.1 Update; bound variables are joined into each WHERE clause."""
+        if self._depth:
+            for graph in self._graphs_written_by(sparql):
+                self._undo.append(_Undo("replaced", graph, tuple(self._backend.match(graph, (None, None, None)))))
+        self._backend.update(sparql, bindings or {})
+
+    def add(self, name: GraphName, triples: Iterable[tuple[Node, Node, Node]]) -> None:
+        """Add triples to one graph in one bulk call."""
+        batch = list(dict.fromkeys(triples))
+        if self._depth:
+            batch = [t for t in batch if not self._backend.contains(name.iri, t)]
+            self._undo.append(_Undo("added", name.iri, tuple(batch)))
+        if batch:
+            self._backend.add(name.iri, batch)
+
+    def remove(self, name: GraphName, pattern: Pattern) -> None:
+        """Remove every triple of one graph that matches the pattern (None matches anything)."""
+        found = self._backend.match(name.iri, pattern)
+        if self._depth:
+            self._undo.append(_Undo("removed", name.iri, tuple(found)))
+        if found:
+            self._backend.discard(name.iri, found)
+
+    def replace_graph(self, name: GraphName, triples: Iterable[tuple[Node, Node, Node]]) -> None:
+        """Swap one graph's whole content for these triples (the scene, every perception cycle)."""
+        self._replace(name.iri, list(dict.fromkeys(triples)))
+
+    def _replace(self, graph: URIRef, triples: list[Triple]) -> None:
+        if self._depth:
+            self._undo.append(_Undo("replaced", graph, tuple(self._backend.match(graph, (None, None, None)))))
+        self._backend.replace(graph, triples)
+
+    @contextlib.contextmanager
+    def transaction(self) -> Iterator[None]:
+        """Changes inside apply together: if an exception escapes, every one is undone.
+        Nested transactions join the outermost one."""
+        self._depth += 1
+        mark = len(self._undo)
+        try:
+            yield
+        except BaseException:
+            self._roll_back(mark)
+            raise
+        finally:
+            self._depth -= 1
+            if not self._depth:
+                self._undo.clear()
+
+    def _roll_back(self, mark: int) -> None:
+        while len(self._undo) > mark:
+            undo = self._undo.pop()
+            if undo.kind == "added" and undo.triples:
+                self._backend.discard(undo.graph, list(undo.triples))
+            elif undo.kind == "removed" and undo.triples:
+                self._backend.add(undo.graph, list(undo.triples))
+            elif undo.kind == "replaced":
+                self._backend.replace(undo.graph, list(undo.triples))
+
+    def _graphs_written_by(self, sparql: str) -> list[URIRef | None]:
+        named = graphs_named(sparql)
+        existing = self._backend.graph_names()
+        if named is None:
+            return [None, *existing]
+        mentioned = [URIRef(iri) for iri in sorted(named) if iri.startswith(GRAPH_NS) or URIRef(iri) in existing]
+        return [None, *mentioned]
+
+    # ontology
+    def load_ontology(self, folder: Path = ONTOLOGY_DIR) -> tuple[OntologyError, ...]:
+        """Load every file of the ontology folder into its own graph and rebuild the union;
+        a file that does not parse keeps its previous graph and is returned as a problem."""
+        problems: list[OntologyError] = []
+        files = ontology_files(Path(folder))
+        for path in files:
+            try:
+                self._replace(ontology_file_graph(path.name), parse_ontology_file(path))
+            except OntologyError as problem:
+                problems.append(problem)
+        present = {ontology_file_graph(p.name) for p in files}
+        for graph in self._backend.graph_names():
+            if is_ontology_file_graph(graph) and graph not in present:
+                self._replace(graph, [])
+        self._rebuild_ontology_union()
+        return tuple(problems)
+
+    def reload_ontology_file(self, path: Path) -> None:
+        """Re-read one edited file, replacing only its triples; OntologyError leaves all as it was."""
+        path = Path(path)
+        self._replace(ontology_file_graph(path.name), parse_ontology_file(path))
+        self._rebuild_ontology_union()
+
+    def _rebuild_ontology_union(self) -> None:
+        union: dict[Triple, None] = {}
+        for graph in self._backend.graph_names():
+            if is_ontology_file_graph(graph):
+                union.update(dict.fromkeys(self._backend.match(graph, (None, None, None))))
+        self._replace(GraphName.ONTOLOGY.iri, list(union))
+
+    # backup
+    def export_trig(self, path: Path) -> None:
+        """Write every graph (per-file ontology graphs too) to one TriG file."""
+        try:
+            self._backend.dump_trig(Path(path))
+        except OSError as err:
+            raise MemoryError_(f"cannot write {path}: {err.strerror or err}") from None
+
+    def import_file(self, path: Path, into: GraphName | None = None) -> int:
+        """Restore from a backup: each graph in the file replaces that graph, all together.
+        Triples outside any graph go `into` the graph given (needed for Turtle files).
+        Returns the number of triples read."""
+        path = Path(path)
+        fmt = IMPORT_FORMATS.get(path.suffix.lower())
+        if fmt is None:
+            raise MemoryError_(f"{path}: cannot import this kind of file (use {', '.join(sorted(IMPORT_FORMATS))})")
+        try:
+            quads = list(ox.parse(path=str(path), format=fmt))
+        except SyntaxError as err:
+            line = f":{err.lineno}" if err.lineno else ""
+            raise MemoryError_(f"{path}{line}: {err.args[0] if err.args else err}") from None
+        except OSError as err:
+            raise MemoryError_(f"cannot read {path}: {err.strerror or err}") from None
+        graphs: dict[URIRef | None, list[Triple]] = {}
+        for q in quads:
+            graph = from_ox_graph(q.graph_name)
+            graphs.setdefault(graph, []).append((from_ox(q.subject), from_ox(q.predicate), from_ox(q.object)))
+        if None in graphs:
+            if into is None:
+                raise MemoryError_(f"{path}: has triples outside any named graph; say which graph they go into")
+            graphs.setdefault(into.iri, []).extend(graphs.pop(None))
+        with self.transaction():
+            for graph, triples in graphs.items():
+                self._replace(graph, list(dict.fromkeys(triples)))  # type: ignore[arg-type]
+        return len(quads)
+
+    # lifetime
+    def close(self) -> None:
+        """Flush and release the store (an embedded folder can then be opened by another process)."""
+        self._backend.close()
+
+    def __enter__(self) -> "Memory":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

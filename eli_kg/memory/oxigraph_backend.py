@@ -1,0 +1,173 @@
+"""The embedded default store: Oxigraph in a folder on disk (or in RAM), SPARQL run natively.
+
+Queries go straight to pyoxigraph, not through rdflib's SPARQL engine, so the first query
+pays no parser warm-up and lookups stay in Rust; rdflib sees the same store via oxrdflib.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import pyoxigraph as ox
+from rdflib import Graph
+from rdflib.store import Store
+from rdflib.term import Literal, Node, URIRef
+
+from eli_kg.memory.answer import QueryAnswer
+from eli_kg.memory.backend import Pattern, Quad, Triple
+from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
+from eli_kg.memory.graphs import is_ontology_file_graph
+from eli_kg.memory.sparql_text import check_variable_names, inject_into_where
+from eli_kg.vocab import PREFIXES
+from eli_kg.memory.terms import XSD_STRING, from_ox, from_ox_graph, to_ox, to_ox_graph
+
+
+def _pattern(term: Node | None) -> ox.NamedNode | ox.BlankNode | ox.Literal | None:
+    return None if term is None else to_ox(term)
+
+
+def _plain(term: Node) -> Node:
+    """oxrdflib reads "x" as "x"^^xsd:string; ELI's rdflib terms use the plain literal."""
+    if isinstance(term, Literal) and term.datatype is not None and str(term.datatype) == XSD_STRING:
+        return Literal(str(term))
+    return term
+
+
+def _view_store(store: ox.Store) -> Store:
+    """oxrdflib's rdflib Store over the same pyoxigraph store, reading plain string literals."""
+    from oxrdflib import OxigraphStore  # imports rdflib's SPARQL engine: only when a view is asked for
+
+    class _ViewStore(OxigraphStore):
+        def triples(self, triple_pattern: Any, context: Any = None) -> Iterator[Any]:
+            found = super().triples(triple_pattern, context)
+            return (((_plain(s), _plain(p), _plain(o)), graphs) for (s, p, o), graphs in found)
+
+    return _ViewStore(store=store)
+
+
+class OxigraphBackend:
+    """Memory on a pyoxigraph Store; the default graph of a query is the union of ELI's graphs."""
+
+    supports_blank_nodes = True
+
+    def __init__(self, store: ox.Store) -> None:
+        self._store = store
+        self._rdflib_store: Store | None = None
+
+    @classmethod
+    def open_folder(cls, folder: Path) -> "OxigraphBackend":
+        """Open (creating) the store folder; a folder another process holds is a clear error."""
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            return cls(ox.Store(str(folder)))
+        except OSError as err:
+            reason = " ".join(str(err).split())
+            if "lock" in reason.lower():
+                raise MemoryError_(f"memory folder {folder} is in use by another ELI process") from None
+            raise MemoryError_(f"cannot open memory folder {folder}: {reason}") from None
+
+    @classmethod
+    def in_ram(cls) -> "OxigraphBackend":
+        return cls(ox.Store())
+
+    def _union(self) -> list[ox.NamedNode | ox.BlankNode | ox.DefaultGraph]:
+        graphs: list[ox.NamedNode | ox.BlankNode | ox.DefaultGraph] = [ox.DefaultGraph()]
+        for graph in self._store.named_graphs():
+            if not (isinstance(graph, ox.NamedNode) and is_ontology_file_graph(URIRef(graph.value))):
+                graphs.append(graph)
+        return graphs
+
+    def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
+        check_variable_names(bindings)
+        substitutions = {ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
+        try:
+            result = self._store.query(text, prefixes=PREFIXES, default_graph=self._union(),
+                                       substitutions=substitutions or None)
+        except SyntaxError as err:
+            raise QuerySyntaxError.from_oxigraph(text, err) from None
+        try:
+            if isinstance(result, ox.QueryBoolean):
+                return QueryAnswer("ask", boolean=bool(result))
+            if isinstance(result, ox.QuerySolutions):
+                names = tuple(var.value for var in result.variables)
+                rows = []
+                for solution in result:
+                    row = {}
+                    for index, name in enumerate(names):
+                        term = solution[index]
+                        if term is not None:
+                            row[name] = from_ox(term)
+                    rows.append(row)
+                return QueryAnswer("select", vars=names, rows=rows)
+            graph = Graph()
+            for triple in result:
+                graph.add((from_ox(triple.subject), from_ox(triple.predicate), from_ox(triple.object)))
+            return QueryAnswer("graph", graph=graph)
+        except OSError as err:
+            raise MemoryError_(f"query failed: {err}") from None
+
+    def update(self, text: str, bindings: Mapping[str, Node]) -> None:
+        full = inject_into_where(text, bindings)
+        try:
+            self._store.update(full, prefixes=PREFIXES)
+        except SyntaxError as err:
+            raise QuerySyntaxError.from_oxigraph(full, err) from None
+        except OSError as err:
+            raise MemoryError_(f"update failed: {err}") from None
+
+    def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        name = to_ox_graph(graph)
+        self._store.extend([ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples])
+
+    def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        name = to_ox_graph(graph)
+        for s, p, o in triples:
+            self._store.remove(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name))
+
+    def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
+        s, p, o = pattern
+        found = self._store.quads_for_pattern(_pattern(s), _pattern(p), _pattern(o), to_ox_graph(graph))
+        return [(from_ox(q.subject), from_ox(q.predicate), from_ox(q.object)) for q in found]
+
+    def contains(self, graph: URIRef | None, triple: Triple) -> bool:
+        s, p, o = triple
+        return ox.Quad(to_ox(s), to_ox(p), to_ox(o), to_ox_graph(graph)) in self._store
+
+    def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        name = to_ox_graph(graph)
+        quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples]
+        self._store.clear_graph(name)
+        self._store.extend(quads)
+
+    def count(self, graph: URIRef | None) -> int:
+        if graph is None:
+            result = self._store.query("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }")
+        else:
+            result = self._store.query("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }",
+                                       default_graph=ox.NamedNode(str(graph)))
+        return int(next(iter(result))[0].value)
+
+    def count_all(self) -> int:
+        return len(self._store)
+
+    def graph_names(self) -> list[URIRef]:
+        return sorted(URIRef(g.value) for g in self._store.named_graphs() if isinstance(g, ox.NamedNode))
+
+    def quads(self) -> Iterator[Quad]:
+        for q in self._store.quads_for_pattern(None, None, None, None):
+            yield from_ox(q.subject), from_ox(q.predicate), from_ox(q.object), from_ox_graph(q.graph_name)
+
+    def dump_trig(self, path: Path) -> None:
+        self._store.dump(str(path), format=ox.RdfFormat.TRIG)
+
+    def rdflib_store(self) -> Store:
+        if self._rdflib_store is None:
+            self._rdflib_store = _view_store(self._store)
+        return self._rdflib_store
+
+    def close(self) -> None:
+        self._store.flush()
+        self._rdflib_store = None
+        del self._store

@@ -1,0 +1,123 @@
+"""Reading SPARQL text without executing it: bindings as a VALUES block, graphs an update names.
+
+Bound values are written as N-Triples terms by Oxigraph's own serializer (every quote, brace,
+newline and backslash escaped), so a value from a person can never become query syntax.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+
+from rdflib.term import BNode, Node
+
+from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
+from eli_kg.memory.terms import to_ox
+
+_TOKEN = re.compile(
+    r'(?P<string>"""(?:[^"\\]|\\.|"(?!""))*"""|\'\'\'(?:[^\'\\]|\\.|\'(?!\'\'))*\'\'\''
+    r'|"(?:[^"\\\n]|\\.)*"|\'(?:[^\'\\\n]|\\.)*\')'
+    r"|(?P<iri><[^<>\"{}|^`\\\x00-\x20]*>)"
+    r"|(?P<comment>#[^\n]*)"
+    r"|(?P<var>[?$][A-Za-z0-9_]+)"
+    r"|(?P<word>[A-Za-z_][A-Za-z0-9_\-]*(?::[A-Za-z0-9_\-.%]*)?|:[A-Za-z0-9_\-.%]*)"
+    r"|(?P<punct>\S)",
+    re.S,
+)
+_VARIABLE_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def _tokens(text: str) -> list[tuple[str, str, int]]:
+    """(kind, text, start) for each token outside whitespace; comments dropped."""
+    found = []
+    for match in _TOKEN.finditer(text):
+        kind = match.lastgroup or "punct"
+        if kind != "comment":
+            found.append((kind, match.group(0), match.start()))
+    return found
+
+
+def check_variable_names(bindings: Mapping[str, Node]) -> None:
+    """Binding names must be plain SPARQL variable names (given without '?')."""
+    for name in bindings:
+        if not _VARIABLE_NAME.match(name.lstrip("?$")):
+            raise MemoryError_(f"not a SPARQL variable name: {name!r}")
+
+
+def values_block(bindings: Mapping[str, Node]) -> str:
+    """`VALUES (?a ?b) { (<…> "…") }`; blank nodes cannot be bound this way."""
+    check_variable_names(bindings)
+    names, terms = [], []
+    for name, node in bindings.items():
+        if isinstance(node, BNode):
+            raise MemoryError_(f"cannot bind ?{name} to a blank node on this store")
+        names.append("?" + name.lstrip("?$"))
+        terms.append(str(to_ox(node)))
+    return f" VALUES ({' '.join(names)}) {{ ({' '.join(terms)}) }} "
+
+
+def inject_into_where(text: str, bindings: Mapping[str, Node]) -> str:
+    """Put a VALUES block at the start of every WHERE group of an update (DELETE/INSERT … WHERE)."""
+    if not bindings:
+        return text
+    block = values_block(bindings)
+    tokens = _tokens(text)
+    cuts: list[int] = []
+    for index, (kind, word, _start) in enumerate(tokens):
+        if kind != "word" or word.upper() != "WHERE" or index + 1 >= len(tokens):
+            continue
+        if index > 0 and tokens[index - 1][1].upper() == "DELETE":
+            continue  # DELETE WHERE { quads } takes no VALUES
+        if tokens[index + 1][1] == "{":
+            cuts.append(tokens[index + 1][2] + 1)
+    if not cuts:
+        raise QuerySyntaxError("bindings need an update with a WHERE clause (DELETE/INSERT … WHERE { … })",
+                               1, 1, 0)
+    pieces, last = [], 0
+    for cut in cuts:
+        pieces += [text[last:cut], block]
+        last = cut
+    pieces.append(text[last:])
+    return "".join(pieces)
+
+
+def graphs_named(text: str) -> set[str] | None:
+    """The graph IRIs an update may write, or None when it may write any graph
+    (`GRAPH ?g`, `ALL`, `NAMED`, `LOAD`, `ADD`/`MOVE`/`COPY` … `TO`)."""
+    tokens = _tokens(text)
+    prefixes: dict[str, str] = {}
+    iris: set[str] = set()
+    for index, (kind, word, _start) in enumerate(tokens):
+        upper = word.upper()
+        if kind == "word" and upper in ("ALL", "NAMED", "LOAD"):
+            return None
+        if kind == "word" and upper == "GRAPH" and index + 1 < len(tokens) and tokens[index + 1][0] == "var":
+            return None
+        if kind == "word" and upper == "PREFIX" and index + 2 < len(tokens) and tokens[index + 2][0] == "iri":
+            prefixes[tokens[index + 1][1].rstrip(":")] = tokens[index + 2][1][1:-1]
+    for kind, word, _start in tokens:
+        if kind == "iri":
+            iris.add(word[1:-1])
+        elif kind == "word" and ":" in word:
+            prefix, _, local = word.partition(":")
+            if prefix in prefixes:
+                iris.add(prefixes[prefix] + local)
+    return iris
+
+
+_QUERY_FORMS = {"SELECT", "ASK", "CONSTRUCT", "DESCRIBE"}
+
+
+def is_query(text: str) -> bool:
+    """True for SELECT/ASK/CONSTRUCT/DESCRIBE, False for an update (after PREFIX/BASE lines)."""
+    tokens = _tokens(text)
+    index = 0
+    while index < len(tokens):
+        word = tokens[index][1].upper()
+        if word == "PREFIX":
+            index += 3
+        elif word == "BASE":
+            index += 2
+        else:
+            return word in _QUERY_FORMS
+    return False

@@ -1,0 +1,57 @@
+"""Conversion between rdflib terms (the API others see) and pyoxigraph terms (the fast store).
+
+Literals keep their exact lexical form both ways, so what goes in comes out unchanged.
+"""
+
+from __future__ import annotations
+
+import pyoxigraph as ox
+from rdflib.term import BNode, Literal, Node, URIRef
+
+XSD_STRING = "http://www.w3.org/2001/XMLSchema#string"
+RDF_LANG_STRING = "http://www.w3.org/1999/02/22-rdf-syntax-ns#langString"
+
+OxTerm = ox.NamedNode | ox.BlankNode | ox.Literal
+
+
+def to_ox(node: Node) -> OxTerm:
+    """An rdflib URIRef, BNode or Literal as the equal Oxigraph term."""
+    if isinstance(node, URIRef):
+        return ox.NamedNode(str(node))
+    if isinstance(node, BNode):
+        return ox.BlankNode(str(node))
+    if isinstance(node, Literal):
+        if node.language:
+            return ox.Literal(str(node), language=node.language)
+        if node.datatype is not None:
+            return ox.Literal(str(node), datatype=ox.NamedNode(str(node.datatype)))
+        return ox.Literal(str(node))
+    raise TypeError(f"not an RDF term memory can hold: {node!r}")
+
+
+def to_ox_graph(graph: URIRef | None) -> ox.NamedNode | ox.DefaultGraph:
+    """A graph IRI as an Oxigraph graph name; None is the default graph."""
+    return ox.DefaultGraph() if graph is None else ox.NamedNode(str(graph))
+
+
+def from_ox(term: OxTerm) -> Node:
+    """An Oxigraph term as the equal rdflib term, lexical form untouched."""
+    if isinstance(term, ox.NamedNode):
+        return URIRef(term.value)
+    if isinstance(term, ox.BlankNode):
+        return BNode(term.value)
+    if isinstance(term, ox.Literal):
+        if term.language:
+            return Literal(term.value, lang=term.language)
+        datatype = term.datatype.value
+        if datatype == XSD_STRING:
+            return Literal(term.value)
+        return Literal(term.value, datatype=URIRef(datatype), normalize=False)
+    raise TypeError(f"Oxigraph term memory does not handle: {term!r}")
+
+
+def from_ox_graph(graph: ox.NamedNode | ox.BlankNode | ox.DefaultGraph) -> URIRef | None:
+    """An Oxigraph graph name as a graph IRI; the default graph is None."""
+    if isinstance(graph, ox.DefaultGraph):
+        return None
+    return URIRef(graph.value)

@@ -1,0 +1,54 @@
+"""`eli sparql QUERY` (or `-f FILE`): run SELECT/ASK/CONSTRUCT/DESCRIBE or an Update on memory.
+
+Answers print as a table by default (`--format json|csv|ttl` for programs). A malformed
+request prints one line with its position and exits with status 2, changing nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from eli_kg.memory import Memory, MemoryError_
+from eli_kg.memory.render import FORMATS, RenderError, render
+from eli_kg.memory.sparql_text import is_query
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("query", nargs="?", help="the SPARQL query or update text")
+    parser.add_argument("-f", "--file", type=Path, help="read the query or update from this file")
+    parser.add_argument("--memory", metavar="STORE", default=None,
+                        help="a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
+                             "or the folder under your data directory")
+    parser.add_argument("--format", choices=FORMATS, default="table", help="how to print the answer")
+
+
+def _read_request(args: argparse.Namespace) -> str:
+    if args.file is not None and args.query is not None:
+        raise MemoryError_("give the query as text or with -f FILE, not both")
+    if args.file is not None:
+        try:
+            return args.file.read_text(encoding="utf-8")
+        except OSError as err:
+            raise MemoryError_(f"cannot read {args.file}: {err.strerror or err}") from None
+    if args.query is None:
+        raise MemoryError_("say what to run: eli sparql 'SELECT …' or eli sparql -f FILE")
+    return args.query
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        text = _read_request(args)
+        with Memory.open(args.memory) as memory:
+            if is_query(text):
+                sys.stdout.write(render(memory.query(text), args.format))
+            else:
+                before = memory.count()
+                memory.update(text)
+                after = memory.count()
+                print(f"updated: memory holds {after} triples ({after - before:+d})")
+    except (MemoryError_, RenderError) as err:
+        print(f"eli sparql: {err}", file=sys.stderr)
+        return 2
+    return 0
