@@ -1,0 +1,6 @@
+"""The reasoner: facts drawn from memory by SPARQL, decided by the clingo programs in rules/."""
+
+from eli_kg.reasoning.decide import Decision, DecisionKind, Reasoner
+from eli_kg.reasoning.rulebook import RuleBook, RulesError
+
+__all__ = ["Decision", "DecisionKind", "Reasoner", "RuleBook", "RulesError"]

@@ -1,0 +1,79 @@
+"""Run the dialog rules over a turn's facts and read the decision back as atoms."""
+
+from __future__ import annotations
+
+import enum
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import clingo
+from rdflib import URIRef
+
+from eli_kg.reasoning.rulebook import RuleBook
+
+
+class DecisionKind(enum.Enum):
+    """What the rules decided for a request about objects."""
+
+    ACT = "act"  # one referent, within the arm's limits
+    SUGGEST = "suggest"  # two candidates: point at one, "Do you mean this one?"
+    CONFUSED = "confused"  # several: "Which of the N things do you mean?"
+    NONE = "none"  # nothing fits what was said
+    REFUSE = "refuse"  # one referent the arm cannot handle (too big, out of reach)
+    COUNT = "count"  # how many fit
+
+
+@dataclass(frozen=True)
+class FactBase:
+    """Clingo facts for one turn, and which scene object each constant stands for."""
+
+    atoms: tuple[str, ...]
+    objects: Mapping[str, URIRef]
+
+
+@dataclass(frozen=True)
+class Decision:
+    kind: DecisionKind
+    target: URIRef | None = None
+    count: int | None = None
+    reason: str | None = None  # for REFUSE: too_big | out_of_reach
+    candidates: tuple[URIRef, ...] = ()
+    solve_seconds: float = 0.0
+
+
+class Reasoner:
+    """Grounds and solves rules + facts with clingo; the program is deterministic (one model)."""
+
+    def __init__(self, rules: RuleBook):
+        self.rules = rules
+
+    def decide(self, facts: FactBase) -> Decision:
+        started = time.perf_counter()
+        control = clingo.Control(["--warn=none"])
+        control.add("base", [], self.rules.program)
+        control.add("base", [], "\n".join(facts.atoms))
+        control.ground([("base", [])])
+        shown: list[clingo.Symbol] = []
+        control.solve(on_model=lambda model: shown.extend(model.symbols(shown=True)))
+        return _read(shown, facts.objects, time.perf_counter() - started)
+
+
+def _read(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], seconds: float) -> Decision:
+    candidates = tuple(sorted((objects[s.arguments[0].name] for s in symbols if s.name == "candidate"), key=str))
+    for symbol in symbols:
+        if symbol.name != "decision":
+            continue
+        args = symbol.arguments
+        kind = DecisionKind(args[0].name)
+        if kind is DecisionKind.ACT or kind is DecisionKind.SUGGEST:
+            return Decision(kind, target=objects[args[1].name], candidates=candidates, solve_seconds=seconds)
+        if kind is DecisionKind.REFUSE:
+            return Decision(kind, target=objects[args[2].name], reason=args[1].name,
+                            candidates=candidates, solve_seconds=seconds)
+        if kind is DecisionKind.CONFUSED or kind is DecisionKind.COUNT:
+            return Decision(kind, count=args[1].number, candidates=candidates, solve_seconds=seconds)
+        return Decision(kind, candidates=candidates, solve_seconds=seconds)
+    # Every request the agent sends has needs(unique) or needs(count); a rules edit that
+    # decides nothing is reported as "nothing fits" rather than guessed at.
+    return Decision(DecisionKind.NONE, candidates=candidates, solve_seconds=seconds)

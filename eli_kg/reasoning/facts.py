@@ -1,0 +1,141 @@
+"""Memory -> clingo facts for one turn: the scene, the conversation, and the request.
+
+Everything comes out of memory by the SPARQL files in queries/; values from people
+(names) become quoted clingo strings, so no word can become rule text.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+from rdflib import Literal, URIRef
+
+from actuation.body import ArmLimits
+from eli_kg.memory import Memory
+from eli_kg.reasoning.decide import FactBase
+from eli_kg.vocab import ELI
+
+_QUERIES = Path(__file__).parent / "queries"
+_CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
+
+
+@cache
+def query_text(name: str) -> str:
+    return (_QUERIES / f"{name}.rq").read_text(encoding="utf-8")
+
+
+@dataclass(frozen=True)
+class RuleLimits:
+    """The arm's limits as the rules see them: millimetres, distances from the arm's base."""
+
+    grip_mm: int
+    reach_mm: int
+    base_xy: tuple[float, float]
+
+    @classmethod
+    def of(cls, limits: ArmLimits) -> "RuleLimits":
+        return cls(round(limits.max_grasp_width * 1000), round(limits.max_reach * 1000), limits.base)
+
+
+def term(value: str) -> str:
+    """A clingo constant for grammar words, a quoted string for anything else."""
+    lowered = value.lower()
+    if _CONSTANT.match(lowered):
+        return lowered
+    return '"' + lowered.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+
+
+def name_term(value: str) -> str:
+    """Names are always strings (case-folded), so 'Advil' and 'advil' are one name."""
+    return '"' + value.lower().replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+
+
+def _local(iri: URIRef) -> str:
+    return str(iri).rsplit("#", 1)[-1].rsplit("/", 1)[-1]
+
+
+class FactBuilder:
+    """Reads one turn's facts from memory; object constants are o1, o2, ... per turn."""
+
+    def __init__(self, memory: Memory, limits: RuleLimits):
+        self.memory = memory
+        self.limits = limits
+
+    def build(self, utterance: URIRef | None, needs: tuple[str, ...],
+              extra_request: tuple[str, ...] = ()) -> FactBase:
+        atoms: list[str] = [f"limit(grip_mm,{self.limits.grip_mm}).", f"limit(reach_mm,{self.limits.reach_mm})."]
+        atoms += [f"needs({need})." for need in needs]
+        ids: dict[URIRef, str] = {}
+
+        def ident(obj: URIRef) -> str:
+            if obj not in ids:
+                ids[obj] = f"o{len(ids) + 1}"
+            return ids[obj]
+
+        for row in self.memory.query(query_text("scene_objects")).rows:
+            o = ident(row["object"])
+            atoms += [f"object({o}).", f"pixels({o},{int(row['pixels'])}).",
+                      f"image_x({o},{int(float(row['baseX']))}).",
+                      f"dominant({o},{term(_local(row['dominant']))})."]
+            if row.get("width") is not None:
+                atoms.append(f"width_mm({o},{round(float(row['width']) * 1000)}).")
+            if row.get("tableX") is not None:
+                distance = math.hypot(float(row["tableX"]) - self.limits.base_xy[0],
+                                      float(row["tableY"]) - self.limits.base_xy[1])
+                atoms.append(f"distance_mm({o},{round(distance * 1000)}).")
+            if row.get("name") is not None:
+                atoms.append(f"looks_like({o},{name_term(str(row['name']))}).")
+        for row in self.memory.query(query_text("scene_colors")).rows:
+            if row["object"] in ids:
+                percent = round(float(row["fraction"]) * 100)
+                atoms.append(f"share({ids[row['object']]},{term(_local(row['color']))},{percent}).")
+        for row in self.memory.query(query_text("pointing")).rows:
+            if row["object"] in ids:
+                atoms.append(f"pointed({ids[row['object']]}).")
+        for row in self.memory.query(query_text("dialog_context")).rows:
+            obj = row["object"]
+            if obj not in ids:
+                continue  # talked about, but no longer on the table
+            role = str(row["role"])
+            if role == "focus":
+                atoms.append(f"focus({ids[obj]},{int(row['order'])}).")
+            elif role == "suggested":
+                atoms.append(f"suggested({ids[obj]}).")
+            elif role == "asked":
+                atoms.append(f"asked_about({ids[obj]}).")
+        if utterance is not None:
+            atoms += self.request_atoms(utterance)
+        atoms += list(extra_request)
+        return FactBase(tuple(atoms), {v: k for k, v in ids.items()})
+
+    def request_atoms(self, utterance: URIRef) -> list[str]:
+        """The utterance's query pattern (its `eli:asks` node) as want/1,2 facts."""
+        atoms: list[str] = []
+        rows = self.memory.query(query_text("request_pattern"), {"utterance": utterance}).rows
+        for row in rows:
+            prop, value = row["property"], row["value"]
+            if prop == ELI.wantColor:
+                atoms.append(f"want(color,{term(str(value))}).")
+            elif prop == ELI.wantPosition:
+                atoms.append(f"want(position,{term(str(value))}).")
+            elif prop == ELI.wantSize:
+                atoms.append(f"want(size,{term(str(value))}).")
+            elif prop == ELI.wantName:
+                atoms.append(f"want(name,{name_term(str(value))}).")
+            elif prop == ELI.wantPronoun and _true(value):
+                atoms.append("want(pronoun).")
+            elif prop == ELI.wantPointing and _true(value):
+                atoms.append("want(pointing).")
+            elif prop == ELI.wantOther and _true(value):
+                atoms.append("want(other).")
+            elif prop == ELI.wantSuggestion and _true(value):
+                atoms.append("want(yes).")
+        return atoms
+
+
+def _true(value: object) -> bool:
+    return isinstance(value, Literal) and bool(value.toPython())
