@@ -8,6 +8,7 @@ objects are what protrudes towards the camera.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import cv2
@@ -37,7 +38,8 @@ def strip_lines(depth: np.ndarray, strips: int) -> tuple[StripLine, ...]:
     lines = []
     edges = np.linspace(0, w, strips + 1).astype(int)
     for left, right in zip(edges[:-1], edges[1:]):
-        with np.errstate(all="ignore"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # rows with no valid depth at all
             profile = np.nanmedian(inverse[:, left:right], axis=1)
         keep = np.isfinite(profile)
         line = _robust_line(rows[keep], profile[keep])
