@@ -20,8 +20,8 @@ MINOR_COLOR_SHARE = 0.10
 
 # Weights of the visual-model distance: size (log ratio), elongation, fill, colour (L1/2).
 SIZE_WEIGHT = 1.0
-ELONGATION_WEIGHT = 0.5
-FILL_WEIGHT = 1.0
+ELONGATION_WEIGHT = 0.25
+FILL_WEIGHT = 2.0
 COLOR_WEIGHT = 1.0
 
 
