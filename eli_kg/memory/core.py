@@ -27,7 +27,7 @@ from eli_kg.memory.settings import StoreSetting, parse_setting
 from eli_kg.memory.sparql_text import graphs_named
 from eli_kg.memory.terms import from_ox, from_ox_graph
 from eli_kg.paths import ONTOLOGY_DIR
-from eli_kg.vocab import GRAPH_NS
+from eli_kg.vocab import GRAPH_NS, PREFIXES
 
 IMPORT_FORMATS: dict[str, ox.RdfFormat] = {
     ".trig": ox.RdfFormat.TRIG, ".nq": ox.RdfFormat.N_QUADS, ".ttl": ox.RdfFormat.TURTLE,
@@ -158,7 +158,7 @@ class Memory:
                 self._backend.replace(undo.graph, list(undo.triples))
 
     def _graphs_written_by(self, sparql: str) -> list[URIRef | None]:
-        named = graphs_named(sparql)
+        named = graphs_named(sparql, PREFIXES)
         existing = self._backend.graph_names()
         if named is None:
             return [None, *existing]

@@ -19,7 +19,7 @@ from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
 from eli_kg.memory.graphs import is_ontology_file_graph
-from eli_kg.memory.sparql_text import check_variable_names, inject_into_where
+from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.vocab import PREFIXES
 from eli_kg.memory.terms import XSD_STRING, from_ox, from_ox_graph, to_ox, to_ox_graph
 
@@ -82,9 +82,13 @@ class OxigraphBackend:
     def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
         check_variable_names(bindings)
         substitutions = {ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
+        union = self._union()
         try:
-            result = self._store.query(text, prefixes=PREFIXES, default_graph=self._union(),
-                                       substitutions=substitutions or None)
+            try:
+                result = self._store.query(text, prefixes=PREFIXES, default_graph=union,
+                                           substitutions=substitutions or None)
+            except RuntimeError:  # a bound variable that is not projected: join a VALUES block instead
+                result = self._store.query(inject_into_query(text, bindings), prefixes=PREFIXES, default_graph=union)
         except SyntaxError as err:
             raise QuerySyntaxError.from_oxigraph(text, err) from None
         try:

@@ -20,7 +20,7 @@ from rdflib.term import BNode, Node, URIRef, Variable
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
-from eli_kg.memory.sparql_text import check_variable_names, inject_into_where, values_block
+from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.memory.terms import to_ox, to_ox_graph
 from eli_kg.vocab import PREFIXES
 
@@ -165,22 +165,35 @@ class RdflibMemoryBackend(DatasetBackend):
 SKOLEM_NS = "https://w3id.org/eli-kg/.well-known/genid/"
 
 
-def _skolem(term: Node) -> Node:
+def _skolem(term: Any) -> Any:
     return URIRef(SKOLEM_NS + str(term)) if isinstance(term, BNode) else term
 
 
-def _unskolem(term: Node) -> Node:
+def _unskolem(term: Any) -> Any:
     if isinstance(term, URIRef) and term.startswith(SKOLEM_NS):
         return BNode(term[len(SKOLEM_NS):])
     return term
 
 
-def _skolem_triples(triples: Sequence[Triple]) -> list[Triple]:
-    return [(_skolem(s), _skolem(p), _skolem(o)) for s, p, o in triples]
+def _skolem_store() -> type:
+    """SPARQLUpdateStore that writes blank nodes as skolem IRIs and reads them back as blank nodes."""
+    from rdflib.plugins.stores.sparqlstore import SPARQLUpdateStore
 
+    class SkolemStore(SPARQLUpdateStore):
+        def add(self, spo: Any, context: Any = None, quoted: bool = False) -> None:
+            super().add(tuple(_skolem(t) for t in spo), context, quoted)
 
-def _unskolem_triples(triples: Sequence[Triple]) -> list[Triple]:
-    return [(_unskolem(s), _unskolem(p), _unskolem(o)) for s, p, o in triples]
+        def addN(self, quads: Any) -> None:  # noqa: N802 - rdflib's name
+            super().addN([(_skolem(s), _skolem(p), _skolem(o), g) for s, p, o, g in quads])
+
+        def remove(self, spo: Any, context: Any = None) -> None:
+            super().remove(tuple(_skolem(t) for t in spo), context)
+
+        def triples(self, spo: Any, context: Any = None) -> Any:
+            found = super().triples(tuple(_skolem(t) for t in spo), context)
+            return ((tuple(_unskolem(t) for t in triple), graphs) for triple, graphs in found)
+
+    return SkolemStore
 
 
 class SparqlEndpointBackend(DatasetBackend):
@@ -189,10 +202,8 @@ class SparqlEndpointBackend(DatasetBackend):
     <https://w3id.org/eli-kg/.well-known/genid/ID> and read back as the same blank nodes."""
 
     def __init__(self, url: str) -> None:
-        from rdflib.plugins.stores.sparqlstore import SPARQLUpdateStore
-
-        store = SPARQLUpdateStore(query_endpoint=url, update_endpoint=url, method="POST",
-                                  returnFormat="xml", autocommit=True)
+        store = _skolem_store()(query_endpoint=url, update_endpoint=url, method="POST",
+                                returnFormat="xml", autocommit=True)
         super().__init__(Dataset(store=store, default_union=True))
         self.url = url
 
@@ -207,14 +218,15 @@ class SparqlEndpointBackend(DatasetBackend):
 
     def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
         _check_query_syntax(text)
-        full = _with_prefixes(text) + (values_block({k: _skolem(v) for k, v in bindings.items()}) if bindings else "")
+        full = _with_prefixes(inject_into_query(text, {k: _skolem(v) for k, v in bindings.items()}))
         answer = _answer(self._send("query", lambda: self.dataset.store.query(full, {}, {}, "__UNION__")))
         if answer.kind == "select":
             return QueryAnswer("select", vars=answer.vars,
                                rows=[{k: _unskolem(v) for k, v in row.items()} for row in answer.rows])
         if answer.kind == "graph" and answer.graph is not None:
             graph = Graph()
-            for triple in _unskolem_triples(list(answer.graph)):
+            for triple in answer.graph:
+                triple = (_unskolem(triple[0]), _unskolem(triple[1]), _unskolem(triple[2]))
                 graph.add(triple)
             return QueryAnswer("graph", graph=graph)
         return answer
@@ -224,31 +236,15 @@ class SparqlEndpointBackend(DatasetBackend):
         full = inject_into_where(_with_prefixes(text), {k: _skolem(v) for k, v in bindings.items()})
         self._send("update", lambda: self.dataset.store.update(full, {}, {}, "__UNION__"))
 
-    def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
-        if triples:
-            self._send("add", lambda: super(SparqlEndpointBackend, self).add(graph, _skolem_triples(triples)))
-
-    def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
-        self._send("remove", lambda: super(SparqlEndpointBackend, self).discard(graph, _skolem_triples(triples)))
-
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """One request: drop the graph and insert the new triples, so the swap is atomic on the server."""
-        body = " ".join(f"{to_ox(s)} {to_ox(p)} {to_ox(o)} ." for s, p, o in _skolem_triples(triples))
+        body = " ".join(" ".join(str(to_ox(_skolem(term))) for term in triple) + " ." for triple in triples)
         if graph is None:
             text = f"CLEAR SILENT DEFAULT ;\nINSERT DATA {{ {body} }}"
         else:
             target = f"<{to_ox_graph(graph).value}>"
             text = f"DROP SILENT GRAPH {target} ;\nINSERT DATA {{ GRAPH {target} {{ {body} }} }}"
         self._send("replace", lambda: self.dataset.store.update(text, {}, {}, "__UNION__"))
-
-    def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
-        s, p, o = (None if t is None else _skolem(t) for t in pattern)
-        found = self._send("read", lambda: super(SparqlEndpointBackend, self).match(graph, (s, p, o)))
-        return _unskolem_triples(found)
-
-    def contains(self, graph: URIRef | None, triple: Triple) -> bool:
-        s, p, o = (_skolem(t) for t in triple)
-        return bool(self._send("read", lambda: super(SparqlEndpointBackend, self).contains(graph, (s, p, o))))
 
     def count(self, graph: URIRef | None) -> int:
         where = "{ ?s ?p ?o }" if graph is None else f"{{ GRAPH <{to_ox_graph(graph).value}> {{ ?s ?p ?o }} }}"
@@ -262,6 +258,21 @@ class SparqlEndpointBackend(DatasetBackend):
     def graph_names(self) -> list[URIRef]:
         return self._send("list graphs", lambda: super(SparqlEndpointBackend, self).graph_names())
 
+    def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        if triples:
+            self._send("add", lambda: super(SparqlEndpointBackend, self).add(graph, triples))
+
+    def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        self._send("remove", lambda: super(SparqlEndpointBackend, self).discard(graph, triples))
+
+    def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
+        return self._send("read", lambda: super(SparqlEndpointBackend, self).match(graph, pattern))
+
+    def contains(self, graph: URIRef | None, triple: Triple) -> bool:
+        return bool(self._send("read", lambda: super(SparqlEndpointBackend, self).contains(graph, triple)))
+
     def quads(self) -> Iterator[Quad]:
-        for s, p, o, g in super().quads():
-            yield _unskolem(s), _unskolem(p), _unskolem(o), g
+        """Named graphs only: an endpoint's default graph is usually the union of them all."""
+        for graph in self.graph_names():
+            for s, p, o in self.match(graph, (None, None, None)):
+                yield s, p, o, graph

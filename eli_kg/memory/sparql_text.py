@@ -81,11 +81,42 @@ def inject_into_where(text: str, bindings: Mapping[str, Node]) -> str:
     return "".join(pieces)
 
 
-def graphs_named(text: str) -> set[str] | None:
-    """The graph IRIs an update may write, or None when it may write any graph
-    (`GRAPH ?g`, `ALL`, `NAMED`, `LOAD`, `ADD`/`MOVE`/`COPY` … `TO`)."""
+def inject_into_query(text: str, bindings: Mapping[str, Node]) -> str:
+    """Put a VALUES block first in the query's outermost WHERE group, so bound variables are
+    joined there whether or not they are projected; a trailing VALUES where no group takes one."""
+    if not bindings:
+        return text
+    block = values_block(bindings)
     tokens = _tokens(text)
-    prefixes: dict[str, str] = {}
+    depth, groups, form = 0, [], ""
+    for index, (kind, word, start) in enumerate(tokens):
+        upper = word.upper() if kind == "word" else word
+        if depth == 0 and not form and upper in _QUERY_FORMS:
+            form = upper
+        if word == "{":
+            if depth == 0:
+                after_where = index > 0 and tokens[index - 1][1].upper() == "WHERE"
+                groups.append((start, after_where))
+            depth += 1
+        elif word == "}":
+            depth -= 1
+    chosen = next((start for start, after_where in groups if after_where), None)
+    if chosen is not None and form == "CONSTRUCT" and len(groups) == 1:
+        chosen = None  # CONSTRUCT WHERE { template }: no VALUES inside a template
+    if chosen is None and groups:
+        chosen = groups[1][0] if form == "CONSTRUCT" and len(groups) > 1 else groups[0][0]
+        if form == "CONSTRUCT" and len(groups) == 1:
+            chosen = None
+    if chosen is None:
+        return text + block
+    return text[: chosen + 1] + block + text[chosen + 1:]
+
+
+def graphs_named(text: str, default_prefixes: Mapping[str, str] | None = None) -> set[str] | None:
+    """The graph IRIs an update may write, or None when it may write any graph
+    (`GRAPH ?g`, `ALL`, `NAMED`, `LOAD`)."""
+    tokens = _tokens(text)
+    prefixes: dict[str, str] = dict(default_prefixes or {})
     iris: set[str] = set()
     for index, (kind, word, _start) in enumerate(tokens):
         upper = word.upper()

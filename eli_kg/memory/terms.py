@@ -1,6 +1,7 @@
 """Conversion between rdflib terms (the API others see) and pyoxigraph terms (the fast store).
 
-Literals keep their exact lexical form both ways, so what goes in comes out unchanged.
+Strings come back exactly as they went in; typed literals come back as rdflib builds them
+from the same value (Oxigraph keeps typed values in canonical form, e.g. "0.50" -> 0.5).
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ def from_ox(term: OxTerm) -> Node:
         datatype = term.datatype.value
         if datatype == XSD_STRING:
             return Literal(term.value)
-        return Literal(term.value, datatype=URIRef(datatype), normalize=False)
+        return Literal(term.value, datatype=URIRef(datatype))
     raise TypeError(f"Oxigraph term memory does not handle: {term!r}")
 
 
