@@ -12,10 +12,10 @@ from dataclasses import dataclass
 from datetime import datetime
 from types import MappingProxyType
 
-from rdflib import RDF, XSD, Graph, Literal, Namespace, URIRef
+from rdflib import RDF, XSD, Graph, Literal, URIRef
 from rdflib.namespace import PROV, SKOS
 
-ELI = Namespace("https://w3id.org/eli-kg/ns#")
+from eli_kg.vocab import ELI
 
 NAME_CATEGORY = "NAME"
 VERB0_CATEGORY = "ACT-0"
