@@ -88,3 +88,12 @@ def test_serve_without_a_token_refuses_to_start_with_a_clear_message(tmp_path):
     done = subprocess.run([sys.executable, "-m", "eli_kg.supervisor.cli", "serve", "--port", "0",
                            "--lifelog", str(tmp_path)], capture_output=True, text=True, env=env, timeout=60)
     assert done.returncode == 2 and "no token" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_serve_with_a_broken_rules_file_names_the_file_and_does_not_start(tmp_path):
+    rules = tmp_path / "broken.lp"
+    rules.write_text("% decisions\nverdict(accept, none :- dispense.\n")
+    done = subprocess.run([sys.executable, "-m", "eli_kg.supervisor.cli", "serve", "--port", "0", "--lifelog", str(tmp_path),
+                           "--rules", str(rules)], capture_output=True, text=True, timeout=60,
+                          env={**os.environ, "ELI_SUPERVISOR_TOKEN": TOKEN})
+    assert done.returncode == 2 and f"{rules}:2:" in done.stderr and "Traceback" not in done.stderr
