@@ -21,7 +21,7 @@ def draw_detection(rgb: np.ndarray, detection: Detection) -> np.ndarray:
     """A copy of `rgb` with each object's outline, base "T" and colour description drawn."""
     out = rgb.copy()
     for obj, outline in zip(detection.percept.objects, detection.outlines):
-        cv2.drawContours(out, [outline], 0, _OUTLINE, 1, lineType=cv2.LINE_AA)
+        cv2.drawContours(out, [outline], 0, _OUTLINE, 1, lineType=cv2.LINE_8)
         bx, by = obj.base_px
         ax, ay = math.cos(obj.axis_angle), math.sin(obj.axis_angle)
         # the T's bar lies along the axis of least inertia; its stem meets it at the base point
