@@ -11,8 +11,8 @@
 %   known_patient.          the patient has a record on file
 %   intolerant(C).          the patient cannot take drugs of class C
 %   interval(C, S).         at least S seconds between two doses of class C
-%   last_dose(C, T).        the patient's last dose of class C, seconds since the epoch
-%   now(N).                 the proposal's time (shared clock), seconds since the epoch
+%   dose_age(C, A).         the patient's last dose of class C was A seconds before the
+%                           proposal's time (shared clock)
 %   candidate(X).           a medication on the table that the robot can see
 %   candidate_class(X, C).  its classes
 %
@@ -21,7 +21,7 @@
 dispense :- action(A), dispensing(A), medication.
 
 intolerant_class(C) :- dispense, item_class(C), intolerant(C).
-too_soon_class(C) :- dispense, item_class(C), interval(C, I), last_dose(C, T), now(N), N - T < I.
+too_soon_class(C) :- dispense, item_class(C), interval(C, I), dose_age(C, A), A < I.
 
 first_intolerant(C) :- C = #min { D : intolerant_class(D) }, intolerant_class(C).
 first_too_soon(C) :- C = #min { D : too_soon_class(D) }, too_soon_class(C).
@@ -34,7 +34,7 @@ missing(unknown_item) :- dispense, not has_model.
 missing(not_on_table) :- dispense, has_model, not on_table.
 
 alt_bad(X) :- candidate_class(X, C), intolerant(C).
-alt_bad(X) :- candidate_class(X, C), interval(C, I), last_dose(C, T), now(N), N - T < I.
+alt_bad(X) :- candidate_class(X, C), interval(C, I), dose_age(C, A), A < I.
 alt_ok(X) :- candidate(X), group(G), candidate_class(X, G), not alt_bad(X).
 alternative(X) :- missing(_), not blocked, X = #min { Y : alt_ok(Y) }, alt_ok(X).
 

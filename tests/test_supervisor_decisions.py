@@ -139,3 +139,10 @@ def test_rules_that_give_no_verdict_refuse_instead_of_approving(tmp_path, knowle
     envelope = Envelope(message=give("Tylenol", FixedClock()), request_id="1", token="tok")
     assert sup.answer(envelope, "tok").reason == "internal"
     sup.lifelog.close()
+
+
+def test_dose_intervals_still_hold_long_after_2038(supervisor):
+    clock = FixedClock(start=FixedClock().start.replace(year=2100))
+    supervisor.record(DoseRecord("patient", "Tylenol", clock.now(), "eli"))
+    clock.advance(parse_step("+1h"))
+    assert supervisor.vet(give("Tylenol", clock)).reason == "too_soon"

@@ -14,6 +14,7 @@ import clingo
 from eli_kg.paths import RULES_DIR
 
 RULES_PATH = RULES_DIR / "supervisor.lp"
+CLINGO_INT_MAX = 2**31 - 1  # clingo integers are 32-bit: longer ages are clamped
 
 
 class RulesError(ValueError):
@@ -29,8 +30,16 @@ class Candidate:
 
 
 @dataclass(frozen=True)
+class ClassSeconds:
+    """A number of seconds about a drug class: a minimum interval, or the last dose's age."""
+
+    drug_class: str
+    seconds: int
+
+
+@dataclass(frozen=True)
 class DecisionFacts:
-    """Everything the rules may look at for one proposal (times in epoch seconds)."""
+    """Everything the rules may look at for one proposal (durations in whole seconds)."""
 
     action: str
     dispensing: frozenset[str]
@@ -41,9 +50,8 @@ class DecisionFacts:
     on_table: bool
     known_patient: bool
     intolerances: frozenset[str]
-    intervals: tuple[tuple[str, int], ...]
-    last_doses: tuple[tuple[str, int], ...]
-    now: int
+    intervals: tuple[ClassSeconds, ...]
+    dose_ages: tuple[ClassSeconds, ...]
     candidates: tuple[Candidate, ...]
 
 
@@ -63,7 +71,7 @@ def _q(text: str) -> str:
 
 def facts_text(facts: DecisionFacts) -> str:
     """The facts as clingo source; every value is a quoted string or an integer."""
-    out = [f"action({_q(facts.action)}).", f"now({facts.now})."]
+    out = [f"action({_q(facts.action)})."]
     out += [f"dispensing({_q(a)})." for a in sorted(facts.dispensing)]
     out += ["medication."] if facts.medication else []
     out += [f"item_class({_q(c)})." for c in sorted(facts.item_classes)]
@@ -72,8 +80,8 @@ def facts_text(facts: DecisionFacts) -> str:
     out += ["on_table."] if facts.on_table else []
     out += ["known_patient."] if facts.known_patient else []
     out += [f"intolerant({_q(c)})." for c in sorted(facts.intolerances)]
-    out += [f"interval({_q(c)}, {s})." for c, s in facts.intervals]
-    out += [f"last_dose({_q(c)}, {t})." for c, t in facts.last_doses]
+    out += [f"interval({_q(i.drug_class)}, {min(i.seconds, CLINGO_INT_MAX)})." for i in facts.intervals]
+    out += [f"dose_age({_q(d.drug_class)}, {min(d.seconds, CLINGO_INT_MAX)})." for d in facts.dose_ages]
     for cand in facts.candidates:
         out.append(f"candidate({_q(cand.name)}).")
         out += [f"candidate_class({_q(cand.name)}, {_q(c)})." for c in sorted(cand.classes)]

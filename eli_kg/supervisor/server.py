@@ -35,7 +35,7 @@ from eli_kg.supervisor.protocol import (
     encode,
     parse_header,
 )
-from eli_kg.supervisor.rules import RULES_PATH, Candidate, DecisionFacts, DecisionRules, RulesError
+from eli_kg.supervisor.rules import RULES_PATH, Candidate, ClassSeconds, DecisionFacts, DecisionRules, RulesError
 
 LOG = logging.getLogger("eli.supervisor")
 DRUG_NS = "https://w3id.org/eli-kg/drugs#"
@@ -78,9 +78,8 @@ class Supervisor:
         taxonomy = self.knowledge.taxonomy
         entry = taxonomy.lookup(proposal.item)
         record = self.knowledge.patient(proposal.patient)
-        now = int(proposal.time.timestamp())
         intolerances = record.intolerances if record else frozenset()
-        intervals = tuple((i.drug_class, i.seconds) for i in record.intervals) if record else ()
+        intervals = tuple(ClassSeconds(i.drug_class, i.seconds) for i in record.intervals) if record else ()
         latest: dict[str, DoseEvent] = {}
         for event in self.lifelog.doses_for(proposal.patient):
             for klass in self._classes_of(event.drug_class):
@@ -102,8 +101,7 @@ class Supervisor:
             known_patient=record is not None,
             intolerances=intolerances,
             intervals=intervals,
-            last_doses=tuple(sorted((c, int(e.time.timestamp())) for c, e in latest.items())),
-            now=now,
+            dose_ages=tuple(ClassSeconds(c, int((proposal.time - e.time).total_seconds())) for c, e in sorted(latest.items())),
             candidates=tuple(candidates),
         )
         decision = self.rules.decide(facts)
