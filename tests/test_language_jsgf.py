@@ -8,7 +8,15 @@ from pathlib import Path
 import pocketsphinx
 import pytest
 
-from eli_kg.language import Grammar, LearnedWord, Lexicon, export_jsgf, load_dictation_words, load_pronouncing_words
+from eli_kg.language import (
+    Grammar,
+    LearnedWord,
+    Lexicon,
+    export_jsgf,
+    load_dictation_pronunciations,
+    load_dictation_words,
+    load_pronouncing_words,
+)
 from eli_kg.language.jsgf import missing_words
 
 GRAMMAR = Grammar.load()
@@ -76,3 +84,14 @@ def test_without_a_dictionary_every_usable_word_is_exported():
 @pytest.mark.parametrize("word", ["poke", "aspirin", "Advil", "Rolaids", "nudge", "wave"])
 def test_the_dictation_list_holds_the_papers_unknown_words(word):
     assert word in DICTATION
+
+
+def test_words_cmudict_lacks_come_with_pronunciations_the_recognizer_can_use():
+    pronunciations = load_dictation_pronunciations()
+    assert pronunciations["rolaids"] == "R OW L EY D Z"
+    model = Path(pocketsphinx.get_model_path()) / "en-us" / "cmudict-en-us.dict"
+    phones = {p for line in model.read_text(encoding="utf-8", errors="replace").splitlines() for p in line.split()[1:]}
+    assert all(p in phones for spelled in pronunciations.values() for p in spelled.split())
+    hearable = DICTIONARY | set(pronunciations)
+    assert "rolaids" in export_jsgf(GRAMMAR, Lexicon(), DICTATION, dictionary=hearable)
+    assert missing_words(GRAMMAR, Lexicon(), DICTATION, hearable) == ["leftmost", "rightmost"]

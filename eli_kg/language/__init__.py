@@ -7,7 +7,12 @@ An utterance becomes a slot frame (paper section 2.4): `Parser.parse(text)` retu
 from __future__ import annotations
 
 from eli_kg.language.grammar import Grammar, GrammarError, GrammarReload, normalize_word
-from eli_kg.language.jsgf import export_jsgf, load_dictation_words, load_pronouncing_words
+from eli_kg.language.jsgf import (
+    export_jsgf,
+    load_dictation_pronunciations,
+    load_dictation_words,
+    load_pronouncing_words,
+)
 from eli_kg.language.lexicon import LearnedWord, Lexicon, lexicon_from_graph, word_triples
 from eli_kg.language.parser import ParseResult, ParseTree, Parser
 
@@ -22,6 +27,7 @@ __all__ = [
     "Parser",
     "export_jsgf",
     "lexicon_from_graph",
+    "load_dictation_pronunciations",
     "load_dictation_words",
     "load_pronouncing_words",
     "normalize_word",

@@ -26,6 +26,7 @@ from eli_kg.language.grammar import (
     normalize_word,
 )
 from eli_kg.language.lexicon import Lexicon
+from eli_kg.language.parser import tokenize
 from eli_kg.paths import GRAMMAR_DIR
 
 TOP_RULE = "top"
@@ -33,14 +34,28 @@ DICTATION_RULE = "dictation"
 _JSGF_TOKEN = re.compile(r"^[a-z0-9][a-z0-9'\-.]*$")
 
 
+def _dictation_lines(path: Path | str) -> list[tuple[str, str]]:
+    """(word, phones) per line of a dictation file; phones are empty unless given after the word."""
+    lines: list[tuple[str, str]] = []
+    for raw in Path(path).read_text(encoding="utf-8").splitlines():
+        fields = raw.split("#", 1)[0].split()
+        if fields:
+            lines.append((fields[0], " ".join(fields[1:])))
+    return lines
+
+
 def load_dictation_words(path: Path | str = GRAMMAR_DIR / "dictation.words") -> list[str]:
     """The likely-but-unknown words, one a line, `#` comments allowed, first spelling kept."""
     seen: dict[str, str] = {}
-    for raw in Path(path).read_text(encoding="utf-8").splitlines():
-        word = raw.split("#", 1)[0].strip()
-        if word and normalize_word(word) not in seen:
+    for word, _phones in _dictation_lines(path):
+        if normalize_word(word) and normalize_word(word) not in seen:
             seen[normalize_word(word)] = word
     return list(seen.values())
+
+
+def load_dictation_pronunciations(path: Path | str = GRAMMAR_DIR / "dictation.words") -> dict[str, str]:
+    """Lowercase word to ARPAbet phones, for dictation words cmudict lacks (pocketsphinx `add_word`)."""
+    return {normalize_word(word): phones for word, phones in _dictation_lines(path) if phones}
 
 
 def load_pronouncing_words(path: Path | str | None = None) -> frozenset[str]:
@@ -93,7 +108,7 @@ def export_jsgf(
     for category, words in lexicon.by_category().items():
         for word in words:
             for label in (word.label,) + word.hidden:
-                tokens = tuple(normalize_word(t) for t in label.split() if normalize_word(t))
+                tokens = tokenize(label)[0]
                 if tokens:
                     learned.setdefault(category, []).append(tokens)
 
@@ -183,5 +198,5 @@ def missing_words(
     wanted = set(grammar.vocabulary) | {normalize_word(w) for w in dictation_words}
     for word in lexicon.words:
         for label in (word.label,) + word.hidden:
-            wanted |= {normalize_word(t) for t in label.split()}
+            wanted |= set(tokenize(label)[0])
     return sorted(w for w in wanted if w and not _usable(w, dictionary))

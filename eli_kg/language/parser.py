@@ -81,11 +81,10 @@ class ParseResult:
 
 @dataclass(frozen=True)
 class _Starts:
-    """What can begin a rule: literal first words, an unknown word, any word, learned words."""
+    """What can begin a rule: literal first words, a word the grammar does not know, learned words."""
 
     words: frozenset[str]
     unknown: bool
-    anything: bool
     categories: frozenset[str]
     nullable: bool
 
@@ -178,7 +177,7 @@ class _Chart:
         if pos >= self.n:
             return False
         word = self.words[pos]
-        if word in start.words or ((start.unknown or start.anything) and self.unknown[pos]):
+        if word in start.words or (start.unknown and self.unknown[pos]):
             return True
         return any(word in self.index.get(cat, {}) for cat in start.categories)
 
@@ -280,7 +279,6 @@ def _first_sets(grammar: Grammar) -> Mapping[str, _Starts]:
     nullable = nullable_rules(grammar.rules)
     words: dict[str, set[str]] = {name: set() for name in grammar.rules}
     unknown: dict[str, bool] = {name: False for name in grammar.rules}
-    anything: dict[str, bool] = {name: False for name in grammar.rules}
     categories: dict[str, set[str]] = {name: ({name} if name in CATEGORIES else set()) for name in grammar.rules}
 
     def leading(items: tuple[Element, ...]) -> list[Element]:
@@ -301,21 +299,18 @@ def _first_sets(grammar: Grammar) -> Mapping[str, _Starts]:
         for name, rule in grammar.rules.items():
             for exp in rule.expansions:
                 for item in leading(exp.items):
-                    before = (len(words[name]), unknown[name], anything[name], len(categories[name]))
+                    before = (len(words[name]), unknown[name], len(categories[name]))
                     if isinstance(item, Word):
                         words[name].add(item.text)
-                    elif isinstance(item, (Dictation, OneWord)):
+                    elif isinstance(item, (Dictation, OneWord, FreeWords)):
                         unknown[name] = True
-                    elif isinstance(item, FreeWords):
-                        anything[name] = True
                     elif isinstance(item, Ref):
                         words[name] |= words[item.name]
                         unknown[name] |= unknown[item.name]
-                        anything[name] |= anything[item.name]
                         categories[name] |= categories[item.name]
-                    after = (len(words[name]), unknown[name], anything[name], len(categories[name]))
+                    after = (len(words[name]), unknown[name], len(categories[name]))
                     changed |= before != after
     return {
-        name: _Starts(frozenset(words[name]), unknown[name], anything[name], frozenset(categories[name]), name in nullable)
+        name: _Starts(frozenset(words[name]), unknown[name], frozenset(categories[name]), name in nullable)
         for name in grammar.rules
     }
