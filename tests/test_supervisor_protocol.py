@@ -18,6 +18,7 @@ from eli_kg.supervisor.protocol import (
     decode,
     encode,
     frame,
+    may_proceed,
     parse_header,
 )
 
@@ -141,3 +142,14 @@ def test_two_kinds_in_one_verdict_are_refused():
     _, body = split(encode(Verdict(kind="veto", reason="intolerant"), "1"))
     with pytest.raises(ProtocolError, match="kind given 2 times"):
         decode(body + b'_:msg <https://w3id.org/eli-kg/supervisor#kind> "accept" .\n')
+
+
+@pytest.mark.parametrize("action,kind,proceeds", [
+    ("hand_give", "accept", True), ("hand_give", "unavailable", False), ("hand_give", "veto", False),
+    ("hand_give", "counter", False), ("hand_grab", "unavailable", True), ("hand_indicate", "unavailable", True),
+    ("hand_grab", "veto", False),
+])
+def test_without_a_supervisor_only_actions_that_dispense_nothing_go_ahead(action, kind, proceeds):
+    proposal = Proposal(robot="eli", action=action, item="Tylenol", item_has_model=True, item_on_table=True,
+                        visible_items=(), time=datetime(2026, 1, 1, tzinfo=timezone.utc))
+    assert may_proceed(proposal, Verdict(kind=kind)) is proceeds

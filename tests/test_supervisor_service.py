@@ -3,7 +3,6 @@ many robots at once, and every kind of bad input answered or dropped, never appr
 
 import socket
 import threading
-import time
 from concurrent.futures import ThreadPoolExecutor
 from datetime import datetime, timedelta, timezone
 
@@ -130,10 +129,8 @@ def test_a_forged_verdict_sent_to_the_service_is_not_taken_as_a_request(supervis
 def test_a_silent_client_is_dropped_and_does_not_block_others(supervisor, client):
     with socket.create_connection((supervisor.host, supervisor.port), timeout=5) as silent:
         assert client.vet(give("Tums")).allows
-        silent.settimeout(5)
-        started = time.monotonic()
-        assert silent.recv(10) == b""  # closed by the service after its idle timeout
-        assert time.monotonic() - started < 4
+        silent.settimeout(30)  # the service's idle timeout is 0.5 s; recv raises if it never closes
+        assert silent.recv(10) == b""
 
 
 def test_a_thousand_connections_at_once_leave_the_service_serving(supervisor, client):

@@ -130,6 +130,12 @@ class Envelope:
     token: str | None = None
 
 
+def may_proceed(proposal: Proposal, verdict: Verdict) -> bool:
+    """Whether the robot may carry out the action: the supervisor accepted it, or none could
+    be asked and the action dispenses nothing (fail safe: no medication without a check)."""
+    return verdict.allows or (verdict.kind == "unavailable" and proposal.action not in DISPENSING_ACTIONS)
+
+
 # field name -> (wire predicate local name, kind); kind: str | bool | time | strs (repeatable)
 _FIELDS: dict[type, tuple[tuple[str, str, str], ...]] = {
     Proposal: (
