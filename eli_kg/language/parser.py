@@ -234,6 +234,7 @@ class _Chart:
             return found
         if isinstance(item, OneWord):
             if pos < self.n and self.unknown[pos]:
+                self.furthest = max(self.furthest, pos + 1)
                 return {pos + 1: (DICTATION_COST, (("~", None, pos, pos + 1, ()),))}
             return {}
         if isinstance(item, Dictation):
@@ -242,6 +243,7 @@ class _Chart:
             while end < self.n and self.unknown[end]:
                 end += 1
                 found[end] = (DICTATION_COST * (end - pos), (("+", None, pos, end, ()),))
+            self.furthest = max(self.furthest, end)
             return found
         if isinstance(item, FreeWords):
             found = {pos: (0.0, ())}
