@@ -42,5 +42,5 @@ def test_an_answer_needs_no_attention_word_only_while_a_question_is_pending():
 
 def test_a_command_still_needs_the_attention_word_while_a_question_is_pending():
     result = PARSER.parse("grab the blue bottle", expecting_answer=True)
-    assert not result.ok
+    assert result.ignored and not result.ok
     assert PARSER.parse("Eli, grab the blue bottle", expecting_answer=True).ok

@@ -50,7 +50,7 @@ def test_arbitrary_text_never_raises_and_says_what_happened(text, expecting):
     assert result.ok == (result.error is None)
     assert result.ok == (result.tree is not None)
     if result.ignored:
-        assert not result.ok and not expecting
+        assert not result.ok and not result.attention
 
 
 WORDS = sorted(PARSER.grammar.vocabulary) + ["aspirin", "Rolaids", "poke", ",", "?", "Eli"]

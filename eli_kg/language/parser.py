@@ -1,9 +1,10 @@
 """Parse an utterance with the semantic grammar and learned words into a tree and slots.
 
-A memoized top-down chart parser (one chart cell per rule and start word, as in Earley's
-completion but without left recursion, which the grammar loader rejects). Every
-dictated or free word costs and must be a word the grammar does not know; the cheapest
-complete parse wins, so known words beat dictation and a misplaced known word is an error. Learned words are looked up in a dict by first word, not scanned.
+A memoized top-down chart parser: one chart cell per rule and start word, as in Earley's
+completion, without left recursion (the grammar loader rejects it). Every dictated or
+free word costs and must be a word the grammar does not know; the cheapest complete
+parse wins, so known words beat dictation and a misplaced known word is an error.
+Learned words are looked up in a dict by their first word, not scanned.
 """
 
 from __future__ import annotations
@@ -114,11 +115,9 @@ class Parser:
         return clone
 
     def parse(self, text: str, expecting_answer: bool = False) -> ParseResult:
-        """Parse one utterance; never raises. Without the attention word only an answer may parse."""
-        try:
-            words, typed = tokenize(str(text))
-        except (TypeError, ValueError):
-            words, typed = (), ()
+        """Parse one utterance; never raises. Without the attention word only an answer may parse,
+        and anything else without it is ignored."""
+        words, typed = tokenize(str(text))
         if not words:
             return ParseResult(text, False, False, MappingProxyType({}), None, message("empty"), None, False)
         chart = _Chart(self.grammar, self._starts, self._index, words, typed)
@@ -132,6 +131,8 @@ class Parser:
             if found is not None and (best is None or found[0] < best[0]):
                 best = found
         if best is None:
+            if not attention:
+                return ParseResult(text, False, True, MappingProxyType({}), None, message("no_attention"), None, False)
             if chart.furthest >= len(words):
                 return ParseResult(
                     text, False, False, MappingProxyType({}), None, message("unfinished", typed[-1]), None, attention
