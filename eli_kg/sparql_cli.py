@@ -22,6 +22,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
                              "or the folder under your data directory")
     parser.add_argument("--format", choices=FORMATS, default="table", help="how to print the answer")
+    parser.add_argument("--lifelog", metavar="DIR", type=Path, default=None,
+                        help="query the supervisor's dose lifelog folder (read-only, in its own "
+                             "in-process memory with the ontology) instead of the robot's memory")
 
 
 def _read_request(args: argparse.Namespace) -> str:
@@ -37,9 +40,26 @@ def _read_request(args: argparse.Namespace) -> str:
     return args.query
 
 
+def _run_on_lifelog(text: str, args: argparse.Namespace) -> int:
+    """--lifelog DIR (supervisor's part): its doses in the lifelog graph of a throwaway memory."""
+    from eli_kg.memory import GraphName
+    from eli_kg.supervisor.lifelog import load_lifelog, read_lifelog
+
+    if not is_query(text):
+        raise MemoryError_("the lifelog is append-only: it answers queries, not updates")
+    for skipped in read_lifelog(args.lifelog).skipped:
+        print(f"eli sparql: {skipped.file}:{skipped.line}: skipped a torn or incomplete lifelog line", file=sys.stderr)
+    with Memory.open("memory:") as memory:
+        memory.add(GraphName.LIFELOG, load_lifelog(args.lifelog))
+        sys.stdout.write(render(memory.query(text), args.format))
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     try:
         text = _read_request(args)
+        if args.lifelog is not None:
+            return _run_on_lifelog(text, args)
         with Memory.open(args.memory) as memory:
             if is_query(text):
                 sys.stdout.write(render(memory.query(text), args.format))
