@@ -8,6 +8,7 @@ the lower part of the blob, measured across the axis) up from the lowest axial p
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
@@ -92,74 +93,91 @@ def _outer_pixels(contour: np.ndarray) -> int:
 
 
 def _hole_blob(contour: np.ndarray) -> Blob:
-    """Pixels enclosed by a hole contour, less the table pixels the contour runs along."""
+    """Pixels enclosed by a hole contour, less the table pixels the contour runs along.
+
+    Those table pixels ring the hole, so the hole's box is the contour's box inset by one.
+    """
     x, y, w, h = cv2.boundingRect(contour)
+    if w < 3 or h < 3:
+        return Blob(pixels=0, bbox=BBox(x, y, x + w, y + h), mask=np.zeros((h, w), np.uint8), contour=contour)
     filled = np.zeros((h, w), np.uint8)
     cv2.drawContours(filled, [contour], 0, 255, thickness=cv2.FILLED, offset=(-x, -y))
     cv2.drawContours(filled, [contour], 0, 0, thickness=1, offset=(-x, -y))
-    ys, xs = np.nonzero(filled)
-    if xs.size == 0:
-        return Blob(pixels=0, bbox=BBox(x, y, x + w, y + h), mask=filled, contour=contour)
-    x0, x1, y0, y1 = int(xs.min()), int(xs.max()) + 1, int(ys.min()), int(ys.max()) + 1
-    crop = filled[y0:y1, x0:x1]
-    return Blob(pixels=int(xs.size), bbox=BBox(x + x0, y + y0, x + x1, y + y1), mask=crop, contour=contour)
+    crop = filled[1:h - 1, 1:w - 1]
+    return Blob(pixels=int(cv2.countNonZero(crop)), bbox=BBox(x + 1, y + 1, x + w - 1, y + h - 1),
+                mask=crop, contour=contour)
 
 
 def blob_geometry(blob: Blob, nadir: tuple[float, float], config: PerceptionConfig) -> BlobGeometry:
-    """Centroid, axis of least inertia, base point and shape of one blob.
+    """Centroid, axis of least inertia, base point and shape of one blob (see blobs_geometry)."""
+    return blobs_geometry([blob], nadir, config)[0]
+
+
+def blobs_geometry(blobs: Sequence[Blob], nadir: tuple[float, float], config: PerceptionConfig) -> list[BlobGeometry]:
+    """Centroid, axis of least inertia, base point and shape of each blob, all in one pass.
 
     `nadir` is the image point straight below the camera: tall objects lean away from it,
     so their base is at the end of the blob nearest to it (the paper's camera looked
-    obliquely from the user's side, so that end was the lowest in the image).
+    obliquely from the user's side, so that end was the lowest in the image). The base is
+    half the characteristic width back from that end: the widest slice across that
+    direction in the near part of the blob, never more than the blob's whole extent along
+    it (a flat sheet lying crosswise). A blob around the nadir shows no lean: its base is
+    its centroid.
     """
-    bbox = blob.bbox
-    m = cv2.moments(blob.mask, binaryImage=True)
-    cx, cy = bbox.x0 + m["m10"] / m["m00"], bbox.y0 + m["m01"] / m["m00"]
-    theta = 0.5 * math.atan2(2.0 * m["mu11"], m["mu20"] - m["mu02"])
-    ys, xs = np.nonzero(blob.mask)
-    dx = xs.astype(np.float32) + np.float32(bbox.x0 - cx)
-    dy = ys.astype(np.float32) + np.float32(bbox.y0 - cy)
-    ux, uy = math.cos(theta), math.sin(theta)
-    if uy < 0 or (uy == 0 and ux < 0):
-        ux, uy = -ux, -uy  # point the axis down the image, towards the user
-    base, width = _base_point(dx, dy, (cx, cy), bbox, nadir, config)
-    (_, _), (side_a, side_b), _ = cv2.minAreaRect(blob.contour)
-    # the hole contour runs along the table pixels just outside the blob: one pixel wider
-    long_side, short_side = max(max(side_a, side_b) - 1.0, 1.0), max(min(side_a, side_b) - 1.0, 1.0)
-    return BlobGeometry(
-        centroid=(cx, cy),
-        axis_angle=math.atan2(uy, ux),
-        axis=(ux, uy),
-        base=base,
-        width_px=width,
-        elongation=long_side / short_side,
-        fill=min(1.0, blob.pixels / (long_side * short_side)),
-    )
-
-
-def _base_point(dx: np.ndarray, dy: np.ndarray, centroid: tuple[float, float], bbox: BBox,
-                nadir: tuple[float, float], config: PerceptionConfig) -> tuple[tuple[float, float], float]:
-    """Half the characteristic width back from the blob's end nearest the nadir (Fig. 5).
-
-    The width is the widest slice across that direction in the near part of the blob,
-    but never more than the blob's whole extent along it (a flat sheet lying crosswise).
-    A blob around the nadir shows no lean: its base is its centroid.
-    """
-    cx, cy = centroid
-    if bbox.contains(*nadir):
-        return centroid, float(min(bbox.width, bbox.height))
+    if not blobs:
+        return []
+    n = len(blobs)
+    coords = [np.nonzero(b.mask) for b in blobs]
+    counts = np.array([c[0].size for c in coords], np.int64)
+    owner = np.repeat(np.arange(n), counts)
+    x0 = np.array([b.bbox.x0 for b in blobs], np.float64)
+    y0 = np.array([b.bbox.y0 for b in blobs], np.float64)
+    xs = np.concatenate([c[1] for c in coords]).astype(np.float64) + x0[owner]
+    ys = np.concatenate([c[0] for c in coords]).astype(np.float64) + y0[owner]
+    cx = np.bincount(owner, xs, n) / counts
+    cy = np.bincount(owner, ys, n) / counts
+    dx, dy = xs - cx[owner], ys - cy[owner]
+    mu20 = np.bincount(owner, dx * dx, n)
+    mu02 = np.bincount(owner, dy * dy, n)
+    mu11 = np.bincount(owner, dx * dy, n)
+    theta = 0.5 * np.arctan2(2.0 * mu11, mu20 - mu02)
+    ux, uy = np.cos(theta), np.sin(theta)
+    flip = (uy < 0) | ((uy == 0) & (ux < 0))  # point the axis down the image, towards the user
+    ux, uy = np.where(flip, -ux, ux), np.where(flip, -uy, uy)
+    # the base point, from the end nearest the nadir
     rx, ry = nadir[0] - cx, nadir[1] - cy
-    norm = math.hypot(rx, ry)
-    ux, uy = rx / norm, ry / norm
-    s = dx * ux + dy * uy
-    t = dx * -uy + dy * ux
-    s_max, s_min = float(s.max()), float(s.min())
-    near = s >= s_max - config.base_lower_fraction * (s_max - s_min)
-    slices = np.floor(s[near] - s_min).astype(np.int64)
-    profile = np.bincount(slices).astype(np.float64)
-    if profile.size >= 3:
-        profile = np.convolve(profile, np.ones(3) / 3.0, mode="same")
-    width = min(float(profile.max()), s_max - s_min + 1.0)
+    norm = np.maximum(np.hypot(rx, ry), 1e-9)
+    vx, vy = rx / norm, ry / norm
+    s = dx * vx[owner] + dy * vy[owner]
+    t = dy * vx[owner] - dx * vy[owner]
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    s_max, s_min = np.maximum.reduceat(s, starts), np.minimum.reduceat(s, starts)
+    near = s >= (s_max - config.base_lower_fraction * (s_max - s_min))[owner]
+    slices = np.floor(s - s_min[owner]).astype(np.int64)
+    length = int(slices.max()) + 1
+    profile = np.bincount(owner[near] * length + slices[near], minlength=n * length).reshape(n, length)
+    padded = np.pad(profile.astype(np.float64), ((0, 0), (1, 1)))
+    smoothed = (padded[:, :-2] + padded[:, 1:-1] + padded[:, 2:]) / 3.0
+    width = np.minimum(smoothed.max(axis=1), s_max - s_min + 1.0)
     along = s_max + 0.5 - width / 2.0
-    across = float(t[near].mean())
-    return (cx + along * ux - across * uy, cy + along * uy + across * ux), width
+    across = np.bincount(owner[near], t[near], n) / np.bincount(owner[near], minlength=n)
+    base_x = cx + along * vx - across * vy
+    base_y = cy + along * vy + across * vx
+    result = []
+    for i, blob in enumerate(blobs):
+        base, w = (float(base_x[i]), float(base_y[i])), float(width[i])
+        if blob.bbox.contains(*nadir):
+            base, w = (float(cx[i]), float(cy[i])), float(min(blob.bbox.width, blob.bbox.height))
+        (_, _), (side_a, side_b), _ = cv2.minAreaRect(blob.contour)
+        # the hole contour runs along the table pixels just outside the blob: one pixel wider
+        long_side, short_side = max(max(side_a, side_b) - 1.0, 1.0), max(min(side_a, side_b) - 1.0, 1.0)
+        result.append(BlobGeometry(
+            centroid=(float(cx[i]), float(cy[i])),
+            axis_angle=math.atan2(float(uy[i]), float(ux[i])),
+            axis=(float(ux[i]), float(uy[i])),
+            base=base,
+            width_px=w,
+            elongation=long_side / short_side,
+            fill=min(1.0, blob.pixels / (long_side * short_side)),
+        ))
+    return result

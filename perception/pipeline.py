@@ -14,7 +14,7 @@ from perception.color import objects_colors
 from perception.config import PerceptionConfig
 from perception.homography import area_scale, to_table
 from perception.models import features_of
-from perception.objects import Blob, BlobGeometry, Blobs, blob_geometry, find_blobs
+from perception.objects import Blob, BlobGeometry, Blobs, blobs_geometry, find_blobs
 from perception.table_color import fit_table_color, opponent_images, table_mask_from_color
 from perception.table_depth import fit_table_plane, table_mask_from_depth
 from perception.types import ColorHistogram, ColorTableModel, DepthTableModel, DetectedObject, Percept
@@ -57,7 +57,9 @@ def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndar
     crops = [rgb[b.bbox.y0:b.bbox.y1, b.bbox.x0:b.bbox.x1] for b in ordered]
     colors = objects_colors(crops, [b.mask for b in ordered], config)
     nadir = config.nadir_px or (rgb.shape[1] / 2.0, rgb.shape[0] / 2.0)
-    objects = tuple(_describe(i, blob, c, nadir, homography, config) for i, (blob, c) in enumerate(zip(ordered, colors)))
+    shapes = blobs_geometry(ordered, nadir, config)
+    objects = tuple(_describe(i, blob, c, g, homography)
+                    for i, (blob, c, g) in enumerate(zip(ordered, colors, shapes)))
     h, w = rgb.shape[:2]
     percept = Percept(objects=objects, table=table, width=w, height=h, table_pixels=blobs.table_pixels)
     return Detection(percept=percept, outlines=tuple(b.contour for b in ordered))
@@ -74,10 +76,9 @@ def _reading_order(blobs: Blobs) -> list[Blob]:
     return sorted(blobs.blobs, key=lambda b: (b.bbox.x0 + b.bbox.x1, b.bbox.y0 + b.bbox.y1))
 
 
-def _describe(index: int, blob: Blob, colors: ColorHistogram, nadir: tuple[float, float],
-              homography: np.ndarray | None, config: PerceptionConfig) -> DetectedObject:
+def _describe(index: int, blob: Blob, colors: ColorHistogram, geometry: BlobGeometry,
+              homography: np.ndarray | None) -> DetectedObject:
     b = blob.bbox
-    geometry = blob_geometry(blob, nadir, config)
     table_xy = approach = width_m = None
     size = math.sqrt(blob.pixels)
     if homography is not None:

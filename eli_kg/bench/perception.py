@@ -51,17 +51,19 @@ def run(args: argparse.Namespace) -> int:
         print("eli bench perception: --frames must be at least 1")
         return 2
     cv2.setNumThreads(1)
-    print(f"perception: {args.frames} frames per scene, 640x480, one OpenCV thread")
+    print(f"perception: {args.frames} frames per scene, 640x480, one OpenCV thread; target 5 ms median")
     for count in OBJECT_COUNTS:
         with World(grid_scene(count)) as world:
             frame = world.render()
             homography = camera_homography(world.camera)
         found = len(perceive(frame.rgb, homography).objects)
-        times = []
+        times, cpu = [], []
         for _ in range(args.frames):
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.thread_time()
             perceive(frame.rgb, homography)
             times.append((time.perf_counter() - start) * 1000.0)
+            cpu.append((time.thread_time() - start_cpu) * 1000.0)
         p90 = float(np.percentile(times, 90))
-        print(f"  {count:2d} objects ({found} found): median {statistics.median(times):.2f} ms, p90 {p90:.2f} ms")
+        print(f"  {count:2d} objects ({found} found): median {statistics.median(times):.2f} ms, "
+              f"p90 {p90:.2f} ms (CPU median {statistics.median(cpu):.2f} ms)")
     return 0
