@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from eli_kg.language import Grammar, LearnedWord, Lexicon, Parser
+from eli_kg.paths import TRANSCRIPTS_DIR
 
 GRAMMAR = Grammar.load()
 EMPTY = Parser(GRAMMAR, Lexicon())
@@ -122,3 +123,28 @@ def test_a_known_name_is_carried_in_its_canonical_spelling():
 def test_a_misheard_form_stands_for_the_corrected_name():
     corrected = EMPTY.with_lexicon(Lexicon().with_word(LearnedWord("aspirin", "NAME", hidden=("offering",))))
     assert dict(corrected.parse("Pick up the offering, Eli").slots) == {"CMD": "hand_grab", "NAME": "aspirin"}
+
+
+def transcript_lines() -> list[tuple[str, str]]:
+    """(file, utterance) for every utterance line of the shipped figure transcripts."""
+    lines = []
+    for path in sorted(TRANSCRIPTS_DIR.glob("*.txt")):
+        for raw in path.read_text(encoding="utf-8").splitlines():
+            text = raw.strip()
+            if text and not text.startswith(("#", "@")):
+                lines.append((path.name, text))
+    return lines
+
+
+LINES = transcript_lines()
+
+
+@pytest.mark.parametrize(("name", "text"), LINES, ids=[f"{n}:{t}" for n, t in LINES])
+def test_every_utterance_of_the_shipped_transcripts_parses(name, text):
+    result = TAUGHT.with_lexicon(TAUGHT.lexicon.with_word(LearnedWord("Tums", "NAME"))).parse(text, expecting_answer=True)
+    assert result.ok, f"{name}: {text!r}: {result.error}"
+    assert result.slots
+
+
+def test_the_transcripts_of_all_four_figures_are_checked():
+    assert {"fig14.txt", "fig16.txt", "fig19.txt", "fig20.txt"} <= {name for name, _text in LINES}
