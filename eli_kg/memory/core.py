@@ -2,8 +2,9 @@
 
 Writes inside `transaction()` apply together or not at all: each change records its inverse
 (the triples it really added, removed or replaced), and an escaping exception plays them back.
-Ontology files live one named graph per file (`<…/graph/ontology/FILE>`); the ONTOLOGY graph is
-their union, rebuilt whenever a file is (re)loaded, so `GRAPH <…/graph/ontology>` sees them all.
+The ONTOLOGY graph is the union of every file in ontology/, rebuilt whenever a file is (re)loaded.
+Each file's last good triples are also kept, as one N-Triples literal (prov:value) in a small graph
+`<…/graph/ontology/FILE>`, so reloading one file replaces only its own triples, across restarts too.
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ from typing import Literal
 
 import pyoxigraph as ox
 from rdflib import Graph
-from rdflib.term import Node, URIRef
+from rdflib.namespace import PROV
+from rdflib.term import Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Backend, Pattern, Triple
@@ -25,7 +27,7 @@ from eli_kg.memory.graphs import GraphName, is_ontology_file_graph, ontology_fil
 from eli_kg.memory.ontology import ontology_files, parse_ontology_file
 from eli_kg.memory.settings import StoreSetting, parse_setting
 from eli_kg.memory.sparql_text import graphs_named
-from eli_kg.memory.terms import from_ox, from_ox_graph
+from eli_kg.memory.terms import from_ox, from_ox_graph, to_ox
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import GRAPH_NS, PREFIXES
 
@@ -167,13 +169,13 @@ class Memory:
 
     # ontology
     def load_ontology(self, folder: Path = ONTOLOGY_DIR) -> tuple[OntologyError, ...]:
-        """Load every file of the ontology folder into its own graph and rebuild the union;
-        a file that does not parse keeps its previous graph and is returned as a problem."""
+        """Load every file of the ontology folder and rebuild the ONTOLOGY graph; a file that does
+        not parse keeps its last good triples and is returned as a problem (file, line, reason)."""
         problems: list[OntologyError] = []
         files = ontology_files(Path(folder))
         for path in files:
             try:
-                self._replace(ontology_file_graph(path.name), parse_ontology_file(path))
+                self._record_ontology_file(path, parse_ontology_file(path))
             except OntologyError as problem:
                 problems.append(problem)
         present = {ontology_file_graph(p.name) for p in files}
@@ -186,14 +188,24 @@ class Memory:
     def reload_ontology_file(self, path: Path) -> None:
         """Re-read one edited file, replacing only its triples; OntologyError leaves all as it was."""
         path = Path(path)
-        self._replace(ontology_file_graph(path.name), parse_ontology_file(path))
+        self._record_ontology_file(path, parse_ontology_file(path))
         self._rebuild_ontology_union()
+
+    def _record_ontology_file(self, path: Path, triples: list[Triple]) -> None:
+        """Keep the file's last good triples as one N-Triples literal in its own small graph."""
+        graph = ontology_file_graph(path.name)
+        data = ox.serialize([ox.Triple(to_ox(s), to_ox(p), to_ox(o)) for s, p, o in triples],
+                            format=ox.RdfFormat.N_TRIPLES)
+        self._replace(graph, [(graph, PROV.value, Literal((data or b"").decode("utf-8")))])
 
     def _rebuild_ontology_union(self) -> None:
         union: dict[Triple, None] = {}
         for graph in self._backend.graph_names():
-            if is_ontology_file_graph(graph):
-                union.update(dict.fromkeys(self._backend.match(graph, (None, None, None))))
+            if not is_ontology_file_graph(graph):
+                continue
+            for _s, _p, text in self._backend.match(graph, (graph, PROV.value, None)):
+                for q in ox.parse(str(text), format=ox.RdfFormat.N_TRIPLES):
+                    union[(from_ox(q.subject), from_ox(q.predicate), from_ox(q.object))] = None
         self._replace(GraphName.ONTOLOGY.iri, list(union))
 
     # backup

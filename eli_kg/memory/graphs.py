@@ -39,10 +39,10 @@ ONTOLOGY_FILE_NS = GRAPH_NS + "ontology/"
 
 
 def ontology_file_graph(file_name: str) -> URIRef:
-    """The graph holding one ontology file's own triples, e.g. <…/graph/ontology/eli.ttl>."""
+    """The graph keeping one ontology file's last good triples, e.g. <…/graph/ontology/eli.ttl>."""
     return URIRef(ONTOLOGY_FILE_NS + quote(file_name))
 
 
 def is_ontology_file_graph(graph: URIRef | None) -> bool:
-    """True for the per-file graphs under the ontology graph (not the union graph itself)."""
+    """True for the per-file record graphs under the ontology graph (not the union graph itself)."""
     return graph is not None and str(graph).startswith(ONTOLOGY_FILE_NS)

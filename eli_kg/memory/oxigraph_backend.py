@@ -18,10 +18,12 @@ from rdflib.term import Literal, Node, URIRef
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
-from eli_kg.memory.graphs import is_ontology_file_graph
 from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.vocab import PREFIXES
 from eli_kg.memory.terms import XSD_STRING, from_ox, from_ox_graph, to_ox, to_ox_graph
+
+
+BULK_THRESHOLD = 10_000  # triples; above this a write skips the transaction for speed
 
 
 def _pattern(term: Node | None) -> ox.NamedNode | ox.BlankNode | ox.Literal | None:
@@ -48,13 +50,14 @@ def _view_store(store: ox.Store) -> Store:
 
 
 class OxigraphBackend:
-    """Memory on a pyoxigraph Store; the default graph of a query is the union of ELI's graphs."""
+    """Memory on a pyoxigraph Store; the default graph of a query is the union of all graphs."""
 
     supports_blank_nodes = True
 
     def __init__(self, store: ox.Store) -> None:
         self._store = store
         self._rdflib_store: Store | None = None
+        self._joined: set[str] = set()  # queries whose bindings go in as a VALUES block
 
     @classmethod
     def open_folder(cls, folder: Path) -> "OxigraphBackend":
@@ -72,23 +75,17 @@ class OxigraphBackend:
     def in_ram(cls) -> "OxigraphBackend":
         return cls(ox.Store())
 
-    def _union(self) -> list[ox.NamedNode | ox.BlankNode | ox.DefaultGraph]:
-        graphs: list[ox.NamedNode | ox.BlankNode | ox.DefaultGraph] = [ox.DefaultGraph()]
-        for graph in self._store.named_graphs():
-            if not (isinstance(graph, ox.NamedNode) and is_ontology_file_graph(URIRef(graph.value))):
-                graphs.append(graph)
-        return graphs
-
     def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
         check_variable_names(bindings)
         substitutions = {ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
-        union = self._union()
         try:
-            try:
-                result = self._store.query(text, prefixes=PREFIXES, default_graph=union,
-                                           substitutions=substitutions or None)
-            except RuntimeError:  # a bound variable that is not projected: join a VALUES block instead
-                result = self._store.query(inject_into_query(text, bindings), prefixes=PREFIXES, default_graph=union)
+            if substitutions and text not in self._joined:
+                try:
+                    result = self._store.query(text, prefixes=PREFIXES, use_default_graph_as_union=True, substitutions=substitutions)
+                except RuntimeError:  # Oxigraph substitutes projected variables only
+                    self._joined.add(text)
+            if not substitutions or text in self._joined:
+                result = self._store.query(inject_into_query(text, bindings), prefixes=PREFIXES, use_default_graph_as_union=True)
         except SyntaxError as err:
             raise QuerySyntaxError.from_oxigraph(text, err) from None
         try:
@@ -122,8 +119,13 @@ class OxigraphBackend:
             raise MemoryError_(f"update failed: {err}") from None
 
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        """One transactional write; very large batches use Oxigraph's bulk loader."""
         name = to_ox_graph(graph)
-        self._store.extend([ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples])
+        quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples]
+        if len(quads) > BULK_THRESHOLD:
+            self._store.bulk_extend(quads)
+        else:
+            self._store.extend(quads)
 
     def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         name = to_ox_graph(graph)

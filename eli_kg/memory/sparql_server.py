@@ -130,6 +130,7 @@ def serve(store: ox.Store | None = None, host: str = "127.0.0.1", port: int = 0)
     """Serve a store (a fresh in-RAM one by default) on host:port (0: any free port), in a thread."""
     handler = type("Handler", (_Handler,), {"store": store if store is not None else ox.Store()})
     server = ThreadingHTTPServer((host, port), handler)
-    thread = threading.Thread(target=server.serve_forever, name="sparql-server", daemon=True)
+    thread = threading.Thread(target=server.serve_forever, kwargs={"poll_interval": 0.02},
+                              name="sparql-server", daemon=True)
     thread.start()
     return SparqlServer(server, thread)
