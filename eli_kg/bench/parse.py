@@ -48,7 +48,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Time every utterance, print per-utterance and overall medians in milliseconds."""
+    """Time every utterance, print per-utterance and overall medians (ms) and the ratio to no lexicon."""
     rng = random.Random(args.seed)
     names = made_up_names(args.names, rng)
     lexicon = Lexicon(names=tuple(LearnedWord(n, "NAME") for n in names))
@@ -68,6 +68,16 @@ def run(args: argparse.Namespace) -> int:
             times.append(time.perf_counter() - start)
         overall.extend(times)
         print(f"  {statistics.median(times) * 1e3:7.3f} ms  {len(tokenize(text)[0]):2d} words  {text}")
+    bare = parser.with_lexicon(Lexicon())
+    baseline: list[float] = []
+    for text in utterances:
+        for _ in range(args.repeat):
+            start = time.perf_counter()
+            bare.parse(text)
+            baseline.append(time.perf_counter() - start)
     cuts = statistics.quantiles(overall, n=100)
-    print(f"median {statistics.median(overall) * 1e3:.3f} ms, p90 {cuts[89] * 1e3:.3f} ms, p99 {cuts[98] * 1e3:.3f} ms (target: median <= 1 ms)")
+    median = statistics.median(overall)
+    print(f"median {median * 1e3:.3f} ms, p90 {cuts[89] * 1e3:.3f} ms, p99 {cuts[98] * 1e3:.3f} ms (target: median <= 1 ms)")
+    print(f"same utterances with no learned words: median {statistics.median(baseline) * 1e3:.3f} ms "
+          f"(ratio {median / statistics.median(baseline):.2f})")
     return 0
