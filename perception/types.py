@@ -85,7 +85,14 @@ class NameMatch:
 
 @dataclass(frozen=True)
 class DetectedObject:
-    """One object blob on the table and its properties (Fig. 5)."""
+    """One object blob on the table and its properties (Fig. 5).
+
+    index: position in left-to-right order; pixels: blob size (the paper's "biggest");
+    axis_angle: axis of least inertia in the image, radians in [0, pi], pointing down the
+    image; base_px: the base point; table_xy: the base point on the table (metres) when a
+    homography was given; approach_angle: the axis in the table frame, pointing from the
+    base towards the robot (+y side), radians; width_m: the characteristic width.
+    """
 
     index: int
     pixels: int
