@@ -1,0 +1,1 @@
+"""The dialog manager: one `Agent.turn(utterance) -> TurnRecord` per utterance."""

@@ -1,0 +1,87 @@
+"""What every turn handler gets (TurnContext, Services) and gives back (Outcome)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Protocol
+
+from rdflib import Literal, URIRef
+
+from actuation.body import Target
+from eli_kg.clock import Clock
+from eli_kg.dialog.commands import CommandTable
+from eli_kg.dialog.record import ActionRecord
+from eli_kg.dialog.replies import Replies
+from eli_kg.dialog.state import DialogState, StateChange
+from eli_kg.interpret import Request
+from eli_kg.learning.nouns import Nouns
+from eli_kg.learning.procedures import ProcedureStore
+from eli_kg.memory import Memory
+from eli_kg.reasoning.decide import Reasoner
+from eli_kg.reasoning.facts import FactBuilder, RuleLimits
+from eli_kg.scene_bridge import SceneSnapshot
+from eli_kg.supervisor.protocol import Proposal, Verdict
+
+
+class Robot(Protocol):
+    """The body as the dialog sees it: run a routine, report what physically happened."""
+
+    limits: RuleLimits
+
+    def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
+            target_iri: URIRef | None = None) -> ActionRecord: ...
+
+
+class Vetter(Protocol):
+    """The supervisor as the dialog sees it (eli_kg.supervisor.client.SupervisorClient)."""
+
+    def vet(self, proposal: Proposal) -> Verdict: ...
+
+    def record_dose(self, patient: str, drug: str, time: object, robot: str) -> bool: ...
+
+
+@dataclass(frozen=True)
+class Services:
+    """Everything a handler may use; built once per Agent, passed explicitly."""
+
+    memory: Memory
+    robot: Robot
+    clock: Clock
+    vetter: Vetter | None
+    reasoner: Reasoner
+    facts: FactBuilder
+    replies: Replies
+    commands: CommandTable
+    nouns: Nouns
+    procedures: ProcedureStore
+    robot_id: str = "eli"
+    patient: str = "patient"
+
+
+@dataclass(frozen=True)
+class TurnContext:
+    """One utterance being handled."""
+
+    utterance: URIRef
+    request: Request
+    state: DialogState
+    scene: SceneSnapshot
+    at: Literal  # the clock's time as an xsd:dateTime literal
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A handler's result: words to say, routines run, the decision, the state change."""
+
+    say: tuple[str, ...] = ()
+    actions: tuple[ActionRecord, ...] = ()
+    decision: str = "none"
+    change: StateChange = field(default_factory=StateChange)
+    lexicon_changed: bool = False
+    models_changed: bool = False
+
+    def then(self, other: "Outcome") -> "Outcome":
+        """This outcome followed by another: words and actions in order, the later state."""
+        return replace(other, say=self.say + other.say, actions=self.actions + other.actions,
+                       lexicon_changed=self.lexicon_changed or other.lexicon_changed,
+                       models_changed=self.models_changed or other.models_changed)

@@ -1,0 +1,49 @@
+"""The turn record: what was said, heard, understood, decided, done, and what really happened."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from typing import Mapping
+
+
+@dataclass(frozen=True)
+class ActionRecord:
+    """One routine the arm ran; `truth` is the scene-file id the physics says it dealt with."""
+
+    routine: str
+    target: str | None  # the robot's belief: its scene-object IRI, or None
+    truth: str | None  # ground truth from the simulator, never from the robot's belief
+    status: str = "done"  # done | refused | stopped | failed
+    numbers: tuple[float, ...] = ()
+    reason: str | None = None  # why it was refused or failed (a routine's reason code)
+
+
+@dataclass(frozen=True)
+class TurnRecord:
+    """One utterance's whole turn (DESIGN.md contract: one JSON object per line)."""
+
+    utterance: str
+    heard: str
+    slots: Mapping[str, str]
+    say: str
+    actions: tuple[ActionRecord, ...] = ()
+    decision: str = "none"
+    timings: Mapping[str, float] = field(default_factory=dict)
+
+    def to_json(self) -> str:
+        data = {
+            "utterance": self.utterance,
+            "heard": self.heard,
+            "slots": dict(self.slots),
+            "say": self.say,
+            "actions": [
+                {"routine": a.routine, "target": a.target, "truth": a.truth, "status": a.status,
+                 "reason": a.reason, "numbers": list(a.numbers)} for a in self.actions
+            ],
+            "decision": self.decision,
+        }
+        return json.dumps(data, ensure_ascii=False)
+
+    def as_dict(self) -> dict:
+        return asdict(self)

@@ -1,0 +1,120 @@
+"""A whole ELI session: memory, the simulated robot, the supervisor, and the agent.
+
+`Session.open(...)` builds every part from settings and files; `perform` plays the
+simulated user's actions (`@point`, `@move`, `@clock`, ...); `say` runs one turn.
+The CLI, the end-to-end tests and `eli bench turn` all use this.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from datetime import timedelta
+from dataclasses import dataclass
+from pathlib import Path
+
+from rdflib import URIRef
+
+from actuation.scene import Scene, load_scene
+from actuation.world import World
+from eli_kg.clock import Clock
+from eli_kg.dialog.agent import Agent
+from eli_kg.dialog.commands import CommandTable
+from eli_kg.dialog.context import Services
+from eli_kg.dialog.record import TurnRecord
+from eli_kg.dialog.replies import Replies
+from eli_kg.dialog.state import forget_conversation
+from eli_kg.dialog.script import ActionKind, ScriptLine, UserAction, Utterance
+from eli_kg.embodiment import SimRobot
+from eli_kg.language import Grammar
+from eli_kg.learning.nouns import Nouns
+from eli_kg.look_cli import camera_homography
+from eli_kg.learning.procedures import ProcedureStore
+from eli_kg.memory import Memory
+from eli_kg.paths import GRAMMAR_DIR, RULES_DIR
+from eli_kg.reasoning import Reasoner, RuleBook
+from eli_kg.reasoning.facts import FactBuilder
+from eli_kg.supervisor.local import SupervisorLink
+from perception.gesture import nearest_object
+
+
+@dataclass
+class Session:
+    """Everything one conversation with the robot needs, opened and closed together."""
+
+    memory: Memory
+    robot: SimRobot
+    agent: Agent
+    clock: Clock
+    supervisor: SupervisorLink | None
+
+    @classmethod
+    def open(cls, scene: Scene | str | Path, memory: Memory, clock: Clock,
+             supervisor: SupervisorLink | None, gui: bool = False) -> "Session":
+        scene = scene if isinstance(scene, Scene) else load_scene(scene)
+        world = World(scene, gui=gui)
+        robot = SimRobot(world, camera_homography(world.camera))
+        rules = RuleBook(RULES_DIR)
+        services = Services(
+            memory=memory, robot=robot, clock=clock, vetter=supervisor.client if supervisor else None,
+            reasoner=Reasoner(rules), facts=FactBuilder(memory, robot.limits), replies=Replies.load(),
+            commands=CommandTable.load(), nouns=Nouns(memory), procedures=ProcedureStore(memory),
+        )
+        forget_conversation(memory)  # a new conversation; what was learned stays
+        agent = Agent(services, Grammar.load(GRAMMAR_DIR), robot.look)
+        return cls(memory, robot, agent, clock, supervisor)
+
+    def say(self, text: str, heard: str | None = None) -> TurnRecord:
+        return self.agent.turn(text, heard)
+
+    def perform(self, action: UserAction) -> None:
+        """One thing the simulated user does between utterances."""
+        kind = action.kind
+        if kind is ActionKind.POINT:
+            self.point_at(action.object_id or "")
+        elif kind is ActionKind.MOVE:
+            self.robot.move_object(action.object_id or "", action.x or 0.0, action.y or 0.0, action.yaw)
+        elif kind is ActionKind.REMOVE:
+            self.robot.remove_object(action.object_id or "")
+        elif kind is ActionKind.CLOCK:
+            self.clock.advance(timedelta(seconds=action.seconds or 0.0))
+        elif kind is ActionKind.SCENE:
+            self.set_scene(load_scene(action.path or ""))
+        else:
+            raise ValueError(f"@{kind.value} is handled by the caller (it needs the speech recognizer)")
+
+    def point_at(self, object_id: str) -> URIRef | None:
+        """The user's hand points at a scene-file object; perception decides which object it was."""
+        self.agent.refresh_scene()
+        percept = self.agent.percept
+        if percept is None:
+            return None
+        click = self.robot.user_points_at(object_id, percept)
+        if click is None:
+            self.agent.note_pointing(None, None)
+            return None
+        chosen = nearest_object(click, percept.objects)
+        target = next((iri for iri, view in self.agent.scene.objects.items() if view.detected == chosen), None)
+        self.agent.note_pointing(target, click)
+        return target
+
+    def set_scene(self, scene: Scene) -> None:
+        """The user clears the table and sets out another scene's objects."""
+        world = self.robot.world
+        for object_id in list(world.object_ids):
+            self.robot.remove_object(object_id)
+        for spec in scene.objects:
+            world.add_object(spec)
+        world.step(24)
+        self.robot.needs_look = True
+
+    def run_script(self, lines: Iterable[ScriptLine]) -> Iterator[TurnRecord]:
+        for line in lines:
+            if isinstance(line.item, Utterance):
+                yield self.say(line.item.text)
+            else:
+                self.perform(line.item)
+
+    def close(self) -> None:
+        self.robot.close()
+        if self.supervisor is not None:
+            self.supervisor.close()

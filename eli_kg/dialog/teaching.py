@@ -1,0 +1,82 @@
+"""Being told: naming objects (nouns), and opening and closing procedures (verbs)."""
+
+from __future__ import annotations
+
+from rdflib import URIRef
+
+from eli_kg.dialog.acting import target_of
+from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.state import StateChange
+from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY
+
+
+def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: frozenset[str]) -> Outcome:
+    """'That is aspirin': learn the word if new and the object's look if new enough."""
+    replies = services.replies
+    name = ctx.request.asserted_name or ""
+    if name.lower() in reserved:
+        return Outcome(say=(replies.say("reserved_word", name=name),), decision="refuse:reserved")
+    view = ctx.scene.objects[target]
+    result = services.nouns.teach_name(name, view.detected.features, ctx.at)
+    spelled = result.word.label
+    gestured = ctx.scene.pointed == target
+    if gestured:
+        return Outcome(say=(replies.say("named_pointed", name=spelled),), decision="learn:noun",
+                       change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
+    pointing = services.robot.run("Point", target_of(ctx, target), (), target)
+    return Outcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision="learn:noun",
+                   change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
+
+
+def correct_word(services: Services, ctx: TurnContext) -> Outcome:
+    """'Offering means aspirin': later look-ups use the right spelling."""
+    replies = services.replies
+    heard, intended = ctx.request.misheard or "", ctx.request.asserted_name or ""
+    word = services.nouns.correct(heard, intended)
+    if word is None:
+        return Outcome(say=(replies.say("unknown_correction", heard=heard),), decision="refuse:unknown_word")
+    return Outcome(say=(replies.say("corrected", heard=heard, name=intended),), decision="learn:spelling",
+                   lexicon_changed=True, models_changed=True)
+
+
+def open_procedure(services: Services, ctx: TurnContext, verb: str | None, argument: URIRef | None,
+                   arity: int, reply_key: str) -> Outcome:
+    """Start recording the steps of a new verb (Fig. 11's NEW-ACT, or an unknown verb)."""
+    replies = services.replies
+    if ctx.state.open_procedure is not None:
+        services.procedures.discard(ctx.state.open_procedure)  # a new lesson replaces an unfinished one
+    draft = services.procedures.open_draft(verb, arity, argument, ctx.at)
+    say = replies.say(reply_key, verb=verb) if verb else replies.say("teach_open_anon")
+    return Outcome(say=(say,), decision="learn:open", change=StateChange(focus=argument, open_procedure=draft))
+
+
+def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[str]) -> Outcome:
+    """'That is how you poke something': bind the recorded steps to the verb."""
+    replies = services.replies
+    verb = ctx.request.verb or ""
+    draft_iri = ctx.state.open_procedure
+    if draft_iri is None:
+        return Outcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
+    if verb.lower() in reserved:
+        return Outcome(say=(replies.say("reserved_word", name=verb),), decision="refuse:reserved",
+                       change=StateChange(keep_pending=True))
+    draft = services.procedures.read(draft_iri)
+    if not draft.steps:
+        return Outcome(say=(replies.say("empty_procedure"),), decision="refuse:empty")
+    existing = services.procedures.by_verb(verb)
+    if existing is not None and any(
+            step.calls is not None and (step.calls == existing.iri
+                                        or services.procedures.calls_procedure(step.calls, existing.iri))
+            for step in draft.steps):
+        return Outcome(say=(replies.say("self_call", verb=verb),), decision="refuse:self_call")
+    arity = 1 if any(step.binds_argument for step in draft.steps) else 0
+    category = VERB1_CATEGORY if arity else VERB0_CATEGORY
+    word = services.nouns.find_word(verb)
+    if word is None or word.category != category:
+        word = services.nouns.add_word(verb, category, ctx.at)
+    if existing is not None:
+        services.procedures.discard(existing.iri)  # taught again: the new steps replace the old
+    services.procedures.finish(draft_iri, verb, arity, word.iri)
+    key = "learned_verb" if arity else "learned_verb0"
+    return Outcome(say=(replies.say(key, verb=verb),), decision="learn:verb",
+                   change=StateChange(close_procedure=True), lexicon_changed=True)

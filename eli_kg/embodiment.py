@@ -1,0 +1,185 @@
+"""The simulated robot as the agent uses it: camera -> perception, routines -> arm, truth.
+
+Joins actuation (the pybullet world, arm and user hand) with perception (objects and
+gestures from the camera image). The robot only ever knows what perception tells it;
+`truth` in each action record is read from the physics, for tests and turn records.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from rdflib import URIRef
+
+from actuation.body import Target
+from actuation.constants import PHYSICS_DT
+from actuation.hand import TRANSFER
+from actuation.routines import run_routine
+from actuation.scene import Scene
+from actuation.world import World
+from eli_kg.dialog.record import ActionRecord
+from eli_kg.reasoning.facts import RuleLimits
+from perception.config import PerceptionConfig
+from perception.gesture import GestureTracker, nearest_object
+from perception.pipeline import perceive
+from perception.types import BBox, Click, Percept
+
+FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a gesture
+POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
+POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
+ZONE_CLICK_PERIOD = 6  # control ticks between camera frames while waiting at the zone
+
+
+@dataclass
+class TruthProbe:
+    """What the physics says the arm dealt with during one routine."""
+
+    grasped: str | None = None
+    touched: str | None = None
+
+
+@dataclass
+class _ZoneWatch:
+    """Perception watching the transfer zone for the user's hand during a hand-off."""
+
+    tracker: GestureTracker
+    last_call_tick: int = -10
+    ticks: int = 0
+
+
+@dataclass
+class SimRobot:
+    """One simulated tabletop robot: a World, a homography, a gesture tracker."""
+
+    world: World
+    homography: np.ndarray
+    config: PerceptionConfig = field(default_factory=PerceptionConfig)
+    needs_look: bool = True
+
+    def __post_init__(self) -> None:
+        zone = self._zone_box()
+        self.config = replace(self.config, transfer_zone=zone)
+        self._arm_body = self.world.arm.body()
+        self.limits = RuleLimits.of(self._arm_body.limits)
+        self._probe = TruthProbe()
+        self._zone = _ZoneWatch(GestureTracker(self.config))
+        self._body = replace(self._arm_body, tick=self._tick, wait_user_click_in_zone=self._zone_click)
+
+    # -- seeing ------------------------------------------------------------------
+    def look(self) -> Percept | None:
+        """A fresh percept if anything may have moved since the last look, else None."""
+        if not self.needs_look:
+            return None
+        self._park()
+        frame = self.world.render()
+        self.needs_look = False
+        return perceive(_rgb8(frame.rgb), self.homography, None, self.config)
+
+    def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
+        """The simulated user points at an object; perception turns the motion into a click."""
+        self._park()
+        tracker = GestureTracker(self.config)
+        tracker.snapshot(_rgb8(self.world.render().rgb))
+        self.world.hand.start_point(object_id)
+        steps = max(1, round(FRAME_PERIOD / PHYSICS_DT))
+        click: Click | None = None
+        waited = 0.0
+        while self.world.hand.busy and waited < POINT_TIMEOUT:
+            self.world.step(steps)
+            waited += steps * PHYSICS_DT
+            seen = tracker.update(_rgb8(self.world.render().rgb))
+            if seen is not None and click is None:
+                click = seen
+        return click if click is not None and nearest_object(click, percept.objects) is not None else None
+
+    # -- acting ------------------------------------------------------------------
+    def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
+            target_iri: URIRef | None = None) -> ActionRecord:
+        self._probe = TruthProbe()
+        if routine == "HandOff":
+            self.world.hand.start_fetch()
+        result = run_routine(routine, self._body, target, numbers)
+        self.needs_look = True
+        return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
+                            truth=self._truth(routine), status=result.outcome.value, numbers=tuple(numbers),
+                            reason=result.reason)
+
+    def _truth(self, routine: str) -> str | None:
+        if self._probe.grasped is not None:
+            return self._probe.grasped
+        if routine in ("TablePoint", "Point", "GotoVia"):
+            return self._pointed_object()
+        return self._probe.touched
+
+    def _pointed_object(self) -> str | None:
+        """The object the hand points at: walk its direction until a footprint is hit."""
+        pose = self._arm_body.hand_pose()
+        dx, dy, _dz = pose.direction
+        for i in range(0, 31):
+            t = POINT_RAY * i / 30
+            found = self.world.object_at(pose.x + dx * t, pose.y + dy * t)
+            if found is not None:
+                return found
+        return None
+
+    def _tick(self) -> None:
+        self._arm_body.tick()
+        held = self.world.object_in_gripper()
+        if held is not None and self._probe.grasped is None:
+            self._probe.grasped = held
+        touched = self.world.object_touched_by_hand()
+        if touched is not None and self._probe.touched is None:
+            self._probe.touched = touched
+        self._zone.ticks += 1
+
+    def _zone_click(self) -> bool:
+        """Perception's hand-off click: the user's hand has come to rest in the transfer zone."""
+        watch = self._zone
+        if watch.ticks - watch.last_call_tick > 1:  # a new wait: the scene is still, snap it
+            watch.tracker.snapshot(_rgb8(self.world.render().rgb))
+        watch.last_call_tick = watch.ticks
+        if watch.ticks % ZONE_CLICK_PERIOD:
+            return False
+        click = watch.tracker.update(_rgb8(self.world.render().rgb))
+        return click is not None and click.in_transfer_zone
+
+    def _park(self) -> None:
+        """Fold the arm out of the camera's way before looking."""
+        run_routine("GoHome", self._arm_body)
+
+    def _zone_box(self) -> BBox:
+        """The transfer zone as an image rectangle (x0, y0, x1, y1), through the homography."""
+        inverse = np.linalg.inv(self.homography)
+        corners = []
+        for sx in (-1, 1):
+            for sy in (-1, 1):
+                p = inverse @ np.array([TRANSFER.x + sx * TRANSFER.radius, TRANSFER.y + sy * TRANSFER.radius, 1.0])
+                corners.append((p[0] / p[2], p[1] / p[2]))
+        xs, ys = [c[0] for c in corners], [c[1] for c in corners]
+        return BBox(math.floor(min(xs)), math.floor(min(ys)), math.ceil(max(xs)) + 1, math.ceil(max(ys)) + 1)
+
+    # -- the user's side of the table --------------------------------------------
+    def move_object(self, object_id: str, x: float, y: float, yaw: float | None) -> None:
+        self.world.move_object(object_id, x, y, yaw)
+        self.needs_look = True
+
+    def remove_object(self, object_id: str) -> None:
+        self.world.remove_object(object_id)
+        self.needs_look = True
+
+    def close(self) -> None:
+        self.world.close()
+
+
+def _rgb8(rgb: np.ndarray) -> np.ndarray:
+    """The camera's RGB as uint8 (the world may hand out floats in 0..1 or 0..255)."""
+    if rgb.dtype == np.uint8:
+        return rgb
+    scale = 255.0 if float(np.nanmax(rgb)) <= 1.0 else 1.0
+    return np.clip(rgb * scale, 0, 255).astype(np.uint8)
+
+
+def make_robot(scene: Scene, homography: np.ndarray, gui: bool = False) -> SimRobot:
+    return SimRobot(World(scene, gui=gui), homography)

@@ -1,0 +1,147 @@
+"""Interpretation: a slot frame becomes a typed request, and the request becomes triples.
+
+The paper's slot-value frame (Fig. 10) is turned into what is *asked* (a query pattern
+over the scene: colour, position, size, name, "it", "this", "the other one") and what is
+*asserted* (a name, a procedure boundary). Both are written to the dialog graph as the
+utterance's triples, and the reasoner reads them back from there.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from rdflib import BNode, Literal, URIRef
+from rdflib.namespace import PROV, RDF
+
+from eli_kg.vocab import ELI
+
+
+class RequestKind(enum.Enum):
+    """What the user wants done with this utterance."""
+
+    COMMAND = "command"  # a built-in verb: grab, point at, give, extend, ...
+    QUERY = "query"  # what colour, what is, how many, where
+    FACT = "fact"  # naming an object: "that is aspirin"
+    ANSWER = "answer"  # yes / no / the other one, to a pending question
+    LEARNED_VERB = "learned_verb"  # a verb taught earlier (ACT-0, ACT-1)
+    UNKNOWN_VERB = "unknown_verb"  # a verb never taught: opens a procedure
+    TEACH_OPEN = "teach_open"  # "let me show you how to nudge something"
+    TEACH_FINISH = "teach_finish"  # "that is how you poke something"
+    CORRECT = "correct"  # "offering means aspirin"
+    STOP = "stop"
+
+
+@dataclass(frozen=True)
+class NounPhrase:
+    """Which object the user means, as the words describe it."""
+
+    color: str | None = None
+    position: str | None = None
+    size: str | None = None
+    name: str | None = None  # a learned name (NAME slot, lexicon spelling)
+    dictated: str | None = None  # an unknown word in noun position (DICT slot)
+    pronoun: bool = False  # "it"
+    pointing: bool = False  # "this", "that"
+    other: bool = False  # "the other one"
+    yes: bool = False  # "yes", "this one": the robot's suggestion
+
+    @property
+    def is_empty(self) -> bool:
+        return self == NounPhrase()
+
+
+@dataclass(frozen=True)
+class Request:
+    """One utterance's meaning, ready for the reasoner and the dialog manager."""
+
+    kind: RequestKind
+    noun_phrase: NounPhrase
+    command: str | None = None  # hand_grab, hand_indicate, ...
+    query: str | None = None  # what_color, what_is, how_many, where
+    verb: str | None = None  # learned or unknown verb word
+    answer: str | None = None  # yes | no
+    asserted_name: str | None = None  # the name a FACT or CORRECT gives
+    misheard: str | None = None  # CORRECT: the word that was heard instead
+
+
+_ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
+
+
+def request_from_slots(slots: Mapping[str, str]) -> Request:
+    """The paper's slot frame -> Request; slot names follow grammar/*.grammar."""
+    np = NounPhrase(
+        color=slots.get("COLOR"),
+        position=slots.get("POSITION"),
+        size=slots.get("SIZE"),
+        name=slots.get("NAME") if "FACT" not in slots and "CORRECT" not in slots else None,
+        dictated=slots.get("DICT") if "FACT" not in slots and "CORRECT" not in slots else None,
+        pronoun="PRON" in slots,
+        pointing="POINT" in slots,
+        other=slots.get("REF") == "other",
+        yes=_ANSWERS.get(slots.get("ANSWER", ""), "") == "yes" and "REF" not in slots,
+    )
+    if "CORRECT" in slots:
+        return Request(RequestKind.CORRECT, NounPhrase(), asserted_name=slots.get("DICT"),
+                       misheard=slots.get("NAME"))
+    if "FACT" in slots:
+        return Request(RequestKind.FACT, np, asserted_name=slots.get("NAME") or slots.get("DICT"))
+    if "ANSWER" in slots:
+        return Request(RequestKind.ANSWER, np, answer=_ANSWERS.get(slots["ANSWER"], slots["ANSWER"]))
+    if "FINISH" in slots:
+        return Request(RequestKind.TEACH_FINISH, np, verb=_verb(slots))
+    if "NEW-ACT" in slots:
+        return Request(RequestKind.TEACH_OPEN, np, verb=_verb(slots))
+    if slots.get("CMD") == "stop":
+        return Request(RequestKind.STOP, np, command="stop")
+    if "CMD" in slots:
+        return Request(RequestKind.COMMAND, np, command=slots["CMD"])
+    if "QUERY" in slots:
+        return Request(RequestKind.QUERY, np, query=slots["QUERY"])
+    if "ACT-1" in slots or "ACT-0" in slots:
+        return Request(RequestKind.LEARNED_VERB, np, verb=_verb(slots))
+    if "VERB" in slots:
+        return Request(RequestKind.UNKNOWN_VERB, np, verb=slots["VERB"])
+    if not np.is_empty:  # a bare noun phrase, e.g. "this one" said as an answer
+        return Request(RequestKind.ANSWER, np, answer="yes" if np.pointing or np.yes else None)
+    raise ValueError(f"no request in slots {dict(slots)}")
+
+
+def _verb(slots: Mapping[str, str]) -> str | None:
+    return slots.get("ACT-1") or slots.get("ACT-0") or slots.get("VERB")
+
+
+def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[str, str],
+                      request: Request, at: Literal) -> list[tuple]:
+    """The utterance as RDF: its words, slots, query pattern (asks) and assertion."""
+    triples: list[tuple] = [
+        (utterance, RDF.type, ELI.Utterance),
+        (utterance, ELI.text, Literal(text)),
+        (utterance, ELI.heard, Literal(heard)),
+        (utterance, PROV.generatedAtTime, at),
+        (utterance, ELI.requestKind, Literal(request.kind.value)),
+    ]
+    for name, value in slots.items():
+        slot = BNode()
+        triples += [(utterance, ELI.slot, slot), (slot, ELI.slotName, Literal(name)),
+                    (slot, ELI.slotValue, Literal(value))]
+    asks = BNode()
+    triples.append((utterance, ELI.asks, asks))
+    np = request.noun_phrase
+    for prop, value in ((ELI.wantColor, np.color), (ELI.wantPosition, np.position),
+                        (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated)):
+        if value:
+            triples.append((asks, prop, Literal(value)))
+    for prop, flag in ((ELI.wantPronoun, np.pronoun), (ELI.wantPointing, np.pointing),
+                       (ELI.wantOther, np.other), (ELI.wantSuggestion, np.yes)):
+        if flag:
+            triples.append((asks, prop, Literal(True)))
+    for prop, value in ((ELI.command, request.command), (ELI.query, request.query),
+                        (ELI.verbText, request.verb)):
+        if value:
+            triples.append((asks, prop, Literal(value)))
+    if request.asserted_name:
+        asserts = BNode()
+        triples += [(utterance, ELI.asserts, asserts), (asserts, ELI.assertsName, Literal(request.asserted_name))]
+    return triples

@@ -1,0 +1,115 @@
+"""Learned nouns: names in the lexicon and the visual models that let the robot find them.
+
+"NP is called X" adds X to the lexicon under NAME (a label first: a misheard "offering"
+works as well as "aspirin") and stores the object's visual model with it; the same name
+taught again on a different-looking view adds a model only when the view is far enough
+from the old ones (section 3.2).
+"""
+
+from __future__ import annotations
+
+import uuid
+from dataclasses import dataclass
+
+from rdflib import Literal, URIRef
+from rdflib.namespace import PROV, RDF, SKOS
+
+from eli_kg.language.lexicon import LearnedWord, word_triples
+from eli_kg.memory import GraphName, Memory
+from eli_kg.scene_bridge import ModelEntry
+from eli_kg.vocab import ELI
+from perception.config import MIN_NEW_VIEW_DIFFERENCE
+from perception.models import is_new_view
+from perception.types import VisualFeatures
+
+WORD_BASE = "https://w3id.org/eli-kg/lexicon/word/"
+MODEL_BASE = "https://w3id.org/eli-kg/model/"
+
+_MODELS = """
+PREFIX eli: <https://w3id.org/eli-kg/ns#>
+PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
+SELECT ?model ?name ?vector WHERE {
+  GRAPH <https://w3id.org/eli-kg/graph/models> { ?model a eli:VisualModel ; eli:namesWord ?word ; eli:featureVector ?vector }
+  GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word skos:prefLabel ?name }
+}
+"""
+_WORD = """
+PREFIX eli: <https://w3id.org/eli-kg/ns#>
+PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
+SELECT ?word ?label ?category WHERE { GRAPH <https://w3id.org/eli-kg/graph/lexicon> {
+  ?word a eli:Word ; skos:prefLabel ?label ; eli:category ?category .
+  OPTIONAL { ?word skos:hiddenLabel ?hidden }
+  FILTER(LCASE(STR(?label)) = LCASE(STR(?wanted)) || LCASE(STR(?hidden)) = LCASE(STR(?wanted))) } }
+"""
+
+
+@dataclass(frozen=True)
+class WordEntry:
+    iri: URIRef
+    label: str
+    category: str
+
+
+@dataclass(frozen=True)
+class NamingResult:
+    """What teaching a name did: a new word? a new model?"""
+
+    word: WordEntry
+    new_word: bool
+    new_model: bool
+
+
+class Nouns:
+    """The lexicon's names and the models graph, read and written through memory."""
+
+    def __init__(self, memory: Memory):
+        self.memory = memory
+
+    def models(self) -> list[ModelEntry]:
+        entries = []
+        for row in self.memory.query(_MODELS).rows:
+            vector = tuple(float(v) for v in str(row["vector"]).split())
+            entries.append(ModelEntry(row["model"], str(row["name"]), VisualFeatures(vector)))
+        return entries
+
+    def find_word(self, text: str) -> WordEntry | None:
+        """The learned word spelled (or misheard as) `text`, case-insensitively."""
+        rows = self.memory.query(_WORD, {"wanted": Literal(text)}).rows
+        if not rows:
+            return None
+        row = rows[0]
+        return WordEntry(row["word"], str(row["label"]), str(row["category"]))
+
+    def add_word(self, label: str, category: str, at: Literal) -> WordEntry:
+        iri = URIRef(WORD_BASE + uuid.uuid4().hex[:12])
+        word = LearnedWord(label=label, category=category, learned_at=at.toPython())
+        self.memory.add(GraphName.LEXICON, word_triples(word, iri))
+        return WordEntry(iri, label, category)
+
+    def teach_name(self, name: str, features: VisualFeatures, at: Literal) -> NamingResult:
+        """Learn `name` for a view: the word if new, and a model if the view is new enough."""
+        word = self.find_word(name)
+        new_word = word is None
+        if word is None:
+            word = self.add_word(name, "NAME", at)
+        old = [m.features for m in self.models() if m.name.lower() == word.label.lower()]
+        new_model = is_new_view(features, old, MIN_NEW_VIEW_DIFFERENCE)
+        if new_model:
+            model = URIRef(MODEL_BASE + uuid.uuid4().hex[:12])
+            self.memory.add(GraphName.MODELS, [
+                (model, RDF.type, ELI.VisualModel),
+                (model, ELI.namesWord, word.iri),
+                (model, ELI.featureVector, Literal(" ".join(f"{v:.6g}" for v in features.vector))),
+                (model, PROV.generatedAtTime, at),
+            ])
+        return NamingResult(word, new_word, new_model)
+
+    def correct(self, heard: str, intended: str) -> WordEntry | None:
+        """'offering means aspirin': respell the word, keep the misheard form as a hidden label."""
+        word = self.find_word(heard)
+        if word is None:
+            return None
+        self.memory.remove(GraphName.LEXICON, (word.iri, SKOS.prefLabel, None))
+        self.memory.add(GraphName.LEXICON, [(word.iri, SKOS.prefLabel, Literal(intended)),
+                                            (word.iri, SKOS.hiddenLabel, Literal(word.label))])
+        return WordEntry(word.iri, intended, word.category)

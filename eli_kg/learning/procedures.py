@@ -1,0 +1,172 @@
+"""Learned verbs as ordered rdf:Lists of steps in the procedures graph (Fig. 21).
+
+While a verb is being taught its draft lives in memory too, step by step, so a crash in
+the middle of teaching loses nothing the robot had already acknowledged.
+"""
+
+from __future__ import annotations
+
+import uuid
+from dataclasses import dataclass
+
+from rdflib import BNode, Graph, Literal, URIRef
+from rdflib.collection import Collection
+from rdflib.namespace import PROV, RDF, XSD
+
+from eli_kg.memory import GraphName, Memory
+from eli_kg.vocab import ELI
+
+PROCEDURE_BASE = "https://w3id.org/eli-kg/procedure/"
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step: a built-in routine with numbers, or a call of another learned verb."""
+
+    routine: str | None
+    numbers: tuple[float, ...] = ()
+    binds_argument: bool = False  # the procedure's object argument is this step's target
+    calls: URIRef | None = None  # another procedure (a learned verb used as a step)
+
+
+@dataclass(frozen=True)
+class Procedure:
+    iri: URIRef
+    verb: str | None  # None while a draft opened without a verb ("do something")
+    arity: int
+    steps: tuple[Step, ...]
+    draft: bool
+    argument: URIRef | None = None  # draft only: the scene object the argument stood for
+
+
+_BY_VERB = """
+PREFIX eli: <https://w3id.org/eli-kg/ns#>
+SELECT ?procedure WHERE { GRAPH <https://w3id.org/eli-kg/graph/procedures> {
+  ?procedure a eli:Procedure ; eli:verbText ?verb . FILTER NOT EXISTS { ?procedure eli:draft true }
+  FILTER(LCASE(STR(?verb)) = LCASE(STR(?wanted))) } }
+"""
+
+
+class ProcedureStore:
+    """Reads and writes procedures in memory; the memory is the only state."""
+
+    def __init__(self, memory: Memory):
+        self.memory = memory
+
+    def open_draft(self, verb: str | None, arity: int, argument: URIRef | None, at: Literal) -> URIRef:
+        iri = URIRef(PROCEDURE_BASE + uuid.uuid4().hex[:12])
+        triples = [(iri, RDF.type, ELI.Procedure), (iri, ELI.draft, Literal(True)),
+                   (iri, ELI.arity, Literal(arity)), (iri, PROV.generatedAtTime, at), (iri, ELI.steps, RDF.nil)]
+        if verb:
+            triples.append((iri, ELI.verbText, Literal(verb)))
+        if argument is not None:
+            triples.append((iri, ELI.argumentObject, argument))
+        self.memory.add(GraphName.PROCEDURES, triples)
+        return iri
+
+    def read(self, iri: URIRef) -> Procedure:
+        graph: Graph = self.memory.graph(GraphName.PROCEDURES)
+        head = graph.value(iri, ELI.steps)
+        steps: list[Step] = []
+        if head is not None and head != RDF.nil:
+            for node in Collection(graph, head):
+                numbers_head = graph.value(node, ELI.numbers)
+                numbers = tuple(float(n) for n in Collection(graph, numbers_head)) if numbers_head not in (None, RDF.nil) else ()
+                routine = graph.value(node, ELI.routine)
+                binds = graph.value(node, ELI.bindsArgument)
+                steps.append(Step(str(routine) if routine is not None else None, numbers,
+                                  bool(binds.toPython()) if binds is not None else False,
+                                  graph.value(node, ELI.callsProcedure)))  # type: ignore[arg-type]
+        verb = graph.value(iri, ELI.verbText)
+        draft = graph.value(iri, ELI.draft)
+        arity = graph.value(iri, ELI.arity)
+        return Procedure(iri, str(verb) if verb is not None else None, int(arity) if arity is not None else 0,
+                         tuple(steps), draft is not None and bool(draft.toPython()),
+                         graph.value(iri, ELI.argumentObject))  # type: ignore[arg-type]
+
+    def add_step(self, iri: URIRef, step: Step) -> None:
+        """Append one step to a draft: the whole list is rewritten (drafts are short)."""
+        steps = list(self.read(iri).steps) + [step]
+        self._write_steps(iri, steps)
+
+    def _write_steps(self, iri: URIRef, steps: list[Step]) -> None:
+        graph = self.memory.graph(GraphName.PROCEDURES)
+        old_head = graph.value(iri, ELI.steps)
+        stale = _list_triples(graph, old_head) if old_head is not None else []
+        for triple in stale:
+            self.memory.remove(GraphName.PROCEDURES, triple)
+        self.memory.remove(GraphName.PROCEDURES, (iri, ELI.steps, None))
+        triples, head = steps_triples(steps)
+        self.memory.add(GraphName.PROCEDURES, triples + [(iri, ELI.steps, head)])
+
+    def set_argument(self, iri: URIRef, argument: URIRef) -> None:
+        """The first object a draft's steps refer to becomes its argument."""
+        self.memory.remove(GraphName.PROCEDURES, (iri, ELI.argumentObject, None))
+        self.memory.add(GraphName.PROCEDURES, [(iri, ELI.argumentObject, argument)])
+
+    def finish(self, iri: URIRef, verb: str, arity: int, word: URIRef) -> Procedure:
+        """Bind a draft to its verb: it stops being a draft and can be run by name."""
+        for prop in (ELI.draft, ELI.verbText, ELI.arity, ELI.argumentObject):
+            self.memory.remove(GraphName.PROCEDURES, (iri, prop, None))
+        self.memory.add(GraphName.PROCEDURES, [(iri, ELI.verbText, Literal(verb)), (iri, ELI.arity, Literal(arity)),
+                                               (iri, ELI.verb, word)])
+        return self.read(iri)
+
+    def discard(self, iri: URIRef) -> None:
+        graph = self.memory.graph(GraphName.PROCEDURES)
+        head = graph.value(iri, ELI.steps)
+        for triple in _list_triples(graph, head) if head is not None else []:
+            self.memory.remove(GraphName.PROCEDURES, triple)
+        self.memory.remove(GraphName.PROCEDURES, (iri, None, None))
+
+    def by_verb(self, verb: str) -> Procedure | None:
+        rows = self.memory.query(_BY_VERB, {"wanted": Literal(verb)}).rows
+        return self.read(rows[0]["procedure"]) if rows else None
+
+    def calls_procedure(self, iri: URIRef, wanted: URIRef, seen: frozenset[URIRef] = frozenset()) -> bool:
+        """Whether running `iri` would, through its steps, run `wanted`."""
+        for step in self.read(iri).steps:
+            if step.calls is None or step.calls in seen:
+                continue
+            if step.calls == wanted or self.calls_procedure(step.calls, wanted, seen | {iri}):
+                return True
+        return False
+
+
+def steps_triples(steps: list[Step]) -> tuple[list[tuple], URIRef | BNode]:
+    """Steps as an rdf:List of eli:Step nodes; returns the triples and the list head."""
+    triples: list[tuple] = []
+    head: URIRef | BNode = RDF.nil
+    for step in reversed(steps):
+        node = BNode()
+        triples += [(node, RDF.type, ELI.Step), (node, ELI.bindsArgument, Literal(step.binds_argument))]
+        if step.routine is not None:
+            triples.append((node, ELI.routine, Literal(step.routine)))
+        if step.calls is not None:
+            triples.append((node, ELI.callsProcedure, step.calls))
+        numbers_head: URIRef | BNode = RDF.nil
+        for number in reversed(step.numbers):
+            cell = BNode()
+            triples += [(cell, RDF.first, Literal(float(number), datatype=XSD.double)), (cell, RDF.rest, numbers_head)]
+            numbers_head = cell
+        triples.append((node, ELI.numbers, numbers_head))
+        cell = BNode()
+        triples += [(cell, RDF.first, node), (cell, RDF.rest, head)]
+        head = cell
+    return triples, head
+
+
+def _list_triples(graph: Graph, head: object) -> list[tuple]:
+    """Every triple of an rdf:List of steps (cells, step nodes, number lists)."""
+    triples: list[tuple] = []
+    while head is not None and head != RDF.nil:
+        step = graph.value(head, RDF.first)
+        if step is not None:
+            numbers = graph.value(step, ELI.numbers)
+            while numbers is not None and numbers != RDF.nil:
+                triples += list(graph.triples((numbers, None, None)))
+                numbers = graph.value(numbers, RDF.rest)
+            triples += list(graph.triples((step, None, None)))
+        triples += list(graph.triples((head, None, None)))
+        head = graph.value(head, RDF.rest)
+    return triples
