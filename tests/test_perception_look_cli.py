@@ -43,3 +43,16 @@ def test_an_output_that_is_not_a_png_or_has_no_folder_is_refused(tmp_path, capsy
     assert "must name a .png" in capsys.readouterr().err
     assert main(["look", "--scene", "fig16", "--out", str(tmp_path / "missing" / "x.png")]) == 2
     assert "does not exist" in capsys.readouterr().err
+
+
+def test_the_transfer_zone_box_surrounds_the_zone_as_the_camera_sees_it():
+    from actuation.camera import CameraSpec
+
+    from eli_kg.look_cli import transfer_zone_box
+
+    camera = CameraSpec()
+    box = transfer_zone_box(camera, (-0.16, -0.14), 0.06)
+    assert box.contains(*camera.project((-0.16, -0.14, 0.0)))
+    assert box.contains(*camera.project((-0.16 + 0.059, -0.14, 0.0)))
+    assert not box.contains(*camera.project((-0.16 + 0.08, -0.14, 0.0)))
+    assert 50 < box.width < 90 and 50 < box.height < 90  # 12 cm at about 5.7 pixels a cm

@@ -108,3 +108,18 @@ def test_the_simulated_user_pointing_at_an_object_selects_that_object(name, targ
             obj = nearest_object(click, percept.objects) if click else None
             chosen[target] = ids[percept.objects.index(obj)] if obj else None
     assert chosen == {t: t for t in chosen}
+
+
+def test_the_robot_arm_reaching_into_view_from_its_side_is_not_an_object():
+    from actuation.pose import HandPose
+
+    with World(load_scene("fig16")) as world:
+        world.arm.swing_hand_to(HandPose(0.05, 0.15, 0.20, -math.pi / 2, math.pi / 2))
+        for _ in range(200):
+            world.step(4)
+            world.arm.tick()
+        frame = world.render()
+        percept = perceive(frame.rgb, camera_homography(world.camera))
+        ids = match_ids(percept.objects, world.positions(), radius=POSITION_TOLERANCE)
+        assert world.arm.hand_pose().y == pytest.approx(0.15, abs=0.02)  # the arm really is in view
+    assert sorted(ids) == ["advil_1", "advil_2", "aspirin", "tylenol"]
