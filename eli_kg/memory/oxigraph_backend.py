@@ -68,7 +68,7 @@ class OxigraphBackend:
         except OSError as err:
             reason = " ".join(str(err).split())
             if "lock" in reason.lower():
-                raise MemoryError_(f"memory folder {folder} is in use by another ELI process") from None
+                raise MemoryError_(f"memory folder {folder} is already open (by another ELI process?)") from None
             raise MemoryError_(f"cannot open memory folder {folder}: {reason}") from None
 
     @classmethod

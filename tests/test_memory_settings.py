@@ -1,0 +1,29 @@
+"""One setting picks the store: a folder, `memory:`, or `sparql:URL`; nonsense is refused."""
+
+import pytest
+
+from eli_kg.memory import MemoryError_, StoreSetting, default_folder, parse_setting
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("memory:", StoreSetting("memory")),
+    ("memory", StoreSetting("memory")),
+    ("sparql:http://127.0.0.1:8890/sparql", StoreSetting("sparql", "http://127.0.0.1:8890/sparql")),
+    ("/var/lib/eli", StoreSetting("folder", "/var/lib/eli")),
+    ("  ./robot-memory ", StoreSetting("folder", "robot-memory")),
+])
+def test_a_setting_names_the_kind_of_store_and_where_it_is(text, expected):
+    assert parse_setting(text) == expected
+
+
+def test_no_setting_means_eli_memory_or_else_the_default_folder(monkeypatch):
+    monkeypatch.delenv("ELI_MEMORY", raising=False)
+    assert parse_setting(None) == StoreSetting("folder", str(default_folder()))
+    monkeypatch.setenv("ELI_MEMORY", "memory:")
+    assert parse_setting(None) == StoreSetting("memory")
+
+
+@pytest.mark.parametrize("text", ["sparql:", "sparql:localhost:8890", "sparql:file:///etc/passwd"])
+def test_a_sparql_setting_without_an_http_url_is_refused(text):
+    with pytest.raises(MemoryError_, match="sparql:http://HOST/PATH"):
+        parse_setting(text)

@@ -1,0 +1,69 @@
+"""Values bound into SPARQL text stay values: whatever a person says, the request keeps its shape."""
+
+import pyoxigraph as ox
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from rdflib import Literal, URIRef
+
+from eli_kg.memory import QuerySyntaxError
+from eli_kg.memory.sparql_text import graphs_named, inject_into_query, inject_into_where, is_query
+from eli_kg.memory.terms import from_ox, to_ox
+
+STORE = ox.Store()
+STORE.add(ox.Quad(ox.NamedNode("urn:u"), ox.NamedNode("urn:text"), ox.Literal("x")))
+texts = st.text(alphabet=st.characters(blacklist_categories=["Cs"]), max_size=60)
+
+
+@settings(max_examples=150, deadline=None)
+@given(texts)
+def test_any_text_bound_into_a_query_comes_back_as_the_same_literal(text):
+    query = inject_into_query("SELECT ?v ?u WHERE { ?u <urn:text> ?o }", {"v": Literal(text)})
+    rows = list(STORE.query(query))
+    assert len(rows) == 1 and from_ox(rows[0]["v"]) == Literal(text)
+
+
+@settings(max_examples=100, deadline=None)
+@given(texts)
+def test_any_text_bound_into_an_update_is_written_as_one_literal(text):
+    store = ox.Store()
+    store.add(ox.Quad(ox.NamedNode("urn:u"), ox.NamedNode("urn:text"), ox.Literal("x")))
+    store.update(inject_into_where("INSERT { ?u <urn:heard> ?h } WHERE { ?u <urn:text> ?o }", {"h": Literal(text)}))
+    heard = [q.object for q in store.quads_for_pattern(None, ox.NamedNode("urn:heard"), None)]
+    assert heard == [to_ox(Literal(text))] and len(store) == 2
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.sampled_from(["?x", "{", "}", '"a{"', "<urn:a>", "WHERE", "# c {\n", "'}'", " "]), max_size=12))
+def test_finding_the_where_group_never_crashes_on_odd_text(pieces):
+    text = "DELETE { ?s ?p ?o } WHERE { " + " ".join(pieces)
+    try:
+        inject_into_where(text, {"s": URIRef("urn:s")})
+    except QuerySyntaxError:
+        pass
+    inject_into_query("SELECT * WHERE { " + " ".join(pieces), {"s": URIRef("urn:s")})
+
+
+def test_an_update_without_a_where_clause_cannot_take_bindings():
+    with pytest.raises(QuerySyntaxError, match="WHERE"):
+        inject_into_where("INSERT DATA { <urn:a> <urn:b> <urn:c> }", {"x": Literal("1")})
+
+
+@pytest.mark.parametrize("name", ["x y", "x}", "?", "1x; DROP"])
+def test_a_binding_name_must_be_a_variable_name(name):
+    with pytest.raises(ValueError, match="variable name"):
+        inject_into_query("SELECT * WHERE { ?s ?p ?o }", {name: Literal("v")})
+
+
+def test_the_graphs_an_update_writes_are_found_through_prefixes():
+    update = "PREFIX g: <https://w3id.org/eli-kg/graph/> INSERT DATA { GRAPH g:dialog { <urn:a> <urn:b> 'GRAPH ?x' } }"
+    assert "https://w3id.org/eli-kg/graph/dialog" in graphs_named(update)
+    assert graphs_named("DELETE { GRAPH ?g { ?s ?p ?o } } WHERE { GRAPH ?g { ?s ?p ?o } }") is None
+    assert graphs_named("CLEAR ALL") is None
+
+
+@pytest.mark.parametrize("text, query", [("PREFIX a: <urn:a#> SELECT * {}", True), ("ask {}", True),
+                                         ("# comment\nDESCRIBE <urn:x>", True), ("INSERT DATA {}", False),
+                                         ("PREFIX s: <urn:select> DELETE WHERE { ?s ?p ?o }", False)])
+def test_queries_are_told_from_updates(text, query):
+    assert is_query(text) is query
