@@ -11,7 +11,6 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-import numpy as np
 import pybullet as p
 
 from .body import ArmLimits, Body, MoveStatus
@@ -21,7 +20,6 @@ from .constants import (
     FINGER_FORCE_LIMIT,
     GRIPPER_MAX_OPENING,
     HOME_JOINTS,
-    SHADOW_OFFSET,
     ROTATION_SPEED,
     STEPS_PER_TICK,
     TICK_DT,
@@ -34,6 +32,7 @@ TIP_LINK = 11  # panda_grasptarget: between the finger pads
 JOINT_SPEED = 1.2  # rad/s for joint-space moves home
 ANGLE_TOLERANCE = 0.06  # radians of pointing error accepted on arrival
 # Where the null-space pull goes: an elbow-up pose with the hand out in front, level.
+IK_MAX_ERROR = 0.008  # metres: a waypoint solved worse than this is not commanded
 IK_REST_JOINTS = (0.0, 0.3, 0.0, -2.0, 0.0, 2.6, 0.785)
 
 
@@ -66,14 +65,15 @@ class Arm:
         self,
         client_id: int,
         robot_id: int,
-        shadow_id: int,
+        shadow: tuple[int, int],
         step: Callable[[int], None],
         sim_time: Callable[[], float],
         limits: ArmLimits | None = None,
     ) -> None:
         self.client_id = client_id
         self.robot_id = robot_id
-        self.shadow_id = shadow_id  # a collision-free copy, far away, for solving IK
+        # A copy of the arm in a second, never-stepped client, for solving IK.
+        self.ik_client, self.shadow_id = shadow
         self._step = step
         self._sim_time = sim_time
         self.limits = limits or ArmLimits()
@@ -83,6 +83,7 @@ class Arm:
         self._ranges = [hi - lo for lo, hi in zip(self._lower, self._upper)]
         self._max_force = [i[10] for i in info]
         self._move: _LineMove | _JointMove | None = None
+        self._last_command: tuple[float, ...] = HOME_JOINTS
         self._status = MoveStatus.ARRIVED
         self._width_cmd = GRIPPER_MAX_OPENING
         self._width_target = GRIPPER_MAX_OPENING
@@ -117,11 +118,11 @@ class Arm:
     def inverse_kinematics(self, pose: HandPose, seed: tuple[float, ...] | None = None, rounds: int = 1) -> tuple[float, ...]:
         """Joint angles putting the grasp point at `pose`, refined on the shadow arm from `seed`
         (default: the current joints, so consecutive solutions stay on one branch)."""
-        c, shadow = self.client_id, self.shadow_id
+        c, shadow = self.ik_client, self.shadow_id
         solution = tuple(self.joint_positions() if seed is None else seed)
         for joint, angle in zip(ARM_JOINTS, solution):
             p.resetJointState(shadow, joint, angle, physicsClientId=c)
-        position = tuple(a + b for a, b in zip(pose.position, SHADOW_OFFSET))
+        position = pose.position
         quaternion = pose_quaternion(pose)
         for _ in range(rounds):
             raw = p.calculateInverseKinematics(
@@ -135,17 +136,10 @@ class Arm:
                 p.resetJointState(shadow, joint, angle, physicsClientId=c)
         return solution
 
-    def _shadow_fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        c, shadow = self.client_id, self.shadow_id
-        for joint, angle in zip(ARM_JOINTS, q):
-            p.resetJointState(shadow, joint, float(angle), physicsClientId=c)
-        state = p.getLinkState(shadow, TIP_LINK, computeForwardKinematics=True, physicsClientId=c)
-        return np.array(state[4]), np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
-
     def ik_error(self, pose: HandPose) -> float:
         """How far (metres) the shadow arm's last solution left the grasp point from `pose`."""
-        state = p.getLinkState(self.shadow_id, TIP_LINK, computeForwardKinematics=True, physicsClientId=self.client_id)
-        return math.dist(tuple(a - b for a, b in zip(state[4], SHADOW_OFFSET)), pose.position)
+        state = p.getLinkState(self.shadow_id, TIP_LINK, computeForwardKinematics=True, physicsClientId=self.ik_client)
+        return math.dist(state[4], pose.position)
 
     def reset_home(self) -> None:
         """Put the arm at rest instantly (world construction only)."""
@@ -209,6 +203,7 @@ class Arm:
 
     # --- control ----------------------------------------------------------------------
     def _command_joints(self, angles: tuple[float, ...]) -> None:
+        self._last_command = tuple(angles)
         p.setJointMotorControlArray(
             self.robot_id,
             ARM_JOINTS,
@@ -236,7 +231,12 @@ class Arm:
                 self._status = MoveStatus.FAILED
                 self._move = None
             return
-        self._command_joints(self.inverse_kinematics(interpolate(move.start, move.end, fraction)))
+        waypoint = interpolate(move.start, move.end, fraction)
+        solution = self.inverse_kinematics(waypoint, seed=self._last_command, rounds=2)
+        if self.ik_error(waypoint) > IK_MAX_ERROR:
+            solution = self.solve_offline(waypoint)
+        if self.ik_error(waypoint) <= IK_MAX_ERROR:
+            self._command_joints(solution)
         if fraction >= 1.0:
             here = self.hand_pose()
             close = here.distance_to(move.end) < ARRIVAL_TOLERANCE

@@ -22,6 +22,7 @@ PHYSICS_DT = 1.0 / PHYSICS_HZ  # seconds per physics step
 STEPS_PER_TICK = 4  # physics steps per control tick (60 Hz control)
 TICK_DT = PHYSICS_DT * STEPS_PER_TICK
 GRAVITY = 9.81  # m/s^2
+SOLVER_ITERATIONS = 50  # constraint solver iterations per physics step
 
 # The table: its top surface is the plane z = 0 of the table frame.
 TABLE_SIZE = (1.00, 0.80)  # metres along x (user's right) and y (towards the robot)
@@ -44,7 +45,6 @@ HAND_SPEED = 0.25  # m/s, the bound on straight-line hand moves
 ROTATION_SPEED = 1.5  # rad/s, the bound on reorienting the hand while moving
 ARRIVAL_TOLERANCE = 0.006  # metres: a move is done when the hand is this close
 ARRIVAL_TIMEOUT = 2.0  # seconds past the planned duration before a move gives up
-SHADOW_OFFSET = (20.0, 0.0, 0.0)  # metres: where the IK's collision-free copy of the arm stands
 HOME_JOINTS = (0.0, -1.6, 0.0, -2.9, 0.0, 1.6, 0.785)  # rest pose, folded up above the base
 
 # CloseHand (section 2.5): close slowly until the force passes a threshold, then widen.
@@ -61,6 +61,7 @@ OBJECT_FRICTION = 1.0
 OBJECT_SPINNING_FRICTION = 0.003
 OBJECT_ROLLING_FRICTION = 0.0005
 FINGER_FRICTION = 1.2
+SPHERE_ROLLING_FRICTION = 0.2  # a head of lettuce sits where it is put
 DEFAULT_MASS = 0.1  # kilograms
 CAP_DIAMETER_FRACTION = 0.6
 CAP_HEIGHT_FRACTION = 0.2

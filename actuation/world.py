@@ -23,9 +23,10 @@ from .constants import (
     OBJECT_FRICTION,
     OBJECT_ROLLING_FRICTION,
     OBJECT_SPINNING_FRICTION,
+    SPHERE_ROLLING_FRICTION,
     PHYSICS_DT,
+    SOLVER_ITERATIONS,
     ROBOT_BASE,
-    SHADOW_OFFSET,
     TABLE_COLOR,
     TABLE_SIZE,
     TABLE_THICKNESS,
@@ -110,7 +111,7 @@ def create_object_body(client: int, spec: SceneObjectSpec) -> int:
             link,
             lateralFriction=OBJECT_FRICTION,
             spinningFriction=OBJECT_SPINNING_FRICTION,
-            rollingFriction=OBJECT_ROLLING_FRICTION,
+            rollingFriction=SPHERE_ROLLING_FRICTION if spec.shape == "sphere" else OBJECT_ROLLING_FRICTION,
             physicsClientId=client,
         )
     return body
@@ -135,7 +136,7 @@ class World:
         p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=c)
         p.setGravity(0, 0, -GRAVITY, physicsClientId=c)
         p.setTimeStep(PHYSICS_DT, physicsClientId=c)
-        p.setPhysicsEngineParameter(numSolverIterations=80, physicsClientId=c)
+        p.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS, physicsClientId=c)
         half = [TABLE_SIZE[0] / 2, TABLE_SIZE[1] / 2, TABLE_THICKNESS / 2]
         table_col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
         table_vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*TABLE_COLOR, 1.0], physicsClientId=c)
@@ -155,16 +156,16 @@ class World:
             p.setCollisionFilterPair(robot, self.table_id, link, -1, 0, physicsClientId=c)
         for finger in (9, 10):
             p.changeDynamics(robot, finger, lateralFriction=FINGER_FRICTION, spinningFriction=0.01, physicsClientId=c)
+        self.ik_client_id: int = p.connect(p.DIRECT)
+        p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.ik_client_id)
         shadow = p.loadURDF(
             "franka_panda/panda.urdf",
-            [a + b for a, b in zip(ROBOT_BASE, SHADOW_OFFSET)],
+            ROBOT_BASE,
             p.getQuaternionFromEuler((0.0, 0.0, -math.pi / 2)),
             useFixedBase=True,
-            physicsClientId=c,
+            physicsClientId=self.ik_client_id,
         )
-        for link in range(-1, p.getNumJoints(shadow, physicsClientId=c)):
-            p.setCollisionFilterGroupMask(shadow, link, 0, 0, physicsClientId=c)
-        self.arm = Arm(client_id=c, robot_id=robot, shadow_id=shadow, step=self.step, sim_time=self.sim_time)
+        self.arm = Arm(client_id=c, robot_id=robot, shadow=(self.ik_client_id, shadow), step=self.step, sim_time=self.sim_time)
         self._bodies: dict[str, int] = {}
         self._specs: dict[str, SceneObjectSpec] = {}
         for spec in scene.objects:
@@ -304,6 +305,7 @@ class World:
         """Disconnect the physics client (safe to call twice)."""
         if not self._closed:
             p.disconnect(physicsClientId=self.client_id)
+            p.disconnect(physicsClientId=self.ik_client_id)
             self._closed = True
 
     def __enter__(self) -> World:
