@@ -73,7 +73,7 @@ def find_blobs(table_mask: np.ndarray, config: PerceptionConfig) -> Blobs:
     table = max(outers, key=lambda i: cv2.contourArea(contours[i]))
     holes = [_hole_blob(contours[j]) for j in _children(links, table)]
     table_pixels = _outer_pixels(contours[table]) - sum(b.pixels for b in holes)
-    kept = tuple(b for b in holes if b.pixels >= config.min_object_pixels)
+    kept = tuple(b for b in holes if b.pixels >= max(1, config.min_object_pixels))
     return Blobs(blobs=kept, table_pixels=int(table_pixels))
 
 

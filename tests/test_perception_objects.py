@@ -7,6 +7,8 @@ import math
 import cv2
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from perception.config import PerceptionConfig
 from perception.pipeline import perceive
@@ -152,3 +154,27 @@ def test_a_frame_of_the_wrong_shape_is_refused_with_a_clear_message():
         perceive(table(), depth=np.zeros((5, 5), np.float32))
     with pytest.raises(ValueError, match="table_source"):
         PerceptionConfig(table_source="sonar")
+
+
+def test_an_empty_table_and_a_black_frame_have_no_objects():
+    assert perceive(table()).objects == ()
+    assert perceive(np.zeros((60, 80, 3), np.uint8)).objects == ()
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2 ** 32 - 1), st.integers(1, 12))
+def test_any_frame_gives_objects_inside_the_frame_with_a_colour_for_each(seed, blobs):
+    rng = np.random.default_rng(seed)
+    image = table(96, 128)
+    for _ in range(blobs):
+        x, y = (int(v) for v in rng.integers(0, 120, 2))
+        w, h = (int(v) for v in rng.integers(1, 30, 2))
+        image[y % 96:y % 96 + h, x:x + w] = rng.integers(0, 256, 3)
+    image = np.clip(image.astype(np.int16) + rng.integers(-20, 21, image.shape), 0, 255).astype(np.uint8)
+    percept = perceive(image, np.diag([0.002, 0.002, 1.0]))
+    for obj in percept.objects:
+        assert obj.pixels >= PerceptionConfig().min_object_pixels
+        assert 0 <= obj.bbox.x0 < obj.bbox.x1 <= 128 and 0 <= obj.bbox.y0 < obj.bbox.y1 <= 96
+        assert obj.bbox.width * obj.bbox.height >= obj.pixels
+        assert sum(obj.colors.fractions) == pytest.approx(1.0)
+        assert obj.table_xy is not None and all(math.isfinite(v) for v in obj.table_xy)
