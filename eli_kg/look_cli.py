@@ -25,15 +25,22 @@ MATCH_RADIUS = 0.05  # metres: a detection farther than this from every object g
 
 
 def camera_homography(camera: object) -> np.ndarray:
-    """Image-to-table homography: actuation's calibration if present, else the camera model."""
-    try:
-        from actuation.calibration import default_homography  # type: ignore[import-not-found]
-    except ImportError:
-        project = camera.project  # type: ignore[attr-defined]
-        table = np.array(_CALIBRATION_CORNERS, np.float32)
-        image = np.array([project((x, y, 0.0)) for x, y in _CALIBRATION_CORNERS], np.float32)
-        return cv2.getPerspectiveTransform(image, table).astype(np.float64)
-    return np.asarray(default_homography(), dtype=np.float64)
+    """Image-to-table homography (3x3): actuation's calibration (Fig. 12) for the default
+    camera, else one made from this camera's own projection of four table points."""
+    from actuation.camera import CameraSpec
+
+    if camera == CameraSpec():
+        try:
+            from actuation.calibration import default_homography
+        except ImportError:
+            pass
+        else:
+            calibrated = default_homography()
+            return np.asarray(getattr(calibrated, "array", calibrated), dtype=np.float64)
+    project = camera.project  # type: ignore[attr-defined]
+    table = np.array(_CALIBRATION_CORNERS, np.float32)
+    image = np.array([project((x, y, 0.0)) for x, y in _CALIBRATION_CORNERS], np.float32)
+    return cv2.getPerspectiveTransform(image, table).astype(np.float64)
 
 
 def transfer_zone_box(camera: object, center: tuple[float, float], radius: float) -> BBox:
