@@ -16,6 +16,7 @@ import pybullet as p
 from .body import ArmLimits, Body, MoveStatus
 from .constants import (
     ARRIVAL_TIMEOUT,
+    ARRIVAL_LOOSE_TOLERANCE,
     ARRIVAL_TOLERANCE,
     FINGER_FORCE_LIMIT,
     GRIPPER_MAX_OPENING,
@@ -245,7 +246,9 @@ class Arm:
                 self._status = MoveStatus.ARRIVED
                 self._move = None
             elif elapsed > move.duration + ARRIVAL_TIMEOUT:
-                self._status = MoveStatus.FAILED
+                # Near enough (the IK's limit-clamped best) counts; far off means blocked.
+                near = here.distance_to(move.end) < ARRIVAL_LOOSE_TOLERANCE
+                self._status = MoveStatus.ARRIVED if near else MoveStatus.FAILED
                 self._move = None
 
     def _update_gripper(self) -> None:

@@ -28,12 +28,14 @@ SOLVER_ITERATIONS = 50  # constraint solver iterations per physics step
 TABLE_SIZE = (1.00, 0.80)  # metres along x (user's right) and y (towards the robot)
 TABLE_THICKNESS = 0.04
 TABLE_COLOR = (0.80, 0.62, 0.40)  # tan, a light wood: not white, gray or green
+FLOOR_COLOR = (0.22, 0.20, 0.24)  # a dark floor around the table (never white)
+FLOOR_DEPTH = 0.75  # metres below the table top
 REACH_RADIUS = 0.25  # every point this close to the table centre is reachable
 
 # The Franka Panda, at the far edge of the table, facing the user.
 ROBOT_BASE = (0.0, 0.60, 0.0)  # metres, table frame
 ROBOT_MIN_REACH = 0.22  # metres from the base axis, for the grasp point
-ROBOT_MAX_REACH = 0.80
+ROBOT_MAX_REACH = 0.86
 MAX_APPROACH_OFF_RADIAL = math.radians(60.0)  # approach angle vs base-to-object ray
 GRIPPER_MAX_OPENING = 0.08  # metres, both fingers fully open
 GRIPPER_MARGIN = 0.012  # a grasped object must be this much narrower than the opening
@@ -44,7 +46,8 @@ FINGER_FORCE_LIMIT = 40.0  # newtons per finger motor
 HAND_SPEED = 0.25  # m/s, the bound on straight-line hand moves
 ROTATION_SPEED = 1.5  # rad/s, the bound on reorienting the hand while moving
 ARRIVAL_TOLERANCE = 0.006  # metres: a move is done when the hand is this close
-ARRIVAL_TIMEOUT = 2.0  # seconds past the planned duration before a move gives up
+ARRIVAL_LOOSE_TOLERANCE = 0.015  # metres: accepted once the move has had its time
+ARRIVAL_TIMEOUT = 1.0  # seconds past the planned duration before a move gives up
 HOME_JOINTS = (0.0, -1.6, 0.0, -2.9, 0.0, 1.6, 0.785)  # rest pose, folded up above the base
 
 # CloseHand (section 2.5): close slowly until the force passes a threshold, then widen.
@@ -54,7 +57,7 @@ CONTACT_FORCE = 6.0  # newtons per finger: contact detected
 RELAX_FORCE = 4.5  # newtons: widening stops when the force drops below this
 HOLD_FORCE = 15.0  # newtons per finger while holding
 OPEN_SPEED = 0.10  # m/s of gripper width while opening
-LIFT_HEIGHT = 0.10  # metres that TableLift raises an object
+LIFT_HEIGHT = 0.08  # metres that TableLift raises an object
 
 # Objects and their surfaces.
 OBJECT_FRICTION = 1.0

@@ -28,6 +28,8 @@ from .constants import (
     SOLVER_ITERATIONS,
     ROBOT_BASE,
     TABLE_COLOR,
+    FLOOR_COLOR,
+    FLOOR_DEPTH,
     TABLE_SIZE,
     TABLE_THICKNESS,
 )
@@ -142,6 +144,8 @@ class World:
         table_vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[*TABLE_COLOR, 1.0], physicsClientId=c)
         self.table_id = p.createMultiBody(0, table_col, table_vis, [0, 0, -TABLE_THICKNESS / 2], physicsClientId=c)
         p.changeDynamics(self.table_id, -1, lateralFriction=OBJECT_FRICTION, physicsClientId=c)
+        floor_vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[3.0, 3.0, 0.01], rgbaColor=[*FLOOR_COLOR, 1.0], physicsClientId=c)
+        self.floor_id = p.createMultiBody(0, -1, floor_vis, [0, 0, -FLOOR_DEPTH], physicsClientId=c)
         robot = p.loadURDF(
             "franka_panda/panda.urdf",
             ROBOT_BASE,
