@@ -14,6 +14,7 @@ from pathlib import Path
 
 from rdflib import URIRef
 
+from actuation.calibration import default_homography
 from actuation.scene import Scene, load_scene
 from actuation.world import World
 from eli_kg.clock import Clock
@@ -27,7 +28,6 @@ from eli_kg.dialog.script import ActionKind, ScriptLine, UserAction, Utterance
 from eli_kg.embodiment import SimRobot
 from eli_kg.language import Grammar
 from eli_kg.learning.nouns import Nouns
-from eli_kg.look_cli import camera_homography
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
 from eli_kg.paths import GRAMMAR_DIR, RULES_DIR
@@ -52,7 +52,7 @@ class Session:
              supervisor: SupervisorLink | None, gui: bool = False) -> "Session":
         scene = scene if isinstance(scene, Scene) else load_scene(scene)
         world = World(scene, gui=gui)
-        robot = SimRobot(world, camera_homography(world.camera))
+        robot = SimRobot(world, default_homography().array)
         rules = RuleBook(RULES_DIR)
         services = Services(
             memory=memory, robot=robot, clock=clock, vetter=supervisor.client if supervisor else None,

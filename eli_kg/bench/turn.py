@@ -1,0 +1,139 @@
+"""`eli bench turn`: typed utterance to reply and decision, with the clingo share.
+
+20 objects on the table (one rendered frame, perceived once: rendering is excluded),
+the scene graph rewritten every turn as a perception cycle would, memory on the embedded
+store filled with lifelog-shaped triples to each size. Arm motion is excluded: routines
+return at once from a still robot. Reports median and 99th percentile per size.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rdflib import Literal, URIRef
+
+from actuation.body import Target
+from eli_kg.bench.memory import lifelog
+from eli_kg.bench.perception import grid_scene
+from eli_kg.clock import FixedClock
+from eli_kg.dialog.agent import Agent
+from eli_kg.dialog.commands import CommandTable
+from eli_kg.dialog.context import Services
+from eli_kg.dialog.record import ActionRecord
+from eli_kg.dialog.replies import Replies
+from eli_kg.language import Grammar
+from eli_kg.learning.nouns import Nouns
+from eli_kg.learning.procedures import ProcedureStore
+from eli_kg.memory import GraphName, Memory
+from eli_kg.reasoning import Reasoner, RuleBook
+from eli_kg.reasoning.decide import Decision, FactBase
+from eli_kg.reasoning.facts import FactBuilder, RuleLimits
+from perception.types import Percept
+
+UTTERANCES = (
+    "Eli, what color is the object on the left?",
+    "Eli, grab the blue thing.",
+    "Eli, how many red things do you see?",
+    "Eli, point at the big green object.",
+    "Eli, what is the object in the middle?",
+    "Eli, grab it.",
+    "Eli, where is the smallest white thing?",
+    "Eli, touch the object on the right.",
+)
+
+
+@dataclass
+class StillRobot:
+    """A robot whose routines take no time: the benchmark measures thinking, not moving."""
+
+    limits: RuleLimits = field(default_factory=lambda: RuleLimits(68, 800, (0.0, 0.6)))
+
+    def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
+            target_iri: URIRef | None = None) -> ActionRecord:
+        return ActionRecord(routine, str(target_iri) if target_iri else None, None, "done", tuple(numbers))
+
+
+class TimedReasoner(Reasoner):
+    """The reasoner, adding up the seconds clingo spends (ground + solve)."""
+
+    clingo_seconds = 0.0
+
+    def decide(self, facts: FactBase) -> Decision:
+        decision = super().decide(facts)
+        self.clingo_seconds += decision.solve_seconds
+        return decision
+
+
+@dataclass(frozen=True)
+class TurnTimes:
+    triples: int
+    median_ms: float
+    p99_ms: float
+    clingo_share: float
+    publish_ms: float  # one perception cycle's rewrite of the scene graph
+
+
+def percept_of_20() -> Percept:
+    """Render and perceive a 20-object table once."""
+    from actuation.calibration import default_homography
+    from actuation.world import World
+    from perception.pipeline import perceive
+
+    with World(grid_scene(20, "bench20")) as world:
+        return perceive(world.render().rgb, default_homography().array)
+
+
+def measure(percept: Percept, filler: int, turns: int, folder: Path) -> TurnTimes:
+    with Memory.open(str(folder / f"turn-{filler}")) as memory:
+        memory.add(GraphName.LIFELOG, lifelog(filler, 50).triples)
+        reasoner = TimedReasoner(RuleBook())
+        robot = StillRobot()
+        services = Services(memory=memory, robot=robot, clock=FixedClock(), vetter=None, reasoner=reasoner,
+                            facts=FactBuilder(memory, robot.limits), replies=Replies.load(),
+                            commands=CommandTable.load(), nouns=Nouns(memory), procedures=ProcedureStore(memory))
+        looks = iter([percept])  # one perception cycle; a still robot has no reason to look again
+        agent = Agent(services, Grammar.load(), lambda: next(looks, None))
+        for text in UTTERANCES:  # warm-up: SPARQL parse caches, first clingo run
+            agent.turn(text)
+        cycles = []
+        for _ in range(10):  # what one perception cycle costs in memory: the scene graph rewritten
+            t0 = time.perf_counter()
+            agent.bridge.publish(percept, services.nouns.models(), Literal(services.clock.now()))
+            cycles.append(time.perf_counter() - t0)
+        total = memory.count()
+        reasoner.clingo_seconds = 0.0
+        times: list[float] = []
+        for i in range(turns):
+            t0 = time.perf_counter()
+            agent.turn(UTTERANCES[i % len(UTTERANCES)])
+            times.append(time.perf_counter() - t0)
+        times.sort()
+        p99 = times[min(len(times) - 1, round(0.99 * (len(times) - 1)))]
+        return TurnTimes(total, statistics.median(times) * 1000, p99 * 1000, reasoner.clingo_seconds / sum(times),
+                         statistics.median(cycles) * 1000)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--sizes", default="1000,1000000", help="filler triples in memory, comma-separated")
+    parser.add_argument("--turns", type=int, default=200, help="timed turns per size")
+
+
+def run(args: argparse.Namespace) -> int:
+    sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
+    percept = percept_of_20()
+    print(f"turn: {len(percept.objects)} objects perceived; {args.turns} turns per size; arm motion and rendering excluded")
+    print(f"{'triples':>10} {'median ms':>10} {'p99 ms':>8} {'clingo share':>13} {'scene write ms':>15}")
+    rows = []
+    with tempfile.TemporaryDirectory() as folder:
+        for size in sizes:
+            row = measure(percept, size, args.turns, Path(folder))
+            rows.append(row)
+            print(f"{row.triples:>10} {row.median_ms:>10.2f} {row.p99_ms:>8.2f} {row.clingo_share:>12.0%} {row.publish_ms:>15.2f}", flush=True)
+    if len(rows) > 1:
+        print(f"ratio of medians, largest to smallest: {rows[-1].median_ms / rows[0].median_ms:.2f}")
+    return 0
