@@ -127,40 +127,33 @@ def blobs_geometry(blobs: Sequence[Blob], nadir: tuple[float, float], config: Pe
     if not blobs:
         return []
     n = len(blobs)
-    coords = [np.nonzero(b.mask) for b in blobs]
-    counts = np.array([c[0].size for c in coords], np.int64)
-    owner = np.repeat(np.arange(n), counts)
-    x0 = np.array([b.bbox.x0 for b in blobs], np.float64)
-    y0 = np.array([b.bbox.y0 for b in blobs], np.float64)
-    xs = np.concatenate([c[1] for c in coords]).astype(np.float64) + x0[owner]
-    ys = np.concatenate([c[0] for c in coords]).astype(np.float64) + y0[owner]
-    cx = np.bincount(owner, xs, n) / counts
-    cy = np.bincount(owner, ys, n) / counts
-    dx, dy = xs - cx[owner], ys - cy[owner]
-    mu20 = np.bincount(owner, dx * dx, n)
-    mu02 = np.bincount(owner, dy * dy, n)
-    mu11 = np.bincount(owner, dx * dy, n)
-    theta = 0.5 * np.arctan2(2.0 * mu11, mu20 - mu02)
+    moments = [cv2.moments(b.mask, binaryImage=True) for b in blobs]
+    cx = np.array([b.bbox.x0 + m["m10"] / m["m00"] for b, m in zip(blobs, moments)])
+    cy = np.array([b.bbox.y0 + m["m01"] / m["m00"] for b, m in zip(blobs, moments)])
+    theta = np.array([0.5 * math.atan2(2.0 * m["mu11"], m["mu20"] - m["mu02"]) for m in moments])
     ux, uy = np.cos(theta), np.sin(theta)
     flip = (uy < 0) | ((uy == 0) & (ux < 0))  # point the axis down the image, towards the user
     ux, uy = np.where(flip, -ux, ux), np.where(flip, -uy, uy)
-    # the base point, from the end nearest the nadir
+    # The base point, from the end nearest the nadir, measured on each blob's contour: it
+    # runs along the table pixels just outside the blob, half a pixel beyond its edge.
+    ring = [b.contour.reshape(-1, 2) for b in blobs]
+    counts = np.array([len(r) for r in ring], np.int64)
+    owner = np.repeat(np.arange(n), counts)
+    points = np.concatenate(ring).astype(np.float64)
     rx, ry = nadir[0] - cx, nadir[1] - cy
     norm = np.maximum(np.hypot(rx, ry), 1e-9)
     vx, vy = rx / norm, ry / norm
+    dx, dy = points[:, 0] - cx[owner], points[:, 1] - cy[owner]
     s = dx * vx[owner] + dy * vy[owner]
     t = dy * vx[owner] - dx * vy[owner]
     starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
     s_max, s_min = np.maximum.reduceat(s, starts), np.minimum.reduceat(s, starts)
     near = s >= (s_max - config.base_lower_fraction * (s_max - s_min))[owner]
-    slices = np.floor(s - s_min[owner]).astype(np.int64)
-    length = int(slices.max()) + 1
-    profile = np.bincount(owner[near] * length + slices[near], minlength=n * length).reshape(n, length)
-    padded = np.pad(profile.astype(np.float64), ((0, 0), (1, 1)))
-    smoothed = (padded[:, :-2] + padded[:, 1:-1] + padded[:, 2:]) / 3.0
-    width = np.minimum(smoothed.max(axis=1), s_max - s_min + 1.0)
-    along = s_max + 0.5 - width / 2.0
-    across = np.bincount(owner[near], t[near], n) / np.bincount(owner[near], minlength=n)
+    t_high = np.maximum.reduceat(np.where(near, t, -np.inf), starts)
+    t_low = np.minimum.reduceat(np.where(near, t, np.inf), starts)
+    width = np.maximum(np.minimum(t_high - t_low, s_max - s_min) - 1.0, 1.0)
+    along = s_max - 0.5 - width / 2.0
+    across = (t_high + t_low) / 2.0
     base_x = cx + along * vx - across * vy
     base_y = cy + along * vy + across * vx
     result = []
