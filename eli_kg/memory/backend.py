@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 from rdflib.store import Store
 from rdflib.term import Node, URIRef
@@ -38,6 +38,10 @@ class Backend(Protocol):
     def contains(self, graph: URIRef | None, triple: Triple) -> bool: ...
 
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None: ...
+
+    def snapshot(self, graph: URIRef | None) -> Any: ...
+
+    def restore(self, graph: URIRef | None, snapshot: Any) -> None: ...
 
     def count(self, graph: URIRef | None) -> int: ...
 

@@ -13,7 +13,8 @@ import contextlib
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Any
+from typing import Literal as Kind
 
 import pyoxigraph as ox
 from rdflib import Graph
@@ -39,11 +40,12 @@ IMPORT_FORMATS: dict[str, ox.RdfFormat] = {
 
 @dataclass(frozen=True)
 class _Undo:
-    """The inverse of one change: triples to take out again, put back, or a graph's old content."""
+    """The inverse of one change: triples to take out again or put back, or (for "replaced")
+    the graph's old content as the store's own snapshot."""
 
-    kind: Literal["added", "removed", "replaced"]
+    kind: Kind["added", "removed", "replaced"]
     graph: URIRef | None
-    triples: tuple[Triple, ...]
+    triples: Any
 
 
 def _open_backend(setting: StoreSetting) -> Backend:
@@ -104,7 +106,7 @@ class Memory:
         """Run a SPARQL 1.1 Update; bound variables are joined into each WHERE clause."""
         if self._depth:
             for graph in self._graphs_written_by(sparql):
-                self._undo.append(_Undo("replaced", graph, tuple(self._backend.match(graph, (None, None, None)))))
+                self._undo.append(_Undo("replaced", graph, self._backend.snapshot(graph)))
         self._backend.update(sparql, bindings or {})
 
     def add(self, name: GraphName, triples: Iterable[tuple[Node, Node, Node]]) -> None:
@@ -130,7 +132,7 @@ class Memory:
 
     def _replace(self, graph: URIRef, triples: list[Triple]) -> None:
         if self._depth:
-            self._undo.append(_Undo("replaced", graph, tuple(self._backend.match(graph, (None, None, None)))))
+            self._undo.append(_Undo("replaced", graph, self._backend.snapshot(graph)))
         self._backend.replace(graph, triples)
 
     @contextlib.contextmanager
@@ -157,7 +159,7 @@ class Memory:
             elif undo.kind == "removed" and undo.triples:
                 self._backend.add(undo.graph, list(undo.triples))
             elif undo.kind == "replaced":
-                self._backend.replace(undo.graph, list(undo.triples))
+                self._backend.restore(undo.graph, undo.triples)
 
     def _graphs_written_by(self, sparql: str) -> list[URIRef | None]:
         named = graphs_named(sparql, PREFIXES)

@@ -142,10 +142,29 @@ class OxigraphBackend:
         return ox.Quad(to_ox(s), to_ox(p), to_ox(o), to_ox_graph(graph)) in self._store
 
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        """Write only the difference when most triples stay (a still scene); else clear and refill."""
         name = to_ox_graph(graph)
-        quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples]
-        self._store.clear_graph(name)
-        self._store.extend(quads)
+        new = dict.fromkeys(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples)
+        self._swap(name, list(new))
+
+    def _swap(self, name: ox.NamedNode | ox.DefaultGraph, quads: list[ox.Quad]) -> None:
+        old = set(self._store.quads_for_pattern(None, None, None, name))
+        keep = set(quads)
+        gone = [q for q in old if q not in keep]
+        if len(gone) * 2 > len(old):
+            self._store.clear_graph(name)
+            self._store.extend(quads)
+            return
+        for quad in gone:
+            self._store.remove(quad)
+        self._store.extend([q for q in quads if q not in old])
+
+    def snapshot(self, graph: URIRef | None) -> list[ox.Quad]:
+        """The graph's content as Oxigraph quads, to put back on rollback (no rdflib conversion)."""
+        return list(self._store.quads_for_pattern(None, None, None, to_ox_graph(graph)))
+
+    def restore(self, graph: URIRef | None, snapshot: list[ox.Quad]) -> None:
+        self._swap(to_ox_graph(graph), snapshot)
 
     def count(self, graph: URIRef | None) -> int:
         if graph is None:

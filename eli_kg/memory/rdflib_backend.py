@@ -110,6 +110,13 @@ class DatasetBackend:
     def count(self, graph: URIRef | None) -> int:
         return len(self._graph(graph))
 
+    def snapshot(self, graph: URIRef | None) -> list[Triple]:
+        """The graph's content, to put back on rollback."""
+        return self.match(graph, (None, None, None))
+
+    def restore(self, graph: URIRef | None, snapshot: list[Triple]) -> None:
+        self.replace(graph, snapshot)
+
     def count_all(self) -> int:
         return sum(self.count(g) for g in self.graph_names()) + self.count(None)
 
