@@ -57,6 +57,7 @@ CONTACT_FORCE = 6.0  # newtons per finger: contact detected
 RELAX_FORCE = 4.5  # newtons: widening stops when the force drops below this
 HOLD_FORCE = 15.0  # newtons per finger while holding
 OPEN_SPEED = 0.10  # m/s of gripper width while opening
+CARRY_HEIGHT = 0.17  # metres: the hand's height when carrying an object over others
 LIFT_HEIGHT = 0.08  # metres that TableLift raises an object
 
 # Objects and their surfaces.
@@ -87,6 +88,7 @@ HAND_PARK = (-2.0, -2.0, 0.10)  # far out of view while the user is not reaching
 HAND_MIN_Z = 0.03  # metres: lowest the hand ever is (above the table top)
 HAND_SPEED_USER = 0.30  # m/s
 HAND_HOVER = 0.03  # metres the hand stays above whatever is below it
+HAND_GRIP_FORCE = 4.0  # newtons: the user holds an object gently (the robot's fingers can centre it)
 HAND_PAUSE = 1.0  # seconds the hand rests at its target
 POINT_STANDOFF = 0.035  # metres between the fingertip and the pointed object's centre
 TRANSFER_ZONE = (-0.16, -0.14)  # table point, lower-left quarter of the image

@@ -17,6 +17,7 @@ import pybullet as p
 from .constants import (
     HAND_COLOR,
     HAND_ENTRY,
+    HAND_GRIP_FORCE,
     HAND_HOVER,
     HAND_MIN_Z,
     HAND_PARK,
@@ -191,7 +192,7 @@ class UserHand:
             parentFramePosition=rel_pos, childFramePosition=[0, 0, 0],
             parentFrameOrientation=rel_quat, physicsClientId=c,
         )
-        p.changeConstraint(self._constraint, maxForce=200, physicsClientId=c)
+        p.changeConstraint(self._constraint, maxForce=HAND_GRIP_FORCE, physicsClientId=c)
         self._carried_body = body
 
     def _release(self) -> None:

@@ -18,6 +18,7 @@ from .body import ArmLimits, Body, MoveStatus, Target
 from .constants import (
     APPROACH_PITCH,
     APPROACH_SPEED,
+    CARRY_HEIGHT,
     CLOSE_SPEED,
     CONTACT_FORCE,
     DEPOSIT_CLEARANCE,
@@ -251,6 +252,19 @@ class CloseHand(Routine):
         return Status.RUNNING
 
 
+class ShutHand(Routine):
+    """Close the fingers fully (nothing to grasp: a pointing hand, fingertips together)."""
+
+    def update(self) -> Status:
+        now = self.body.sim_time()
+        if not hasattr(self, "_until"):
+            self._until = now + GRIPPER_TIMEOUT
+            self.body.set_gripper(0.0, OPEN_SPEED, FINGER_FORCE_LIMIT)
+        if self.body.gripper_width() <= GRASP_CHECK_WIDTH or now >= self._until:
+            return Status.SUCCESS
+        return Status.RUNNING
+
+
 class CheckHolding(Routine):
     """Succeed only if the closed gripper has something between its fingers."""
 
@@ -298,7 +312,7 @@ class TablePoint(Steps):
     """Point the hand at the target from the via point k x 3.5 inches in front of it, at grasp height."""
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
-        return [lambda: GotoVia(self.body, self.target, (self.number(0, 1.0),))]
+        return [lambda: ShutHand(self.body), lambda: GotoVia(self.body, self.target, (self.number(0, 1.0),))]
 
 
 class TableLift(Steps):
@@ -309,8 +323,8 @@ class TableLift(Steps):
         grasp = grasp_pose(self.target)
         lifted = grasp_pose(self.target, GRASP_HEIGHT + LIFT_HEIGHT)
         return [
+            lambda: GotoVia(self.body, self.target, (1.0,)),
             lambda: OpenHand(self.body),
-            lambda: TablePoint(self.body, self.target, (1.0,)),
             lambda: MoveHand(self.body, grasp, APPROACH_SPEED),
             lambda: CloseHand(self.body),
             lambda: CheckHolding(self.body),
@@ -323,10 +337,11 @@ class TableDeposit(Steps):
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
-        above = grasp_pose(self.target, GRASP_HEIGHT + LIFT_HEIGHT)
+        carry = grasp_pose(self.target, CARRY_HEIGHT)
         down = grasp_pose(self.target, GRASP_HEIGHT + DEPOSIT_CLEARANCE)
         return [
-            lambda: MoveHand(self.body, above),
+            lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, max(here.z, CARRY_HEIGHT), here.yaw, here.pitch)),
+            lambda: MoveHand(self.body, carry),
             lambda: MoveHand(self.body, down, APPROACH_SPEED),
             lambda: OpenHand(self.body),
             lambda: MoveHand(self.body, via_pose(self.target), APPROACH_SPEED),
@@ -369,7 +384,9 @@ class HandOff(Steps):
         offer = grasp_pose(zone, GRASP_HEIGHT + LIFT_HEIGHT)
         return [
             lambda: TableLift(self.body, self.target),
-            lambda: MoveHand(self.body, offer),
+            lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, CARRY_HEIGHT, here.yaw, here.pitch)),
+            lambda: MoveHand(self.body, grasp_pose(zone, CARRY_HEIGHT)),
+            lambda: MoveHand(self.body, offer, APPROACH_SPEED),
             lambda: WaitForUser(self.body),
             lambda: OpenHand(self.body),
             lambda: ExtendHand(self.body, None, (-1.0,)),
