@@ -23,15 +23,18 @@ _GRAY = COLOR_CLASSES.index("gray")
 
 def classify_pixels(pixels: np.ndarray, config: PerceptionConfig) -> np.ndarray:
     """Colour class index (into COLOR_CLASSES) of each RGB pixel of an (N, 3) uint8 array."""
-    rgb = pixels.astype(np.float32)
-    r, g, b = rgb[:, 0], rgb[:, 1], rgb[:, 2]
+    r, g, b = np.ascontiguousarray(pixels.T, dtype=np.float32)
     intensity = (r + g + b) * np.float32(1.0 / 3.0)
-    saturation = 1.0 - np.minimum(np.minimum(r, g), b) / np.maximum(intensity, np.float32(1e-6))
-    hue = np.degrees(np.arctan2(np.float32(math.sqrt(3.0)) * (g - b), 2.0 * r - g - b)) % 360.0
-    ends = np.array([band.end for band in config.hue_bands], np.float32)
-    names = np.array([COLOR_CLASSES.index(band.name) for band in config.hue_bands] + [_GRAY], np.int64)
+    lowest = np.minimum(np.minimum(r, g), b)
+    # HSI saturation 1 - min/I below the gray limit, written without a division
+    unsaturated = lowest > np.float32(1.0 - config.gray_saturation) * intensity
+    hue = np.arctan2(np.float32(math.sqrt(3.0)) * (g - b), 2.0 * r - g - b)  # -pi..pi
+    hue[hue < 0] += np.float32(2.0 * math.pi)
+    ends = np.radians(np.array([band.end for band in config.hue_bands], np.float64)).astype(np.float32)
+    names = [COLOR_CLASSES.index(band.name) for band in config.hue_bands]
+    names = np.array(names + names[-1:], np.int64)  # a hue rounded up to 360 stays in the last band
     classes = names[np.searchsorted(ends, hue, side="right")]
-    classes[saturation < config.gray_saturation] = _GRAY
+    classes[unsaturated] = _GRAY
     classes[intensity >= config.white_intensity] = _WHITE
     classes[intensity < config.black_intensity] = _BLACK
     return classes

@@ -36,10 +36,10 @@ def opponent_images(rgb: np.ndarray, max_boost: float = 5.0) -> OpponentImages:
     """R-G and Y-B = R+G-2B of the boosted image (computed without building it)."""
     r, g, b = cv2.split(rgb)
     factor = _boost_factor(r, g, b, max_boost)
-    rg = cv2.multiply(cv2.subtract(r, g, dtype=cv2.CV_32F), factor)
-    yellow = cv2.add(r, g, dtype=cv2.CV_32F)
-    blue2 = cv2.add(b, b, dtype=cv2.CV_32F)
-    yb = cv2.multiply(cv2.subtract(yellow, blue2), factor)
+    # integer differences first, one float image each: fewer large fresh buffers per frame
+    rg = cv2.multiply(cv2.subtract(r, g, dtype=cv2.CV_16S), factor, dtype=cv2.CV_32F)
+    yellow_minus_blue = cv2.subtract(cv2.add(r, g, dtype=cv2.CV_16S), cv2.add(b, b, dtype=cv2.CV_16S))
+    yb = cv2.multiply(yellow_minus_blue, factor, dtype=cv2.CV_32F)
     return OpponentImages(rg=rg, yb=yb)
 
 
