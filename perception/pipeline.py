@@ -40,6 +40,10 @@ def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndar
            config: PerceptionConfig = PerceptionConfig()) -> Detection:
     """`perceive`, also keeping the outline of each object (in the same order) for drawing."""
     _check_frame(rgb, depth)
+    if homography is not None:
+        homography = np.asarray(homography, dtype=np.float64)
+        if homography.shape != (3, 3) or not np.all(np.isfinite(homography)):
+            raise ValueError(f"the homography must be a finite 3x3 matrix, got shape {homography.shape}")
     table: ColorTableModel | DepthTableModel
     if config.table_source == "depth":
         if depth is None:

@@ -152,6 +152,8 @@ def test_a_frame_of_the_wrong_shape_is_refused_with_a_clear_message():
         perceive(np.zeros((10, 10), np.uint8))
     with pytest.raises(ValueError, match="does not match"):
         perceive(table(), depth=np.zeros((5, 5), np.float32))
+    with pytest.raises(ValueError, match="finite 3x3"):
+        perceive(table(), homography=np.eye(2))
     with pytest.raises(ValueError, match="table_source"):
         PerceptionConfig(table_source="sonar")
 
