@@ -27,3 +27,15 @@ def test_no_setting_means_eli_memory_or_else_the_default_folder(monkeypatch):
 def test_a_sparql_setting_without_an_http_url_is_refused(text):
     with pytest.raises(MemoryError_, match="sparql:http://HOST/PATH"):
         parse_setting(text)
+
+
+def test_an_unreachable_endpoint_is_a_plain_error_not_a_traceback():
+    import socket
+
+    from eli_kg.memory import Memory
+
+    with socket.socket() as probe:  # a port that was free a moment ago: nobody listens there
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    with pytest.raises(MemoryError_, match=f"SPARQL endpoint http://127.0.0.1:{port}/sparql"):
+        Memory.open(f"sparql:http://127.0.0.1:{port}/sparql")

@@ -25,34 +25,50 @@ class Backend(Protocol):
 
     supports_blank_nodes: bool
 
-    def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer: ...
+    def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
+        """Run a query; the default graph is the union of all graphs; QuerySyntaxError if malformed."""
 
-    def update(self, text: str, bindings: Mapping[str, Node]) -> None: ...
+    def update(self, text: str, bindings: Mapping[str, Node]) -> None:
+        """Run an update with bound variables joined into its WHERE clauses."""
 
-    def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None: ...
+    def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        """Add triples to one graph in one call."""
 
-    def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None: ...
+    def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        """Remove exactly these triples from one graph."""
 
-    def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]: ...
+    def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
+        """The triples of one graph that match the pattern (None matches anything)."""
 
-    def contains(self, graph: URIRef | None, triple: Triple) -> bool: ...
+    def contains(self, graph: URIRef | None, triple: Triple) -> bool:
+        """Whether one graph holds the triple."""
 
-    def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None: ...
+    def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
+        """Make the graph hold exactly these triples."""
 
-    def snapshot(self, graph: URIRef | None) -> Any: ...
+    def snapshot(self, graph: URIRef | None) -> Any:
+        """The graph's content in whatever form `restore` takes back most cheaply."""
 
-    def restore(self, graph: URIRef | None, snapshot: Any) -> None: ...
+    def restore(self, graph: URIRef | None, snapshot: Any) -> None:
+        """Put a snapshot's content back as the graph's whole content."""
 
-    def count(self, graph: URIRef | None) -> int: ...
+    def count(self, graph: URIRef | None) -> int:
+        """Triples in one graph (None: the default graph)."""
 
-    def count_all(self) -> int: ...
+    def count_all(self) -> int:
+        """Triples in the whole store."""
 
-    def graph_names(self) -> list[URIRef]: ...
+    def graph_names(self) -> list[URIRef]:
+        """The IRIs of every non-empty named graph."""
 
-    def quads(self) -> Iterator[Quad]: ...
+    def quads(self) -> Iterator[Quad]:
+        """Every quad of the store, for backups."""
 
-    def dump_trig(self, path: Path) -> None: ...
+    def dump_trig(self, path: Path) -> None:
+        """Write every graph to one TriG file."""
 
-    def rdflib_store(self) -> Store: ...
+    def rdflib_store(self) -> Store:
+        """An rdflib Store over the same data, for live Graph views."""
 
-    def close(self) -> None: ...
+    def close(self) -> None:
+        """Flush and release the store."""

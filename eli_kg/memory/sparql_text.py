@@ -101,12 +101,12 @@ def inject_into_query(text: str, bindings: Mapping[str, Node]) -> str:
         elif word == "}":
             depth -= 1
     chosen = next((start for start, after_where in groups if after_where), None)
-    if chosen is not None and form == "CONSTRUCT" and len(groups) == 1:
-        chosen = None  # CONSTRUCT WHERE { template }: no VALUES inside a template
-    if chosen is None and groups:
-        chosen = groups[1][0] if form == "CONSTRUCT" and len(groups) > 1 else groups[0][0]
-        if form == "CONSTRUCT" and len(groups) == 1:
-            chosen = None
+    if form == "CONSTRUCT":
+        # CONSTRUCT {template} WHERE? {pattern}: the pattern is the second group; the short form
+        # CONSTRUCT WHERE {template} has one group, and a template takes no VALUES.
+        chosen = groups[1][0] if len(groups) > 1 else None
+    elif chosen is None and groups:
+        chosen = groups[0][0]
     if chosen is None:
         return text + block
     return text[: chosen + 1] + block + text[chosen + 1:]
