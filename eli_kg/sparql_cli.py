@@ -61,6 +61,8 @@ def run(args: argparse.Namespace) -> int:
         if args.lifelog is not None:
             return _run_on_lifelog(text, args)
         with Memory.open(args.memory) as memory:
+            for problem in memory.ontology_problems:
+                print(f"eli sparql: warning: {problem} (its previous triples are kept)", file=sys.stderr)
             if is_query(text):
                 sys.stdout.write(render(memory.query(text), args.format))
             else:

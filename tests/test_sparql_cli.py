@@ -3,6 +3,9 @@
 import csv
 import io
 import json
+import os
+import subprocess
+import sys
 
 import pytest
 from rdflib import Graph
@@ -84,3 +87,13 @@ def test_a_malformed_request_gives_one_line_with_its_position_and_status_2(capsy
 def test_requests_that_cannot_run_are_refused_with_a_reason(capsys, store, args, says):
     status, _, err = eli_sparql(capsys, *(["--memory", store] if "--memory" not in args else []), *args)
     assert status == 2 and says in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_broken_ontology_file_is_reported_and_queries_still_run(store, tmp_path):
+    home = tmp_path / "home"
+    (home / "ontology").mkdir(parents=True)
+    (home / "ontology" / "bad.ttl").write_text('<urn:a> <urn:b> "ok" .\n<urn:a> <urn:b> .\n')
+    done = subprocess.run([sys.executable, "-m", "eli_kg.cli", "sparql", "--memory", store, "ASK { ?s ?p ?o }"],
+                          capture_output=True, text=True, timeout=60, env={**os.environ, "ELI_HOME": str(home)})
+    assert done.returncode == 0 and done.stdout == "false\n"
+    assert f"{home / 'ontology' / 'bad.ttl'}:2:" in done.stderr and "previous triples are kept" in done.stderr
