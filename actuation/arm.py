@@ -33,7 +33,9 @@ TIP_LINK = 11  # panda_grasptarget: between the finger pads
 JOINT_SPEED = 1.2  # rad/s for joint-space moves home
 ANGLE_TOLERANCE = 0.06  # radians of pointing error accepted on arrival
 # Where the null-space pull goes: an elbow-up pose with the hand out in front, level.
-IK_MAX_ERROR = 0.008  # metres: a waypoint solved worse than this is not commanded
+IK_GOOD_ERROR = 0.003  # metres: a transit solution this good is kept
+IK_MAX_ERROR = 0.008
+MAX_JOINT_STEP = 0.15  # radians a line move may change any joint's command in one tick  # metres: a waypoint solved worse than this is not commanded
 IK_REST_JOINTS = (0.0, 0.3, 0.0, -2.0, 0.0, 2.6, 0.785)
 
 
@@ -177,9 +179,11 @@ class Arm:
         """Joint angles for `pose` found from the rest pose (for transit moves)."""
         best: tuple[float, ...] = HOME_JOINTS
         best_error = math.inf
-        for seed in (self.joint_positions(), IK_REST_JOINTS):
+        for seed in (IK_REST_JOINTS, self.joint_positions()):
             solution = self.inverse_kinematics(pose, seed=seed, rounds=5)
             error = self.ik_error(pose)
+            if error <= IK_GOOD_ERROR:
+                return solution  # the rest pose's branch first: every transit lands on the same branch
             if error < best_error:
                 best, best_error = solution, error
         return best
@@ -234,9 +238,9 @@ class Arm:
             return
         waypoint = interpolate(move.start, move.end, fraction)
         solution = self.inverse_kinematics(waypoint, seed=self._last_command, rounds=2)
-        if self.ik_error(waypoint) > IK_MAX_ERROR:
-            solution = self.solve_offline(waypoint)
-        if self.ik_error(waypoint) <= IK_MAX_ERROR:
+        jump = max(abs(a - b) for a, b in zip(solution, self._last_command))
+        # Never switch IK branches mid-line: a jump would swing the arm through the scene.
+        if self.ik_error(waypoint) <= IK_MAX_ERROR and jump <= MAX_JOINT_STEP:
             self._command_joints(solution)
         if fraction >= 1.0:
             here = self.hand_pose()

@@ -91,7 +91,8 @@ def sheet_corners_image(frame: CameraFrame) -> np.ndarray:
         edge = b - a
         length = np.linalg.norm(edge)
         t = ((points - a) @ edge) / (length * length)
-        distance = np.abs(np.cross(edge, points - a)) / length
+        offset = points - a
+        distance = np.abs(edge[0] * offset[:, 1] - edge[1] * offset[:, 0]) / length
         chosen = points[(t > 0.1) & (t < 0.9) & (distance < 3.0)]
         vx, vy, x0, y0 = cv2.fitLine(chosen.astype(np.float32), cv2.DIST_L2, 0, 0.01, 0.01).ravel()
         lines.append((np.array([x0, y0]), np.array([vx, vy])))

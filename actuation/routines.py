@@ -47,6 +47,7 @@ from .hand import TRANSFER
 from .pose import HandPose
 
 DEFAULT_OBJECT_HEIGHT = 0.12  # metres, when perception gives no height
+DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down without carrying
 
 
 class Status(Enum):
@@ -339,9 +340,16 @@ class TableDeposit(Steps):
         assert self.target is not None
         carry = grasp_pose(self.target, CARRY_HEIGHT)
         down = grasp_pose(self.target, GRASP_HEIGHT + DEPOSIT_CLEARANCE)
+        here = self.body.hand_pose()
+        if math.hypot(here.x - self.target.x, here.y - self.target.y) < DEPOSIT_IN_PLACE:
+            carrying: list[Callable[[], Routine]] = []  # already above the place (GrabCycle)
+        else:
+            carrying = [
+                lambda: Relative(self.body, lambda h: HandPose(h.x, h.y, max(h.z, CARRY_HEIGHT), h.yaw, h.pitch)),
+                lambda: MoveHand(self.body, carry),
+            ]
         return [
-            lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, max(here.z, CARRY_HEIGHT), here.yaw, here.pitch)),
-            lambda: MoveHand(self.body, carry),
+            *carrying,
             lambda: MoveHand(self.body, down, APPROACH_SPEED),
             lambda: OpenHand(self.body),
             lambda: MoveHand(self.body, via_pose(self.target), APPROACH_SPEED),
