@@ -13,18 +13,22 @@ from pathlib import Path
 from eli_kg.memory import GraphName, Memory, MemoryError_
 
 
+MEMORY_HELP = ("a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
+               "or the folder under your data directory")
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--memory", metavar="STORE", default=None,
-                        help="a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
-                             "or the folder under your data directory")
+    parser.add_argument("--memory", metavar="STORE", default=None, help=MEMORY_HELP)
+    store = argparse.ArgumentParser(add_help=False)  # --memory also after the action
+    store.add_argument("--memory", metavar="STORE", default=argparse.SUPPRESS, help=MEMORY_HELP)
     sub = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
-    export = sub.add_parser("export", help="write every graph to a TriG file")
+    export = sub.add_parser("export", parents=[store], help="write every graph to a TriG file")
     export.add_argument("file", type=Path, help="the TriG file to write (FILE.trig)")
-    restore = sub.add_parser("import", help="restore graphs from a TriG (or N-Quads, Turtle, RDF/XML) file")
+    restore = sub.add_parser("import", parents=[store], help="restore graphs from a TriG (or N-Quads, Turtle, RDF/XML) file")
     restore.add_argument("file", type=Path, help="the file to read")
     restore.add_argument("--into", metavar="GRAPH", default=None,
                          help="graph for triples outside any named graph (e.g. lifelog)")
-    sub.add_parser("info", help="where memory is and how many triples each graph holds")
+    sub.add_parser("info", parents=[store], help="where memory is and how many triples each graph holds")
 
 
 def run(args: argparse.Namespace) -> int:

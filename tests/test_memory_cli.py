@@ -31,7 +31,7 @@ def test_an_exported_backup_restores_into_another_store_graph_for_graph(capsys, 
     status, out, _ = eli_memory(capsys, "--memory", source, "export", str(tmp_path / "one.trig"))
     assert status == 0 and "exported" in out
     assert eli_memory(capsys, "--memory", target, "import", str(tmp_path / "one.trig"))[0] == 0
-    assert eli_memory(capsys, "--memory", target, "export", str(tmp_path / "two.trig"))[0] == 0
+    assert eli_memory(capsys, "export", str(tmp_path / "two.trig"), "--memory", target)[0] == 0
     first, second = graphs_of(tmp_path / "one.trig"), graphs_of(tmp_path / "two.trig")
     assert set(first) == set(second) and GraphName.LIFELOG.iri in first
     for name in first:

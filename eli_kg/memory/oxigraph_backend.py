@@ -119,11 +119,12 @@ class OxigraphBackend:
             raise MemoryError_(f"update failed: {err}") from None
 
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
-        """One transactional write; very large batches use Oxigraph's bulk loader."""
+        """One transactional write; very large batches use Oxigraph's bulk loader, then compact."""
         name = to_ox_graph(graph)
         quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples]
         if len(quads) > BULK_THRESHOLD:
             self._store.bulk_extend(quads)
+            self._store.optimize()  # compact now, so later small writes (a turn's) stay fast
         else:
             self._store.extend(quads)
 
