@@ -29,7 +29,6 @@ from perception.types import BBox, Click, Percept
 FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a gesture
 POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
-ZONE_CLICK_PERIOD = 6  # control ticks between camera frames while waiting at the zone
 
 
 @dataclass
@@ -38,15 +37,6 @@ class TruthProbe:
 
     grasped: str | None = None
     touched: str | None = None
-
-
-@dataclass
-class _ZoneWatch:
-    """Perception watching the transfer zone for the user's hand during a hand-off."""
-
-    tracker: GestureTracker
-    last_call_tick: int = -10
-    ticks: int = 0
 
 
 @dataclass
@@ -64,8 +54,9 @@ class SimRobot:
         self._arm_body = self.world.arm.body()
         self.limits = RuleLimits.of(self._arm_body.limits)
         self._probe = TruthProbe()
-        self._zone = _ZoneWatch(GestureTracker(self.config))
-        self._body = replace(self._arm_body, tick=self._tick, wait_user_click_in_zone=self._zone_click)
+        # Hand-off waits use the world's own sensing of the user's hand resting in the
+        # transfer zone; perception's zone clicks are not wired in (see README, "Limits").
+        self._body = replace(self._arm_body, tick=self._tick)
 
     # -- seeing ------------------------------------------------------------------
     def look(self) -> Percept | None:
@@ -132,18 +123,6 @@ class SimRobot:
         touched = self.world.object_touched_by_hand()
         if touched is not None and self._probe.touched is None:
             self._probe.touched = touched
-        self._zone.ticks += 1
-
-    def _zone_click(self) -> bool:
-        """Perception's hand-off click: the user's hand has come to rest in the transfer zone."""
-        watch = self._zone
-        if watch.ticks - watch.last_call_tick > 1:  # a new wait: the scene is still, snap it
-            watch.tracker.snapshot(_rgb8(self.world.render().rgb))
-        watch.last_call_tick = watch.ticks
-        if watch.ticks % ZONE_CLICK_PERIOD:
-            return False
-        click = watch.tracker.update(_rgb8(self.world.render().rgb))
-        return click is not None and click.in_transfer_zone
 
     def _park(self) -> None:
         """Fold the arm out of the camera's way before looking."""

@@ -63,6 +63,7 @@ class Request:
     verb: str | None = None  # learned or unknown verb word
     answer: str | None = None  # yes | no
     asserted_name: str | None = None  # the name a FACT or CORRECT gives
+    takes_object: bool = False  # a verb being taught with "something" (Fig. 11's <arg>)
     misheard: str | None = None  # CORRECT: the word that was heard instead
 
 
@@ -90,9 +91,9 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
     if "ANSWER" in slots:
         return Request(RequestKind.ANSWER, np, answer=_ANSWERS.get(slots["ANSWER"], slots["ANSWER"]))
     if "FINISH" in slots:
-        return Request(RequestKind.TEACH_FINISH, np, verb=_verb(slots))
+        return Request(RequestKind.TEACH_FINISH, np, verb=_verb(slots), takes_object="ARG" in slots)
     if "NEW-ACT" in slots:
-        return Request(RequestKind.TEACH_OPEN, np, verb=_verb(slots))
+        return Request(RequestKind.TEACH_OPEN, np, verb=_verb(slots), takes_object="ARG" in slots)
     if slots.get("CMD") == "stop":
         return Request(RequestKind.STOP, np, command="stop")
     if "CMD" in slots:

@@ -8,25 +8,12 @@ from __future__ import annotations
 
 import pytest
 
-from eli_kg.dialog.script import load_script
-from eli_kg.dialog.session import Session
-from eli_kg.paths import TRANSCRIPTS_DIR
-from eli_kg.supervisor.local import open_supervisor
+from conftest import replay_transcript
 
 
 @pytest.fixture(scope="module")
 def fig14_records(tmp_path_factory):
-    from eli_kg.clock import FixedClock
-    from eli_kg.memory import Memory
-
-    lifelog = tmp_path_factory.mktemp("lifelog")
-    with Memory.open("memory:") as memory:
-        link = open_supervisor(None, lifelog)
-        session = Session.open("fig14_one", memory, FixedClock(), link)
-        try:
-            yield list(session.run_script(load_script(TRANSCRIPTS_DIR / "fig14.txt")))
-        finally:
-            session.close()
+    return replay_transcript("fig14", tmp_path_factory.mktemp("lifelog"))
 
 
 def grasped(record) -> list[str | None]:

@@ -23,7 +23,7 @@ def test_a_name_learned_in_one_utterance_parses_as_a_name_in_the_next():
 
 def test_a_verb_learned_with_an_argument_is_an_act_1_command():
     finished = PARSER.parse("Eli, that is how you nudge something.")
-    assert dict(finished.slots) == {"FINISH": "that_is_how_you", "VERB": "nudge"}
+    assert dict(finished.slots) == {"FINISH": "that_is_how_you", "VERB": "nudge", "ARG": "something"}
     taught = PARSER.with_lexicon(Lexicon().with_word(LearnedWord(finished.slots["VERB"], "ACT-1")))
     assert dict(taught.parse("Eli, nudge the red object.").slots) == {"ACT-1": "nudge", "COLOR": "red"}
 

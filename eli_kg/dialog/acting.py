@@ -135,6 +135,8 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
         say = (replies.say("here_you_go"), replies.say("thanks"))
     elif action.status == "refused":
         say = (replies.say(action.reason if action.reason in ("too_big", "out_of_reach") else "cant_do"),)
+    elif action.status == "failed":
+        say = (replies.say("failed"),)
     step = Step(spec.routine, spec.numbers, binds_argument=False)
     outcome = Outcome(say=say, actions=(action,), decision="act", change=StateChange(focus=target))
     return record_step(services, ctx, outcome, step, target)

@@ -253,7 +253,9 @@ class Agent:
         if not request.noun_phrase.is_empty:
             decision = services.reasoner.decide(services.facts.build(ctx.utterance, ("unique",)))
             target = decision.target if decision.kind is DecisionKind.ACT else None
-        return teaching.open_procedure(services, ctx, request.verb, target, 1, "teach_open")
+        arity = 1 if request.takes_object else 0
+        return teaching.open_procedure(services, ctx, request.verb, target, arity,
+                                       "teach_open" if arity else "teach_open0")
 
     def _answer(self, ctx: TurnContext) -> Outcome:
         """Yes / no / the other one / this one, to the robot's pending question."""

@@ -69,7 +69,8 @@ def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[s
                                         or services.procedures.calls_procedure(step.calls, existing.iri))
             for step in draft.steps):
         return Outcome(say=(replies.say("self_call", verb=verb),), decision="refuse:self_call")
-    arity = 1 if any(step.binds_argument for step in draft.steps) else 0
+    # "something" in the closing phrase, or a step that used the object, makes it transitive
+    arity = 1 if ctx.request.takes_object or any(step.binds_argument for step in draft.steps) else 0
     category = VERB1_CATEGORY if arity else VERB0_CATEGORY
     word = services.nouns.find_word(verb)
     if word is None or word.category != category:
