@@ -47,6 +47,7 @@ from .hand import TRANSFER
 from .pose import HandPose
 
 DEFAULT_OBJECT_HEIGHT = 0.12  # metres, when perception gives no height
+HOME_CLEARANCE = 0.30  # metres: a hand lower than this goes home before a new approach
 DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down without carrying
 
 
@@ -302,11 +303,15 @@ class GotoVia(Steps):
         assert self.target is not None
         via = via_pose(self.target, self.number(0, 1.0))
         above = HandPose(via.x, via.y, via.z + TRANSIT_RISE, via.yaw, via.pitch)
-        return [
-            lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, max(here.z, via.z + TRANSIT_RISE), here.yaw, here.pitch)),
-            lambda: SwingHand(self.body, above),
-            lambda: MoveHand(self.body, via),
-        ]
+        steps: list[Callable[[], Routine]] = []
+        if self.body.hand_pose().z < HOME_CLEARANCE:
+            # Up from wherever the last routine left the hand, then by way of the rest pose,
+            # so every approach starts from the same arm configuration and nothing is swept.
+            steps += [
+                lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, here.z + TRANSIT_RISE, here.yaw, here.pitch)),
+                lambda: GoHome(self.body),
+            ]
+        return [*steps, lambda: SwingHand(self.body, above), lambda: MoveHand(self.body, via)]
 
 
 class TablePoint(Steps):
