@@ -13,7 +13,7 @@ import uuid
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from rdflib import BNode, Literal, URIRef
+from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
@@ -155,7 +155,7 @@ def object_triples(iri: URIRef, d: DetectedObject, model: ModelEntry | None, dis
         triples.append((iri, ELI.widthMetres, Literal(float(d.width_m))))
     for name, fraction in zip(COLOR_CLASSES, d.colors.fractions):
         if fraction > 0:
-            share = BNode()
+            share = URIRef(f"{iri}/share/{name}")  # not a blank node: an unchanged share is an unchanged triple
             triples += [(iri, ELI.colorShare, share), (share, ELI.color, color_iri(name)),
                         (share, ELI.fraction, Literal(float(fraction), datatype=XSD.double))]
     if model is not None and distance is not None:

@@ -29,14 +29,14 @@ def lifelog_dir(tmp_path: Path) -> Path:
     return folder
 
 
-def replay_transcript(name: str, lifelog: Path, memory_setting: str = "memory:", clock=None) -> list:
-    """Replay data/transcripts/NAME.txt in simulation; the turn records, in order."""
+def replay_transcript(name: str, lifelog: Path, memory_setting: str | None = None, clock=None) -> list:
+    """Replay data/transcripts/NAME.txt in simulation on the embedded store; the turn records."""
     from eli_kg.dialog.script import load_script
     from eli_kg.dialog.session import Session
     from eli_kg.paths import TRANSCRIPTS_DIR
     from eli_kg.supervisor.local import open_supervisor
 
-    with Memory.open(memory_setting) as memory:
+    with Memory.open(memory_setting or str(lifelog.parent / f"memory-{name}")) as memory:
         session = Session.open("fig14_one", memory, clock or FixedClock(), open_supervisor(None, lifelog))
         try:
             return list(session.run_script(load_script(TRANSCRIPTS_DIR / f"{name}.txt")))

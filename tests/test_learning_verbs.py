@@ -15,7 +15,7 @@ POKE_LESSON = ["Eli, poke the thing in the middle.", "Eli, point at it.", "Eli, 
 
 @pytest.fixture
 def session(tmp_path):
-    with Memory.open("memory:") as memory:
+    with Memory.open(str(tmp_path / "memory")) as memory:
         s = Session.open("fig20", memory, FixedClock(), open_supervisor(None, tmp_path))
         try:
             yield s

@@ -19,7 +19,7 @@ from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.state import StateChange, apply_change, forget_conversation, read_state
 from eli_kg.interpret import NounPhrase, Request, RequestKind, request_from_slots, utterance_triples
-from eli_kg.language import Grammar, Parser, lexicon_from_graph
+from eli_kg.language import Grammar, Lexicon, Parser, lexicon_from_graph
 from eli_kg.language.grammar import Word
 from eli_kg.memory import GraphName
 from eli_kg.reasoning.decide import DecisionKind
@@ -142,6 +142,11 @@ class Agent:
         return True
 
     @property
+    def lexicon(self) -> Lexicon:
+        """The learned words the parser uses now."""
+        return self._parser.lexicon
+
+    @property
     def percept(self) -> Percept | None:
         """The last camera percept the scene graph was written from."""
         return self._percept
@@ -151,7 +156,7 @@ class Agent:
         self.bridge.point(target, click)  # type: ignore[arg-type]
         self.scene = replace(self.scene, pointed=target)
 
-    def _lexicon(self):
+    def _lexicon(self) -> Lexicon:
         return lexicon_from_graph(self.services.memory.graph(GraphName.LEXICON))
 
     # -- handlers ------------------------------------------------------------------

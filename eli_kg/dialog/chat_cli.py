@@ -14,6 +14,7 @@ from eli_kg.clock import Clock
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.script import ActionKind, ScriptError, UserAction, Utterance, load_script, parse_action
 from eli_kg.dialog.session import Session
+from eli_kg.dialog.voice import VoiceInput
 from eli_kg.memory import Memory
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
@@ -47,18 +48,19 @@ def run(args: argparse.Namespace) -> int:
     memory = Memory.open(args.memory)
     session = Session.open(args.scene, memory, Clock(), supervisor, gui=args.gui)
     printer = _Printer(args.json, _speaker(args.speak))
+    voice_input = _LazyVoice(session)
     try:
         if lines is not None:
             for line in lines:
                 if isinstance(line.item, Utterance):
                     printer.turn(session.say(line.item.text))
                 elif line.item.kind is ActionKind.SAY:
-                    printer.turn(_say_file(session, Path(line.item.path or "")))
+                    printer.turn(voice_input.turn_from_file(Path(line.item.path or "")))
                 else:
                     printer.action(line.item)
                     session.perform(line.item)
             return 0
-        return _interactive(session, printer, args.voice)
+        return _interactive(session, printer, args.voice, voice_input)
     finally:
         session.close()
         memory.close()
@@ -92,6 +94,19 @@ class _Printer:
             print(f"     [{action.kind.value} {action.object_id or action.path or ''}".rstrip() + "]")
 
 
+class _LazyVoice:
+    """The recognizer is built (seconds of grammar compiling) only when speech is used."""
+
+    def __init__(self, session: Session):
+        self.session = session
+        self._voice: VoiceInput | None = None
+
+    def turn_from_file(self, path: Path) -> TurnRecord:
+        if self._voice is None:
+            self._voice = VoiceInput(self.session.agent)
+        return self._voice.turn_from_file(path)
+
+
 def _speaker(enabled: bool):
     if not enabled:
         return None
@@ -100,19 +115,16 @@ def _speaker(enabled: bool):
     return Speaker(enabled=True).speak
 
 
-def _say_file(session: Session, path: Path) -> TurnRecord:
-    from eli_kg.speech.session import recognize_for
-
-    heard = recognize_for(session.agent, path)
-    return session.say(str(path), heard=heard)
-
-
-def _interactive(session: Session, printer: _Printer, voice: bool) -> int:
+def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: "_LazyVoice") -> int:
     if voice:
-        from eli_kg.speech.session import listen_loop
+        from eli_kg.speech.microphone import MicrophoneUnavailable
 
-        for record in listen_loop(session):
-            printer.turn(record)
+        try:
+            for record in VoiceInput(session.agent).listen():
+                printer.turn(record)
+        except MicrophoneUnavailable as err:
+            print(str(err), file=sys.stderr)
+            return 2
         return 0
     prompt = _prompt()
     while True:
@@ -127,7 +139,7 @@ def _interactive(session: Session, printer: _Printer, voice: bool) -> int:
             try:
                 action = parse_action(text)
                 if action.kind is ActionKind.SAY:
-                    printer.turn(_say_file(session, Path(action.path or "")))
+                    printer.turn(voice_input.turn_from_file(Path(action.path or "")))
                 else:
                     session.perform(action)
             except (ValueError, KeyError) as err:

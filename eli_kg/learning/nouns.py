@@ -36,10 +36,10 @@ SELECT ?model ?name ?vector WHERE {
 _WORD = """
 PREFIX eli: <https://w3id.org/eli-kg/ns#>
 PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
-SELECT ?word ?label ?category WHERE { GRAPH <https://w3id.org/eli-kg/graph/lexicon> {
-  ?word a eli:Word ; skos:prefLabel ?label ; eli:category ?category .
-  OPTIONAL { ?word skos:hiddenLabel ?hidden }
-  FILTER(LCASE(STR(?label)) = LCASE(STR(?wanted)) || LCASE(STR(?hidden)) = LCASE(STR(?wanted))) } }
+SELECT ?word ?label ?category WHERE {
+  GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word a eli:Word ; skos:prefLabel ?label ; eli:category ?category .
+    OPTIONAL { ?word skos:hiddenLabel ?hidden } }
+  FILTER(LCASE(STR(?label)) = LCASE(STR(?wanted)) || LCASE(STR(?hidden)) = LCASE(STR(?wanted))) }
 """
 
 

@@ -39,11 +39,13 @@ class Procedure:
     argument: URIRef | None = None  # draft only: the scene object the argument stood for
 
 
+# Filters stay outside the GRAPH block: ?wanted is bound there, not inside it.
 _BY_VERB = """
 PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?procedure WHERE { GRAPH <https://w3id.org/eli-kg/graph/procedures> {
-  ?procedure a eli:Procedure ; eli:verbText ?verb . FILTER NOT EXISTS { ?procedure eli:draft true }
-  FILTER(LCASE(STR(?verb)) = LCASE(STR(?wanted))) } }
+SELECT ?procedure WHERE {
+  GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?procedure a eli:Procedure ; eli:verbText ?verb .
+    FILTER NOT EXISTS { ?procedure eli:draft true } }
+  FILTER(LCASE(STR(?verb)) = LCASE(STR(?wanted))) }
 """
 
 

@@ -1,0 +1,56 @@
+"""Speech into the same turn as typed text: recognition constrained by the live grammar.
+
+The recognizer's JSGF is exported from the agent's grammar and lexicon, so a name learned
+in one turn can be heard in the next; it is rebuilt only when the lexicon changes.
+Misheard forms the user corrected ("offering" for aspirin) are mapped before parsing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+from eli_kg.dialog.agent import Agent
+from eli_kg.dialog.record import TurnRecord
+from eli_kg.language import Lexicon, export_jsgf, load_dictation_words
+from eli_kg.speech.asr import Recognizer, apply_misheard
+
+
+class VoiceInput:
+    """One recognizer for one agent, kept in step with the agent's lexicon."""
+
+    def __init__(self, agent: Agent):
+        self.agent = agent
+        self._dictation = load_dictation_words()
+        self._lexicon: Lexicon | None = None
+        self._recognizer: Recognizer | None = None
+
+    def recognizer(self) -> Recognizer:
+        lexicon = self.agent.lexicon
+        if self._recognizer is None or lexicon != self._lexicon:
+            jsgf = export_jsgf(self.agent.grammar, lexicon, self._dictation)
+            self._recognizer = Recognizer(jsgf) if self._recognizer is None else self._recognizer.with_grammar(jsgf)
+            self._lexicon = lexicon
+        return self._recognizer
+
+    def hear_file(self, path: Path) -> str:
+        """What the robot heard in a recording, with corrected mishearings mapped."""
+        heard = self.recognizer().recognize_file(path)
+        return apply_misheard(heard.text, self.agent.lexicon.misheard)
+
+    def turn_from_file(self, path: Path) -> TurnRecord:
+        return self.agent.turn(str(path), heard=self.hear_file(path))
+
+    def listen(self) -> Iterator[TurnRecord]:
+        """Turns from the microphone, one utterance at a time, until interrupted."""
+        from eli_kg.speech.microphone import listen_microphone
+
+        while True:
+            try:
+                pcm = listen_microphone()
+            except KeyboardInterrupt:
+                return
+            heard = self.recognizer().recognize_pcm(pcm)
+            text = apply_misheard(heard.text, self.agent.lexicon.misheard)
+            if text:
+                yield self.agent.turn(f"(spoken) {text}", heard=text)
