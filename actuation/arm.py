@@ -32,10 +32,10 @@ FINGER_JOINTS = (9, 10)
 TIP_LINK = 11  # panda_grasptarget: between the finger pads
 JOINT_SPEED = 1.2  # rad/s for joint-space moves home
 ANGLE_TOLERANCE = 0.06  # radians of pointing error accepted on arrival
-# Where the null-space pull goes: an elbow-up pose with the hand out in front, level.
 IK_GOOD_ERROR = 0.003  # metres: a transit solution this good is kept
-IK_MAX_ERROR = 0.008
-MAX_JOINT_STEP = 0.15  # radians a line move may change any joint's command in one tick  # metres: a waypoint solved worse than this is not commanded
+IK_MAX_ERROR = 0.008  # metres: a waypoint solved worse than this is not commanded
+MAX_JOINT_STEP = 0.15  # radians a line move may change any joint's command in one tick
+# The IK's rest pose (null-space pull, transit seed): elbow up, the hand out in front, level.
 IK_REST_JOINTS = (0.0, 0.3, 0.0, -2.0, 0.0, 2.6, 0.785)
 
 
@@ -189,12 +189,10 @@ class Arm:
         return best
 
     def hold_still(self) -> None:
-        """Stop any motion now and hold the joints (and the gripper) where they are."""
+        """Stop any motion now and hold the joints where they are (a held object stays held)."""
         self._move = None
         self._status = MoveStatus.ARRIVED
         self._command_joints(self.joint_positions())
-        width = self.gripper_width()
-        self._width_cmd = self._width_target = width
 
     def set_gripper(self, width: float, speed: float, force: float) -> None:
         """Drive the gripper width towards `width` at `speed` m/s with at most `force` N per finger."""

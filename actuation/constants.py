@@ -98,7 +98,7 @@ TRANSFER_AWAY = (-0.40, -0.30)  # where the user takes the object to
 # Routine geometry and timing.
 TRANSIT_RISE = 0.06  # metres above the via point where transit (joint-space) moves end
 APPROACH_PITCH = 0.0  # the hand points along the table surface (section 2.5)
-POINT_PITCH = 0.0  # the hand stays level while hovering over an object
+POINT_PITCH = 1.0  # radians below level: hovering over an object, the fingers point down at it
 APPROACH_SPEED = 0.08  # m/s for the last segment to a grasp, lifting and setting down
 HOLD_SQUEEZE = 0.002  # metres the gripper is commanded inside the contact width while holding
 GRASP_CHECK_WIDTH = 0.005  # metres: a closed gripper narrower than this holds nothing

@@ -6,10 +6,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from actuation.camera import CameraSpec
 from actuation.constants import IMAGE_HEIGHT, IMAGE_WIDTH, REACH_RADIUS
-from actuation.scene import COLOR_WORDS, SceneError, SceneObjectSpec, available_scenes, load_scene
+from actuation.scene import COLOR_WORDS, SceneError, SceneObjectSpec, available_scenes, load_scene, parse_object
 from actuation.world import World, WorldError
 
 SHIPPED = ["calibration", "fig14", "fig14_one", "fig16", "fig19", "fig20"]
@@ -144,3 +146,20 @@ def test_each_world_has_its_own_physics_client() -> None:
         assert a.client_id != b.client_id
         a.move_object("white_bottle", 0.1, 0.1)
         assert b.pose("white_bottle").x == pytest.approx(-0.06, abs=0.01)
+
+
+_values = st.one_of(
+    st.integers(-3, 3), st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=6), st.booleans(),
+    st.lists(st.one_of(st.floats(-1, 1), st.integers(-1, 1), st.text(max_size=2)), max_size=4),
+)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.dictionaries(st.sampled_from(["id", "shape", "size", "color", "at", "cap", "yaw", "mass", "extra"]), _values))
+def test_any_object_table_either_parses_or_gets_a_scene_error(table: dict[str, object]) -> None:
+    try:
+        spec = parse_object(table, "test.toml object 1")
+    except SceneError as err:
+        assert "test.toml" in str(err)
+    else:
+        assert spec.shape in ("box", "cylinder", "sphere") and min(spec.size) > 0
