@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from perception.types import COLOR_CLASSES, BBox, ColorHistogram, ColorTableModel, DetectedObject, Percept, VisualFeatures
+
 from eli_kg.clock import FixedClock
 from eli_kg.memory import Memory
 
@@ -42,3 +44,19 @@ def replay_transcript(name: str, lifelog: Path, memory_setting: str | None = Non
             return list(session.run_script(load_script(TRANSCRIPTS_DIR / f"{name}.txt")))
         finally:
             session.close()
+
+
+# Synthetic percepts: objects with exact properties, for tests that need no camera.
+def detected(index: int, x_px: float, table_xy: tuple[float, float], colors: dict[str, float],
+             size: float = 4.0) -> DetectedObject:
+    fractions = tuple(colors.get(c, 0.0) for c in COLOR_CLASSES)
+    histogram = ColorHistogram(fractions, max(colors, key=colors.get))
+    return DetectedObject(index=index, pixels=900 + index, bbox=BBox(int(x_px) - 10, 100, int(x_px) + 10, 130),
+                          centroid_px=(x_px, 115.0), axis_angle=0.0, base_px=(x_px, 128.0), table_xy=table_xy,
+                          approach_angle=-1.57, width_m=0.05, colors=histogram,
+                          features=VisualFeatures((size, 1.2, 0.8, *fractions)))
+
+
+def percept(*objects: DetectedObject) -> Percept:
+    return Percept(objects=objects, table=ColorTableModel(0, -1, 1, 0, -1, 1), width=640, height=480,
+                   table_pixels=100000)

@@ -10,27 +10,10 @@ from eli_kg.learning.nouns import Nouns
 from eli_kg.memory import GraphName
 from eli_kg.reasoning.facts import FactBuilder, RuleLimits, name_term, term
 from eli_kg.scene_bridge import SceneBridge
-from perception.types import COLOR_CLASSES, BBox, ColorHistogram, DetectedObject, Percept, VisualFeatures
+from conftest import detected, percept
 
 AT = Literal("2026-01-01T09:00:00Z", datatype=XSD.dateTime)
 LIMITS = RuleLimits(grip_mm=68, reach_mm=800, base_xy=(0.0, 0.6))
-
-
-def detected(index: int, x_px: float, table_xy: tuple[float, float], colors: dict[str, float],
-             size: float = 4.0) -> DetectedObject:
-    fractions = tuple(colors.get(c, 0.0) for c in COLOR_CLASSES)
-    histogram = ColorHistogram(fractions, max(colors, key=colors.get))
-    return DetectedObject(index=index, pixels=900 + index, bbox=BBox(int(x_px) - 10, 100, int(x_px) + 10, 130),
-                          centroid_px=(x_px, 115.0), axis_angle=0.0, base_px=(x_px, 128.0), table_xy=table_xy,
-                          approach_angle=-1.57, width_m=0.05, colors=histogram,
-                          features=VisualFeatures((size, 1.2, 0.8, *fractions)))
-
-
-def percept(*objects: DetectedObject) -> Percept:
-    from perception.types import ColorTableModel
-
-    return Percept(objects=objects, table=ColorTableModel(0, -1, 1, 0, -1, 1), width=640, height=480,
-                   table_pixels=100000)
 
 
 def test_scene_facts_carry_position_size_and_colour_shares(memory):

@@ -10,6 +10,7 @@ import time
 import uuid
 from collections.abc import Callable
 from dataclasses import replace
+from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import XSD
@@ -17,11 +18,13 @@ from rdflib.namespace import XSD
 from eli_kg.dialog import acting, asking, teaching
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import TurnRecord
+from eli_kg.dialog.watch import FileWatch
 from eli_kg.dialog.state import StateChange, apply_change, forget_conversation, read_state
 from eli_kg.interpret import NounPhrase, Request, RequestKind, request_from_slots, utterance_triples
 from eli_kg.language import Grammar, Lexicon, Parser, lexicon_from_graph
 from eli_kg.language.grammar import Word
 from eli_kg.memory import GraphName
+from eli_kg.paths import GRAMMAR_DIR
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.reasoning.facts import name_term
 from eli_kg.scene_bridge import SceneBridge, SceneSnapshot
@@ -49,9 +52,13 @@ def reserved_words(grammar: Grammar) -> frozenset[str]:
 class Agent:
     """ELI's dialog manager over one memory, one robot body and one supervisor."""
 
-    def __init__(self, services: Services, grammar: Grammar, look: Callable[[], Percept | None]):
+    def __init__(self, services: Services, grammar: Grammar, look: Callable[[], Percept | None],
+                 grammar_folder: Path = GRAMMAR_DIR):
         self.services = services
         self.grammar = grammar
+        self._grammar_folder = grammar_folder
+        self._grammar_watch = FileWatch(grammar_folder, "*.grammar")
+        self._rules_watch = FileWatch(services.reasoner.rules.folder, "*.lp")
         self.reserved = reserved_words(grammar)
         self._look = look
         self._parser = Parser(grammar, self._lexicon())
@@ -77,14 +84,15 @@ class Agent:
         started = time.perf_counter()
         services, memory = self.services, self.services.memory
         heard_text = utterance if heard is None else heard
+        warnings = self._reload_edited_files()
         state = read_state(memory)
         result = self._parser.parse(heard_text, expecting_answer=state.pending is not None)
         if result.ignored:
-            return TurnRecord(utterance, heard_text, {}, "", (), "ignored")
+            return TurnRecord(utterance, heard_text, {}, "", (), "ignored", warnings=warnings)
         if not result.ok:
             key = "not_understood" if result.first_bad_word else "not_understood_end"
             say = services.replies.say(key, word=result.first_bad_word or "")
-            return TurnRecord(utterance, heard_text, {}, say, (), "not_understood")
+            return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings)
         slots = dict(result.slots)
         request = request_from_slots(slots)
         parsed = time.perf_counter()
@@ -106,7 +114,23 @@ class Agent:
             self._models_dirty = True
         timings = {"parse": parsed - started, "total": time.perf_counter() - started}
         return TurnRecord(utterance, heard_text, slots, " ".join(outcome.say), outcome.actions,
-                          outcome.decision, timings)
+                          outcome.decision, timings, warnings)
+
+    def _reload_edited_files(self) -> tuple[str, ...]:
+        """Pick up edits to rules/ and grammar/; a broken file is named and the last good one kept."""
+        warnings: list[str] = []
+        if self._rules_watch.changed():
+            warnings += [f"{err}; keeping the previous rules" for err in self.services.reasoner.rules.reload()]
+        if self._grammar_watch.changed():
+            reloaded = Grammar.reload(self._grammar_folder, self.grammar)
+            if reloaded.error is not None:
+                err = reloaded.error
+                warnings.append(f"{err.path}:{err.line}: {err.reason}; keeping the previous grammar")
+            else:
+                self.grammar = reloaded.grammar
+                self.reserved = reserved_words(self.grammar)
+                self._parser = Parser(self.grammar, self._parser.lexicon)
+        return tuple(warnings)
 
     # -- perception ----------------------------------------------------------------
     def refresh_scene(self) -> SceneSnapshot:

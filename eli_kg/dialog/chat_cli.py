@@ -77,6 +77,8 @@ class _Printer:
         if self.as_json:
             print(record.to_json(), flush=True)
         else:
+            for warning in record.warnings:
+                print(f"eli: {warning}", file=sys.stderr)
             print(f"You: {record.utterance}")
             for action in record.actions:
                 where = f" -> {action.truth}" if action.truth else ""

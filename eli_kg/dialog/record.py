@@ -30,6 +30,7 @@ class TurnRecord:
     actions: tuple[ActionRecord, ...] = ()
     decision: str = "none"
     timings: Mapping[str, float] = field(default_factory=dict)
+    warnings: tuple[str, ...] = ()  # e.g. an edited rules file that does not parse
 
     def to_json(self) -> str:
         data = {
@@ -43,6 +44,8 @@ class TurnRecord:
             ],
             "decision": self.decision,
         }
+        if self.warnings:
+            data["warnings"] = list(self.warnings)
         return json.dumps(data, ensure_ascii=False)
 
     def as_dict(self) -> dict:
