@@ -27,6 +27,7 @@ OBJECTS_PER_SCENE = 3
 LIFT_NEEDED = 0.05  # metres
 SET_BACK_WITHIN = 0.02  # metres
 HAND_HALF_WIDTH = 0.11  # metres: the Panda hand's half width across its approach, plus margin
+ARM_SWEEP_SPREAD = 0.5  # the corridor widens by this many metres per metre back towards the base
 
 
 @dataclass(frozen=True)
@@ -51,14 +52,16 @@ def approach_angle(spec: SceneObjectSpec, limits: ArmLimits) -> float:
 
 def _in_the_way(target: SceneObjectSpec, other: SceneObjectSpec, limits: ArmLimits) -> bool:
     """Would the hand and arm, approaching `target`, sweep through `other`? The corridor
-    runs from just past the target back to the robot's base, as wide as the hand."""
+    runs from just past the target back to the robot's base: as wide as the hand at the
+    target, widening towards the base where the Panda's forearm and elbow swing low."""
     angle = approach_angle(target, limits)
     dx, dy = other.at[0] - target.at[0], other.at[1] - target.at[1]
     behind = -(dx * math.cos(angle) + dy * math.sin(angle))  # towards the robot
     lateral = abs(-dx * math.sin(angle) + dy * math.cos(angle))
     radius = max(other.size[:2]) / 2
     reach_back = limits.distance_from_base(*target.at)
-    return lateral < HAND_HALF_WIDTH + radius and -0.05 - radius < behind < reach_back + radius
+    half_width = HAND_HALF_WIDTH + radius + ARM_SWEEP_SPREAD * max(0.0, behind)
+    return lateral < half_width and -0.05 - radius < behind < reach_back + radius
 
 
 def random_scene(rng: np.random.Generator, index: int, limits: ArmLimits) -> Scene:
