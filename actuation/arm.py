@@ -110,9 +110,10 @@ class Arm:
         return float(states[0][0] + states[1][0])
 
     def finger_force(self) -> float:
-        """Mean squeezing force the finger motors apply now, newtons."""
+        """The squeeze, newtons: the smaller of the two finger motors' forces (one finger
+        pushing an off-centre object alone is not yet a grasp)."""
         states = p.getJointStates(self.robot_id, FINGER_JOINTS, physicsClientId=self.client_id)
-        return float(sum(abs(s[3]) for s in states) / 2.0)
+        return float(min(abs(s[3]) for s in states))
 
     def move_status(self) -> MoveStatus:
         return self._status
