@@ -1,4 +1,5 @@
-"""The arm's routines (Fig. 13) as small finite state machines on one base class.
+"""The arm's routines (Fig. 13) as small finite state machines on one base class
+(`routine.py`).
 
 Each routine gets the arm's abilities (`Body`), an optional `Target` and numbers, and
 `update()` advances it one control tick. `ROUTINES` maps names to their classes and
@@ -9,7 +10,6 @@ argument signatures, so learned procedures can call them by name; `check` refuse
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import Enum
@@ -29,7 +29,6 @@ from .constants import (
     GRASP_HEIGHT,
     GRIPPER_MAX_OPENING,
     GRIPPER_TIMEOUT,
-    HAND_SPEED,
     HOLD_FORCE,
     HOLD_SQUEEZE,
     LIFT_HEIGHT,
@@ -39,165 +38,18 @@ from .constants import (
     ROUTINE_TIMEOUT,
     POINT_PITCH,
     TRANSIT_RISE,
-    USER_WAIT_TIMEOUT,
     VIA_DISTANCE,
     WIDEN_SPEED,
 )
 from .hand import TRANSFER
 from .pose import HandPose
+from .routine import MoveHand, Relative, Routine, Status, Steps, SwingHand, Wait, WaitForUser
+
+__all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "check", "run_routine"]
 
 DEFAULT_OBJECT_HEIGHT = 0.12  # metres, when perception gives no height
 HOME_CLEARANCE = 0.30  # metres: a hand lower than this goes home before a new approach
 DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down without carrying
-
-
-class Status(Enum):
-    """What one tick of a routine reports."""
-
-    RUNNING = "running"
-    """Not finished: tick again."""
-    SUCCESS = "success"
-    """Finished as intended."""
-    FAILURE = "failure"
-    """Could not finish; `reason` says why."""
-
-
-class Routine(ABC):
-    """A finite state machine over the arm's abilities; override `update` only."""
-
-    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
-        self.body = body
-        self.target = target
-        self.numbers = tuple(numbers)
-        self.reason: str | None = None
-
-    def number(self, index: int, default: float) -> float:
-        return self.numbers[index] if len(self.numbers) > index else default
-
-    def fail(self, reason: str) -> Status:
-        self.reason = reason
-        return Status.FAILURE
-
-    @abstractmethod
-    def update(self) -> Status:
-        """Advance one control tick: command the body, look at its senses, report."""
-
-
-class Steps(Routine):
-    """A routine made of child routines run one after another (built lazily, in order)."""
-
-    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
-        super().__init__(body, target, numbers)
-        self._factories = list(self.steps())
-        self._current: Routine | None = None
-
-    def steps(self) -> Sequence[Callable[[], Routine]]:
-        """The children, as factories called when each one starts."""
-        return ()
-
-    def update(self) -> Status:
-        while True:
-            if self._current is None:
-                if not self._factories:
-                    return Status.SUCCESS
-                self._current = self._factories.pop(0)()
-            status = self._current.update()
-            if status is Status.RUNNING:
-                return status
-            if status is Status.FAILURE:
-                return self.fail(self._current.reason or "failed")
-            self._current = None
-
-
-# --- primitive moves --------------------------------------------------------------------
-class MoveHand(Routine):
-    """A straight-line move of the hand to a fixed pose at a bounded speed."""
-
-    def __init__(self, body: Body, pose: HandPose, speed: float = HAND_SPEED) -> None:
-        super().__init__(body)
-        self.pose = pose
-        self.speed = speed
-        self._started = False
-
-    def update(self) -> Status:
-        if not self._started:
-            self.body.move_hand_to(self.pose, self.speed)
-            self._started = True
-            return Status.RUNNING
-        status = self.body.move_status()
-        if status is MoveStatus.ARRIVED:
-            return Status.SUCCESS
-        if status is MoveStatus.FAILED:
-            return self.fail("blocked")
-        return Status.RUNNING
-
-
-class SwingHand(Routine):
-    """A joint-space move to a pose (transit between places, high above the objects)."""
-
-    def __init__(self, body: Body, pose: HandPose) -> None:
-        super().__init__(body)
-        self.pose = pose
-        self._started = False
-
-    def update(self) -> Status:
-        if not self._started:
-            self.body.swing_hand_to(self.pose)
-            self._started = True
-            return Status.RUNNING
-        status = self.body.move_status()
-        if status is MoveStatus.FAILED:
-            return self.fail("blocked")
-        return Status.SUCCESS if status is MoveStatus.ARRIVED else Status.RUNNING
-
-
-class Relative(Routine):
-    """A move whose goal is computed from the hand's pose when it starts."""
-
-    def __init__(self, body: Body, goal: Callable[[HandPose], HandPose], speed: float = HAND_SPEED) -> None:
-        super().__init__(body)
-        self._goal = goal
-        self._speed = speed
-        self._move: MoveHand | None = None
-
-    def update(self) -> Status:
-        if self._move is None:
-            self._move = MoveHand(self.body, self._goal(self.body.hand_pose()), self._speed)
-        status = self._move.update()
-        self.reason = self._move.reason
-        return status
-
-
-class Wait(Routine):
-    """Hold still for a number of seconds."""
-
-    def __init__(self, body: Body, seconds: float) -> None:
-        super().__init__(body)
-        self.seconds = seconds
-        self._until: float | None = None
-
-    def update(self) -> Status:
-        now = self.body.sim_time()
-        if self._until is None:
-            self._until = now + self.seconds
-        return Status.SUCCESS if now >= self._until else Status.RUNNING
-
-
-class WaitForUser(Routine):
-    """Wait for the user's hand to come to rest in the transfer zone (a "click")."""
-
-    def __init__(self, body: Body, timeout: float = USER_WAIT_TIMEOUT) -> None:
-        super().__init__(body)
-        self.timeout = timeout
-        self._until: float | None = None
-
-    def update(self) -> Status:
-        now = self.body.sim_time()
-        if self._until is None:
-            self._until = now + self.timeout
-        if self.body.wait_user_click_in_zone():
-            return Status.SUCCESS
-        return self.fail("no_user") if now >= self._until else Status.RUNNING
 
 
 def via_pose(target: Target, k: float = 1.0, z: float = GRASP_HEIGHT) -> HandPose:
