@@ -57,6 +57,10 @@ CONTACT_FORCE = 6.0  # newtons per finger: contact detected
 RELAX_FORCE = 4.5  # newtons: widening stops when the force drops below this
 HOLD_FORCE = 15.0  # newtons per finger while holding
 OPEN_SPEED = 0.10  # m/s of gripper width while opening
+# Where ExtendHand first reaches to when the arm is folded at rest: over the table's far
+# half, hand level and pointing at the user, so "extend your hand" reaches out to them.
+READY_POSE = (0.0, 0.15, 0.15)  # metres, table frame; the hand points along -y
+AT_REST_RADIUS = 0.25  # metres from the base axis: a hand this close (and high) is folded at rest
 CARRY_HEIGHT = 0.17  # metres: the hand's height when carrying an object over others
 LIFT_HEIGHT = 0.08  # metres that TableLift raises an object
 

@@ -18,6 +18,7 @@ from .body import ArmLimits, Body, MoveStatus, Target
 from .constants import (
     APPROACH_PITCH,
     APPROACH_SPEED,
+    AT_REST_RADIUS,
     CARRY_HEIGHT,
     CLOSE_SPEED,
     CONTACT_FORCE,
@@ -32,6 +33,7 @@ from .constants import (
     HOLD_FORCE,
     HOLD_SQUEEZE,
     LIFT_HEIGHT,
+    READY_POSE,
     OPEN_SPEED,
     POINT_CLEARANCE,
     RELAX_FORCE,
@@ -141,11 +143,24 @@ class GoHome(Routine):
 
 
 class ExtendHand(Steps):
-    """Move the hand k x 3 inches along its own pointing direction (negative k retracts)."""
+    """Move the hand k x 3 inches along its own pointing direction (negative k retracts).
+
+    From the folded rest pose the hand first reaches out over the table towards the user;
+    retracting at rest does nothing."""
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         k = self.number(0, 1.0)
-        return [lambda: Relative(self.body, lambda here: here.moved(k * EXTEND_STEP), APPROACH_SPEED)]
+        extend: list[Callable[[], Routine]] = [
+            lambda: Relative(self.body, lambda here: here.moved(k * EXTEND_STEP), APPROACH_SPEED)]
+        here = self.body.hand_pose()
+        base = self.body.limits.base
+        if math.hypot(here.x - base[0], here.y - base[1]) < AT_REST_RADIUS and here.z > READY_POSE[2]:
+            if k < 0:
+                return []  # folded at rest the hand is as far back as it goes
+            # Folded at rest, the hand points at the robot's own base: reach out first.
+            ready = HandPose(*READY_POSE, yaw=-math.pi / 2, pitch=0.0)
+            return [lambda: SwingHand(self.body, ready), *extend]
+        return extend
 
 
 class GotoVia(Steps):
@@ -195,7 +210,9 @@ class TableDeposit(Steps):
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
-        carry = grasp_pose(self.target, CARRY_HEIGHT)
+        # Back over the place on a falling line from carry height: near the arm's base the
+        # Panda cannot hold a level hand at carry height, but it can at lift height.
+        above = grasp_pose(self.target, GRASP_HEIGHT + LIFT_HEIGHT)
         down = grasp_pose(self.target, GRASP_HEIGHT + DEPOSIT_CLEARANCE)
         here = self.body.hand_pose()
         if math.hypot(here.x - self.target.x, here.y - self.target.y) < DEPOSIT_IN_PLACE:
@@ -203,7 +220,7 @@ class TableDeposit(Steps):
         else:
             carrying = [
                 lambda: Relative(self.body, lambda h: HandPose(h.x, h.y, max(h.z, CARRY_HEIGHT), h.yaw, h.pitch)),
-                lambda: MoveHand(self.body, carry),
+                lambda: MoveHand(self.body, above),
             ]
         return [
             *carrying,
@@ -249,7 +266,7 @@ class HandOff(Steps):
         offer = grasp_pose(zone, GRASP_HEIGHT + LIFT_HEIGHT)
         return [
             lambda: TableLift(self.body, self.target),
-            lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, CARRY_HEIGHT, here.yaw, here.pitch)),
+            # a rising line from lift height to carry height over the zone (see TableDeposit)
             lambda: MoveHand(self.body, grasp_pose(zone, CARRY_HEIGHT)),
             lambda: MoveHand(self.body, offer, APPROACH_SPEED),
             lambda: WaitForUser(self.body),

@@ -23,13 +23,15 @@ from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
+ROUND_ELONGATION = 1.3  # below this length-to-width ratio a blob counts as round
 
 
 def target_of(ctx: TurnContext, iri: URIRef, limits: ArmLimits = ArmLimits()) -> Target | None:
     """What the arm needs of an object, from what perception saw (never ground truth).
 
     The blob's axis has no sense of direction, so the approach is whichever way along it
-    points away from the arm's base; round or sideways objects are approached radially.
+    points away from the arm's base; round or sideways objects are approached radially,
+    straight out from the arm's base.
     """
     view = ctx.scene.objects.get(iri)
     if view is None or view.detected.table_xy is None:
@@ -38,7 +40,8 @@ def target_of(ctx: TurnContext, iri: URIRef, limits: ArmLimits = ArmLimits()) ->
     x, y = d.table_xy
     radial = limits.radial_angle(x, y)
     approach = radial
-    if d.approach_angle is not None:
+    elongated = d.features.vector[1] >= ROUND_ELONGATION  # a round blob's axis says nothing
+    if d.approach_angle is not None and elongated:
         best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(_wrap(a - radial)))
         if abs(_wrap(best - radial)) <= limits.max_approach_off_radial:
             approach = best
