@@ -16,7 +16,8 @@ ELI = [sys.executable, "-m", "eli_kg.cli"]
 
 def chat(memory: Path, lifelog: Path, script: Path) -> list[dict]:
     done = subprocess.run([*ELI, "chat", "--scene", "fig20", "--memory", str(memory), "--lifelog", str(lifelog),
-                           "--script", str(script), "--json"], capture_output=True, text=True, timeout=300, check=True)
+                           "--script", str(script), "--json"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
     return [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
 
 

@@ -14,7 +14,6 @@ from eli_kg.clock import Clock
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.script import ActionKind, ScriptError, UserAction, Utterance, load_script, parse_action
 from eli_kg.dialog.session import Session
-from eli_kg.dialog.voice import VoiceInput
 from eli_kg.memory import Memory
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
@@ -101,10 +100,12 @@ class _LazyVoice:
 
     def __init__(self, session: Session):
         self.session = session
-        self._voice: VoiceInput | None = None
+        self._voice = None
 
     def turn_from_file(self, path: Path) -> TurnRecord:
         if self._voice is None:
+            from eli_kg.dialog.voice import VoiceInput  # pocketsphinx only when speech is used
+
             self._voice = VoiceInput(self.session.agent)
         return self._voice.turn_from_file(path)
 
@@ -119,6 +120,7 @@ def _speaker(enabled: bool):
 
 def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: "_LazyVoice") -> int:
     if voice:
+        from eli_kg.dialog.voice import VoiceInput
         from eli_kg.speech.microphone import MicrophoneUnavailable
 
         try:
