@@ -1,0 +1,1 @@
+"""Speech in and out: recognition constrained by the live grammar, spoken replies."""

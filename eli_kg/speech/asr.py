@@ -1,0 +1,189 @@
+"""Speech to text with pocketsphinx, constrained by a JSGF grammar.
+
+The recognizer only hears sentences the grammar allows (the paper's answer to
+far-field noise). Every word the grammar uses must be pronounceable: words missing
+from cmudict get phones from espeak-ng; words that still have none are listed in
+`Recognizer.unpronounceable` so callers can say "I can hear that name only when typed".
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from pocketsphinx import Config, Decoder, get_model_path
+
+from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio
+from eli_kg.speech.pronounce import (
+    Pronouncer,
+    load_dictionary_words,
+    load_extra_pronunciations,
+)
+
+SEARCH_NAME = "eli"
+NBEST = 100                 # hypotheses checked against the grammar, best first
+EDGE_SILENCE_S = 0.3        # silence put around the audio: the model expects it at both ends
+# pocketsphinx settings that differ from its defaults, and why:
+DECODER_OPTIONS: dict[str, float | int | bool | str] = {
+    "dither": True,      # digital silence (exact zeros) otherwise upsets the feature front end
+    "lm": None,          # no general English model: the JSGF search is added below
+}
+MAX_VARIANTS = 20
+_RULE_DEFINITION = re.compile(r"^\s*(?:public\s+)?<[^>]+>\s*=", re.MULTILINE)
+_NOT_WORDS = re.compile(r"<[^>]*>|\{[^}]*\}|/[^/]*/|[()\[\]|*+;=]")
+
+
+class GrammarError(ValueError):
+    """A JSGF text pocketsphinx cannot compile; the message says why."""
+
+
+@dataclass(frozen=True)
+class Heard:
+    """What the recognizer heard in one utterance, with how long it took.
+
+    `text` is lowercase words separated by single spaces ("" when nothing in the
+    grammar matched). `confidence` is a posterior in [0, 1] from decoders that give
+    one; pocketsphinx's grammar search computes none, so here it is None.
+    """
+
+    text: str
+    seconds_audio: float
+    seconds_decoding: float
+    confidence: float | None
+
+    @property
+    def real_time_factor(self) -> float:
+        """Decoding time over audio length (0.1 means ten times faster than real time)."""
+        return self.seconds_decoding / self.seconds_audio if self.seconds_audio > 0 else 0.0
+
+
+def jsgf_words(jsgf: str) -> tuple[str, ...]:
+    """The terminal words of a JSGF grammar, in first-seen order."""
+    body = re.sub(r"//[^\n]*|/\*.*?\*/", " ", jsgf, flags=re.DOTALL)
+    words: dict[str, None] = {}
+    for match in _RULE_DEFINITION.finditer(body):
+        end = body.find(";", match.end())
+        expansion = body[match.end(): end if end >= 0 else len(body)]
+        expansion = expansion.replace('"', " ")
+        for token in _NOT_WORDS.sub(" ", expansion).split():
+            words.setdefault(token, None)
+    return tuple(words)
+
+
+def lowercase_words(jsgf: str) -> str:
+    """The JSGF with everything but its header line lowercased (words and rule names alike)."""
+    lines = jsgf.splitlines()
+    return "\n".join(line if line.lstrip().startswith("#JSGF") else line.lower() for line in lines) + "\n"
+
+
+def apply_misheard(text: str, misheard: Mapping[str, str]) -> str:
+    """Replace heard forms by the words meant ("offering" -> "aspirin"), whole words only.
+
+    Keys may be several words; longer keys win; matching ignores case.
+    """
+    if not misheard or not text:
+        return text
+    table = {tuple(heard.lower().split()): meant for heard, meant in misheard.items() if heard.split()}
+    longest = max((len(key) for key in table), default=0)
+    words = text.split()
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for size in range(min(longest, len(words) - i), 0, -1):
+            key = tuple(w.lower() for w in words[i:i + size])
+            if key in table:
+                out.append(table[key])
+                i += size
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return " ".join(out)
+
+
+class Recognizer:
+    """A pocketsphinx decoder with one JSGF search; reused across utterances."""
+
+    def __init__(self, jsgf: str, dictionary_words: Iterable[str] = (), *,
+                 pronouncer: Pronouncer | None = None, _dictionary: frozenset[str] | None = None) -> None:
+        """Compile `jsgf`; `dictionary_words` are further words to make pronounceable."""
+        self.jsgf = jsgf
+        self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
+        self._pronouncer = pronouncer if pronouncer is not None else Pronouncer()
+        config = Config(hmm=get_model_path("en-us/en-us"), dict=get_model_path("en-us/cmudict-en-us.dict"),
+                        samprate=RECOGNIZER_RATE_HZ, loglevel="FATAL")
+        for key, value in DECODER_OPTIONS.items():
+            config[key] = value
+        self._decoder = Decoder(config)
+        self._add_extra_pronunciations()
+        lowered = lowercase_words(jsgf)
+        wanted = list(jsgf_words(lowered)) + [w.lower() for w in dictionary_words if w.strip()]
+        self.unpronounceable: tuple[str, ...] = self._ensure_pronounceable(wanted)
+        try:
+            self._decoder.add_jsgf_string(SEARCH_NAME, lowered)
+            self._decoder.activate_search(SEARCH_NAME)
+        except (RuntimeError, ValueError) as err:
+            raise GrammarError(f"pocketsphinx cannot compile this JSGF grammar: {err}") from None
+
+    def with_grammar(self, jsgf: str) -> Recognizer:
+        """A new recognizer for another grammar (e.g. after the lexicon learned a name)."""
+        return Recognizer(jsgf, pronouncer=self._pronouncer, _dictionary=self._dictionary)
+
+    def recognize_file(self, path: Path | str) -> Heard:
+        """Recognize a WAV file of any rate and channel count."""
+        return self.recognize_pcm(read_audio(path))
+
+    def recognize_pcm(self, pcm16k: np.ndarray) -> Heard:
+        """Recognize 16 kHz mono int16 samples as one utterance."""
+        pcm = np.ascontiguousarray(pcm16k, dtype="<i2")
+        seconds_audio = pcm.size / RECOGNIZER_RATE_HZ
+        start = time.perf_counter()
+        edge = np.zeros(int(EDGE_SILENCE_S * RECOGNIZER_RATE_HZ), dtype="<i2")
+        self._decoder.start_utt()
+        self._decoder.process_raw(np.concatenate([edge, pcm, edge]).tobytes(), no_search=False, full_utt=True)
+        self._decoder.end_utt()
+        best = self._decoder.hyp()
+        text = " ".join(best.hypstr.lower().split()) if best is not None else ""
+        return Heard(text, seconds_audio, time.perf_counter() - start, None)
+
+    def _add_extra_pronunciations(self) -> None:
+        """Add the shipped pronunciation variants (e.g. "eli" as "ee-lee") under free names."""
+        for entry in load_extra_pronunciations():
+            phones = " ".join(entry.phones)
+            names = [entry.word] + [f"{entry.word}({n})" for n in range(2, MAX_VARIANTS)]
+            for name in names:
+                existing = self._decoder.lookup_word(name)
+                if existing == phones:
+                    break
+                if existing is None:
+                    self._decoder.add_word(name, phones, update=True)
+                    break
+
+    def _ensure_pronounceable(self, words: Iterable[str]) -> tuple[str, ...]:
+        """Add dictionary entries for grammar words cmudict lacks; return those left unsayable."""
+        unsayable: dict[str, None] = {}
+        entries: list[tuple[str, str]] = []
+        for word in dict.fromkeys(words):
+            if self._decoder.lookup_word(word) is not None:
+                continue
+            phones: str | None = None
+            if word.lower() in self._dictionary:
+                phones = self._decoder.lookup_word(word.lower())
+            if phones is None:
+                made = self._pronouncer.phones_for(word)
+                phones = " ".join(made) if made else None
+            if phones is None:
+                unsayable.setdefault(word, None)
+            else:
+                entries.append((word, phones))
+        self._add_words(entries)
+        return tuple(unsayable)
+
+    def _add_words(self, entries: list[tuple[str, str]]) -> None:
+        """Add dictionary entries, refreshing the decoder once, after the last."""
+        for index, (word, phones) in enumerate(entries):
+            self._decoder.add_word(word, phones, update=index == len(entries) - 1)
