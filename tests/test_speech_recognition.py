@@ -1,0 +1,89 @@
+"""Spoken figure utterances, synthesized with espeak-ng, are heard as the words typed.
+
+The grammar here is tests/data/speech/figures.jsgf (the figures' utterances), so the
+test measures the recognizer, not the live grammar. Accuracy targets live in
+`eli bench asr`; this file asserts exact text on a fixed clean subset and a floor
+over every utterance, clean and with noise at 10 dB.
+"""
+
+import re
+import string
+from pathlib import Path
+
+import pytest
+
+from eli_kg.speech.asr import Recognizer
+from eli_kg.speech.audio import add_noise, read_audio
+from eli_kg.speech.tts import Voice, espeak_missing, synthesize
+
+DATA = Path(__file__).parent / "data" / "speech"
+UTTERANCES = [line for line in (DATA / "figure_utterances.txt").read_text().splitlines()
+              if line and not line.startswith("#")]
+DICTATION = [line for line in (DATA / "dictation.txt").read_text().splitlines() if line]
+VOICES = [Voice("en-us", 150), Voice("en-us+m3", 130)]
+# Clean utterances this recognizer gets word for word in the first voice.
+RELIABLE = [
+    "Eli, what color is the object on the left?",
+    "Eli, grab the white thing.",
+    "Eli, what is the object on the left?",
+    "Eli, that is aspirin.",
+    "Eli, how many Advil do you see?",
+    "Eli, that is how you poke something.",
+]
+
+
+def words(text: str) -> str:
+    return " ".join(re.sub(r"[^a-z' ]", " ", text.lower()).split())
+
+
+def figures_jsgf(names: list[str]) -> str:
+    return string.Template((DATA / "figures.jsgf").read_text()).substitute(
+        names=" | ".join(names), dictation=" | ".join(DICTATION))
+
+
+@pytest.fixture(scope="module")
+def recognizer() -> Recognizer:
+    assert not espeak_missing(), "the speech tests need espeak-ng (make debs)"
+    return Recognizer(figures_jsgf(["Tylenol", "Advil", "aspirin"]))
+
+
+@pytest.fixture(scope="module")
+def recordings(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("speech")
+    out = {}
+    for v, voice in enumerate(VOICES):
+        for i, text in enumerate(UTTERANCES):
+            out[(voice, text)] = read_audio(synthesize(text, folder / f"{v}_{i}.wav", voice))
+    return out
+
+
+@pytest.mark.parametrize("text", RELIABLE)
+def test_a_clean_figure_utterance_is_heard_word_for_word(recognizer, recordings, text):
+    assert recognizer.recognize_pcm(recordings[(VOICES[0], text)]).text == words(text)
+
+
+def test_most_figure_utterances_are_heard_right_clean_and_in_noise(recognizer, recordings):
+    clean = sum(recognizer.recognize_pcm(pcm).text == words(text) for (_v, text), pcm in recordings.items())
+    noisy = sum(recognizer.recognize_pcm(add_noise(pcm, 10.0, seed=i)).text == words(text)
+                for i, ((_v, text), pcm) in enumerate(recordings.items()))
+    assert clean >= 0.4 * len(recordings)
+    assert noisy >= 0.3 * len(recordings)
+
+
+def test_a_name_learned_just_now_is_heard_once_the_grammar_is_exported_again(recognizer, tmp_path):
+    pcm = read_audio(synthesize("Eli, how many Zorbex do you see?", tmp_path / "zorbex.wav", Voice("en-us", 150)))
+    assert "zorbex" not in recognizer.recognize_pcm(pcm).text
+    learned = recognizer.with_grammar(figures_jsgf(["Tylenol", "Advil", "aspirin", "Zorbex"]))
+    assert learned.unpronounceable == ()
+    assert "zorbex" in learned.recognize_pcm(pcm).text
+
+
+def test_silence_is_heard_as_nothing(recognizer):
+    import numpy as np
+
+    assert recognizer.recognize_pcm(np.zeros(16000, np.int16)).text == ""
+
+
+def test_an_utterance_without_the_attention_word_is_heard_without_it(recognizer, tmp_path):
+    pcm = read_audio(synthesize("Grab the white thing.", tmp_path / "bare.wav", VOICES[0]))
+    assert not recognizer.recognize_pcm(pcm).text.startswith(("eli", "robot"))
