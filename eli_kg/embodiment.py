@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from rdflib import URIRef
 
-from actuation.body import Target
+from actuation.body import ArmLimits, Target
 from actuation.constants import PHYSICS_DT
 from actuation.hand import TRANSFER
 from actuation.routines import run_routine
@@ -24,11 +24,40 @@ from eli_kg.reasoning.facts import RuleLimits
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object
 from perception.pipeline import perceive
-from perception.types import BBox, Click, Percept
+from perception.types import BBox, Click, DetectedObject, Percept
 
+ROUND_ELONGATION = 1.3  # below this length-to-width ratio a blob counts as round
+BOX_FILL = 0.88  # a blob filling this much of its enclosing rectangle is a box (a disc fills pi/4)
 FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a gesture
 POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
+
+
+def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) -> Target | None:
+    """What the arm needs of an object, from what perception saw (never ground truth).
+
+    A box is approached square on to the face nearest the arm's ray; an elongated blob
+    along its axis, whichever way points away from the arm's base; round objects radially,
+    straight out from the arm's base.
+    """
+    if d.table_xy is None:
+        return None
+    x, y = d.table_xy
+    radial = limits.radial_angle(x, y)
+    approach = radial
+    boxy = d.features.vector[2] >= BOX_FILL  # fills its enclosing rectangle: a box seen from above
+    if boxy and d.face_angle is not None:
+        # square on to the face nearest the arm's ray, so the fingers close across two faces
+        approach = min((d.face_angle + k * math.pi / 2 for k in range(4)), key=lambda a: abs(_wrap(a - radial)))
+    elif d.approach_angle is not None and d.features.vector[1] >= ROUND_ELONGATION:
+        best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(_wrap(a - radial)))
+        if abs(_wrap(best - radial)) <= limits.max_approach_off_radial:
+            approach = best
+    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0)
+
+
+def _wrap(angle: float) -> float:
+    return math.atan2(math.sin(angle), math.cos(angle))
 
 
 @dataclass

@@ -47,6 +47,7 @@ class BlobGeometry:
     width_px: float
     elongation: float
     fill: float
+    rect_axis: tuple[float, float] = (1.0, 0.0)  # one side of the smallest enclosing rectangle
 
 
 def smooth(mask: np.ndarray, size_px: int) -> np.ndarray:
@@ -161,7 +162,7 @@ def blobs_geometry(blobs: Sequence[Blob], nadir: tuple[float, float], config: Pe
         base, w = (float(base_x[i]), float(base_y[i])), float(width[i])
         if blob.bbox.contains(*nadir):
             base, w = (float(cx[i]), float(cy[i])), float(min(blob.bbox.width, blob.bbox.height))
-        (_, _), (side_a, side_b), _ = cv2.minAreaRect(blob.contour)
+        (_, _), (side_a, side_b), rect_degrees = cv2.minAreaRect(blob.contour)
         # the hole contour runs along the table pixels just outside the blob: one pixel wider
         long_side, short_side = max(max(side_a, side_b) - 1.0, 1.0), max(min(side_a, side_b) - 1.0, 1.0)
         result.append(BlobGeometry(
@@ -172,5 +173,6 @@ def blobs_geometry(blobs: Sequence[Blob], nadir: tuple[float, float], config: Pe
             width_px=w,
             elongation=long_side / short_side,
             fill=min(1.0, blob.pixels / (long_side * short_side)),
+            rect_axis=(math.cos(math.radians(rect_degrees)), math.sin(math.radians(rect_degrees))),
         ))
     return result

@@ -83,18 +83,19 @@ def _reading_order(blobs: Blobs) -> list[Blob]:
 def _describe(index: int, blob: Blob, colors: ColorHistogram, geometry: BlobGeometry,
               homography: np.ndarray | None) -> DetectedObject:
     b = blob.bbox
-    table_xy = approach = width_m = None
+    table_xy = approach = width_m = face = None
     size = math.sqrt(blob.pixels)
     if homography is not None:
         table_xy = to_table(homography, *geometry.base)
         approach = _approach_angle(homography, geometry)
+        face = _table_angle(homography, geometry.base, geometry.rect_axis)
         width_m = _width_m(homography, geometry)
         size = math.sqrt(blob.pixels * area_scale(homography, *geometry.base) * _CM2_PER_M2)
     return DetectedObject(
         index=index, pixels=blob.pixels, bbox=b, centroid_px=geometry.centroid,
         axis_angle=geometry.axis_angle, base_px=geometry.base, table_xy=table_xy,
         approach_angle=approach, width_m=width_m, colors=colors,
-        features=features_of(size, geometry.elongation, geometry.fill, colors),
+        features=features_of(size, geometry.elongation, geometry.fill, colors), face_angle=face,
     )
 
 
@@ -106,6 +107,13 @@ def _approach_angle(homography: np.ndarray, g: BlobGeometry) -> float:
     if dy < 0 or (dy == 0 and dx < 0):
         dx, dy = -dx, -dy
     return math.atan2(dy, dx)
+
+
+def _table_angle(homography: np.ndarray, at: tuple[float, float], direction: tuple[float, float]) -> float:
+    """Table-frame angle of an image direction at an image point."""
+    x0, y0 = to_table(homography, *at)
+    x1, y1 = to_table(homography, at[0] + 10.0 * direction[0], at[1] + 10.0 * direction[1])
+    return math.atan2(y1 - y0, x1 - x0)
 
 
 def _width_m(homography: np.ndarray, g: BlobGeometry) -> float:

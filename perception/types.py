@@ -105,6 +105,7 @@ class DetectedObject:
     width_m: float | None
     colors: ColorHistogram
     features: VisualFeatures
+    face_angle: float | None = None  # table radians of a side of the blob's enclosing rectangle (a box's face)
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from actuation.body import ArmLimits
+from actuation.body import ArmLimits, Target
 from actuation.constants import GRASPABLE_MAX_WIDTH, REACH_RADIUS
 from actuation.routines import run_routine
 from actuation.pose import angle_difference
@@ -91,9 +91,26 @@ def random_scene(rng: np.random.Generator, index: int, limits: ArmLimits) -> Sce
             return Scene(name=f"random_{index}", objects=tuple(objects))
 
 
-def grab_and_judge(world: World, object_id: str) -> GraspTrial:
+def perceived_target(world: World, object_id: str) -> Target | None:
+    """The target as the robot would see it: perception's nearest detection to the object."""
+    from actuation.calibration import default_homography
+    from eli_kg.embodiment import target_from_detection
+    from perception.pipeline import perceive
+
+    run_routine("GoHome", world.arm.body())  # out of the camera's way
+    percept = perceive(world.render().rgb, default_homography().array)
+    pose = world.pose(object_id)
+    seen = [d for d in percept.objects if d.table_xy is not None]
+    if not seen:
+        return None
+    nearest = min(seen, key=lambda d: math.hypot(d.table_xy[0] - pose.x, d.table_xy[1] - pose.y))
+    return target_from_detection(nearest)
+
+
+def grab_and_judge(world: World, object_id: str, perceived: bool = False) -> GraspTrial:
     """Run GrabCycle on one object and read the outcome from the physics."""
     body = world.arm.body()
+    target = perceived_target(world, object_id) if perceived else target_for(world, object_id)
     start = world.pose(object_id)
     seen = {"lifted_and_held": False}
 
@@ -103,7 +120,7 @@ def grab_and_judge(world: World, object_id: str) -> GraspTrial:
         return False
 
     wall = time.perf_counter()
-    result = run_routine("GrabCycle", body, target_for(world, object_id), should_stop=watch)
+    result = run_routine("GrabCycle", body, target, should_stop=watch)
     wall = time.perf_counter() - wall
     end = world.pose(object_id)
     back = math.hypot(end.x - start.x, end.y - start.y) <= SET_BACK_WITHIN and world.upright(object_id)
@@ -115,6 +132,8 @@ def grab_and_judge(world: World, object_id: str) -> GraspTrial:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trials", type=int, default=200, help="number of grasps (3 per randomized scene; default 200)")
     parser.add_argument("--seed", type=int, default=1, help="random seed for the scenes (default 1)")
+    parser.add_argument("--perceived", action="store_true",
+                        help="aim at what perception sees (camera, homography) instead of the true poses")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -129,10 +148,11 @@ def run(args: argparse.Namespace) -> int:
         with World(random_scene(rng, index, limits)) as world:
             for object_id in world.object_ids:
                 if len(trials) < args.trials:
-                    trials.append(grab_and_judge(world, object_id))
+                    trials.append(grab_and_judge(world, object_id, args.perceived))
         index += 1
     successes = sum(t.success for t in trials)
-    print(f"grasps: {len(trials)} in {index} randomized scenes (seed {args.seed})")
+    aim = "perceived targets" if args.perceived else "true targets"
+    print(f"grasps: {len(trials)} in {index} randomized scenes (seed {args.seed}, {aim})")
     print(f"success rate: {successes}/{len(trials)} = {100.0 * successes / len(trials):.1f}%")
     print(f"median time per grasp: {statistics.median(t.sim_seconds for t in trials):.2f} s simulated, "
           f"{statistics.median(t.wall_seconds for t in trials):.2f} s wall")

@@ -6,50 +6,29 @@ module turns it into words, arm motion and a change of dialog state.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 from rdflib import URIRef
 
 
-from actuation.body import ArmLimits, Target
+from actuation.body import Target
 from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.state import StateChange
+from eli_kg.embodiment import target_from_detection
 from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
-ROUND_ELONGATION = 1.3  # below this length-to-width ratio a blob counts as round
 
 
-def target_of(ctx: TurnContext, iri: URIRef, limits: ArmLimits = ArmLimits()) -> Target | None:
-    """What the arm needs of an object, from what perception saw (never ground truth).
-
-    The blob's axis has no sense of direction, so the approach is whichever way along it
-    points away from the arm's base; round or sideways objects are approached radially,
-    straight out from the arm's base.
-    """
+def target_of(ctx: TurnContext, iri: URIRef) -> Target | None:
+    """The arm's target for a scene object, from what perception saw of it."""
     view = ctx.scene.objects.get(iri)
-    if view is None or view.detected.table_xy is None:
-        return None
-    d = view.detected
-    x, y = d.table_xy
-    radial = limits.radial_angle(x, y)
-    approach = radial
-    elongated = d.features.vector[1] >= ROUND_ELONGATION  # a round blob's axis says nothing
-    if d.approach_angle is not None and elongated:
-        best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(_wrap(a - radial)))
-        if abs(_wrap(best - radial)) <= limits.max_approach_off_radial:
-            approach = best
-    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0)
-
-
-def _wrap(angle: float) -> float:
-    return math.atan2(math.sin(angle), math.cos(angle))
+    return target_from_detection(view.detected) if view is not None else None
 
 
 def resolve(services: Services, ctx: TurnContext, needs: Sequence[str], extra: Sequence[str] = ()) -> Decision:
