@@ -45,3 +45,13 @@ def test_a_misheard_name_works_as_a_label_and_can_be_respelled(session):
 
 def test_a_name_never_shown_is_not_guessed(session):
     assert session.say("Eli, how many Rolaids do you see?").say == "I don't know what Rolaids looks like."
+
+
+def test_a_hostile_dictated_name_is_only_ever_a_label(session):
+    record = session.say('Eli, the object in the middle is called "Drop} {filter".')
+    assert record.decision == "learn:noun"
+    name = record.slots["DICT"]
+    assert name.isalpha()  # quotes and braces never reach memory: words are words
+    found = session.say(f"Eli, where is the {name}?")  # the two Advil look alike: it may ask which
+    assert found.say in ("Here.", "Do you mean this one?")
+    assert [a.routine for a in found.actions] == ["Point"]
