@@ -87,3 +87,31 @@ def test_silence_is_heard_as_nothing(recognizer):
 def test_an_utterance_without_the_attention_word_is_heard_without_it(recognizer, tmp_path):
     pcm = read_audio(synthesize("Grab the white thing.", tmp_path / "bare.wav", VOICES[0]))
     assert not recognizer.recognize_pcm(pcm).text.startswith(("eli", "robot"))
+
+
+@pytest.fixture(scope="module")
+def live():
+    """The live grammar with the figures' learned names, its parser, and a recognizer for it."""
+    from eli_kg.language import Grammar, LearnedWord, Lexicon, Parser, export_jsgf, load_dictation_words
+
+    grammar = Grammar.load()
+    lexicon = Lexicon()
+    for name in ("Tylenol", "Advil", "aspirin"):
+        lexicon = lexicon.with_word(LearnedWord(name, "NAME"))
+    return Parser(grammar, lexicon), Recognizer(export_jsgf(grammar, lexicon, load_dictation_words()))
+
+
+def test_the_live_grammar_is_decoded_by_its_ngram_model_in_well_under_real_time(live, recordings):
+    parser, recognizer = live
+    assert recognizer.search == "ngram"
+    text = "Eli, where is the aspirin?"
+    heard = recognizer.recognize_pcm(recordings[(VOICES[0], text)])
+    assert heard.seconds_decoding < 1.0
+    assert parser.parse(heard.text).slots == parser.parse(text).slots
+
+
+def test_what_the_live_recognizer_hears_is_always_in_the_grammar(live, recordings):
+    parser, recognizer = live
+    for text in UTTERANCES[:8]:
+        heard = recognizer.recognize_pcm(recordings[(VOICES[1], text)]).text
+        assert heard == "" or parser.parse(heard, expecting_answer=True).ok, heard

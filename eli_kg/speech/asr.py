@@ -1,7 +1,10 @@
 """Speech to text with pocketsphinx, constrained by a JSGF grammar.
 
 The recognizer only hears sentences the grammar allows (the paper's answer to
-far-field noise). Every word the grammar uses must be pronounceable: words missing
+far-field noise). Decoding the grammar itself as a finite-state graph is far too slow
+for the live grammar (a minute per utterance), so by default the recognizer trains a
+small trigram model on sentences drawn from the grammar, decodes with it, and takes the
+best of the N-best hypotheses the grammar accepts ("" when none does). Every word the grammar uses must be pronounceable: words missing
 from cmudict get phones from espeak-ng; words that still have none are listed in
 `Recognizer.unpronounceable` so callers can say "I can hear that name only when typed".
 """
@@ -9,6 +12,7 @@ from cmudict get phones from espeak-ng; words that still have none are listed in
 from __future__ import annotations
 
 import re
+import tempfile
 import time
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -16,6 +20,9 @@ from pathlib import Path
 
 import numpy as np
 from pocketsphinx import Config, Decoder, get_model_path
+
+from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError
+from eli_kg.speech.ngram import NGramCounts, arpa_text
 
 from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio
 from eli_kg.speech.pronounce import (
@@ -26,6 +33,17 @@ from eli_kg.speech.pronounce import (
 
 SEARCH_NAME = "eli"
 NBEST = 100                 # hypotheses checked against the grammar, best first
+CORPUS_SENTENCES = 20000    # sentences drawn from the grammar to train the n-gram model
+CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
+# Rules rarely drawn where they are optional: export_jsgf's free (filler) words, and the
+# attention word, which people say first (where the grammar requires it), seldom again.
+FILLER_RULES = frozenset({"dictation", "attn"})
+LM_ORDER = 3
+# "auto" decodes grammars of at most this many words as a finite-state graph (exact, and
+# fast enough for a grammar the size of the figures' test grammar); larger grammars (the
+# live one has about 500 words and takes a minute per utterance that way) use the n-gram.
+FSG_MAX_WORDS = 120
+SEARCHES = ("auto", "ngram", "fsg")
 EDGE_SILENCE_S = 0.3        # silence put around the audio: the model expects it at both ends
 # pocketsphinx settings that differ from its defaults, and why:
 DECODER_OPTIONS: dict[str, float | int | bool | str] = {
@@ -74,6 +92,16 @@ def jsgf_words(jsgf: str) -> tuple[str, ...]:
     return tuple(words)
 
 
+def hypothesis_words(hypstr: str) -> tuple[str, ...]:
+    """Lowercase words of a decoder hypothesis, without fillers (<sil>, [NOISE]) or variant marks."""
+    words = []
+    for token in hypstr.lower().split():
+        if token.startswith(("<", "[", "+")):
+            continue
+        words.append(token.split("(", 1)[0])
+    return tuple(words)
+
+
 def lowercase_words(jsgf: str) -> str:
     """The JSGF with everything but its header line lowercased (words and rule names alike)."""
     lines = jsgf.splitlines()
@@ -106,32 +134,53 @@ def apply_misheard(text: str, misheard: Mapping[str, str]) -> str:
 
 
 class Recognizer:
-    """A pocketsphinx decoder with one JSGF search; reused across utterances."""
+    """A pocketsphinx decoder for one JSGF grammar; reused across utterances.
+
+    `search="ngram"` decodes with a trigram model trained on sentences drawn from the
+    grammar and keeps the best N-best hypothesis the grammar accepts; `search="fsg"`
+    decodes the grammar as a finite-state graph (exact but far too slow for large
+    grammars); `search="auto"` (default) takes "fsg" up to FSG_MAX_WORDS words, else "ngram".
+    """
 
     def __init__(self, jsgf: str, dictionary_words: Iterable[str] = (), *,
-                 pronouncer: Pronouncer | None = None, _dictionary: frozenset[str] | None = None) -> None:
+                 pronouncer: Pronouncer | None = None, _dictionary: frozenset[str] | None = None,
+                 search: str = "auto") -> None:
         """Compile `jsgf`; `dictionary_words` are further words to make pronounceable."""
+        if search not in SEARCHES:
+            raise ValueError(f"search must be one of {', '.join(SEARCHES)}, not {search!r}")
         self.jsgf = jsgf
+        self.requested_search = search
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
         self._pronouncer = pronouncer if pronouncer is not None else Pronouncer()
+        lowered = lowercase_words(jsgf)
+        try:
+            self.grammar = JsgfGrammar.parse(lowered)
+        except JsgfSyntaxError as err:
+            raise GrammarError(f"cannot read this JSGF grammar: {err}") from None
+        if search == "auto":
+            search = "fsg" if len(self.grammar.words()) <= FSG_MAX_WORDS else "ngram"
+        self.search = search
         config = Config(hmm=get_model_path("en-us/en-us"), dict=get_model_path("en-us/cmudict-en-us.dict"),
                         samprate=RECOGNIZER_RATE_HZ, loglevel="FATAL")
         for key, value in DECODER_OPTIONS.items():
             config[key] = value
         self._decoder = Decoder(config)
         self._add_extra_pronunciations()
-        lowered = lowercase_words(jsgf)
-        wanted = list(jsgf_words(lowered)) + [w.lower() for w in dictionary_words if w.strip()]
+        wanted = list(self.grammar.words()) + [w.lower() for w in dictionary_words if w.strip()]
         self.unpronounceable: tuple[str, ...] = self._ensure_pronounceable(wanted)
         try:
-            self._decoder.add_jsgf_string(SEARCH_NAME, lowered)
+            if search == "fsg":
+                self._decoder.add_jsgf_string(SEARCH_NAME, lowered)
+            else:
+                self._add_language_model()
             self._decoder.activate_search(SEARCH_NAME)
         except (RuntimeError, ValueError) as err:
             raise GrammarError(f"pocketsphinx cannot compile this JSGF grammar: {err}") from None
 
     def with_grammar(self, jsgf: str) -> Recognizer:
         """A new recognizer for another grammar (e.g. after the lexicon learned a name)."""
-        return Recognizer(jsgf, pronouncer=self._pronouncer, _dictionary=self._dictionary)
+        return Recognizer(jsgf, pronouncer=self._pronouncer, _dictionary=self._dictionary,
+                          search=self.requested_search)
 
     def recognize_file(self, path: Path | str) -> Heard:
         """Recognize a WAV file of any rate and channel count."""
@@ -146,9 +195,36 @@ class Recognizer:
         self._decoder.start_utt()
         self._decoder.process_raw(np.concatenate([edge, pcm, edge]).tobytes(), no_search=False, full_utt=True)
         self._decoder.end_utt()
-        best = self._decoder.hyp()
-        text = " ".join(best.hypstr.lower().split()) if best is not None else ""
+        text = self._best_in_grammar()
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
+
+    def _best_in_grammar(self) -> str:
+        """The best hypothesis the grammar accepts, or ""."""
+        best = self._decoder.hyp()
+        if best is None:
+            return ""
+        if self.search == "fsg":
+            return " ".join(best.hypstr.lower().split())
+        first = hypothesis_words(best.hypstr)
+        if first and self.grammar.accepts(first):
+            return " ".join(first)
+        for rank, hypothesis in enumerate(self._decoder.nbest()):
+            if rank >= NBEST:
+                break
+            words = hypothesis_words(hypothesis.hypstr)
+            if words and self.grammar.accepts(words):
+                return " ".join(words)
+        return ""
+
+    def _add_language_model(self) -> None:
+        """Train the n-gram model on sentences from the grammar and add it as the search."""
+        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, rare_rules=FILLER_RULES)
+        sayable = [w for w in self.grammar.words() if w not in set(self.unpronounceable)]
+        text = arpa_text(NGramCounts.from_sentences(corpus, LM_ORDER), sayable)
+        with tempfile.TemporaryDirectory(prefix="eli-lm-") as folder:
+            path = Path(folder) / "grammar.arpa"
+            path.write_text(text, encoding="utf-8")
+            self._decoder.add_lm_file(SEARCH_NAME, str(path))
 
     def _add_extra_pronunciations(self) -> None:
         """Add the shipped pronunciation variants (e.g. "eli" as "ee-lee") under free names."""

@@ -1,0 +1,312 @@
+"""A JSGF grammar as a tree of typed nodes: sentences drawn from it, and word strings checked against it.
+
+The recognizer does not decode the JSGF as a finite-state graph (the live grammar's
+graph is far too large for that); instead it trains a small n-gram model on sentences
+drawn from the grammar and keeps only hypotheses the grammar accepts. This module reads
+the JSGF subset `export_jsgf` and the speech tests write: rules `<name> = ...;`,
+alternatives `|`, groups `( )`, options `[ ]`, references `<name>`, postfix `+` and `*`,
+and `//` or `/* */` comments. Tags and weights are not supported.
+"""
+
+from __future__ import annotations
+
+import random
+import re
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from functools import lru_cache
+
+_TOKEN = re.compile(r"\s*(<[^>]+>|[()\[\]|+*;=]|[^\s()\[\]|+*;=<>]+)")
+
+
+class JsgfSyntaxError(ValueError):
+    """A JSGF text this reader cannot follow; the message says where."""
+
+
+@dataclass(frozen=True)
+class Terminal:
+    """One word."""
+
+    word: str
+
+
+@dataclass(frozen=True)
+class RuleRef:
+    """A reference to another rule by name."""
+
+    name: str
+
+
+@dataclass(frozen=True)
+class Sequence:
+    """Items one after another."""
+
+    items: tuple[Node, ...]
+
+
+@dataclass(frozen=True)
+class Choice:
+    """Exactly one of the alternatives."""
+
+    alternatives: tuple[Node, ...]
+
+
+@dataclass(frozen=True)
+class Optional_:
+    """The item or nothing (`[ ]`)."""
+
+    item: Node
+
+
+@dataclass(frozen=True)
+class Repeat:
+    """The item once or more (`+`), or also zero times (`*`)."""
+
+    item: Node
+    at_least: int
+
+
+Node = Terminal | RuleRef | Sequence | Choice | Optional_ | Repeat
+
+
+@dataclass(frozen=True)
+class JsgfGrammar:
+    """Rules by name and the public rules sentences start from."""
+
+    rules: Mapping[str, Node]
+    public: tuple[str, ...]
+
+    @classmethod
+    def parse(cls, text: str) -> JsgfGrammar:
+        """Read a JSGF document (header and `grammar` line are skipped)."""
+        body = re.sub(r"//[^\n]*|/\*.*?\*/", " ", text, flags=re.DOTALL)
+        body = "\n".join(line for line in body.splitlines()
+                         if not line.strip().startswith(("#JSGF", "grammar ", "import ")))
+        rules: dict[str, Node] = {}
+        public: list[str] = []
+        for statement in body.split(";"):
+            if not statement.strip():
+                continue
+            head, sep, expansion = statement.partition("=")
+            head_words = head.split()
+            if not sep or not head_words or not re.fullmatch(r"<[^>]+>", head_words[-1]):
+                raise JsgfSyntaxError(f"not a rule definition: {statement.strip()[:60]!r}")
+            name = head_words[-1][1:-1]
+            if "public" in head_words[:-1]:
+                public.append(name)
+            rules[name] = _Reader(_tokens(expansion)).expansion()
+        missing = sorted({ref for node in rules.values() for ref in _refs(node)} - set(rules))
+        if missing:
+            raise JsgfSyntaxError("undefined rules: " + ", ".join(f"<{m}>" for m in missing))
+        return cls(rules, tuple(public))
+
+    def words(self) -> tuple[str, ...]:
+        """Every terminal word, in first-seen order."""
+        seen: dict[str, None] = {}
+        for node in self.rules.values():
+            for word in _terminals(node):
+                seen.setdefault(word, None)
+        return tuple(seen)
+
+    def accepts(self, words: tuple[str, ...]) -> bool:
+        """Whether a public rule derives exactly these words."""
+        return any(len(words) in _Matcher(self, words).ends(RuleRef(name), 0) for name in self.public)
+
+    def sentences(self, count: int, seed: int, rare_rules: frozenset[str] = frozenset(),
+                  rare_chance: float = 0.05, max_words: int = 30) -> Iterator[tuple[str, ...]]:
+        """`count` random sentences; options are taken half the time.
+
+        Alternatives that are single words are drawn uniformly; alternatives with
+        structure are drawn in proportion to 1 / rank, on the assumption that grammar
+        writers list the usual form first (attention word first, commands before replies).
+
+        An option or repetition that starts with a reference to one of `rare_rules`
+        (filler words) is taken only with `rare_chance`, so fillers do not swamp the model.
+        """
+        rng = random.Random(seed)
+        made = 0
+        while made < count:
+            start = self.public[rng.randrange(len(self.public))]
+            out: list[str] = []
+            self._draw(RuleRef(start), rng, out, rare_rules, rare_chance, 0)
+            if 0 < len(out) <= max_words:
+                made += 1
+                yield tuple(out)
+
+    def _draw(self, node: Node, rng: random.Random, out: list[str], rare: frozenset[str],
+              rare_chance: float, depth: int) -> None:
+        if depth > 60:
+            return
+        if isinstance(node, Terminal):
+            out.append(node.word)
+        elif isinstance(node, RuleRef):
+            self._draw(self.rules[node.name], rng, out, rare, rare_chance, depth + 1)
+        elif isinstance(node, Sequence):
+            for item in node.items:
+                self._draw(item, rng, out, rare, rare_chance, depth + 1)
+        elif isinstance(node, Choice):
+            alternatives = node.alternatives
+            if all(isinstance(a, Terminal) for a in alternatives):
+                pick = alternatives[rng.randrange(len(alternatives))]
+            else:
+                pick = rng.choices(alternatives, weights=_rank_weights(len(alternatives)))[0]
+            self._draw(pick, rng, out, rare, rare_chance, depth + 1)
+        elif isinstance(node, Optional_):
+            chance = rare_chance if _leading_ref(node.item) in rare else 0.5
+            if rng.random() < chance:
+                self._draw(node.item, rng, out, rare, rare_chance, depth + 1)
+        elif isinstance(node, Repeat):
+            times = node.at_least
+            chance = rare_chance if _leading_ref(node.item) in rare else 0.3
+            while times < 4 and rng.random() < chance:
+                times += 1
+            for _ in range(times):
+                self._draw(node.item, rng, out, rare, rare_chance, depth + 1)
+
+
+class _Matcher:
+    """Which end positions a node can reach from a start position (memoized per utterance)."""
+
+    def __init__(self, grammar: JsgfGrammar, words: tuple[str, ...]) -> None:
+        self.grammar = grammar
+        self.words = words
+        self.ends = lru_cache(maxsize=None)(self._ends)
+
+    def _ends(self, node: Node, pos: int) -> frozenset[int]:
+        words = self.words
+        if isinstance(node, Terminal):
+            return frozenset({pos + 1}) if pos < len(words) and words[pos] == node.word else frozenset()
+        if isinstance(node, RuleRef):
+            return self.ends(self.grammar.rules[node.name], pos)
+        if isinstance(node, Sequence):
+            current = frozenset({pos})
+            for item in node.items:
+                current = frozenset(e for p in current for e in self.ends(item, p))
+                if not current:
+                    break
+            return current
+        if isinstance(node, Choice):
+            return frozenset(e for alt in node.alternatives for e in self.ends(alt, pos))
+        if isinstance(node, Optional_):
+            return frozenset({pos}) | self.ends(node.item, pos)
+        reached = {pos} if node.at_least == 0 else set()
+        frontier = {pos}
+        while frontier:
+            step = {e for p in frontier for e in self.ends(node.item, p) if e > p}
+            frontier = step - reached
+            reached |= step
+        return frozenset(reached)
+
+
+class _Reader:
+    """Recursive descent over the tokens of one rule's expansion."""
+
+    def __init__(self, tokens: list[str]) -> None:
+        self.tokens = tokens
+        self.at = 0
+
+    def peek(self) -> str | None:
+        return self.tokens[self.at] if self.at < len(self.tokens) else None
+
+    def take(self, expected: str) -> None:
+        if self.peek() != expected:
+            raise JsgfSyntaxError(f"expected {expected!r} at {' '.join(self.tokens[self.at:self.at + 5])!r}")
+        self.at += 1
+
+    def expansion(self) -> Node:
+        node = self.choice()
+        if self.peek() is not None:
+            raise JsgfSyntaxError(f"unexpected {self.peek()!r}")
+        return node
+
+    def choice(self) -> Node:
+        alternatives = [self.sequence()]
+        while self.peek() == "|":
+            self.at += 1
+            alternatives.append(self.sequence())
+        return alternatives[0] if len(alternatives) == 1 else Choice(tuple(alternatives))
+
+    def sequence(self) -> Node:
+        items: list[Node] = []
+        while self.peek() not in (None, "|", ")", "]"):
+            items.append(self.postfix(self.atom()))
+        return items[0] if len(items) == 1 else Sequence(tuple(items))
+
+    def atom(self) -> Node:
+        token = self.peek()
+        assert token is not None
+        self.at += 1
+        if token == "(":
+            inner = self.choice()
+            self.take(")")
+            return inner
+        if token == "[":
+            inner = self.choice()
+            self.take("]")
+            return Optional_(inner)
+        if token.startswith("<"):
+            return RuleRef(token[1:-1])
+        if token in "+*=;":
+            raise JsgfSyntaxError(f"unexpected {token!r}")
+        return Terminal(token)
+
+    def postfix(self, node: Node) -> Node:
+        while self.peek() in ("+", "*"):
+            node = Repeat(node, 1 if self.peek() == "+" else 0)
+            self.at += 1
+        return node
+
+
+def _tokens(text: str) -> list[str]:
+    tokens: list[str] = []
+    pos = 0
+    text = text.rstrip()
+    while pos < len(text):
+        match = _TOKEN.match(text, pos)
+        if match is None:
+            raise JsgfSyntaxError(f"cannot read {text[pos:pos + 20]!r}")
+        tokens.append(match.group(1))
+        pos = match.end()
+        while pos < len(text) and text[pos].isspace():
+            pos += 1
+    return tokens
+
+
+def _children(node: Node) -> tuple[Node, ...]:
+    if isinstance(node, Sequence):
+        return node.items
+    if isinstance(node, Choice):
+        return node.alternatives
+    if isinstance(node, (Optional_, Repeat)):
+        return (node.item,)
+    return ()
+
+
+def _refs(node: Node) -> Iterator[str]:
+    if isinstance(node, RuleRef):
+        yield node.name
+    for child in _children(node):
+        yield from _refs(child)
+
+
+def _terminals(node: Node) -> Iterator[str]:
+    if isinstance(node, Terminal):
+        yield node.word
+    for child in _children(node):
+        yield from _terminals(child)
+
+
+@lru_cache(maxsize=64)
+def _rank_weights(size: int) -> tuple[float, ...]:
+    return tuple(1.0 / (rank + 1) for rank in range(size))
+
+
+def _leading_ref(node: Node) -> str | None:
+    while isinstance(node, (Sequence, Optional_, Repeat)):
+        if isinstance(node, Sequence):
+            if not node.items:
+                return None
+            node = node.items[0]
+        else:
+            node = node.item
+    return node.name if isinstance(node, RuleRef) else None
