@@ -1,8 +1,10 @@
 """`eli bench asr`: slot accuracy, real-time factor and end-of-audio-to-slots latency.
 
 The paper's figure utterances are synthesized with espeak-ng in several voices and
-rates, recognized clean and with white noise at 10 dB SNR, and compared word for
-word with the typed text, under the speech tests' figure grammar.
+rates and recognized clean and with white noise at 10 dB SNR. With `--grammar live`
+(default) the recognizer gets the live grammar (figure names learned) and an utterance
+counts as right when it parses to the same slots as its typed text; with
+`--grammar figures` it gets the speech tests' figure grammar and must match word for word.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import statistics
 import string
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from eli_kg.paths import PROJECT_ROOT
@@ -24,16 +27,55 @@ DATA = PROJECT_ROOT / "tests" / "data" / "speech"
 VOICES = ("en-us", "en-us+m3", "en-us+f3", "en-gb")
 RATES_WPM = (130, 150)
 NOISE_SNR_DB = 10.0
+FIGURE_NAMES = ("Tylenol", "Advil", "aspirin")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of the benchmark."""
     parser.add_argument("--voices", default=",".join(VOICES), help="espeak-ng voices, comma-separated")
     parser.add_argument("--rates", default=",".join(map(str, RATES_WPM)), help="speaking rates, words per minute")
+    parser.add_argument("--grammar", choices=("live", "figures"), default="live",
+                        help="live: grammar/ with the figures' names, scored on slots; figures: the test grammar, word for word")
 
 
 def _words(text: str) -> str:
     return " ".join(re.sub(r"[^a-z' ]", " ", text.lower()).split())
+
+
+def _jsgf(grammar: str) -> str:
+    """The JSGF the benchmark recognizes with."""
+    if grammar == "figures":
+        dictation = [w for w in (DATA / "dictation.txt").read_text().split() if w]
+        return string.Template((DATA / "figures.jsgf").read_text()).substitute(
+            names=" | ".join(FIGURE_NAMES), dictation=" | ".join(dictation))
+    from eli_kg.language import Grammar, export_jsgf, load_dictation_words
+
+    return export_jsgf(Grammar.load(), _figure_lexicon(), load_dictation_words())
+
+
+def _figure_lexicon():  # noqa: ANN202 - eli_kg.language.Lexicon
+    from eli_kg.language import LearnedWord, Lexicon
+
+    lexicon = Lexicon()
+    for name in FIGURE_NAMES:
+        lexicon = lexicon.with_word(LearnedWord(name, "NAME"))
+    return lexicon
+
+
+def _scorer(grammar: str) -> Callable[[str, str], bool]:
+    """heard, typed -> right: same words (figures grammar) or same slots (live grammar)."""
+    if grammar == "figures":
+        return lambda heard, typed: heard == _words(typed)
+    from eli_kg.language import Grammar, Parser
+
+    parser = Parser(Grammar.load(), _figure_lexicon())
+
+    def same_slots(heard: str, typed: str) -> bool:
+        want = parser.parse(typed, expecting_answer=True)
+        got = parser.parse(heard, expecting_answer=True) if heard else None
+        return got is not None and got.ok == want.ok and dict(got.slots) == dict(want.slots)
+
+    return same_slots
 
 
 def run(args: argparse.Namespace) -> int:
@@ -43,10 +85,10 @@ def run(args: argparse.Namespace) -> int:
         return 2
     lines = (DATA / "figure_utterances.txt").read_text().splitlines()
     utterances = [line for line in lines if line and not line.startswith("#")]
-    dictation = [w for w in (DATA / "dictation.txt").read_text().split() if w]
-    jsgf = string.Template((DATA / "figures.jsgf").read_text()).substitute(
-        names="Tylenol | Advil | aspirin", dictation=" | ".join(dictation))
-    recognizer = Recognizer(jsgf)
+    same = _scorer(args.grammar)
+    start = time.perf_counter()
+    recognizer = Recognizer(_jsgf(args.grammar))
+    print(f"grammar: {args.grammar}, {recognizer.search} search, built in {time.perf_counter() - start:.1f} s")
     right = {"clean": 0, "noisy": 0}
     rtf: list[float] = []
     latency: list[float] = []
@@ -62,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
                         heard = recognizer.recognize_pcm(audio)
                         latency.append(time.perf_counter() - start)
                         rtf.append(heard.real_time_factor)
-                        right[kind] += heard.text == _words(text)
+                        right[kind] += same(heard.text, text)
     print(f"utterances: {count} ({len(utterances)} texts x voices x rates)")
     print(f"right, clean: {right['clean'] / count:.1%} (target 95%)")
     print(f"right, {NOISE_SNR_DB:.0f} dB SNR: {right['noisy'] / count:.1%} (target 85%)")

@@ -33,12 +33,12 @@ from eli_kg.speech.pronounce import (
 
 SEARCH_NAME = "eli"
 NBEST = 100                 # hypotheses checked against the grammar, best first
-CORPUS_SENTENCES = 20000    # sentences drawn from the grammar to train the n-gram model
+CORPUS_SENTENCES = 40000    # sentences drawn from the grammar to train the n-gram model
 CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
 # Rules rarely drawn where they are optional: export_jsgf's free (filler) words, and the
 # attention word, which people say first (where the grammar requires it), seldom again.
 FILLER_RULES = frozenset({"dictation", "attn"})
-LM_ORDER = 3
+LM_ORDER = 4
 # "auto" decodes grammars of at most this many words as a finite-state graph (exact, and
 # fast enough for a grammar the size of the figures' test grammar); larger grammars (the
 # live one has about 500 words and takes a minute per utterance that way) use the n-gram.
@@ -50,6 +50,9 @@ DECODER_OPTIONS: dict[str, float | int | bool | str] = {
     "dither": True,      # digital silence (exact zeros) otherwise upsets the feature front end
     "lm": None,          # no general English model: the JSGF search is added below
 }
+# ...and for the n-gram search: the second (flat-lexicon) pass costs a third of the time
+# and gained nothing measurable on the figures' utterances.
+NGRAM_OPTIONS: dict[str, float | int | bool | str] = {"fwdflat": False}
 MAX_VARIANTS = 20
 _RULE_DEFINITION = re.compile(r"^\s*(?:public\s+)?<[^>]+>\s*=", re.MULTILINE)
 _NOT_WORDS = re.compile(r"<[^>]*>|\{[^}]*\}|/[^/]*/|[()\[\]|*+;=]")
@@ -162,7 +165,7 @@ class Recognizer:
         self.search = search
         config = Config(hmm=get_model_path("en-us/en-us"), dict=get_model_path("en-us/cmudict-en-us.dict"),
                         samprate=RECOGNIZER_RATE_HZ, loglevel="FATAL")
-        for key, value in DECODER_OPTIONS.items():
+        for key, value in (DECODER_OPTIONS | (NGRAM_OPTIONS if search == "ngram" else {})).items():
             config[key] = value
         self._decoder = Decoder(config)
         self._add_extra_pronunciations()

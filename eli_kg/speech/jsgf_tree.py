@@ -16,6 +16,8 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
+OPTION_CHANCE = 0.2   # how often a sentence drawn from the grammar takes an optional part
+REPEAT_CHANCE = 0.3   # how often a `+` or `*` repetition goes round once more
 _TOKEN = re.compile(r"\s*(<[^>]+>|[()\[\]|+*;=]|[^\s()\[\]|+*;=<>]+)")
 
 
@@ -114,7 +116,8 @@ class JsgfGrammar:
 
     def sentences(self, count: int, seed: int, rare_rules: frozenset[str] = frozenset(),
                   rare_chance: float = 0.05, max_words: int = 30) -> Iterator[tuple[str, ...]]:
-        """`count` random sentences; options are taken half the time.
+        """`count` random sentences; options are taken with OPTION_CHANCE (people
+        say few of a grammar's optional words; 0.2 measured better than 0.1, 0.3 and 0.5).
 
         Alternatives that are single words are drawn uniformly; alternatives with
         structure are drawn in proportion to 1 / rank, on the assumption that grammar
@@ -152,12 +155,12 @@ class JsgfGrammar:
                 pick = rng.choices(alternatives, weights=_rank_weights(len(alternatives)))[0]
             self._draw(pick, rng, out, rare, rare_chance, depth + 1)
         elif isinstance(node, Optional_):
-            chance = rare_chance if _leading_ref(node.item) in rare else 0.5
+            chance = rare_chance if _leading_ref(node.item) in rare else OPTION_CHANCE
             if rng.random() < chance:
                 self._draw(node.item, rng, out, rare, rare_chance, depth + 1)
         elif isinstance(node, Repeat):
             times = node.at_least
-            chance = rare_chance if _leading_ref(node.item) in rare else 0.3
+            chance = rare_chance if _leading_ref(node.item) in rare else REPEAT_CHANCE
             while times < 4 and rng.random() < chance:
                 times += 1
             for _ in range(times):

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 SENTENCE_START = "<s>"
 SENTENCE_END = "</s>"
-DISCOUNT = 0.5             # absolute discount subtracted from every seen n-gram count
+DISCOUNT = 0.7             # absolute discount subtracted from every seen n-gram count
 UNSEEN_UNIGRAM_COUNT = 0.1  # pseudo-count for vocabulary words no sentence used
 NO_PROBABILITY = -99.0      # log10 "probability" ARPA uses for <s> as a predicted word
 
