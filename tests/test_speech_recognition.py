@@ -115,3 +115,16 @@ def test_what_the_live_recognizer_hears_is_always_in_the_grammar(live, recording
     for text in UTTERANCES[:8]:
         heard = recognizer.recognize_pcm(recordings[(VOICES[1], text)]).text
         assert heard == "" or parser.parse(heard, expecting_answer=True).ok, heard
+
+
+def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar(live, recordings):
+    parser, recognizer = live
+
+    def same(heard, text):
+        want = parser.parse(text, expecting_answer=True)
+        got = parser.parse(heard, expecting_answer=True) if heard else None
+        return got is not None and got.ok and dict(got.slots) == dict(want.slots)
+
+    right = sum(same(recognizer.recognize_pcm(pcm).text, text) for (_v, text), pcm in recordings.items())
+    print(f"live grammar, clean: {right}/{len(recordings)} to the typed slots")
+    assert right >= 0.3 * len(recordings)
