@@ -32,7 +32,7 @@ from eli_kg.speech.pronounce import (
 )
 
 SEARCH_NAME = "eli"
-NBEST = 100                 # hypotheses checked against the grammar, best first
+NBEST = 30                  # hypotheses checked against the grammar, best first (100: no better, slower)
 CORPUS_SENTENCES = 40000    # sentences drawn from the grammar to train the n-gram model
 CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
 # Rules rarely drawn where they are optional: export_jsgf's free (filler) words, and the

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 OPTION_CHANCE = 0.2   # how often a sentence drawn from the grammar takes an optional part
+RANK_EXPONENT = 1.0   # structured alternatives are drawn in proportion to 1 / rank ** RANK_EXPONENT
 REPEAT_CHANCE = 0.3   # how often a `+` or `*` repetition goes round once more
 _TOKEN = re.compile(r"\s*(<[^>]+>|[()\[\]|+*;=]|[^\s()\[\]|+*;=<>]+)")
 
@@ -152,7 +153,7 @@ class JsgfGrammar:
             if all(isinstance(a, Terminal) for a in alternatives):
                 pick = alternatives[rng.randrange(len(alternatives))]
             else:
-                pick = rng.choices(alternatives, weights=_rank_weights(len(alternatives)))[0]
+                pick = rng.choices(alternatives, weights=_rank_weights(len(alternatives), RANK_EXPONENT))[0]
             self._draw(pick, rng, out, rare, rare_chance, depth + 1)
         elif isinstance(node, Optional_):
             chance = rare_chance if _leading_ref(node.item) in rare else OPTION_CHANCE
@@ -300,8 +301,8 @@ def _terminals(node: Node) -> Iterator[str]:
 
 
 @lru_cache(maxsize=64)
-def _rank_weights(size: int) -> tuple[float, ...]:
-    return tuple(1.0 / (rank + 1) for rank in range(size))
+def _rank_weights(size: int, exponent: float) -> tuple[float, ...]:
+    return tuple(1.0 / (rank + 1) ** exponent for rank in range(size))
 
 
 def _leading_ref(node: Node) -> str | None:
