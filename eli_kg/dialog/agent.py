@@ -85,6 +85,8 @@ class Agent:
         services, memory = self.services, self.services.memory
         heard_text = utterance if heard is None else heard
         warnings = self._reload_edited_files()
+        if not heard_text.strip():  # nothing heard (speech outside the grammar): not for Eli
+            return TurnRecord(utterance, heard_text, {}, "", (), "ignored", warnings=warnings)
         state = read_state(memory)
         result = self._parser.parse(heard_text, expecting_answer=state.pending is not None)
         if result.ignored:

@@ -1,0 +1,42 @@
+"""Speech goes through the same turn as typed text: `@say FILE.wav` in a replay."""
+
+from __future__ import annotations
+
+import subprocess
+
+from eli_kg.clock import FixedClock
+from eli_kg.dialog.session import Session
+from eli_kg.dialog.voice import VoiceInput
+from eli_kg.memory import Memory
+from eli_kg.supervisor.local import open_supervisor
+
+
+def speak_to_file(text: str, path) -> None:
+    subprocess.run(["espeak-ng", "-v", "en-us", "-s", "140", "-w", str(path), "--", text], check=True, timeout=60)
+
+
+def test_a_spoken_question_is_answered_like_a_typed_one(tmp_path):
+    wav = tmp_path / "question.wav"
+    speak_to_file("Eli, what color is the object on the left?", wav)
+    with Memory.open(str(tmp_path / "memory")) as memory:
+        session = Session.open("fig14", memory, FixedClock(), open_supervisor(None, tmp_path))
+        try:
+            record = VoiceInput(session.agent).turn_from_file(wav)
+            typed = session.say("Eli, what color is the object on the left?")
+        finally:
+            session.close()
+    assert record.heard.startswith("eli") and record.utterance == str(wav)
+    assert record.slots == typed.slots == {"QUERY": "what_color", "POSITION": "left"}
+    assert record.say == "It's blue."
+
+
+def test_speech_without_the_attention_word_does_nothing(tmp_path):
+    wav = tmp_path / "chatter.wav"
+    speak_to_file("grab the white thing", wav)
+    with Memory.open(str(tmp_path / "memory")) as memory:
+        session = Session.open("fig14", memory, FixedClock(), open_supervisor(None, tmp_path))
+        try:
+            record = VoiceInput(session.agent).turn_from_file(wav)
+        finally:
+            session.close()
+    assert record.actions == () and record.say == ""
