@@ -101,12 +101,12 @@ def live():
     return Parser(grammar, lexicon), Recognizer(export_jsgf(grammar, lexicon, load_dictation_words()))
 
 
-def test_the_live_grammar_is_decoded_by_its_ngram_model_in_well_under_real_time(live, recordings):
+def test_the_live_grammar_is_decoded_by_its_ngram_model(live, recordings):
+    # speed is measured by `eli bench asr`, never asserted here
     parser, recognizer = live
     assert recognizer.search == "ngram"
     text = "Eli, where is the aspirin?"
     heard = recognizer.recognize_pcm(recordings[(VOICES[0], text)])
-    assert heard.seconds_decoding < 1.0
     assert parser.parse(heard.text).slots == parser.parse(text).slots
 
 
