@@ -17,7 +17,6 @@ from actuation.body import ArmLimits, Target
 from actuation.constants import PHYSICS_DT
 from actuation.hand import TRANSFER
 from actuation.routines import run_routine
-from actuation.scene import Scene
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
@@ -187,7 +186,3 @@ def _rgb8(rgb: np.ndarray) -> np.ndarray:
         return rgb
     scale = 255.0 if float(np.nanmax(rgb)) <= 1.0 else 1.0
     return np.clip(rgb * scale, 0, 255).astype(np.uint8)
-
-
-def make_robot(scene: Scene, homography: np.ndarray, gui: bool = False) -> SimRobot:
-    return SimRobot(World(scene, gui=gui), homography)

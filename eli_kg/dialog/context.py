@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Protocol
 
 from rdflib import Literal, URIRef
@@ -79,9 +79,3 @@ class Outcome:
     change: StateChange = field(default_factory=StateChange)
     lexicon_changed: bool = False
     models_changed: bool = False
-
-    def then(self, other: "Outcome") -> "Outcome":
-        """This outcome followed by another: words and actions in order, the later state."""
-        return replace(other, say=self.say + other.say, actions=self.actions + other.actions,
-                       lexicon_changed=self.lexicon_changed or other.lexicon_changed,
-                       models_changed=self.models_changed or other.models_changed)
