@@ -14,6 +14,7 @@ import numpy as np
 from rdflib import URIRef
 
 from actuation.body import ArmLimits, Target
+from actuation.calibration import Homography
 from actuation.constants import PHYSICS_DT
 from actuation.hand import TRANSFER
 from actuation.routines import run_routine
@@ -72,7 +73,7 @@ class SimRobot:
     """One simulated tabletop robot: a World, a homography, a gesture tracker."""
 
     world: World
-    homography: np.ndarray
+    homography: Homography
     config: PerceptionConfig = field(default_factory=PerceptionConfig)
     needs_look: bool = True
 
@@ -94,7 +95,7 @@ class SimRobot:
         self._park()
         frame = self.world.render()
         self.needs_look = False
-        return perceive(_rgb8(frame.rgb), self.homography, None, self.config)
+        return perceive(_rgb8(frame.rgb), self.homography.array, None, self.config)
 
     def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
         """The simulated user points at an object; perception turns the motion into a click."""
@@ -158,12 +159,8 @@ class SimRobot:
 
     def _zone_box(self) -> BBox:
         """The transfer zone as an image rectangle (x0, y0, x1, y1), through the homography."""
-        inverse = np.linalg.inv(self.homography)
-        corners = []
-        for sx in (-1, 1):
-            for sy in (-1, 1):
-                p = inverse @ np.array([TRANSFER.x + sx * TRANSFER.radius, TRANSFER.y + sy * TRANSFER.radius, 1.0])
-                corners.append((p[0] / p[2], p[1] / p[2]))
+        corners = [self.homography.table_to_image(TRANSFER.x + sx * TRANSFER.radius, TRANSFER.y + sy * TRANSFER.radius)
+                   for sx in (-1, 1) for sy in (-1, 1)]
         xs, ys = [c[0] for c in corners], [c[1] for c in corners]
         return BBox(math.floor(min(xs)), math.floor(min(ys)), math.ceil(max(xs)) + 1, math.ceil(max(ys)) + 1)
 

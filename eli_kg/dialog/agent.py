@@ -28,7 +28,7 @@ from eli_kg.paths import GRAMMAR_DIR
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.reasoning.facts import name_term
 from eli_kg.scene_bridge import SceneBridge, SceneSnapshot
-from perception.types import Percept
+from perception.types import Click, Percept
 
 UTTERANCE_BASE = "https://w3id.org/eli-kg/dialog/utterance/"
 
@@ -177,9 +177,9 @@ class Agent:
         """The last camera percept the scene graph was written from."""
         return self._percept
 
-    def note_pointing(self, target: URIRef | None, click: object | None) -> None:
+    def note_pointing(self, target: URIRef | None, click: Click | None) -> None:
         """The user's hand pointed at an object (perception chose `target`) for the next utterance."""
-        self.bridge.point(target, click)  # type: ignore[arg-type]
+        self.bridge.point(target, click)
         self.scene = replace(self.scene, pointed=target)
 
     def _lexicon(self) -> Lexicon:

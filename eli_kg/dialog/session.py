@@ -52,7 +52,7 @@ class Session:
              supervisor: SupervisorLink | None, gui: bool = False) -> "Session":
         scene = scene if isinstance(scene, Scene) else load_scene(scene)
         world = World(scene, gui=gui)
-        robot = SimRobot(world, default_homography().array)
+        robot = SimRobot(world, default_homography())
         rules = RuleBook(RULES_DIR)
         services = Services(
             memory=memory, robot=robot, clock=clock, vetter=supervisor.client if supervisor else None,
