@@ -1,12 +1,14 @@
 """Speech to text with pocketsphinx, constrained by a JSGF grammar.
 
 The recognizer only hears sentences the grammar allows (the paper's answer to
-far-field noise). Decoding the grammar itself as a finite-state graph is far too slow
-for the live grammar (a minute per utterance), so by default the recognizer trains a
-small trigram model on sentences drawn from the grammar, decodes with it, and takes the
-best of the N-best hypotheses the grammar accepts ("" when none does). Every word the grammar uses must be pronounceable: words missing
-from cmudict get phones from espeak-ng; words that still have none are listed in
-`Recognizer.unpronounceable` so callers can say "I can hear that name only when typed".
+far-field noise). Steady background noise is first gated out (`audio.reduce_noise`).
+Decoding the grammar itself as a finite-state graph is far too slow for the live
+grammar (a minute per utterance), so by default the recognizer trains a small n-gram
+model on sentences drawn from the grammar, decodes with it, and takes the best of the
+N-best hypotheses the grammar accepts ("" when none does). Every word the grammar uses
+must be pronounceable: words missing from cmudict get phones from espeak-ng; words that
+still have none are listed in `Recognizer.unpronounceable` so callers can say "I can
+hear that name only when typed".
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from pocketsphinx import Config, Decoder, get_model_path
 from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError
 from eli_kg.speech.ngram import NGramCounts, arpa_text
 
-from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio
+from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio, reduce_noise
 from eli_kg.speech.pronounce import (
     Pronouncer,
     load_dictionary_words,
@@ -44,7 +46,6 @@ LM_ORDER = 4
 # live one has about 500 words and takes a minute per utterance that way) use the n-gram.
 FSG_MAX_WORDS = 120
 SEARCHES = ("auto", "ngram", "fsg")
-EDGE_SILENCE_S = 0.3        # silence put around the audio: the model expects it at both ends
 # pocketsphinx settings that differ from its defaults, and why:
 DECODER_OPTIONS: dict[str, float | int | bool | str] = {
     "dither": True,      # digital silence (exact zeros) otherwise upsets the feature front end
@@ -147,12 +148,16 @@ class Recognizer:
 
     def __init__(self, jsgf: str, dictionary_words: Iterable[str] = (), *,
                  pronouncer: Pronouncer | None = None, _dictionary: frozenset[str] | None = None,
-                 search: str = "auto") -> None:
-        """Compile `jsgf`; `dictionary_words` are further words to make pronounceable."""
+                 search: str = "auto", denoise: bool = True) -> None:
+        """Compile `jsgf`; `dictionary_words` are further words to make pronounceable.
+
+        With `denoise` (default) steady background noise is gated out before decoding.
+        """
         if search not in SEARCHES:
             raise ValueError(f"search must be one of {', '.join(SEARCHES)}, not {search!r}")
         self.jsgf = jsgf
         self.requested_search = search
+        self.denoise = denoise
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
         self._pronouncer = pronouncer if pronouncer is not None else Pronouncer()
         lowered = lowercase_words(jsgf)
@@ -183,7 +188,7 @@ class Recognizer:
     def with_grammar(self, jsgf: str) -> Recognizer:
         """A new recognizer for another grammar (e.g. after the lexicon learned a name)."""
         return Recognizer(jsgf, pronouncer=self._pronouncer, _dictionary=self._dictionary,
-                          search=self.requested_search)
+                          search=self.requested_search, denoise=self.denoise)
 
     def recognize_file(self, path: Path | str) -> Heard:
         """Recognize a WAV file of any rate and channel count."""
@@ -194,12 +199,19 @@ class Recognizer:
         pcm = np.ascontiguousarray(pcm16k, dtype="<i2")
         seconds_audio = pcm.size / RECOGNIZER_RATE_HZ
         start = time.perf_counter()
-        edge = np.zeros(int(EDGE_SILENCE_S * RECOGNIZER_RATE_HZ), dtype="<i2")
-        self._decoder.start_utt()
-        self._decoder.process_raw(np.concatenate([edge, pcm, edge]).tobytes(), no_search=False, full_utt=True)
-        self._decoder.end_utt()
-        text = self._best_in_grammar()
+        if self.denoise:
+            pcm = np.ascontiguousarray(reduce_noise(pcm), dtype="<i2")
+        # No digital silence is added around the audio: zeros next to a noisy recording
+        # spoil the decoder's noise estimate (figures grammar, 10 dB white noise: 19% -> 41%
+        # of utterances right without them).
+        text = self._decode(pcm)
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
+
+    def _decode(self, pcm: np.ndarray) -> str:
+        self._decoder.start_utt()
+        self._decoder.process_raw(pcm.tobytes(), no_search=False, full_utt=True)
+        self._decoder.end_utt()
+        return self._best_in_grammar()
 
     def _best_in_grammar(self) -> str:
         """The best hypothesis the grammar accepts, or ""."""
