@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-import subprocess
-
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.dialog.voice import VoiceInput
 from eli_kg.memory import Memory
+from eli_kg.speech.tts import Voice, synthesize
 from eli_kg.supervisor.local import open_supervisor
 
 
 def speak_to_file(text: str, path) -> None:
-    subprocess.run(["espeak-ng", "-v", "en-us", "-s", "140", "-w", str(path), "--", text], check=True, timeout=60)
+    synthesize(text, path, Voice("mb-us1", 140))   # an MBROLA voice: diphones recorded from a person
 
 
 def test_a_spoken_question_is_answered_like_a_typed_one(tmp_path):

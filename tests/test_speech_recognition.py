@@ -1,9 +1,11 @@
 """Spoken figure utterances, synthesized with espeak-ng, are heard as the words typed.
 
-The grammar here is tests/data/speech/figures.jsgf (the figures' utterances), so the
-test measures the recognizer, not the live grammar. Accuracy targets live in
-`eli bench asr`; this file asserts exact text on a fixed clean subset and a floor
-over every utterance, clean and with noise at 10 dB.
+The voices are espeak-ng's MBROLA diphone voices (mb-us1, mb-us3: diphones recorded
+from people), the nearer stand-in for a person that pocketsphinx's model, trained on
+people, can follow. The grammar here is tests/data/speech/figures.jsgf (the figures'
+utterances), so the test measures the recognizer, not the live grammar. Accuracy
+targets live in `eli bench asr`; this file asserts exact text on a fixed clean subset
+and a floor over every utterance, clean and with noise at 10 dB.
 """
 
 import re
@@ -14,20 +16,21 @@ import pytest
 
 from eli_kg.speech.asr import Recognizer
 from eli_kg.speech.audio import add_noise, read_audio
-from eli_kg.speech.tts import Voice, espeak_missing, synthesize
+from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
 
 DATA = Path(__file__).parent / "data" / "speech"
 UTTERANCES = [line for line in (DATA / "figure_utterances.txt").read_text().splitlines()
               if line and not line.startswith("#")]
 DICTATION = [line for line in (DATA / "dictation.txt").read_text().splitlines() if line]
-VOICES = [Voice("en-us", 150), Voice("en-us+m3", 130)]
+VOICES = [Voice("mb-us1", 150), Voice("mb-us3", 130)]
 # Clean utterances this recognizer gets word for word in the first voice.
 RELIABLE = [
     "Eli, what color is the object on the left?",
     "Eli, grab the white thing.",
-    "Eli, what is the object on the left?",
     "Eli, that is aspirin.",
     "Eli, how many Advil do you see?",
+    "Eli, the object on the right is called Tums.",
+    "Eli, poke the thing in the middle.",
     "Eli, that is how you poke something.",
 ]
 
@@ -44,6 +47,7 @@ def figures_jsgf(names: list[str]) -> str:
 @pytest.fixture(scope="module")
 def recognizer() -> Recognizer:
     assert not espeak_missing(), "the speech tests need espeak-ng (make debs)"
+    assert not mbrola_missing(VOICES[0].name), "the speech tests need mbrola and mbrola-us1, us3 (make debs)"
     return Recognizer(figures_jsgf(["Tylenol", "Advil", "aspirin"]))
 
 
@@ -66,12 +70,13 @@ def test_most_figure_utterances_are_heard_right_clean_and_in_noise(recognizer, r
     clean = sum(recognizer.recognize_pcm(pcm).text == words(text) for (_v, text), pcm in recordings.items())
     noisy = sum(recognizer.recognize_pcm(add_noise(pcm, 10.0, seed=i)).text == words(text)
                 for i, ((_v, text), pcm) in enumerate(recordings.items()))
-    assert clean >= 0.4 * len(recordings)
-    assert noisy >= 0.3 * len(recordings)
+    print(f"figures grammar, word for word: clean {clean}/{len(recordings)}, 10 dB white noise {noisy}")
+    assert clean >= 0.7 * len(recordings)   # measured 41/50
+    assert noisy >= 0.45 * len(recordings)  # measured 30/50
 
 
 def test_a_name_learned_just_now_is_heard_once_the_grammar_is_exported_again(recognizer, tmp_path):
-    pcm = read_audio(synthesize("Eli, how many Zorbex do you see?", tmp_path / "zorbex.wav", Voice("en-us", 150)))
+    pcm = read_audio(synthesize("Eli, how many Zorbex do you see?", tmp_path / "zorbex.wav", VOICES[0]))
     assert "zorbex" not in recognizer.recognize_pcm(pcm).text
     learned = recognizer.with_grammar(figures_jsgf(["Tylenol", "Advil", "aspirin", "Zorbex"]))
     assert learned.unpronounceable == ()
@@ -105,7 +110,7 @@ def test_the_live_grammar_is_decoded_by_its_ngram_model(live, recordings):
     # speed is measured by `eli bench asr`, never asserted here
     parser, recognizer = live
     assert recognizer.search == "ngram"
-    text = "Eli, where is the aspirin?"
+    text = "Eli, how many Advil do you see?"
     heard = recognizer.recognize_pcm(recordings[(VOICES[0], text)])
     assert parser.parse(heard.text).slots == parser.parse(text).slots
 
@@ -117,14 +122,19 @@ def test_what_the_live_recognizer_hears_is_always_in_the_grammar(live, recording
         assert heard == "" or parser.parse(heard, expecting_answer=True).ok, heard
 
 
+def caseless(slots) -> dict[str, str]:
+    return {name: str(value).lower() for name, value in dict(slots).items()}
+
+
 def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar(live, recordings):
     parser, recognizer = live
 
     def same(heard, text):
         want = parser.parse(text, expecting_answer=True)
         got = parser.parse(heard, expecting_answer=True) if heard else None
-        return got is not None and got.ok and dict(got.slots) == dict(want.slots)
+        # dictated words ("Tums") come back from speech in lower case
+        return got is not None and got.ok and caseless(got.slots) == caseless(want.slots)
 
     right = sum(same(recognizer.recognize_pcm(pcm).text, text) for (_v, text), pcm in recordings.items())
     print(f"live grammar, clean: {right}/{len(recordings)} to the typed slots")
-    assert right >= 0.3 * len(recordings)
+    assert right >= 0.65 * len(recordings)

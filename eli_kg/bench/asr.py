@@ -1,10 +1,14 @@
 """`eli bench asr`: slot accuracy, real-time factor and end-of-audio-to-slots latency.
 
 The paper's figure utterances are synthesized with espeak-ng in several voices and
-rates and recognized clean and with white noise at 10 dB SNR. With `--grammar live`
-(default) the recognizer gets the live grammar (figure names learned) and an utterance
-counts as right when it parses to the same slots as its typed text; with
-`--grammar figures` it gets the speech tests' figure grammar and must match word for word.
+rates and recognized clean and with white and pink noise at 10 dB SNR. Two families of
+voices are scored apart: espeak-ng's MBROLA diphone voices (mb-us1..3, recorded human
+diphones: the nearer stand-in for a person) and its own formant voices (en-us ..., which
+pocketsphinx's model, trained on people, barely follows). With `--grammar live` (default)
+the recognizer gets the live grammar (figure names learned) and an utterance counts as
+right when it parses to the same slots as its typed text (dictated words compared
+without case: speech has none); with `--grammar figures` it gets the speech tests'
+figure grammar and must match word for word.
 """
 
 from __future__ import annotations
@@ -20,11 +24,14 @@ from pathlib import Path
 
 from eli_kg.paths import PROJECT_ROOT
 from eli_kg.speech.asr import Recognizer
-from eli_kg.speech.audio import add_noise, read_audio
-from eli_kg.speech.tts import Voice, espeak_missing, synthesize
+from eli_kg.speech.audio import NOISE_COLOURS, add_noise, read_audio
+from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
 
 DATA = PROJECT_ROOT / "tests" / "data" / "speech"
-VOICES = ("en-us", "en-us+m3", "en-us+f3", "en-gb")
+VOICE_FAMILIES = {
+    "diphone": ("mb-us1", "mb-us2", "mb-us3"),
+    "formant": ("en-us", "en-us+m3", "en-us+f3", "en-gb"),
+}
 RATES_WPM = (130, 150)
 NOISE_SNR_DB = 10.0
 FIGURE_NAMES = ("Tylenol", "Advil", "aspirin")
@@ -32,7 +39,9 @@ FIGURE_NAMES = ("Tylenol", "Advil", "aspirin")
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of the benchmark."""
-    parser.add_argument("--voices", default=",".join(VOICES), help="espeak-ng voices, comma-separated")
+    parser.add_argument("--families", default=",".join(VOICE_FAMILIES),
+                        help=f"voice families to score, comma-separated ({', '.join(VOICE_FAMILIES)})")
+    parser.add_argument("--no-denoise", action="store_true", help="decode without the noise gate")
     parser.add_argument("--rates", default=",".join(map(str, RATES_WPM)), help="speaking rates, words per minute")
     parser.add_argument("--grammar", choices=("live", "figures"), default="live",
                         help="live: grammar/ with the figures' names, scored on slots; figures: the test grammar, word for word")
@@ -73,9 +82,13 @@ def _scorer(grammar: str) -> Callable[[str, str], bool]:
     def same_slots(heard: str, typed: str) -> bool:
         want = parser.parse(typed, expecting_answer=True)
         got = parser.parse(heard, expecting_answer=True) if heard else None
-        return got is not None and got.ok == want.ok and dict(got.slots) == dict(want.slots)
+        return got is not None and got.ok == want.ok and _caseless(got.slots) == _caseless(want.slots)
 
     return same_slots
+
+
+def _caseless(slots) -> dict[str, str]:  # noqa: ANN001 - a ParseResult's slots
+    return {name: str(value).lower() for name, value in dict(slots).items()}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -83,31 +96,45 @@ def run(args: argparse.Namespace) -> int:
     if espeak_missing():
         print("eli bench asr: needs espeak-ng (apt-get install espeak-ng)")
         return 2
+    families = [f for f in args.families.split(",") if f]
+    unknown = [f for f in families if f not in VOICE_FAMILIES]
+    if unknown:
+        print(f"eli bench asr: no voice family {', '.join(unknown)} (known: {', '.join(VOICE_FAMILIES)})")
+        return 2
+    if "diphone" in families and mbrola_missing("mb-us1"):
+        print("eli bench asr: the diphone voices need mbrola and mbrola-us1..3 (make debs)")
+        return 2
     lines = (DATA / "figure_utterances.txt").read_text().splitlines()
     utterances = [line for line in lines if line and not line.startswith("#")]
     same = _scorer(args.grammar)
     start = time.perf_counter()
-    recognizer = Recognizer(_jsgf(args.grammar))
-    print(f"grammar: {args.grammar}, {recognizer.search} search, built in {time.perf_counter() - start:.1f} s")
-    right = {"clean": 0, "noisy": 0}
+    recognizer = Recognizer(_jsgf(args.grammar), denoise=not args.no_denoise)
+    print(f"grammar: {args.grammar}, {recognizer.search} search, noise gate {'off' if args.no_denoise else 'on'}, "
+          f"built in {time.perf_counter() - start:.1f} s")
+    conditions = ("clean",) + NOISE_COLOURS
     rtf: list[float] = []
     latency: list[float] = []
-    count = 0
     with tempfile.TemporaryDirectory(prefix="eli-bench-asr-") as folder:
-        for voice_name in args.voices.split(","):
-            for rate in (int(r) for r in args.rates.split(",")):
-                for i, text in enumerate(utterances):
-                    pcm = read_audio(synthesize(text, Path(folder) / "u.wav", Voice(voice_name, rate)))
-                    count += 1
-                    for kind, audio in (("clean", pcm), ("noisy", add_noise(pcm, NOISE_SNR_DB, seed=i))):
-                        start = time.perf_counter()
-                        heard = recognizer.recognize_pcm(audio)
-                        latency.append(time.perf_counter() - start)
-                        rtf.append(heard.real_time_factor)
-                        right[kind] += same(heard.text, text)
-    print(f"utterances: {count} ({len(utterances)} texts x voices x rates)")
-    print(f"right, clean: {right['clean'] / count:.1%} (target 95%)")
-    print(f"right, {NOISE_SNR_DB:.0f} dB SNR: {right['noisy'] / count:.1%} (target 85%)")
+        for family in families:
+            right = dict.fromkeys(conditions, 0)
+            count = 0
+            for voice_name in VOICE_FAMILIES[family]:
+                for rate in RATES_WPM:
+                    for i, text in enumerate(utterances):
+                        pcm = read_audio(synthesize(text, Path(folder) / "u.wav", Voice(voice_name, rate)))
+                        count += 1
+                        for condition in conditions:
+                            audio = pcm if condition == "clean" else add_noise(pcm, NOISE_SNR_DB, i, condition)
+                            start = time.perf_counter()
+                            heard = recognizer.recognize_pcm(audio)
+                            latency.append(time.perf_counter() - start)
+                            rtf.append(heard.real_time_factor)
+                            right[condition] += same(heard.text, text)
+            voices = ", ".join(VOICE_FAMILIES[family])
+            print(f"{family} voices ({voices}): {count} utterances ({len(utterances)} texts x voices x rates)")
+            print(f"  right, clean: {right['clean'] / count:.1%} (target 95%)")
+            for colour in NOISE_COLOURS:
+                print(f"  right, {colour} noise {NOISE_SNR_DB:.0f} dB SNR: {right[colour] / count:.1%} (target 85%)")
     print(f"real-time factor: median {statistics.median(rtf):.3f}, max {max(rtf):.3f} (target 0.1)")
     print(f"end of audio to text: median {statistics.median(latency) * 1000:.0f} ms")
     return 0

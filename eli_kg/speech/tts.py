@@ -40,8 +40,21 @@ def espeak_missing() -> bool:
     return shutil.which(ESPEAK) is None
 
 
+def mbrola_missing(voice_name: str) -> bool:
+    """True when the MBROLA diphone voice `voice_name` ("mb-us1") cannot speak here.
+
+    espeak-ng's mb-* voices need the mbrola program and the voice's diphone database
+    (Debian: mbrola, mbrola-us1 ...); a one-word synthesis tells whether both are there.
+    """
+    if espeak_missing() or shutil.which("mbrola") is None:
+        return True
+    command = [ESPEAK, "-v", voice_name, "--stdout", "--", "yes"]
+    done = subprocess.run(command, capture_output=True, timeout=SPEAK_TIMEOUT_S, check=False)
+    return done.returncode != 0 or not done.stdout
+
+
 def synthesize(text: str, path: Path | str, voice: Voice = Voice()) -> Path:
-    """Write `text` spoken by `voice` to a WAV file (espeak-ng's own rate, 22.05 kHz mono)."""
+    """Write `text` spoken by `voice` to a mono WAV file at the voice's own rate."""
     if espeak_missing():
         raise SpeechSynthesisError(MISSING_MESSAGE)
     path = Path(path)
