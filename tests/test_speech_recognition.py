@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from eli_kg.bench.asr import same_slots
 from eli_kg.speech.asr import Recognizer
 from eli_kg.speech.audio import add_noise, read_audio
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
@@ -122,18 +123,11 @@ def test_what_the_live_recognizer_hears_is_always_in_the_grammar(live, recording
         assert heard == "" or parser.parse(heard, expecting_answer=True).ok, heard
 
 
-def caseless(slots) -> dict[str, str]:
-    return {name: str(value).lower() for name, value in dict(slots).items()}
-
-
 def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar(live, recordings):
     parser, recognizer = live
 
     def same(heard, text):
-        want = parser.parse(text, expecting_answer=True)
-        got = parser.parse(heard, expecting_answer=True) if heard else None
-        # dictated words ("Tums") come back from speech in lower case
-        return got is not None and got.ok and caseless(got.slots) == caseless(want.slots)
+        return same_slots(parser, heard, text)
 
     right = sum(same(recognizer.recognize_pcm(pcm).text, text) for (_v, text), pcm in recordings.items())
     print(f"live grammar, clean: {right}/{len(recordings)} to the typed slots")

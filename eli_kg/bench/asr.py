@@ -78,13 +78,18 @@ def _scorer(grammar: str) -> Callable[[str, str], bool]:
     from eli_kg.language import Grammar, Parser
 
     parser = Parser(Grammar.load(), _figure_lexicon())
+    return lambda heard, typed: same_slots(parser, heard, typed)
 
-    def same_slots(heard: str, typed: str) -> bool:
-        want = parser.parse(typed, expecting_answer=True)
-        got = parser.parse(heard, expecting_answer=True) if heard else None
-        return got is not None and got.ok == want.ok and _caseless(got.slots) == _caseless(want.slots)
 
-    return same_slots
+def same_slots(parser, heard: str, typed: str) -> bool:  # noqa: ANN001 - an eli_kg.language.Parser
+    """Whether `heard` parses, as `typed` does, to the same slots.
+
+    Slot values are compared without case: dictated words ("Tums") come back from
+    speech in lower case.
+    """
+    want = parser.parse(typed, expecting_answer=True)
+    got = parser.parse(heard, expecting_answer=True) if heard else None
+    return got is not None and got.ok == want.ok and _caseless(got.slots) == _caseless(want.slots)
 
 
 def _caseless(slots) -> dict[str, str]:  # noqa: ANN001 - a ParseResult's slots
