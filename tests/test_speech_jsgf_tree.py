@@ -32,11 +32,19 @@ def test_other_word_strings_are_not(text):
 
 def test_drawn_sentences_are_accepted_repeatable_and_fillers_are_rare():
     grammar = JsgfGrammar.parse(SMALL)
-    drawn = list(grammar.sentences(400, seed=3, rare_rules=frozenset({"dictation"})))
-    assert drawn == list(grammar.sentences(400, seed=3, rare_rules=frozenset({"dictation"})))
+    drawn = list(grammar.sentences(400, seed=3, rule_chances={"dictation": 0.05}))
+    assert drawn == list(grammar.sentences(400, seed=3, rule_chances={"dictation": 0.05}))
     assert all(grammar.accepts(s) for s in drawn)
     with_filler = sum(1 for s in drawn if {"apple", "pear"} & set(s))
     assert 0 < with_filler < 0.15 * len(drawn)
+
+
+def test_an_option_people_usually_say_is_drawn_as_often_as_its_chance():
+    grammar = JsgfGrammar.parse("public <top> = grab [<det>] cup; <det> = the | a;")
+    default = list(grammar.sentences(1000, seed=5))
+    usual = list(grammar.sentences(1000, seed=5, rule_chances={"det": 0.9}))
+    assert 0.15 < sum(len(s) == 3 for s in default) / 1000 < 0.25     # OPTION_CHANCE 0.2
+    assert 0.85 < sum(len(s) == 3 for s in usual) / 1000 < 0.95
 
 
 def test_an_undefined_rule_is_named():

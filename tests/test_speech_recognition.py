@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from eli_kg.bench.asr import same_slots
+from eli_kg.bench.asr import figure_lexicon, same_slots
 from eli_kg.speech.asr import Recognizer
 from eli_kg.speech.audio import add_noise, read_audio
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
@@ -97,13 +97,11 @@ def test_an_utterance_without_the_attention_word_is_heard_without_it(recognizer,
 
 @pytest.fixture(scope="module")
 def live():
-    """The live grammar with the figures' learned names, its parser, and a recognizer for it."""
-    from eli_kg.language import Grammar, LearnedWord, Lexicon, Parser, export_jsgf, load_dictation_words
+    """The live grammar with the words the figures teach, its parser, and a recognizer for it."""
+    from eli_kg.language import Grammar, Parser, export_jsgf, load_dictation_words
 
     grammar = Grammar.load()
-    lexicon = Lexicon()
-    for name in ("Tylenol", "Advil", "aspirin"):
-        lexicon = lexicon.with_word(LearnedWord(name, "NAME"))
+    lexicon = figure_lexicon()
     return Parser(grammar, lexicon), Recognizer(export_jsgf(grammar, lexicon, load_dictation_words()))
 
 
@@ -131,4 +129,16 @@ def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar(liv
 
     right = sum(same(recognizer.recognize_pcm(pcm).text, text) for (_v, text), pcm in recordings.items())
     print(f"live grammar, clean: {right}/{len(recordings)} to the typed slots")
-    assert right >= 0.65 * len(recordings)
+    assert right >= 0.8 * len(recordings)   # measured 47/50
+
+
+def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path):
+    from eli_kg.language import Grammar, LearnedWord, Parser, export_jsgf, load_dictation_words
+
+    _parser, recognizer = live
+    pcm = read_audio(synthesize("Eli, give me the Zorbex.", tmp_path / "zorbex.wav", VOICES[0]))
+    assert "zorbex" not in recognizer.recognize_pcm(pcm).text.split()
+    lexicon = figure_lexicon().with_word(LearnedWord("Zorbex", "NAME"))
+    learned = recognizer.with_grammar(export_jsgf(Grammar.load(), lexicon, load_dictation_words()))
+    heard = learned.recognize_pcm(pcm).text
+    assert Parser(Grammar.load(), lexicon).parse(heard).slots.get("NAME") == "Zorbex", heard

@@ -5,7 +5,8 @@ rates and recognized clean and with white and pink noise at 10 dB SNR. Two famil
 voices are scored apart: espeak-ng's MBROLA diphone voices (mb-us1..3, recorded human
 diphones: the nearer stand-in for a person) and its own formant voices (en-us ..., which
 pocketsphinx's model, trained on people, barely follows). With `--grammar live` (default)
-the recognizer gets the live grammar (figure names learned) and an utterance counts as
+the recognizer gets the live grammar with the words the figures teach (the names Tylenol,
+Advil and aspirin, the verb "poke"; Figs. 16-20) and an utterance counts as
 right when it parses to the same slots as its typed text (dictated words compared
 without case: speech has none); with `--grammar figures` it gets the speech tests'
 figure grammar and must match word for word.
@@ -35,6 +36,7 @@ VOICE_FAMILIES = {
 RATES_WPM = (130, 150)
 NOISE_SNR_DB = 10.0
 FIGURE_NAMES = ("Tylenol", "Advil", "aspirin")
+FIGURE_VERBS = {"poke": "ACT-1"}   # taught in Figs. 19-20; takes an object
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -59,15 +61,18 @@ def _jsgf(grammar: str) -> str:
             names=" | ".join(FIGURE_NAMES), dictation=" | ".join(dictation))
     from eli_kg.language import Grammar, export_jsgf, load_dictation_words
 
-    return export_jsgf(Grammar.load(), _figure_lexicon(), load_dictation_words())
+    return export_jsgf(Grammar.load(), figure_lexicon(), load_dictation_words())
 
 
-def _figure_lexicon():  # noqa: ANN202 - eli_kg.language.Lexicon
+def figure_lexicon():  # noqa: ANN201 - eli_kg.language.Lexicon
+    """The lexicon at the end of the paper's figures: the names and the verb they teach."""
     from eli_kg.language import LearnedWord, Lexicon
 
     lexicon = Lexicon()
     for name in FIGURE_NAMES:
         lexicon = lexicon.with_word(LearnedWord(name, "NAME"))
+    for verb, category in FIGURE_VERBS.items():
+        lexicon = lexicon.with_word(LearnedWord(verb, category))
     return lexicon
 
 
@@ -77,8 +82,16 @@ def _scorer(grammar: str) -> Callable[[str, str], bool]:
         return lambda heard, typed: heard == _words(typed)
     from eli_kg.language import Grammar, Parser
 
-    parser = Parser(Grammar.load(), _figure_lexicon())
+    parser = Parser(Grammar.load(), figure_lexicon())
     return lambda heard, typed: same_slots(parser, heard, typed)
+
+
+def _slot_parser() -> Callable[[str], object]:
+    """heard text -> its parse under the live grammar (what a turn does next with speech)."""
+    from eli_kg.language import Grammar, Parser
+
+    parser = Parser(Grammar.load(), figure_lexicon())
+    return lambda heard: parser.parse(heard, expecting_answer=True) if heard else None
 
 
 def same_slots(parser, heard: str, typed: str) -> bool:  # noqa: ANN001 - an eli_kg.language.Parser
@@ -112,6 +125,7 @@ def run(args: argparse.Namespace) -> int:
     lines = (DATA / "figure_utterances.txt").read_text().splitlines()
     utterances = [line for line in lines if line and not line.startswith("#")]
     same = _scorer(args.grammar)
+    slots_of = _slot_parser()
     start = time.perf_counter()
     recognizer = Recognizer(_jsgf(args.grammar), denoise=not args.no_denoise)
     print(f"grammar: {args.grammar}, {recognizer.search} search, noise gate {'off' if args.no_denoise else 'on'}, "
@@ -132,6 +146,7 @@ def run(args: argparse.Namespace) -> int:
                             audio = pcm if condition == "clean" else add_noise(pcm, NOISE_SNR_DB, i, condition)
                             start = time.perf_counter()
                             heard = recognizer.recognize_pcm(audio)
+                            slots_of(heard.text)
                             latency.append(time.perf_counter() - start)
                             rtf.append(heard.real_time_factor)
                             right[condition] += same(heard.text, text)
@@ -141,5 +156,5 @@ def run(args: argparse.Namespace) -> int:
             for colour in NOISE_COLOURS:
                 print(f"  right, {colour} noise {NOISE_SNR_DB:.0f} dB SNR: {right[colour] / count:.1%} (target 85%)")
     print(f"real-time factor: median {statistics.median(rtf):.3f}, max {max(rtf):.3f} (target 0.1)")
-    print(f"end of audio to text: median {statistics.median(latency) * 1000:.0f} ms")
+    print(f"end of audio to slots: median {statistics.median(latency) * 1000:.0f} ms, max {max(latency) * 1000:.0f} ms")
     return 0

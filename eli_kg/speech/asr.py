@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 import tempfile
 import time
+import tomllib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,9 +38,7 @@ SEARCH_NAME = "eli"
 NBEST = 30                  # hypotheses checked against the grammar, best first (100: no better, slower)
 CORPUS_SENTENCES = 40000    # sentences drawn from the grammar to train the n-gram model
 CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
-# Rules rarely drawn where they are optional: export_jsgf's free (filler) words, and the
-# attention word, which people say first (where the grammar requires it), seldom again.
-FILLER_RULES = frozenset({"dictation", "attn"})
+USAGE_FILE = Path(__file__).resolve().parent / "data" / "usage.toml"
 LM_ORDER = 4
 # "auto" decodes grammars of at most this many words as a finite-state graph (exact, and
 # fast enough for a grammar the size of the figures' test grammar); larger grammars (the
@@ -61,6 +60,21 @@ _NOT_WORDS = re.compile(r"<[^>]*>|\{[^}]*\}|/[^/]*/|[()\[\]|*+;=]")
 
 class GrammarError(ValueError):
     """A JSGF text pocketsphinx cannot compile; the message says why."""
+
+
+def load_rule_chances(path: Path = USAGE_FILE) -> dict[str, float]:
+    """How often people say each optional rule (data/usage.toml): rule name -> chance in [0, 1]."""
+    try:
+        with Path(path).open("rb") as handle:
+            table = tomllib.load(handle).get("optional_chance", {})
+    except tomllib.TOMLDecodeError as err:
+        raise ValueError(f"{path}: {err}") from None
+    chances: dict[str, float] = {}
+    for rule, chance in table.items():
+        if isinstance(chance, bool) or not isinstance(chance, (int, float)) or not 0.0 <= chance <= 1.0:
+            raise ValueError(f"{path}: optional_chance.{rule} must be a number from 0 to 1, not {chance!r}")
+        chances[rule] = float(chance)
+    return chances
 
 
 @dataclass(frozen=True)
@@ -233,7 +247,7 @@ class Recognizer:
 
     def _add_language_model(self) -> None:
         """Train the n-gram model on sentences from the grammar and add it as the search."""
-        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, rare_rules=FILLER_RULES)
+        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, load_rule_chances())
         sayable = [w for w in self.grammar.words() if w not in set(self.unpronounceable)]
         text = arpa_text(NGramCounts.from_sentences(corpus, LM_ORDER), sayable)
         with tempfile.TemporaryDirectory(prefix="eli-lm-") as folder:

@@ -115,8 +115,8 @@ class JsgfGrammar:
         """Whether a public rule derives exactly these words."""
         return any(len(words) in _Matcher(self, words).ends(RuleRef(name), 0) for name in self.public)
 
-    def sentences(self, count: int, seed: int, rare_rules: frozenset[str] = frozenset(),
-                  rare_chance: float = 0.05, max_words: int = 30) -> Iterator[tuple[str, ...]]:
+    def sentences(self, count: int, seed: int, rule_chances: Mapping[str, float] | None = None,
+                  max_words: int = 30) -> Iterator[tuple[str, ...]]:
         """`count` random sentences; options are taken with OPTION_CHANCE (people
         say few of a grammar's optional words; 0.2 measured better than 0.1, 0.3 and 0.5).
 
@@ -124,48 +124,49 @@ class JsgfGrammar:
         structure are drawn in proportion to 1 / rank, on the assumption that grammar
         writers list the usual form first (attention word first, commands before replies).
 
-        An option or repetition that starts with a reference to one of `rare_rules`
-        (filler words) is taken only with `rare_chance`, so fillers do not swamp the model.
+        `rule_chances` overrides OPTION_CHANCE and REPEAT_CHANCE for an option or
+        repetition that starts with a reference to the rule named: rare for filler words,
+        so they do not swamp the model; often for what people nearly always say.
         """
+        chances = dict(rule_chances or {})
         rng = random.Random(seed)
         made = 0
         while made < count:
             start = self.public[rng.randrange(len(self.public))]
             out: list[str] = []
-            self._draw(RuleRef(start), rng, out, rare_rules, rare_chance, 0)
+            self._draw(RuleRef(start), rng, out, chances, 0)
             if 0 < len(out) <= max_words:
                 made += 1
                 yield tuple(out)
 
-    def _draw(self, node: Node, rng: random.Random, out: list[str], rare: frozenset[str],
-              rare_chance: float, depth: int) -> None:
+    def _draw(self, node: Node, rng: random.Random, out: list[str], chances: Mapping[str, float],
+              depth: int) -> None:
         if depth > 60:
             return
         if isinstance(node, Terminal):
             out.append(node.word)
         elif isinstance(node, RuleRef):
-            self._draw(self.rules[node.name], rng, out, rare, rare_chance, depth + 1)
+            self._draw(self.rules[node.name], rng, out, chances, depth + 1)
         elif isinstance(node, Sequence):
             for item in node.items:
-                self._draw(item, rng, out, rare, rare_chance, depth + 1)
+                self._draw(item, rng, out, chances, depth + 1)
         elif isinstance(node, Choice):
             alternatives = node.alternatives
             if all(isinstance(a, Terminal) for a in alternatives):
                 pick = alternatives[rng.randrange(len(alternatives))]
             else:
                 pick = rng.choices(alternatives, weights=_rank_weights(len(alternatives), RANK_EXPONENT))[0]
-            self._draw(pick, rng, out, rare, rare_chance, depth + 1)
+            self._draw(pick, rng, out, chances, depth + 1)
         elif isinstance(node, Optional_):
-            chance = rare_chance if _leading_ref(node.item) in rare else OPTION_CHANCE
-            if rng.random() < chance:
-                self._draw(node.item, rng, out, rare, rare_chance, depth + 1)
+            if rng.random() < chances.get(_leading_ref(node.item) or "", OPTION_CHANCE):
+                self._draw(node.item, rng, out, chances, depth + 1)
         elif isinstance(node, Repeat):
             times = node.at_least
-            chance = rare_chance if _leading_ref(node.item) in rare else REPEAT_CHANCE
+            chance = chances.get(_leading_ref(node.item) or "", REPEAT_CHANCE)
             while times < 4 and rng.random() < chance:
                 times += 1
             for _ in range(times):
-                self._draw(node.item, rng, out, rare, rare_chance, depth + 1)
+                self._draw(node.item, rng, out, chances, depth + 1)
 
 
 class _Matcher:
