@@ -10,11 +10,12 @@ and `//` or `/* */` comments. Tags and weights are not supported.
 
 from __future__ import annotations
 
+import itertools
 import random
 import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 OPTION_CHANCE = 0.2   # how often a sentence drawn from the grammar takes an optional part
 RANK_EXPONENT = 1.0   # structured alternatives are drawn in proportion to 1 / rank ** RANK_EXPONENT
@@ -52,6 +53,11 @@ class Choice:
     """Exactly one of the alternatives."""
 
     alternatives: tuple[Node, ...]
+
+    @cached_property
+    def words_only(self) -> bool:
+        """Whether every alternative is a single word (asked once per sampled word otherwise)."""
+        return all(isinstance(a, Terminal) for a in self.alternatives)
 
 
 @dataclass(frozen=True)
@@ -152,10 +158,10 @@ class JsgfGrammar:
                 self._draw(item, rng, out, chances, depth + 1)
         elif isinstance(node, Choice):
             alternatives = node.alternatives
-            if all(isinstance(a, Terminal) for a in alternatives):
+            if node.words_only:
                 pick = alternatives[rng.randrange(len(alternatives))]
             else:
-                pick = rng.choices(alternatives, weights=_rank_weights(len(alternatives), RANK_EXPONENT))[0]
+                pick = rng.choices(alternatives, cum_weights=_cumulative_rank_weights(len(alternatives)))[0]
             self._draw(pick, rng, out, chances, depth + 1)
         elif isinstance(node, Optional_):
             if rng.random() < chances.get(_leading_ref(node.item) or "", OPTION_CHANCE):
@@ -302,8 +308,8 @@ def _terminals(node: Node) -> Iterator[str]:
 
 
 @lru_cache(maxsize=64)
-def _rank_weights(size: int, exponent: float) -> tuple[float, ...]:
-    return tuple(1.0 / (rank + 1) ** exponent for rank in range(size))
+def _cumulative_rank_weights(size: int) -> tuple[float, ...]:
+    return tuple(itertools.accumulate(1.0 / (rank + 1) ** RANK_EXPONENT for rank in range(size)))
 
 
 def _leading_ref(node: Node) -> str | None:
