@@ -13,6 +13,7 @@ hear that name only when typed".
 
 from __future__ import annotations
 
+import itertools
 import re
 import tempfile
 import time
@@ -27,7 +28,7 @@ from pocketsphinx import Config, Decoder, get_model_path
 from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError
 from eli_kg.speech.ngram import NGramCounts, arpa_text
 
-from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio, reduce_noise
+from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, load_noise_gate, read_audio, reduce_noise
 from eli_kg.speech.pronounce import (
     Pronouncer,
     load_dictionary_words,
@@ -172,6 +173,8 @@ class Recognizer:
         self.jsgf = jsgf
         self.requested_search = search
         self.denoise = denoise
+        if denoise:
+            load_noise_gate()
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
         self._pronouncer = pronouncer if pronouncer is not None else Pronouncer()
         lowered = lowercase_words(jsgf)
@@ -234,13 +237,14 @@ class Recognizer:
             return ""
         if self.search == "fsg":
             return " ".join(best.hypstr.lower().split())
-        first = hypothesis_words(best.hypstr)
-        if first and self.grammar.accepts(first):
-            return " ".join(first)
-        for rank, hypothesis in enumerate(self._decoder.nbest()):
-            if rank >= NBEST:
-                break
-            words = hypothesis_words(hypothesis.hypstr)
+        tried: set[tuple[str, ...]] = set()
+        # Lazily: the N-best search runs only when the best hypothesis is not in the grammar.
+        nbest = (h.hypstr for h in itertools.islice(self._decoder.nbest(), NBEST))
+        for hypstr in itertools.chain((best.hypstr,), nbest):
+            words = hypothesis_words(hypstr)
+            if words in tried:   # the N-best list repeats word strings (fillers, variants)
+                continue
+            tried.add(words)
             if words and self.grammar.accepts(words):
                 return " ".join(words)
         return ""

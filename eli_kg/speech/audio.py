@@ -163,6 +163,12 @@ def add_noise(pcm: np.ndarray, snr_db: float, seed: int, colour: str = "white") 
     return np.clip(np.round(signal + noise * np.sqrt(noise_power)), -32768, INT16_MAX).astype(np.int16)
 
 
+def load_noise_gate() -> None:
+    """Import the gate's library now, so that its import (scipy: most of a second) is not
+    paid by the first utterance."""
+    import noisereduce  # noqa: F401
+
+
 def reduce_noise(pcm: np.ndarray) -> np.ndarray:
     """16 kHz int16 samples with steady background noise gated out (same length)."""
     frame = RECOGNIZER_RATE_HZ // 50
