@@ -1,7 +1,7 @@
 """`eli bench asr`: slot accuracy, real-time factor and end-of-audio-to-slots latency.
 
 The paper's figure utterances are synthesized with espeak-ng in several voices and
-rates and recognized clean and with white and pink noise at 10 dB SNR. Two families of
+rates and recognized clean and with sox's white and pink noise at 10 dB SNR. Two families of
 voices are scored apart: espeak-ng's MBROLA diphone voices (mb-us1..3, recorded human
 diphones: the nearer stand-in for a person) and its own formant voices (en-us ..., which
 pocketsphinx's model, trained on people, barely follows). With `--grammar live` (default)
@@ -25,7 +25,8 @@ from pathlib import Path
 
 from eli_kg.paths import PROJECT_ROOT
 from eli_kg.speech.asr import Recognizer
-from eli_kg.speech.audio import NOISE_COLOURS, add_noise, read_audio
+from eli_kg.speech.audio import read_audio
+from eli_kg.speech.noise import NOISE_COLOURS, add_noise, sox_missing
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
 
 DATA = PROJECT_ROOT / "tests" / "data" / "speech"
@@ -113,6 +114,9 @@ def run(args: argparse.Namespace) -> int:
     """Synthesize, recognize, print accuracy, real-time factor and latency medians."""
     if espeak_missing():
         print("eli bench asr: needs espeak-ng (apt-get install espeak-ng)")
+        return 2
+    if sox_missing():
+        print("eli bench asr: needs sox for the noise (apt-get install sox)")
         return 2
     families = [f for f in args.families.split(",") if f]
     unknown = [f for f in families if f not in VOICE_FAMILIES]

@@ -133,36 +133,6 @@ def write_wav(path: Path | str, pcm: np.ndarray, rate_hz: int = RECOGNIZER_RATE_
         wav.writeframes(pcm.astype("<i2").tobytes())
 
 
-NOISE_COLOURS = ("white", "pink")
-
-
-def add_noise(pcm: np.ndarray, snr_db: float, seed: int, colour: str = "white") -> np.ndarray:
-    """Gaussian noise mixed in at `snr_db` relative to the speech power.
-
-    `colour` "white" is flat; "pink" falls 3 dB an octave, like the hum and murmur of a
-    room. Speech power is measured over the louder half of 20 ms frames, so leading and
-    trailing silence does not make the speech look quieter than it is.
-    """
-    if colour not in NOISE_COLOURS:
-        raise ValueError(f"noise colour must be one of {', '.join(NOISE_COLOURS)}, not {colour!r}")
-    signal = pcm.astype(np.float64)
-    frame = RECOGNIZER_RATE_HZ // 50
-    usable = signal[: signal.size - signal.size % frame].reshape(-1, frame)
-    if usable.size == 0:
-        return pcm.copy()
-    frame_power = np.mean(usable**2, axis=1)
-    speech_power = float(np.mean(np.sort(frame_power)[frame_power.size // 2:]))
-    noise_power = speech_power / 10.0 ** (snr_db / 10.0)
-    noise = np.random.default_rng(seed).normal(0.0, 1.0, signal.size)
-    if colour == "pink":
-        frequencies = np.fft.rfftfreq(signal.size, 1.0 / RECOGNIZER_RATE_HZ)
-        spectrum = np.fft.rfft(noise) / np.sqrt(np.maximum(frequencies, 1.0))
-        spectrum[0] = 0.0   # no DC offset: it would count as noise power but is inaudible
-        noise = np.fft.irfft(spectrum, signal.size)
-        noise /= noise.std() or 1.0
-    return np.clip(np.round(signal + noise * np.sqrt(noise_power)), -32768, INT16_MAX).astype(np.int16)
-
-
 def load_noise_gate() -> None:
     """Import the gate's library now, so that its import (scipy: most of a second) is not
     paid by the first utterance."""
