@@ -16,7 +16,8 @@ import pytest
 
 from eli_kg.bench.asr import figure_lexicon, same_slots
 from eli_kg.speech.asr import Recognizer
-from eli_kg.speech.audio import add_noise, read_audio
+from eli_kg.speech.audio import read_audio
+from eli_kg.speech.noise import add_noise
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
 
 DATA = Path(__file__).parent / "data" / "speech"
@@ -82,6 +83,16 @@ def test_a_name_learned_just_now_is_heard_once_the_grammar_is_exported_again(rec
     learned = recognizer.with_grammar(figures_jsgf(["Tylenol", "Advil", "aspirin", "Zorbex"]))
     assert learned.unpronounceable == ()
     assert "zorbex" in learned.recognize_pcm(pcm).text
+
+
+def test_the_same_recording_is_heard_the_same_whatever_was_heard_before(recognizer, recordings):
+    import numpy as np
+
+    noisy = add_noise(recordings[(VOICES[0], "Eli, grab that object.")], 10.0, seed=7)
+    loud_hiss = np.random.default_rng(1).normal(0, 6000, 48000).astype(np.int16)
+    alone = recognizer.recognize_pcm(noisy).text
+    recognizer.recognize_pcm(loud_hiss)   # without a fresh front end, this changed what came next
+    assert recognizer.recognize_pcm(noisy).text == alone
 
 
 def test_silence_is_heard_as_nothing(recognizer):

@@ -39,6 +39,7 @@ SEARCH_NAME = "eli"
 NBEST = 30                  # hypotheses checked against the grammar, best first (100: no better, slower)
 CORPUS_SENTENCES = 40000    # sentences drawn from the grammar to train the n-gram model
 CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
+DITHER_SEED = 16000         # fixed: the same recording is always heard the same way
 USAGE_FILE = Path(__file__).resolve().parent / "data" / "usage.toml"
 LM_ORDER = 4
 # "auto" decodes grammars of at most this many words as a finite-state graph (exact, and
@@ -48,7 +49,7 @@ FSG_MAX_WORDS = 120
 SEARCHES = ("auto", "ngram", "fsg")
 # pocketsphinx settings that differ from its defaults, and why:
 DECODER_OPTIONS: dict[str, float | int | bool | str] = {
-    "dither": True,      # digital silence (exact zeros) otherwise upsets the feature front end
+    "dither": False,     # dithered here instead (`dither`): pocketsphinx seeds its own from the clock
     "lm": None,          # no general English model: the JSGF search is added below
 }
 # ...and for the n-gram search: the second (flat-lexicon) pass costs a third of the time
@@ -96,6 +97,16 @@ class Heard:
     def real_time_factor(self) -> float:
         """Decoding time over audio length (0.1 means ten times faster than real time)."""
         return self.seconds_decoding / self.seconds_audio if self.seconds_audio > 0 else 0.0
+
+
+def dither(pcm: np.ndarray) -> np.ndarray:
+    """The samples with one step of random noise added, the same for the same samples.
+
+    Digital silence (exact zeros) upsets pocketsphinx's feature front end. Its own dither
+    is seeded from the clock, so the same recording could be heard differently twice.
+    """
+    steps = np.random.default_rng(DITHER_SEED).integers(-1, 2, pcm.size)
+    return np.clip(pcm.astype(np.int32) + steps, -32768, 32767).astype("<i2")
 
 
 def jsgf_words(jsgf: str) -> tuple[str, ...]:
@@ -221,10 +232,13 @@ class Recognizer:
         # No digital silence is added around the audio: zeros next to a noisy recording
         # spoil the decoder's noise estimate (figures grammar, 10 dB white noise: 19% -> 41%
         # of utterances right without them).
-        text = self._decode(pcm)
+        text = self._decode(dither(pcm))
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
     def _decode(self, pcm: np.ndarray) -> str:
+        # A fresh front end for every utterance: its noise estimate would otherwise carry
+        # over from the last one, and the same recording be heard differently after another.
+        self._decoder.reinit_feat()
         self._decoder.start_utt()
         self._decoder.process_raw(pcm.tobytes(), no_search=False, full_utt=True)
         self._decoder.end_utt()
