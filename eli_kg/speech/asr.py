@@ -166,7 +166,7 @@ def apply_misheard(text: str, misheard: Mapping[str, str]) -> str:
 class Recognizer:
     """A pocketsphinx decoder for one JSGF grammar; reused across utterances.
 
-    `search="ngram"` decodes with a trigram model trained on sentences drawn from the
+    `search="ngram"` decodes with a 4-gram model (LM_ORDER) trained on sentences drawn from the
     grammar and keeps the best N-best hypothesis the grammar accepts; `search="fsg"`
     decodes the grammar as a finite-state graph (exact but far too slow for large
     grammars); `search="auto"` (default) takes "fsg" up to FSG_MAX_WORDS words, else "ngram".
