@@ -6,7 +6,7 @@ voices are scored apart: espeak-ng's MBROLA diphone voices (mb-us1..3, recorded 
 diphones: the nearer stand-in for a person) and its own formant voices (en-us ..., which
 pocketsphinx's model, trained on people, barely follows). With `--grammar live` (default)
 the recognizer gets the live grammar with the words the figures teach (the names Tylenol,
-Advil and aspirin, the verb "poke"; Figs. 16-20) and an utterance counts as
+Advil and aspirin in Figs. 16-20, the verb "poke" in Fig. 20) and an utterance counts as
 right when it parses to the same slots as its typed text (dictated words compared
 without case: speech has none); with `--grammar figures` it gets the speech tests'
 figure grammar and must match word for word.
@@ -37,7 +37,7 @@ VOICE_FAMILIES = {
 RATES_WPM = (130, 150)
 NOISE_SNR_DB = 10.0
 FIGURE_NAMES = ("Tylenol", "Advil", "aspirin")
-FIGURE_VERBS = {"poke": "ACT-1"}   # taught in Figs. 19-20; takes an object
+FIGURE_VERBS = {"poke": "ACT-1"}   # taught in Fig. 20; takes an object
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
