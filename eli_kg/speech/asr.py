@@ -65,16 +65,20 @@ class GrammarError(ValueError):
 
 
 def load_rule_chances(path: Path = USAGE_FILE) -> dict[str, float]:
-    """How often people say each optional rule (data/usage.toml): rule name -> chance in [0, 1]."""
+    """How often people say each optional rule (data/usage.toml): rule name -> chance in [0, 1].
+
+    A malformed file is a GrammarError naming the file (and line): without it no language
+    model can be built for the grammar.
+    """
     try:
         with Path(path).open("rb") as handle:
             table = tomllib.load(handle).get("optional_chance", {})
     except tomllib.TOMLDecodeError as err:
-        raise ValueError(f"{path}: {err}") from None
+        raise GrammarError(f"{path}: {err}") from None
     chances: dict[str, float] = {}
     for rule, chance in table.items():
         if isinstance(chance, bool) or not isinstance(chance, (int, float)) or not 0.0 <= chance <= 1.0:
-            raise ValueError(f"{path}: optional_chance.{rule} must be a number from 0 to 1, not {chance!r}")
+            raise GrammarError(f"{path}: optional_chance.{rule} must be a number from 0 to 1, not {chance!r}")
         chances[rule] = float(chance)
     return chances
 
