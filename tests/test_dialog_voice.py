@@ -39,3 +39,14 @@ def test_speech_without_the_attention_word_does_nothing(tmp_path):
         finally:
             session.close()
     assert record.actions == () and record.say == ""
+
+
+def test_a_script_recording_that_cannot_be_read_is_named_with_its_line(tmp_path, capsys):
+    from eli_kg import cli
+
+    script = tmp_path / "replay.txt"
+    script.write_text("# a recording that is not there\n@say missing.wav\n")
+    status = cli.main(["chat", "--scene", "fig14", "--script", str(script), "--memory", "memory:",
+                       "--lifelog", str(tmp_path / "lifelog")])
+    assert status == 2
+    assert f"{script}:2: missing.wav: no such file" in capsys.readouterr().err

@@ -54,7 +54,11 @@ def run(args: argparse.Namespace) -> int:
                 if isinstance(line.item, Utterance):
                     printer.turn(session.say(line.item.text))
                 elif line.item.kind is ActionKind.SAY:
-                    printer.turn(voice_input.turn_from_file(Path(line.item.path or "")))
+                    try:
+                        printer.turn(voice_input.turn_from_file(Path(line.item.path or "")))
+                    except ValueError as err:   # an unreadable recording (AudioError) or grammar
+                        print(f"eli chat: {args.script}:{line.number}: {err}", file=sys.stderr)
+                        return 2
                 else:
                     printer.action(line.item)
                     session.perform(line.item)
