@@ -132,15 +132,18 @@ def test_what_the_live_recognizer_hears_is_always_in_the_grammar(live, recording
         assert heard == "" or parser.parse(heard, expecting_answer=True).ok, heard
 
 
-def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar(live, recordings):
+def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar_clean_and_in_noise(live, recordings):
     parser, recognizer = live
 
     def same(heard, text):
         return same_slots(parser, heard, text)
 
     right = sum(same(recognizer.recognize_pcm(pcm).text, text) for (_v, text), pcm in recordings.items())
-    print(f"live grammar, clean: {right}/{len(recordings)} to the typed slots")
+    pink = sum(same(recognizer.recognize_pcm(add_noise(pcm, 10.0, seed=i, colour="pink")).text, text)
+               for i, ((_v, text), pcm) in enumerate(recordings.items()))
+    print(f"live grammar, to the typed slots: clean {right}/{len(recordings)}, 10 dB pink noise {pink}")
     assert right >= 0.8 * len(recordings)   # measured 47/50
+    assert pink >= 0.6 * len(recordings)    # measured 37/50
 
 
 def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path):
