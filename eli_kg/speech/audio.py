@@ -24,10 +24,16 @@ INT16_MAX = 32767
 # the noise profile taken from the quietest fifth of the recording's 20 ms frames: a
 # profile from the whole recording counts long vowels as noise. Smoothing the gate
 # across frequency (the library's default, 500 Hz) smears the gaps between a voice's
-# harmonics onto the harmonics, so it is off. Removing 80% of the gated energy rather
-# than all of it keeps consonants. Measured on the figures' utterances in diphone voices
-# (live grammar, slots right): clean 77% -> 85%, 10 dB white noise 19% -> 47%, pink 41% -> 68%.
-NOISE_GATE_FRACTION = 0.8
+# harmonics onto the harmonics, so it is off. Removing most but not all of the gated
+# energy keeps consonants. Measured on the figures' utterances in diphone voices (live
+# grammar, slots right), the gate with 80% and the library's window against none: clean
+# 77% -> 85%, 10 dB white noise 19% -> 47%, pink 41% -> 68%. Then a 32 ms analysis
+# window instead of the library's 64 ms (which smears consonant onsets over vowels) and
+# 90% instead of 80%, on each half of the MBROLA set:
+# 10 dB white noise 40 -> 52 and 44 -> 55 of 75, pink 61 -> 60 and 61 -> 65, clean the same
+# (69, 68). 80% / 95% / 100% with the 32 ms window: 47 / 47 / 32 (white, first half).
+NOISE_GATE_FRACTION = 0.9
+NOISE_GATE_WINDOW = 512        # samples: 32 ms at 16 kHz
 NOISE_PROFILE_FRACTION = 0.2   # of the 20 ms frames, the quietest, taken as noise
 NOISE_PROFILE_MIN_FRAMES = 10
 
@@ -152,5 +158,6 @@ def reduce_noise(pcm: np.ndarray) -> np.ndarray:
     import noisereduce  # imported here: it pulls in scipy, which costs a second at start
 
     cleaned = noisereduce.reduce_noise(y=samples, y_noise=noise, sr=RECOGNIZER_RATE_HZ, stationary=True,
-                                       prop_decrease=NOISE_GATE_FRACTION, freq_mask_smooth_hz=None)
+                                       prop_decrease=NOISE_GATE_FRACTION, n_fft=NOISE_GATE_WINDOW,
+                                       freq_mask_smooth_hz=None)
     return to_pcm16(np.asarray(cleaned, np.float32) / 32768.0)
