@@ -73,8 +73,8 @@ def test_most_figure_utterances_are_heard_right_clean_and_in_noise(recognizer, r
     noisy = sum(recognizer.recognize_pcm(add_noise(pcm, 10.0, seed=i)).text == words(text)
                 for i, ((_v, text), pcm) in enumerate(recordings.items()))
     print(f"figures grammar, word for word: clean {clean}/{len(recordings)}, 10 dB white noise {noisy}")
-    assert clean >= 0.7 * len(recordings)   # measured 41/50
-    assert noisy >= 0.45 * len(recordings)  # measured 30/50
+    assert clean >= 0.7 * len(recordings)   # measured 42/50
+    assert noisy >= 0.45 * len(recordings)  # measured 26/50 (sox white noise)
 
 
 def test_a_name_learned_just_now_is_heard_once_the_grammar_is_exported_again(recognizer, tmp_path):
@@ -143,7 +143,7 @@ def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar_cle
                for i, ((_v, text), pcm) in enumerate(recordings.items()))
     print(f"live grammar, to the typed slots: clean {right}/{len(recordings)}, 10 dB pink noise {pink}")
     assert right >= 0.8 * len(recordings)   # measured 47/50
-    assert pink >= 0.6 * len(recordings)    # measured 37/50
+    assert pink >= 0.6 * len(recordings)    # measured 42/50
 
 
 def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path):
