@@ -2,7 +2,7 @@
 
 import pytest
 
-from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError
+from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError, UsagePrior
 
 SMALL = """#JSGF V1.0;
 grammar small; // a comment
@@ -32,8 +32,8 @@ def test_other_word_strings_are_not(text):
 
 def test_drawn_sentences_are_accepted_repeatable_and_fillers_are_rare():
     grammar = JsgfGrammar.parse(SMALL)
-    drawn = list(grammar.sentences(400, seed=3, rule_chances={"dictation": 0.05}))
-    assert drawn == list(grammar.sentences(400, seed=3, rule_chances={"dictation": 0.05}))
+    drawn = list(grammar.sentences(400, seed=3, usage=UsagePrior({"dictation": 0.05})))
+    assert drawn == list(grammar.sentences(400, seed=3, usage=UsagePrior({"dictation": 0.05})))
     assert all(grammar.accepts(s) for s in drawn)
     with_filler = sum(1 for s in drawn if {"apple", "pear"} & set(s))
     assert 0 < with_filler < 0.15 * len(drawn)
@@ -42,9 +42,26 @@ def test_drawn_sentences_are_accepted_repeatable_and_fillers_are_rare():
 def test_an_option_people_usually_say_is_drawn_as_often_as_its_chance():
     grammar = JsgfGrammar.parse("public <top> = grab [<det>] cup; <det> = the | a;")
     default = list(grammar.sentences(1000, seed=5))
-    usual = list(grammar.sentences(1000, seed=5, rule_chances={"det": 0.9}))
+    usual = list(grammar.sentences(1000, seed=5, usage=UsagePrior({"det": 0.9})))
     assert 0.15 < sum(len(s) == 3 for s in default) / 1000 < 0.25     # OPTION_CHANCE 0.2
     assert 0.85 < sum(len(s) == 3 for s in usual) / 1000 < 0.95
+
+
+def test_alternatives_are_drawn_as_often_as_their_weights_say():
+    grammar = JsgfGrammar.parse("public <top> = grab <spec> cup; <spec> = <det> | <point>; "
+                                "<det> = the; <point> = that;")
+    ranked = [s[1] for s in grammar.sentences(2000, seed=6)]
+    weighted = [s[1] for s in grammar.sentences(2000, seed=6, usage=UsagePrior({}, {"spec": {"det": 9}}))]
+    assert 1.6 < ranked.count("the") / ranked.count("that") < 2.5        # 1 / rank: 2 to 1
+    assert 7.0 < weighted.count("the") / weighted.count("that") < 11.5   # 9 to 1 (point unlisted: 1)
+
+
+def test_weights_for_a_rule_without_such_an_alternative_are_refused_by_name():
+    grammar = JsgfGrammar.parse("public <top> = grab <spec> cup; <spec> = <det> | that; <det> = the;")
+    with pytest.raises(JsgfSyntaxError, match="<spec> has no alternative starting with <pointing>"):
+        list(grammar.sentences(1, seed=1, usage=UsagePrior({}, {"spec": {"pointing": 3}})))
+    with pytest.raises(JsgfSyntaxError, match="<top> has no alternatives"):
+        list(grammar.sentences(1, seed=1, usage=UsagePrior({}, {"top": {"det": 3}})))
 
 
 def test_an_undefined_rule_is_named():

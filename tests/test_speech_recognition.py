@@ -142,8 +142,8 @@ def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar_cle
     pink = sum(same(recognizer.recognize_pcm(add_noise(pcm, 10.0, seed=i, colour="pink")).text, text)
                for i, ((_v, text), pcm) in enumerate(recordings.items()))
     print(f"live grammar, to the typed slots: clean {right}/{len(recordings)}, 10 dB pink noise {pink}")
-    assert right >= 0.8 * len(recordings)   # measured 47/50
-    assert pink >= 0.6 * len(recordings)    # measured 42/50
+    assert right >= 0.8 * len(recordings)   # measured 48/50
+    assert pink >= 0.6 * len(recordings)    # measured 41/50
 
 
 def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path):

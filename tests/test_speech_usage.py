@@ -1,25 +1,33 @@
-"""The usage prior (eli_kg/speech/data/usage.toml): how often people say optional parts."""
+"""The usage prior (eli_kg/speech/data/usage.toml): how often people say optional parts and alternatives."""
 
 import pytest
 
 from eli_kg.bench.asr import figure_lexicon
 from eli_kg.language import Grammar, export_jsgf, load_dictation_words
-from eli_kg.speech.asr import USAGE_FILE, GrammarError, load_rule_chances, lowercase_words
+from eli_kg.speech.asr import USAGE_FILE, GrammarError, load_usage, lowercase_words
 from eli_kg.speech.jsgf_tree import JsgfGrammar
 
 
+def live_jsgf() -> JsgfGrammar:
+    return JsgfGrammar.parse(lowercase_words(export_jsgf(Grammar.load(), figure_lexicon(), load_dictation_words())))
+
+
 def test_the_shipped_prior_names_only_rules_of_the_live_grammar():
-    chances = load_rule_chances()
-    assert chances["spec"] == 0.5 and chances["dictation"] < 0.1
-    jsgf = JsgfGrammar.parse(lowercase_words(export_jsgf(Grammar.load(), figure_lexicon(), load_dictation_words())))
-    assert set(chances) <= set(jsgf.rules), "a rule was renamed in grammar/ but not in usage.toml"
+    usage = load_usage()
+    assert usage.option_chances["spec"] == 0.5 and usage.option_chances["dictation"] < 0.1
+    assert usage.alternative_weights["spec"] == {"det": 12.0, "point": 1.0}
+    grammar = live_jsgf()
+    named = set(usage.option_chances) | set(usage.alternative_weights)
+    named |= {first for weights in usage.alternative_weights.values() for first in weights}
+    assert named <= set(grammar.rules), "a rule was renamed in grammar/ but not in usage.toml"
+    assert len(list(grammar.sentences(10, seed=1, usage=usage))) == 10
 
 
 def test_a_malformed_prior_is_refused_with_its_file_and_line(tmp_path):
     path = tmp_path / "usage.toml"
     path.write_text("[optional_chance]\nspec = 0.5\ndictation = = 1\n")
     with pytest.raises(GrammarError, match=r"usage\.toml.*line 3"):
-        load_rule_chances(path)
+        load_usage(path)
 
 
 @pytest.mark.parametrize("value", ["1.5", "-0.1", '"often"', "true"])
@@ -27,8 +35,20 @@ def test_a_chance_that_is_not_a_probability_is_refused_by_name(tmp_path, value):
     path = tmp_path / "usage.toml"
     path.write_text(f"[optional_chance]\nspec = {value}\n")
     with pytest.raises(GrammarError, match=r"optional_chance\.spec must be a number from 0 to 1"):
-        load_rule_chances(path)
+        load_usage(path)
+
+
+@pytest.mark.parametrize("table, message", [
+    ("spec = 12", r"alternative_weight\.spec must be a table"),
+    ("spec = { det = 0 }", r"alternative_weight\.spec\.det must be a number above 0"),
+    ('spec = { det = "many" }', r"alternative_weight\.spec\.det must be a number"),
+])
+def test_a_weight_that_is_not_a_number_is_refused_by_name(tmp_path, table, message):
+    path = tmp_path / "usage.toml"
+    path.write_text(f"[alternative_weight]\n{table}\n")
+    with pytest.raises(GrammarError, match=message):
+        load_usage(path)
 
 
 def test_the_shipped_file_is_the_default():
-    assert load_rule_chances(USAGE_FILE) == load_rule_chances()
+    assert load_usage(USAGE_FILE) == load_usage()

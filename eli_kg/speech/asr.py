@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 from pocketsphinx import Config, Decoder, get_model_path
 
-from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError
+from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError, UsagePrior
 from eli_kg.speech.ngram import NGramCounts, arpa_text
 
 from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, load_noise_gate, read_audio, reduce_noise
@@ -64,23 +64,36 @@ class GrammarError(ValueError):
     """A JSGF text pocketsphinx cannot compile; the message says why."""
 
 
-def load_rule_chances(path: Path = USAGE_FILE) -> dict[str, float]:
-    """How often people say each optional rule (data/usage.toml): rule name -> chance in [0, 1].
+def load_usage(path: Path = USAGE_FILE) -> UsagePrior:
+    """How people say the grammar's optional parts and alternatives (data/usage.toml).
 
     A malformed file is a GrammarError naming the file (and line): without it no language
     model can be built for the grammar.
     """
     try:
         with Path(path).open("rb") as handle:
-            table = tomllib.load(handle).get("optional_chance", {})
+            table = tomllib.load(handle)
     except tomllib.TOMLDecodeError as err:
         raise GrammarError(f"{path}: {err}") from None
-    chances: dict[str, float] = {}
-    for rule, chance in table.items():
-        if isinstance(chance, bool) or not isinstance(chance, (int, float)) or not 0.0 <= chance <= 1.0:
-            raise GrammarError(f"{path}: optional_chance.{rule} must be a number from 0 to 1, not {chance!r}")
-        chances[rule] = float(chance)
-    return chances
+    chances = {rule: _number(path, f"optional_chance.{rule}", chance, most=1.0)
+               for rule, chance in table.get("optional_chance", {}).items()}
+    weights: dict[str, dict[str, float]] = {}
+    for rule, alternatives in table.get("alternative_weight", {}).items():
+        if not isinstance(alternatives, dict):
+            raise GrammarError(f"{path}: alternative_weight.{rule} must be a table like {{ det = 12, point = 1 }}")
+        weights[rule] = {first: _number(path, f"alternative_weight.{rule}.{first}", weight, most=None)
+                         for first, weight in alternatives.items()}
+    return UsagePrior(chances, weights)
+
+
+def _number(path: Path, key: str, value: object, most: float | None) -> float:
+    """`value` as a float from 0 to `most`, or above 0 if `most` is None; else a GrammarError naming `key`."""
+    number = float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+    if most is not None and (number is None or not 0.0 <= number <= most):
+        raise GrammarError(f"{path}: {key} must be a number from 0 to {most:g}, not {value!r}")
+    if most is None and (number is None or number <= 0.0):
+        raise GrammarError(f"{path}: {key} must be a number above 0, not {value!r}")
+    return number
 
 
 @dataclass(frozen=True)
@@ -269,7 +282,7 @@ class Recognizer:
 
     def _add_language_model(self) -> None:
         """Train the n-gram model on sentences from the grammar and add it as the search."""
-        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, load_rule_chances())
+        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, load_usage())
         sayable = [w for w in self.grammar.words() if w not in set(self.unpronounceable)]
         text = arpa_text(NGramCounts.from_sentences(corpus, LM_ORDER), sayable)
         with tempfile.TemporaryDirectory(prefix="eli-lm-") as folder:

@@ -14,7 +14,7 @@ import itertools
 import random
 import re
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
 OPTION_CHANCE = 0.2   # how often a sentence drawn from the grammar takes an optional part
@@ -121,7 +121,7 @@ class JsgfGrammar:
         """Whether a public rule derives exactly these words."""
         return any(len(words) in _Matcher(self, words).ends(RuleRef(name), 0) for name in self.public)
 
-    def sentences(self, count: int, seed: int, rule_chances: Mapping[str, float] | None = None,
+    def sentences(self, count: int, seed: int, usage: UsagePrior | None = None,
                   max_words: int = 30) -> Iterator[tuple[str, ...]]:
         """`count` random sentences; options are taken with OPTION_CHANCE (people
         say few of a grammar's optional words; 0.2 measured better than 0.1, 0.3 and 0.5).
@@ -129,50 +129,86 @@ class JsgfGrammar:
         Alternatives that are single words are drawn uniformly; alternatives with
         structure are drawn in proportion to 1 / rank, on the assumption that grammar
         writers list the usual form first (attention word first, commands before replies).
-
-        `rule_chances` overrides OPTION_CHANCE and REPEAT_CHANCE for an option or
-        repetition that starts with a reference to the rule named: rare for filler words,
-        so they do not swamp the model; often for what people nearly always say.
+        `usage` overrides both where it knows better (see UsagePrior).
         """
-        chances = dict(rule_chances or {})
-        rng = random.Random(seed)
+        usage = usage or UsagePrior()
+        for rule, weights in usage.alternative_weights.items():
+            body = self.rules.get(rule)
+            if not isinstance(body, Choice):
+                raise JsgfSyntaxError(f"<{rule}> has no alternatives to weigh")
+            unknown = set(weights) - {_leading_ref(a) for a in body.alternatives}
+            if unknown:
+                raise JsgfSyntaxError(f"<{rule}> has no alternative starting with "
+                                      + ", ".join(f"<{u}>" for u in sorted(unknown)))
+        drawing = _Drawing(
+            random.Random(seed), usage.option_chances,
+            {rule: tuple(itertools.accumulate(weights.get(_leading_ref(a) or "", 1.0)
+                                              for a in self.rules[rule].alternatives))  # type: ignore[union-attr]
+             for rule, weights in usage.alternative_weights.items()})
         made = 0
         while made < count:
-            start = self.public[rng.randrange(len(self.public))]
             out: list[str] = []
-            self._draw(RuleRef(start), rng, out, chances, 0)
+            self._draw(RuleRef(self.public[drawing.rng.randrange(len(self.public))]), drawing, out, 0)
             if 0 < len(out) <= max_words:
                 made += 1
                 yield tuple(out)
 
-    def _draw(self, node: Node, rng: random.Random, out: list[str], chances: Mapping[str, float],
-              depth: int) -> None:
+    def _draw(self, node: Node, drawing: _Drawing, out: list[str], depth: int) -> None:
         if depth > 60:
             return
+        rng = drawing.rng
         if isinstance(node, Terminal):
             out.append(node.word)
         elif isinstance(node, RuleRef):
-            self._draw(self.rules[node.name], rng, out, chances, depth + 1)
+            body = self.rules[node.name]
+            weights = drawing.rule_weights.get(node.name)
+            if weights is not None and isinstance(body, Choice):
+                body = rng.choices(body.alternatives, cum_weights=weights)[0]
+            self._draw(body, drawing, out, depth + 1)
         elif isinstance(node, Sequence):
             for item in node.items:
-                self._draw(item, rng, out, chances, depth + 1)
+                self._draw(item, drawing, out, depth + 1)
         elif isinstance(node, Choice):
             alternatives = node.alternatives
             if node.words_only:
                 pick = alternatives[rng.randrange(len(alternatives))]
             else:
                 pick = rng.choices(alternatives, cum_weights=_cumulative_rank_weights(len(alternatives)))[0]
-            self._draw(pick, rng, out, chances, depth + 1)
+            self._draw(pick, drawing, out, depth + 1)
         elif isinstance(node, Optional_):
-            if rng.random() < chances.get(_leading_ref(node.item) or "", OPTION_CHANCE):
-                self._draw(node.item, rng, out, chances, depth + 1)
+            if rng.random() < drawing.option_chances.get(_leading_ref(node.item) or "", OPTION_CHANCE):
+                self._draw(node.item, drawing, out, depth + 1)
         elif isinstance(node, Repeat):
             times = node.at_least
-            chance = chances.get(_leading_ref(node.item) or "", REPEAT_CHANCE)
+            chance = drawing.option_chances.get(_leading_ref(node.item) or "", REPEAT_CHANCE)
             while times < 4 and rng.random() < chance:
                 times += 1
             for _ in range(times):
-                self._draw(node.item, rng, out, chances, depth + 1)
+                self._draw(node.item, drawing, out, depth + 1)
+
+
+@dataclass(frozen=True)
+class UsagePrior:
+    """How people use a grammar, where it says nothing: for drawing sentences from it.
+
+    `option_chances`: rule name -> how often an option, or a further round of a
+    repetition, that starts with a reference to that rule is taken (instead of
+    OPTION_CHANCE / REPEAT_CHANCE): rare for filler words, often for articles.
+    `alternative_weights`: rule name -> {rule its alternative starts with -> weight}:
+    how often each alternative of that rule is said, relative to the others (1 if unlisted).
+    """
+
+    option_chances: Mapping[str, float] = field(default_factory=dict)
+    alternative_weights: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+
+
+@dataclass
+class _Drawing:
+    """The state of one sentences() call: its random numbers and its usage prior, resolved."""
+
+    rng: random.Random
+    option_chances: Mapping[str, float]
+    rule_weights: Mapping[str, tuple[float, ...]]
 
 
 class _Matcher:
