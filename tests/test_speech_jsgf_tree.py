@@ -64,6 +64,12 @@ def test_weights_for_a_rule_without_such_an_alternative_are_refused_by_name():
         list(grammar.sentences(1, seed=1, usage=UsagePrior({}, {"top": {"det": 3}})))
 
 
+def test_a_prior_for_rules_the_grammar_lacks_does_not_apply():
+    grammar = JsgfGrammar.parse(SMALL)
+    usage = UsagePrior({"spec": 0.5}, {"spec": {"det": 12}})
+    assert list(grammar.sentences(50, seed=2, usage=usage)) == list(grammar.sentences(50, seed=2))
+
+
 def test_an_undefined_rule_is_named():
     with pytest.raises(JsgfSyntaxError, match="<nowhere>"):
         JsgfGrammar.parse("public <top> = eli <nowhere>;")

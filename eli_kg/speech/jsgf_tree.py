@@ -132,8 +132,10 @@ class JsgfGrammar:
         `usage` overrides both where it knows better (see UsagePrior).
         """
         usage = usage or UsagePrior()
-        for rule, weights in usage.alternative_weights.items():
-            body = self.rules.get(rule)
+        # A prior for rules this grammar does not have does not apply to it.
+        weighted = {rule: weights for rule, weights in usage.alternative_weights.items() if rule in self.rules}
+        for rule, weights in weighted.items():
+            body = self.rules[rule]
             if not isinstance(body, Choice):
                 raise JsgfSyntaxError(f"<{rule}> has no alternatives to weigh")
             unknown = set(weights) - {_leading_ref(a) for a in body.alternatives}
@@ -144,7 +146,7 @@ class JsgfGrammar:
             random.Random(seed), usage.option_chances,
             {rule: tuple(itertools.accumulate(weights.get(_leading_ref(a) or "", 1.0)
                                               for a in self.rules[rule].alternatives))  # type: ignore[union-attr]
-             for rule, weights in usage.alternative_weights.items()})
+             for rule, weights in weighted.items()})
         made = 0
         while made < count:
             out: list[str] = []
