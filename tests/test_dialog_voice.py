@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.dialog.voice import VoiceInput
@@ -14,30 +16,31 @@ def speak_to_file(text: str, path) -> None:
     synthesize(text, path, Voice("mb-us1", 140))   # an MBROLA voice: diphones recorded from a person
 
 
-def test_a_spoken_question_is_answered_like_a_typed_one(tmp_path):
+@pytest.fixture
+def session(tmp_path):
+    """The Fig. 14 table on a memory of its own."""
+    with Memory.open(str(tmp_path / "memory")) as memory:
+        opened = Session.open("fig14", memory, FixedClock(), open_supervisor(None, tmp_path))
+        try:
+            yield opened
+        finally:
+            opened.close()
+
+
+def test_a_spoken_question_is_answered_like_a_typed_one(session, tmp_path):
     wav = tmp_path / "question.wav"
     speak_to_file("Eli, what color is the object on the left?", wav)
-    with Memory.open(str(tmp_path / "memory")) as memory:
-        session = Session.open("fig14", memory, FixedClock(), open_supervisor(None, tmp_path))
-        try:
-            record = VoiceInput(session.agent).turn_from_file(wav)
-            typed = session.say("Eli, what color is the object on the left?")
-        finally:
-            session.close()
+    record = VoiceInput(session.agent).turn_from_file(wav)
+    typed = session.say("Eli, what color is the object on the left?")
     assert record.heard.startswith("eli") and record.utterance == str(wav)
     assert record.slots == typed.slots == {"QUERY": "what_color", "POSITION": "left"}
     assert record.say == "It's blue."
 
 
-def test_speech_without_the_attention_word_does_nothing(tmp_path):
+def test_speech_without_the_attention_word_does_nothing(session, tmp_path):
     wav = tmp_path / "chatter.wav"
     speak_to_file("grab the white thing", wav)
-    with Memory.open(str(tmp_path / "memory")) as memory:
-        session = Session.open("fig14", memory, FixedClock(), open_supervisor(None, tmp_path))
-        try:
-            record = VoiceInput(session.agent).turn_from_file(wav)
-        finally:
-            session.close()
+    record = VoiceInput(session.agent).turn_from_file(wav)
     assert record.actions == () and record.say == ""
 
 

@@ -77,22 +77,18 @@ def figure_lexicon():  # noqa: ANN201 - eli_kg.language.Lexicon
     return lexicon
 
 
-def _scorer(grammar: str) -> Callable[[str, str], bool]:
+def _figure_parser():  # noqa: ANN202 - eli_kg.language.Parser
+    """The live grammar's parser with the figures' words: what a turn does next with speech."""
+    from eli_kg.language import Grammar, Parser
+
+    return Parser(Grammar.load(), figure_lexicon())
+
+
+def _scorer(grammar: str, parser) -> Callable[[str, str], bool]:  # noqa: ANN001 - a Parser
     """heard, typed -> right: same words (figures grammar) or same slots (live grammar)."""
     if grammar == "figures":
         return lambda heard, typed: heard == _words(typed)
-    from eli_kg.language import Grammar, Parser
-
-    parser = Parser(Grammar.load(), figure_lexicon())
     return lambda heard, typed: same_slots(parser, heard, typed)
-
-
-def _slot_parser() -> Callable[[str], object]:
-    """heard text -> its parse under the live grammar (what a turn does next with speech)."""
-    from eli_kg.language import Grammar, Parser
-
-    parser = Parser(Grammar.load(), figure_lexicon())
-    return lambda heard: parser.parse(heard, expecting_answer=True) if heard else None
 
 
 def same_slots(parser, heard: str, typed: str) -> bool:  # noqa: ANN001 - an eli_kg.language.Parser
@@ -128,8 +124,8 @@ def run(args: argparse.Namespace) -> int:
         return 2
     lines = (DATA / "figure_utterances.txt").read_text().splitlines()
     utterances = [line for line in lines if line and not line.startswith("#")]
-    same = _scorer(args.grammar)
-    slots_of = _slot_parser()
+    parser = _figure_parser()
+    same = _scorer(args.grammar, parser)
     start = time.perf_counter()
     recognizer = Recognizer(_jsgf(args.grammar), denoise=not args.no_denoise)
     print(f"grammar: {args.grammar}, {recognizer.search} search, noise gate {'off' if args.no_denoise else 'on'}, "
@@ -150,7 +146,7 @@ def run(args: argparse.Namespace) -> int:
                             audio = pcm if condition == "clean" else add_noise(pcm, NOISE_SNR_DB, i, condition)
                             start = time.perf_counter()
                             heard = recognizer.recognize_pcm(audio)
-                            slots_of(heard.text)
+                            parser.parse(heard.text, expecting_answer=True)   # to slots, as a turn would
                             latency.append(time.perf_counter() - start)
                             rtf.append(heard.real_time_factor)
                             right[condition] += same(heard.text, text)
