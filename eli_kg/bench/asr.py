@@ -114,6 +114,11 @@ def run(args: argparse.Namespace) -> int:
     if sox_missing():
         print("eli bench asr: needs sox for the noise (apt-get install sox)")
         return 2
+    try:
+        rates = [int(r) for r in args.rates.split(",") if r.strip()]
+    except ValueError:
+        print(f"eli bench asr: --rates takes whole words-per-minute numbers, not {args.rates!r}")
+        return 2
     families = [f for f in args.families.split(",") if f]
     unknown = [f for f in families if f not in VOICE_FAMILIES]
     if unknown:
@@ -138,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
             right = dict.fromkeys(conditions, 0)
             count = 0
             for voice_name in VOICE_FAMILIES[family]:
-                for rate in RATES_WPM:
+                for rate in rates:
                     for i, text in enumerate(utterances):
                         pcm = read_audio(synthesize(text, Path(folder) / "u.wav", Voice(voice_name, rate)))
                         count += 1
