@@ -14,7 +14,6 @@ hear that name only when typed".
 from __future__ import annotations
 
 import itertools
-import re
 import tempfile
 import time
 import tomllib
@@ -56,8 +55,6 @@ DECODER_OPTIONS: dict[str, float | int | bool | str] = {
 # and gained nothing measurable on the figures' utterances.
 NGRAM_OPTIONS: dict[str, float | int | bool | str] = {"fwdflat": False}
 MAX_VARIANTS = 20
-_RULE_DEFINITION = re.compile(r"^\s*(?:public\s+)?<[^>]+>\s*=", re.MULTILINE)
-_NOT_WORDS = re.compile(r"<[^>]*>|\{[^}]*\}|/[^/]*/|[()\[\]|*+;=]")
 
 
 class GrammarError(ValueError):
@@ -124,19 +121,6 @@ def dither(pcm: np.ndarray) -> np.ndarray:
     """
     steps = np.random.default_rng(DITHER_SEED).integers(-1, 2, pcm.size)
     return np.clip(pcm.astype(np.int32) + steps, -32768, 32767).astype("<i2")
-
-
-def jsgf_words(jsgf: str) -> tuple[str, ...]:
-    """The terminal words of a JSGF grammar, in first-seen order."""
-    body = re.sub(r"//[^\n]*|/\*.*?\*/", " ", jsgf, flags=re.DOTALL)
-    words: dict[str, None] = {}
-    for match in _RULE_DEFINITION.finditer(body):
-        end = body.find(";", match.end())
-        expansion = body[match.end(): end if end >= 0 else len(body)]
-        expansion = expansion.replace('"', " ")
-        for token in _NOT_WORDS.sub(" ", expansion).split():
-            words.setdefault(token, None)
-    return tuple(words)
 
 
 def hypothesis_words(hypstr: str) -> tuple[str, ...]:
