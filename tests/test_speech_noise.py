@@ -1,10 +1,10 @@
-"""Noise: sox's white and pink noise mixed at a set SNR (tests, benchmark), and the gate that removes it."""
+"""Noise: sox's white and pink noise mixed at a set SNR (tests, benchmark), and the gate and RNNoise that remove it."""
 
 import numpy as np
 import pytest
 
 import eli_kg.speech.noise as noise_module
-from eli_kg.speech.audio import reduce_noise
+from eli_kg.speech.denoise import gate_noise, suppress_noise
 from eli_kg.speech.noise import NoiseError, add_noise, sox_noise
 
 
@@ -56,7 +56,35 @@ def test_the_noise_gate_quietens_steady_noise_and_keeps_the_tone_and_the_length(
     tone = np.zeros(48000)
     tone[16000:32000] = 8000 * np.sin(2 * np.pi * 440 * np.arange(16000) / 16000)
     pcm = np.clip(hiss + tone, -32768, 32767).astype(np.int16)
-    gated = reduce_noise(pcm)
+    gated = gate_noise(pcm)
     assert gated.dtype == np.int16 and gated.size == pcm.size
     assert np.std(gated[:12000].astype(float)) < 0.5 * np.std(pcm[:12000].astype(float))
     assert band_power(gated[16000:32000], 430, 450) > 0.8 * band_power(pcm[16000:32000], 430, 450)
+
+
+@pytest.fixture(scope="module")
+def spoken(tmp_path_factory):
+    from eli_kg.speech.audio import read_audio
+    from eli_kg.speech.tts import Voice, espeak_missing, synthesize
+
+    assert not espeak_missing(), "the speech tests need espeak-ng (make debs)"
+    return read_audio(synthesize("Eli, grab the white thing.", tmp_path_factory.mktemp("rnn") / "u.wav", Voice("en-us", 150)))
+
+
+def test_rnnoise_keeps_the_length_and_the_timing_of_speech(spoken):
+    cleaned = suppress_noise(spoken)
+    assert cleaned.dtype == np.int16 and cleaned.size == spoken.size
+    lags = range(-400, 401)   # 25 ms either way; RNNoise itself answers 20 ms late
+    middle = slice(800, spoken.size - 800)
+    products = [np.dot(spoken[middle].astype(float), np.roll(cleaned, -lag)[middle].astype(float)) for lag in lags]
+    assert lags[int(np.argmax(products))] == 0
+
+
+def test_rnnoise_quietens_hiss_around_speech_and_keeps_the_speech(spoken):
+    hiss = np.random.default_rng(4).normal(0, 600, spoken.size + 16000)
+    padded = np.concatenate([np.zeros(8000), spoken.astype(float), np.zeros(8000)])
+    noisy = np.clip(padded + hiss, -32768, 32767).astype(np.int16)
+    cleaned = suppress_noise(noisy)
+    assert np.std(cleaned[1600:7200].astype(float)) < 0.3 * np.std(noisy[1600:7200].astype(float))
+    speech = slice(8000, 8000 + spoken.size)
+    assert band_power(cleaned[speech], 200, 3000) > 0.5 * band_power(padded[speech], 200, 3000)

@@ -74,7 +74,7 @@ def test_most_figure_utterances_are_heard_right_clean_and_in_noise(recognizer, r
                 for i, ((_v, text), pcm) in enumerate(recordings.items()))
     print(f"figures grammar, word for word: clean {clean}/{len(recordings)}, 10 dB white noise {noisy}")
     assert clean >= 0.7 * len(recordings)   # measured 42/50
-    assert noisy >= 0.45 * len(recordings)  # measured 26/50 (sox white noise)
+    assert noisy >= 0.45 * len(recordings)  # measured 27/50 (sox white noise)
 
 
 def test_a_name_learned_just_now_is_heard_once_the_grammar_is_exported_again(recognizer, tmp_path):
@@ -143,7 +143,7 @@ def test_many_figure_utterances_reach_the_typed_slots_under_the_live_grammar_cle
                for i, ((_v, text), pcm) in enumerate(recordings.items()))
     print(f"live grammar, to the typed slots: clean {right}/{len(recordings)}, 10 dB pink noise {pink}")
     assert right >= 0.8 * len(recordings)   # measured 48/50
-    assert pink >= 0.6 * len(recordings)    # measured 41/50
+    assert pink >= 0.6 * len(recordings)    # measured 42/50
 
 
 def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path):
@@ -156,3 +156,48 @@ def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path)
     learned = recognizer.with_grammar(export_jsgf(Grammar.load(), lexicon, load_dictation_words()))
     heard = learned.recognize_pcm(pcm).text
     assert Parser(Grammar.load(), lexicon).parse(heard).slots.get("NAME") == "Zorbex", heard
+
+
+def test_when_nothing_heard_through_the_gate_is_in_the_grammar_the_robot_listens_again_through_rnnoise(
+        live, recordings, monkeypatch):
+    import numpy as np
+
+    import eli_kg.speech.asr as asr_module
+
+    parser, recognizer = live
+    text = "Eli, extend your hand."
+    monkeypatch.setattr(asr_module, "gate_noise", np.zeros_like)   # a gate that loses everything
+    heard = recognizer.recognize_pcm(recordings[(VOICES[0], text)]).text
+    assert heard and parser.parse(heard).slots == parser.parse(text).slots
+
+
+class _Hypothesis:
+    def __init__(self, hypstr: str) -> None:
+        self.hypstr = hypstr
+
+
+class _DecoderHearing:
+    """A decoder stand-in whose best guess is not a sentence but whose N-best list has one."""
+
+    def __init__(self, best: str, nbest: list[str]) -> None:
+        self.best, self.rest = best, nbest
+
+    def reinit_feat(self): pass
+    def start_utt(self): pass
+    def process_raw(self, *_args, **_kwargs): pass
+    def end_utt(self): pass
+    def hyp(self): return _Hypothesis(self.best)
+    def nbest(self): return iter(_Hypothesis(h) for h in self.rest)
+
+
+def test_the_second_hearing_counts_only_when_its_best_guess_is_a_sentence_of_the_grammar(live, monkeypatch):
+    import numpy as np
+
+    _parser, recognizer = live
+    monkeypatch.setattr(recognizer, "_decoder", _DecoderHearing("eli grab grab", ["eli grab the white thing"]))
+    pcm = np.zeros(16000, np.int16)
+    assert recognizer._decode(pcm) == "eli grab the white thing"   # the first hearing searches its N-best list
+    assert recognizer._decode(pcm, best_only=True) == ""
+    assert recognizer.recognize_pcm(pcm).text == "eli grab the white thing"
+    recognizer._decoder.best = "eli grab the red thing"
+    assert recognizer._decode(pcm, best_only=True) == "eli grab the red thing"

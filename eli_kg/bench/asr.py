@@ -44,7 +44,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of the benchmark."""
     parser.add_argument("--families", default=",".join(VOICE_FAMILIES),
                         help=f"voice families to score, comma-separated ({', '.join(VOICE_FAMILIES)})")
-    parser.add_argument("--no-denoise", action="store_true", help="decode without the noise gate")
+    parser.add_argument("--no-denoise", action="store_true",
+                        help="decode without noise removal (the gate, and RNNoise when the gate gives nothing)")
     parser.add_argument("--rates", default=",".join(map(str, RATES_WPM)), help="speaking rates, words per minute")
     parser.add_argument("--grammar", choices=("live", "figures"), default="live",
                         help="live: grammar/ with the figures' names, scored on slots; figures: the test grammar, word for word")
@@ -133,7 +134,7 @@ def run(args: argparse.Namespace) -> int:
     same = _scorer(args.grammar, parser)
     start = time.perf_counter()
     recognizer = Recognizer(_jsgf(args.grammar), denoise=not args.no_denoise)
-    print(f"grammar: {args.grammar}, {recognizer.search} search, noise gate {'off' if args.no_denoise else 'on'}, "
+    print(f"grammar: {args.grammar}, {recognizer.search} search, noise removal {'off' if args.no_denoise else 'on'}, "
           f"built in {time.perf_counter() - start:.1f} s")
     conditions = ("clean",) + NOISE_COLOURS
     rtf: list[float] = []

@@ -1,7 +1,10 @@
 """Speech to text with pocketsphinx, constrained by a JSGF grammar.
 
 The recognizer only hears sentences the grammar allows (the paper's answer to
-far-field noise). Steady background noise is first gated out (`audio.reduce_noise`).
+far-field noise). Steady background noise is first gated out (`denoise.gate_noise`); when
+nothing then heard is in the grammar, the recognizer listens once more through RNNoise
+(`denoise.suppress_noise`) and takes that hearing only if its best guess is a sentence of
+the grammar.
 Decoding the grammar itself as a finite-state graph is far too slow for the live
 grammar (a minute per utterance), so by default the recognizer trains a small n-gram
 model on sentences drawn from the grammar, decodes with it, and takes the best of the
@@ -27,7 +30,8 @@ from pocketsphinx import Config, Decoder, get_model_path
 from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError, UsagePrior
 from eli_kg.speech.ngram import NGramCounts, arpa_text
 
-from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, load_noise_gate, read_audio, reduce_noise
+from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio
+from eli_kg.speech.denoise import gate_noise, load_denoisers, suppress_noise
 from eli_kg.speech.pronounce import (
     Pronouncer,
     load_dictionary_words,
@@ -178,7 +182,8 @@ class Recognizer:
                  search: str = "auto", denoise: bool = True) -> None:
         """Compile `jsgf`; `dictionary_words` are further words to make pronounceable.
 
-        With `denoise` (default) steady background noise is gated out before decoding.
+        With `denoise` (default) background noise is taken out before decoding (see
+        `recognize_pcm`).
         """
         if search not in SEARCHES:
             raise ValueError(f"search must be one of {', '.join(SEARCHES)}, not {search!r}")
@@ -186,7 +191,7 @@ class Recognizer:
         self.requested_search = search
         self.denoise = denoise
         if denoise:
-            load_noise_gate()
+            load_denoisers()
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
         self._pronouncer = pronouncer if pronouncer is not None else Pronouncer()
         lowered = lowercase_words(jsgf)
@@ -228,33 +233,45 @@ class Recognizer:
         pcm = np.ascontiguousarray(pcm16k, dtype="<i2")
         seconds_audio = pcm.size / RECOGNIZER_RATE_HZ
         start = time.perf_counter()
-        if self.denoise:
-            pcm = np.ascontiguousarray(reduce_noise(pcm), dtype="<i2")
+        if not self.denoise:
+            return Heard(self._decode(dither(pcm)), seconds_audio, time.perf_counter() - start, None)
         # No digital silence is added around the audio: zeros next to a noisy recording
         # spoil the decoder's noise estimate (figures grammar, 10 dB white noise: 19% -> 41%
         # of utterances right without them).
-        text = self._decode(dither(pcm))
+        text = self._decode(dither(gate_noise(pcm)))
+        if not text:
+            # A second hearing through RNNoise, taken only when its best guess is in the
+            # grammar. Measured on the benchmark (MBROLA voices, live grammar, of 150):
+            # 10 dB pink noise 125 -> 135 right (3 more wrong), white 105 -> 116 (5 more
+            # wrong), clean 143 -> 144. Searching its N-best list as the first hearing
+            # does got no more right and 3 (pink) and 2 (white) more wrong.
+            text = self._decode(dither(suppress_noise(pcm)), best_only=True)
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
-    def _decode(self, pcm: np.ndarray) -> str:
+    def _decode(self, pcm: np.ndarray, *, best_only: bool = False) -> str:
         # A fresh front end for every utterance: its noise estimate would otherwise carry
         # over from the last one, and the same recording be heard differently after another.
         self._decoder.reinit_feat()
         self._decoder.start_utt()
         self._decoder.process_raw(pcm.tobytes(), no_search=False, full_utt=True)
         self._decoder.end_utt()
-        return self._best_in_grammar()
+        return self._best_in_grammar(best_only)
 
-    def _best_in_grammar(self) -> str:
-        """The best hypothesis the grammar accepts, or ""."""
+    def _best_in_grammar(self, best_only: bool) -> str:
+        """The best hypothesis the grammar accepts, or "" (with `best_only`: the best
+        hypothesis if the grammar accepts it, else "")."""
         best = self._decoder.hyp()
         if best is None:
             return ""
         if self.search == "fsg":
             return " ".join(best.hypstr.lower().split())
+        if best_only:
+            words = hypothesis_words(best.hypstr)
+            return " ".join(words) if words and self.grammar.accepts(words) else ""
         tried: set[tuple[str, ...]] = set()
         # Lazily: the N-best search runs only when the best hypothesis is not in the grammar.
-        nbest = (h.hypstr for h in itertools.islice(self._decoder.nbest(), NBEST))
+        # On near-silence pocketsphinx's N-best list can hold None.
+        nbest = (h.hypstr for h in itertools.islice(self._decoder.nbest(), NBEST) if h is not None)
         for hypstr in itertools.chain((best.hypstr,), nbest):
             words = hypothesis_words(hypstr)
             if words in tried:   # the N-best list repeats word strings (fillers, variants)

@@ -20,22 +20,6 @@ CUTOFF_FRACTION = 0.94      # of the lower Nyquist frequency, keeps aliasing out
 SINC_PHASES = 1024          # fractional offsets at which the filter is tabulated
 RESAMPLE_BLOCK = 8192       # output samples computed per vectorized step
 INT16_MAX = 32767
-# Spectral gating of steady noise before recognition (noisereduce, stationary mode), with
-# the noise profile taken from the quietest fifth of the recording's 20 ms frames: a
-# profile from the whole recording counts long vowels as noise. Smoothing the gate
-# across frequency (the library's default, 500 Hz) smears the gaps between a voice's
-# harmonics onto the harmonics, so it is off. Removing most but not all of the gated
-# energy keeps consonants. Measured on the figures' utterances in diphone voices (live
-# grammar, slots right), the gate with 80% and the library's window against none: clean
-# 77% -> 85%, 10 dB white noise 19% -> 47%, pink 41% -> 68%. Then a 32 ms analysis
-# window instead of the library's 64 ms (which smears consonant onsets over vowels) and
-# 90% instead of 80%, on each half of the MBROLA set:
-# 10 dB white noise 40 -> 52 and 44 -> 55 of 75, pink 61 -> 60 and 61 -> 65, clean the same
-# (69, 68). 80% / 95% / 100% with the 32 ms window: 47 / 47 / 32 (white, first half).
-NOISE_GATE_FRACTION = 0.9
-NOISE_GATE_WINDOW = 512        # samples: 32 ms at 16 kHz
-NOISE_PROFILE_FRACTION = 0.2   # of the 20 ms frames, the quietest, taken as noise
-NOISE_PROFILE_MIN_FRAMES = 10
 
 
 class AudioError(ValueError):
@@ -137,27 +121,3 @@ def write_wav(path: Path | str, pcm: np.ndarray, rate_hz: int = RECOGNIZER_RATE_
         wav.setsampwidth(2)
         wav.setframerate(rate_hz)
         wav.writeframes(pcm.astype("<i2").tobytes())
-
-
-def load_noise_gate() -> None:
-    """Import the gate's library now, so that its import (scipy: most of a second) is not
-    paid by the first utterance."""
-    import noisereduce  # noqa: F401
-
-
-def reduce_noise(pcm: np.ndarray) -> np.ndarray:
-    """16 kHz int16 samples with steady background noise gated out (same length)."""
-    frame = RECOGNIZER_RATE_HZ // 50
-    samples = pcm.astype(np.float32)
-    frames = samples[: samples.size - samples.size % frame].reshape(-1, frame)
-    if frames.shape[0] < 2 * NOISE_PROFILE_MIN_FRAMES:
-        return pcm
-    quietest = max(NOISE_PROFILE_MIN_FRAMES, int(NOISE_PROFILE_FRACTION * frames.shape[0]))
-    order = np.argsort(np.mean(frames**2, axis=1), kind="stable")
-    noise = frames[np.sort(order[:quietest])].reshape(-1)
-    import noisereduce  # imported here: it pulls in scipy, which costs a second at start
-
-    cleaned = noisereduce.reduce_noise(y=samples, y_noise=noise, sr=RECOGNIZER_RATE_HZ, stationary=True,
-                                       prop_decrease=NOISE_GATE_FRACTION, n_fft=NOISE_GATE_WINDOW,
-                                       freq_mask_smooth_hz=None)
-    return to_pcm16(np.asarray(cleaned, np.float32) / 32768.0)
