@@ -179,8 +179,9 @@ class Recognizer:
 
     def __init__(self, jsgf: str, dictionary_words: Iterable[str] = (), *,
                  pronouncer: Pronouncer | None = None, _dictionary: frozenset[str] | None = None,
-                 search: str = "auto", denoise: bool = True) -> None:
-        """Compile `jsgf`; `dictionary_words` are further words to make pronounceable.
+                 search: str = "auto", denoise: bool = True, usage_file: Path = USAGE_FILE) -> None:
+        """Compile `jsgf`; `dictionary_words` are further words to make pronounceable;
+        `usage_file` is the usage prior of the n-gram search (see load_usage).
 
         With `denoise` (default) background noise is taken out before decoding (see
         `recognize_pcm`).
@@ -190,6 +191,7 @@ class Recognizer:
         self.jsgf = jsgf
         self.requested_search = search
         self.denoise = denoise
+        self.usage_file = Path(usage_file)
         if denoise:
             load_denoisers()
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
@@ -216,13 +218,15 @@ class Recognizer:
             else:
                 self._add_language_model()
             self._decoder.activate_search(SEARCH_NAME)
+        except GrammarError:
+            raise
         except (RuntimeError, ValueError) as err:
             raise GrammarError(f"pocketsphinx cannot compile this JSGF grammar: {err}") from None
 
     def with_grammar(self, jsgf: str) -> Recognizer:
         """A new recognizer for another grammar (e.g. after the lexicon learned a name)."""
         return Recognizer(jsgf, pronouncer=self._pronouncer, _dictionary=self._dictionary,
-                          search=self.requested_search, denoise=self.denoise)
+                          search=self.requested_search, denoise=self.denoise, usage_file=self.usage_file)
 
     def recognize_file(self, path: Path | str) -> Heard:
         """Recognize a WAV file of any rate and channel count."""
@@ -283,9 +287,13 @@ class Recognizer:
 
     def _add_language_model(self) -> None:
         """Train the n-gram model on sentences from the grammar and add it as the search."""
-        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, load_usage())
+        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, load_usage(self.usage_file))
         sayable = [w for w in self.grammar.words() if w not in set(self.unpronounceable)]
-        text = arpa_text(NGramCounts.from_sentences(corpus, LM_ORDER), sayable)
+        try:
+            counts = NGramCounts.from_sentences(corpus, LM_ORDER)
+        except JsgfSyntaxError as err:   # the prior names a rule or alternative this grammar lacks
+            raise GrammarError(f"{self.usage_file}: {err}") from None
+        text = arpa_text(counts, sayable)
         with tempfile.TemporaryDirectory(prefix="eli-lm-") as folder:
             path = Path(folder) / "grammar.arpa"
             path.write_text(text, encoding="utf-8")
