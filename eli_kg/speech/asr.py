@@ -237,18 +237,18 @@ class Recognizer:
         pcm = np.ascontiguousarray(pcm16k, dtype="<i2")
         seconds_audio = pcm.size / RECOGNIZER_RATE_HZ
         start = time.perf_counter()
-        if not self.denoise:
-            return Heard(self._decode(dither(pcm)), seconds_audio, time.perf_counter() - start, None)
         # No digital silence is added around the audio: zeros next to a noisy recording
         # spoil the decoder's noise estimate (figures grammar, 10 dB white noise: 19% -> 41%
         # of utterances right without them).
+        if not self.denoise:
+            return Heard(self._decode(dither(pcm)), seconds_audio, time.perf_counter() - start, None)
         text = self._decode(dither(gate_noise(pcm)))
         if not text:
             # A second hearing through RNNoise, taken only when its best guess is in the
             # grammar. Measured on the benchmark (MBROLA voices, live grammar, of 150):
             # 10 dB pink noise 125 -> 135 right (3 more wrong), white 105 -> 116 (5 more
-            # wrong), clean 143 -> 144. Searching its N-best list as the first hearing
-            # does got no more right and 3 (pink) and 2 (white) more wrong.
+            # wrong), clean 143 -> 144. Searching its N-best list too, as the first
+            # hearing does, got no more right and 3 (pink) and 2 (white) more wrong.
             text = self._decode(dither(suppress_noise(pcm)), best_only=True)
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
