@@ -158,8 +158,45 @@ def test_a_name_learned_just_now_is_heard_under_the_live_grammar(live, tmp_path)
     assert Parser(Grammar.load(), lexicon).parse(heard).slots.get("NAME") == "Zorbex", heard
 
 
-def test_when_nothing_heard_through_the_gate_is_in_the_grammar_the_robot_listens_again_through_rnnoise(
-        live, recordings, monkeypatch):
+class _Hypothesis:
+    def __init__(self, hypstr: str) -> None:
+        self.hypstr = hypstr
+
+
+class _DecoderHearing:
+    """A decoder stand-in: for each utterance in turn, a best guess and an N-best list."""
+
+    def __init__(self, *hearings: tuple[str, list[str]]) -> None:
+        self.hearings = list(hearings)
+        self.best, self.rest = self.hearings[0]
+
+    def reinit_feat(self): pass
+    def start_utt(self): self.best, self.rest = self.hearings.pop(0) if len(self.hearings) > 1 else self.hearings[0]
+    def process_raw(self, *_args, **_kwargs): pass
+    def end_utt(self): pass
+    def hyp(self): return _Hypothesis(self.best)
+    def nbest(self): return iter(_Hypothesis(h) for h in self.rest)
+
+
+def test_when_nothing_heard_through_the_gate_is_in_the_grammar_the_robot_listens_again_with_rnnoise(
+        live, monkeypatch):
+    import numpy as np
+
+    import eli_kg.speech.asr as asr_module
+
+    _parser, recognizer = live
+    recording = np.arange(16000).astype(np.int16)
+    cleaned_again = []
+    monkeypatch.setattr(asr_module, "gate_noise", np.zeros_like)
+    monkeypatch.setattr(asr_module, "suppress_noise", lambda pcm: cleaned_again.append(pcm.copy()) or pcm)
+    monkeypatch.setattr(recognizer, "_decoder", _DecoderHearing(("eli grab grab", ["grab eli grab"]),
+                                                                ("eli grab the white thing", [])))
+    assert recognizer.recognize_pcm(recording).text == "eli grab the white thing"
+    # RNNoise hears the recording itself, not what the gate left of it
+    assert len(cleaned_again) == 1 and np.array_equal(cleaned_again[0], recording)
+
+
+def test_the_second_hearing_through_rnnoise_hears_a_real_recording(live, recordings, monkeypatch):
     import numpy as np
 
     import eli_kg.speech.asr as asr_module
@@ -171,33 +208,32 @@ def test_when_nothing_heard_through_the_gate_is_in_the_grammar_the_robot_listens
     assert heard and parser.parse(heard).slots == parser.parse(text).slots
 
 
-class _Hypothesis:
-    def __init__(self, hypstr: str) -> None:
-        self.hypstr = hypstr
+def test_a_first_hearing_in_the_grammar_is_taken_without_a_second(live, monkeypatch):
+    import numpy as np
 
+    import eli_kg.speech.asr as asr_module
 
-class _DecoderHearing:
-    """A decoder stand-in whose best guess is not a sentence but whose N-best list has one."""
-
-    def __init__(self, best: str, nbest: list[str]) -> None:
-        self.best, self.rest = best, nbest
-
-    def reinit_feat(self): pass
-    def start_utt(self): pass
-    def process_raw(self, *_args, **_kwargs): pass
-    def end_utt(self): pass
-    def hyp(self): return _Hypothesis(self.best)
-    def nbest(self): return iter(_Hypothesis(h) for h in self.rest)
+    _parser, recognizer = live
+    monkeypatch.setattr(asr_module, "suppress_noise", lambda pcm: pytest.fail("listened twice"))
+    monkeypatch.setattr(recognizer, "_decoder", _DecoderHearing(("eli grab it", [])))
+    assert recognizer.recognize_pcm(np.zeros(16000, np.int16)).text == "eli grab it"
 
 
 def test_the_second_hearing_counts_only_when_its_best_guess_is_a_sentence_of_the_grammar(live, monkeypatch):
     import numpy as np
 
     _parser, recognizer = live
-    monkeypatch.setattr(recognizer, "_decoder", _DecoderHearing("eli grab grab", ["eli grab the white thing"]))
+    monkeypatch.setattr(recognizer, "_decoder", _DecoderHearing(("eli grab grab", ["eli grab the white thing"])))
     pcm = np.zeros(16000, np.int16)
     assert recognizer._decode(pcm) == "eli grab the white thing"   # the first hearing searches its N-best list
     assert recognizer._decode(pcm, best_only=True) == ""
-    assert recognizer.recognize_pcm(pcm).text == "eli grab the white thing"
-    recognizer._decoder.best = "eli grab the red thing"
+    recognizer._decoder.hearings = [("eli grab the red thing", [])]
     assert recognizer._decode(pcm, best_only=True) == "eli grab the red thing"
+
+
+def test_a_recording_heard_as_nothing_twice_is_nothing(live, monkeypatch):
+    import numpy as np
+
+    _parser, recognizer = live
+    monkeypatch.setattr(recognizer, "_decoder", _DecoderHearing(("eli grab grab", ["grab eli grab"])))
+    assert recognizer.recognize_pcm(np.zeros(16000, np.int16)).text == ""

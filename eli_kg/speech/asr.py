@@ -249,6 +249,8 @@ class Recognizer:
             # 10 dB pink noise 125 -> 135 right (3 more wrong), white 105 -> 116 (5 more
             # wrong), clean 143 -> 144. Searching its N-best list too, as the first
             # hearing does, got no more right and 3 (pink) and 2 (white) more wrong.
+            # RNNoise after the gate instead: MBROLA the same in all (pink 133, white 118),
+            # formant voices far worse (pink 77% -> 65%, white 59.5% -> 54%).
             text = self._decode(dither(suppress_noise(pcm)), best_only=True)
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
