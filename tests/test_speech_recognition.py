@@ -164,18 +164,25 @@ class _Hypothesis:
 
 
 class _DecoderHearing:
-    """A decoder stand-in: for each utterance in turn, a best guess and an N-best list."""
+    """A decoder stand-in: for each utterance in turn, a best guess and an N-best list
+    (the last one again for any further utterance)."""
 
     def __init__(self, *hearings: tuple[str, list[str]]) -> None:
         self.hearings = list(hearings)
-        self.best, self.rest = self.hearings[0]
+        self.best, self.rest = "", []
+
+    def start_utt(self):
+        self.best, self.rest = self.hearings.pop(0) if len(self.hearings) > 1 else self.hearings[0]
+
+    def hyp(self):
+        return _Hypothesis(self.best)
+
+    def nbest(self):
+        return iter(_Hypothesis(h) for h in self.rest)
 
     def reinit_feat(self): pass
-    def start_utt(self): self.best, self.rest = self.hearings.pop(0) if len(self.hearings) > 1 else self.hearings[0]
     def process_raw(self, *_args, **_kwargs): pass
     def end_utt(self): pass
-    def hyp(self): return _Hypothesis(self.best)
-    def nbest(self): return iter(_Hypothesis(h) for h in self.rest)
 
 
 def test_when_nothing_heard_through_the_gate_is_in_the_grammar_the_robot_listens_again_with_rnnoise(
