@@ -31,7 +31,7 @@ from eli_kg.speech.jsgf_tree import JsgfGrammar, JsgfSyntaxError, UsagePrior
 from eli_kg.speech.ngram import NGramCounts, arpa_text
 
 from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, read_audio
-from eli_kg.speech.denoise import gate_noise, load_denoisers, suppress_noise
+from eli_kg.speech.denoise import gate_noise, load_noise_gate, suppress_noise
 from eli_kg.speech.pronounce import (
     Pronouncer,
     load_dictionary_words,
@@ -193,7 +193,7 @@ class Recognizer:
         self.denoise = denoise
         self.usage_file = Path(usage_file)
         if denoise:
-            load_denoisers()
+            load_noise_gate()
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
         self._pronouncer = pronouncer if pronouncer is not None else Pronouncer()
         lowered = lowercase_words(jsgf)

@@ -35,11 +35,11 @@ RNNOISE_RATE_HZ = 48_000
 RNNOISE_DELAY_SAMPLES = 960    # at 48 kHz
 
 
-def load_denoisers() -> None:
-    """Import the denoisers' libraries now, so that their import (scipy: most of a
-    second) is not paid by the first utterance."""
+def load_noise_gate() -> None:
+    """Import the gate's library now, so that its import (scipy: most of a second) is not
+    paid by the first utterance. RNNoise's (0.4 s) is left to its first use: most
+    utterances are heard without it."""
     import noisereduce  # noqa: F401
-    import pyrnnoise.rnnoise  # noqa: F401
 
 
 def gate_noise(pcm: np.ndarray) -> np.ndarray:
