@@ -53,3 +53,43 @@ def test_a_script_recording_that_cannot_be_read_is_named_with_its_line(tmp_path,
                        "--lifelog", str(tmp_path / "lifelog")])
     assert status == 2
     assert f"{script}:2: missing.wav: no such file" in capsys.readouterr().err
+
+
+def grasped(record) -> list[str | None]:
+    return [a.truth for a in record.actions if a.routine == "GrabCycle" and a.status == "done"]
+
+
+def test_speech_made_out_only_on_a_second_hearing_is_asked_about_and_done_on_yes(session, tmp_path, monkeypatch):
+    import numpy as np
+
+    import eli_kg.speech.asr as asr_module
+
+    wav = tmp_path / "grab.wav"
+    speak_to_file("Eli, grab the object on the left.", wav)
+    monkeypatch.setattr(asr_module, "gate_noise", np.zeros_like)   # the first hearing gets nothing
+    asked = VoiceInput(session.agent).turn_from_file(wav)
+    assert asked.slots == {"CMD": "hand_grab", "POSITION": "left"}
+    assert asked.say == f'Did you say "{asked.heard}"?'
+    assert asked.actions == () and asked.decision == "ask:heard"
+    done = session.say("Yes.")
+    assert grasped(done) == ["blue_block"]   # the physics says the arm took the blue block
+
+
+def test_no_to_did_you_say_does_nothing_and_asks_to_hear_it_again(session):
+    asked = session.agent.turn("(spoken)", heard="eli grab the blue thing", unsure=True)
+    assert asked.say == 'Did you say "eli grab the blue thing"?'
+    declined = session.say("No.")
+    assert declined.say == "Sorry. Please say it again." and declined.actions == ()
+    assert session.say("Yes.").actions == ()   # the question is settled: a later "yes" does nothing
+
+
+def test_an_unsure_question_is_answered_and_an_unsure_stop_is_not_held_up(session):
+    answered = session.agent.turn("(spoken)", heard="eli what color is the object on the left", unsure=True)
+    assert answered.say == "It's blue."
+    stopped = session.agent.turn("(spoken)", heard="eli stop", unsure=True)
+    assert stopped.decision == "stop"
+
+
+def test_a_sure_hearing_is_done_without_asking(session):
+    done = session.agent.turn("(spoken)", heard="eli grab the blue thing")
+    assert grasped(done) == ["blue_block"]

@@ -31,6 +31,12 @@ from eli_kg.scene_bridge import SceneBridge, SceneSnapshot
 from perception.types import Click, Percept
 
 UTTERANCE_BASE = "https://w3id.org/eli-kg/dialog/utterance/"
+# What an unsure hearing is asked about before it is done: whatever acts or teaches.
+# Questions are answered (a wrong answer harms nothing), and "stop" is never held up.
+CONFIRMED_WHEN_UNSURE = frozenset({
+    RequestKind.COMMAND, RequestKind.FACT, RequestKind.LEARNED_VERB, RequestKind.UNKNOWN_VERB,
+    RequestKind.TEACH_OPEN, RequestKind.TEACH_FINISH, RequestKind.CORRECT,
+})
 
 _SLOTS_OF = """
 PREFIX eli: <https://w3id.org/eli-kg/ns#>
@@ -80,7 +86,10 @@ class Agent:
         }
 
     # -- the turn ------------------------------------------------------------------
-    def turn(self, utterance: str, heard: str | None = None) -> TurnRecord:
+    def turn(self, utterance: str, heard: str | None = None, *, unsure: bool = False) -> TurnRecord:
+        """One utterance: typed (`heard` None) or the recognizer's text. With `unsure` (speech
+        made out only on a second hearing) a request that would act or teach is asked about
+        first ("Did you say ...?") and done on "yes"."""
         started = time.perf_counter()
         services, memory = self.services, self.services.memory
         heard_text = utterance if heard is None else heard
@@ -104,8 +113,10 @@ class Agent:
         iri = URIRef(UTTERANCE_BASE + uuid.uuid4().hex)
         memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, heard_text, slots, request, at))
         ctx = TurnContext(iri, request, state, self.scene, at)
+        # A pointing gesture counts for this utterance only, so it cannot wait for a "yes".
+        confirm = unsure and request.kind in CONFIRMED_WHEN_UNSURE and self.scene.pointed is None
         with memory.transaction():
-            outcome = self._handlers[request.kind](ctx)
+            outcome = self._confirm_heard(ctx, heard_text) if confirm else self._handlers[request.kind](ctx)
             apply_change(memory, state, outcome.change)
             if self.scene.pointed is not None:
                 self.bridge.point(None, None)  # a gesture counts for one utterance
@@ -288,6 +299,11 @@ class Agent:
         return teaching.open_procedure(services, ctx, request.verb, target, arity,
                                        "teach_open" if arity else "teach_open0")
 
+    def _confirm_heard(self, ctx: TurnContext, heard_text: str) -> Outcome:
+        """Speech made out only on a second hearing: ask before acting on it."""
+        return Outcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision="ask:heard",
+                       change=StateChange(ask="heard", ask_utterance=ctx.utterance))
+
     def _answer(self, ctx: TurnContext) -> Outcome:
         """Yes / no / the other one / this one, to the robot's pending question."""
         services, state, answer = self.services, ctx.state, ctx.request
@@ -295,6 +311,11 @@ class Agent:
             return Outcome(say=(services.replies.say("no_question"),), decision="no_question")
         pending = self.request_of(state.pending_utterance)
         pending_ctx = replace(ctx, request=pending)
+        if state.pending == "heard":
+            if answer.answer != "yes":
+                return Outcome(say=(services.replies.say("say_again"),), decision="declined")
+            # The request as it was heard, as if it had been heard for sure.
+            return self._handlers[pending.kind](replace(pending_ctx, utterance=state.pending_utterance))
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
                 return Outcome(say=(services.replies.say("never_mind"),), decision="declined")

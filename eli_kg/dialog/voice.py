@@ -3,17 +3,20 @@
 The recognizer's JSGF is exported from the agent's grammar and lexicon, so a name learned
 in one turn can be heard in the next; it is rebuilt only when the lexicon changes.
 Misheard forms the user corrected ("offering" for aspirin) are mapped before parsing.
+What only the recognizer's second hearing made out is passed on as unsure: the robot
+asks "Did you say ...?" before it acts on it.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 from eli_kg.dialog.agent import Agent
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.language import Lexicon, export_jsgf, load_dictation_words
-from eli_kg.speech.asr import Recognizer, apply_misheard
+from eli_kg.speech.asr import Heard, Recognizer, apply_misheard
 
 
 class VoiceInput:
@@ -33,13 +36,16 @@ class VoiceInput:
             self._lexicon = lexicon
         return self._recognizer
 
-    def hear_file(self, path: Path) -> str:
+    def hear_file(self, path: Path) -> Heard:
         """What the robot heard in a recording, with corrected mishearings mapped."""
-        heard = self.recognizer().recognize_file(path)
-        return apply_misheard(heard.text, self.agent.lexicon.misheard)
+        return self._mapped(self.recognizer().recognize_file(path))
 
     def turn_from_file(self, path: Path) -> TurnRecord:
-        return self.agent.turn(str(path), heard=self.hear_file(path))
+        heard = self.hear_file(path)
+        return self.agent.turn(str(path), heard=heard.text, unsure=heard.second_hearing)
+
+    def _mapped(self, heard: Heard) -> Heard:
+        return replace(heard, text=apply_misheard(heard.text, self.agent.lexicon.misheard))
 
     def listen(self) -> Iterator[TurnRecord]:
         """Turns from the microphone, one utterance at a time, until interrupted."""
@@ -50,7 +56,6 @@ class VoiceInput:
                 pcm = listen_microphone()
             except KeyboardInterrupt:
                 return
-            heard = self.recognizer().recognize_pcm(pcm)
-            text = apply_misheard(heard.text, self.agent.lexicon.misheard)
-            if text:
-                yield self.agent.turn(f"(spoken) {text}", heard=text)
+            heard = self._mapped(self.recognizer().recognize_pcm(pcm))
+            if heard.text:
+                yield self.agent.turn(f"(spoken) {heard.text}", heard=heard.text, unsure=heard.second_hearing)

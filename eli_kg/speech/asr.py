@@ -104,12 +104,15 @@ class Heard:
     `text` is lowercase words separated by single spaces ("" when nothing in the
     grammar matched). `confidence` is a posterior in [0, 1] from decoders that give
     one; pocketsphinx's grammar search computes none, so here it is None.
+    `second_hearing`: the text came from the second hearing (RNNoise), which is wrong
+    about three times as often as the first, so the robot asks before acting on it.
     """
 
     text: str
     seconds_audio: float
     seconds_decoding: float
     confidence: float | None
+    second_hearing: bool = False
 
     @property
     def real_time_factor(self) -> float:
@@ -251,7 +254,8 @@ class Recognizer:
             # hearing does, got no more right and 3 (pink) and 2 (white) more wrong.
             # RNNoise after the gate instead: MBROLA the same in all (pink 133, white 118),
             # formant voices far worse (pink 77% -> 65%, white 59.5% -> 54%).
-            text = self._decode(dither(suppress_noise(pcm)), best_only=True)
+            again = self._decode(dither(suppress_noise(pcm)), best_only=True)
+            return Heard(again, seconds_audio, time.perf_counter() - start, None, second_hearing=bool(again))
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
     def _decode(self, pcm: np.ndarray, *, best_only: bool = False) -> str:
