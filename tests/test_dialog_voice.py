@@ -93,3 +93,10 @@ def test_an_unsure_question_is_answered_and_an_unsure_stop_is_not_held_up(sessio
 def test_a_sure_hearing_is_done_without_asking(session):
     done = session.agent.turn("(spoken)", heard="eli grab the blue thing")
     assert grasped(done) == ["blue_block"]
+
+
+def test_an_unsure_request_with_a_pointing_gesture_is_done_at_once(session):
+    # the gesture counts for its own utterance only, so it cannot wait for a "yes"
+    assert session.point_at("white_box") is not None
+    done = session.agent.turn("(spoken)", heard="eli grab that object", unsure=True)
+    assert done.decision != "ask:heard" and grasped(done) == ["white_box"]
