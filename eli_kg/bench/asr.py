@@ -107,6 +107,11 @@ def _caseless(slots) -> dict[str, str]:  # noqa: ANN001 - a ParseResult's slots
     return {name: str(value).lower() for name, value in dict(slots).items()}
 
 
+def _from_second_hearing(second_hearings: int, count: int) -> str:
+    # the robot asks "Did you say ...?" before it acts on those (questions it answers at once)
+    return f"; from the second hearing: {second_hearings / count:.1%}" if second_hearings else ""
+
+
 def run(args: argparse.Namespace) -> int:
     """Synthesize, recognize, print accuracy, real-time factor and latency medians."""
     if espeak_missing():
@@ -142,6 +147,7 @@ def run(args: argparse.Namespace) -> int:
     with tempfile.TemporaryDirectory(prefix="eli-bench-asr-") as folder:
         for family in families:
             right = dict.fromkeys(conditions, 0)
+            second = dict.fromkeys(conditions, 0)   # heard only on the second hearing
             count = 0
             for voice_name in VOICE_FAMILIES[family]:
                 for rate in rates:
@@ -156,11 +162,13 @@ def run(args: argparse.Namespace) -> int:
                             latency.append(time.perf_counter() - start)
                             rtf.append(heard.real_time_factor)
                             right[condition] += same(heard.text, text)
+                            second[condition] += heard.second_hearing
             voices = ", ".join(VOICE_FAMILIES[family])
             print(f"{family} voices ({voices}): {count} utterances ({len(utterances)} texts x voices x rates)")
-            print(f"  right, clean: {right['clean'] / count:.1%} (target 95%)")
+            print(f"  right, clean: {right['clean'] / count:.1%} (target 95%){_from_second_hearing(second['clean'], count)}")
             for colour in NOISE_COLOURS:
-                print(f"  right, {colour} noise {NOISE_SNR_DB:.0f} dB SNR: {right[colour] / count:.1%} (target 85%)")
+                print(f"  right, {colour} noise {NOISE_SNR_DB:.0f} dB SNR: {right[colour] / count:.1%} (target 85%)"
+                      f"{_from_second_hearing(second[colour], count)}")
     print(f"real-time factor: median {statistics.median(rtf):.3f}, max {max(rtf):.3f} (target 0.1)")
     print(f"end of audio to slots: median {statistics.median(latency) * 1000:.0f} ms, max {max(latency) * 1000:.0f} ms")
     return 0
