@@ -121,3 +121,9 @@ def write_wav(path: Path | str, pcm: np.ndarray, rate_hz: int = RECOGNIZER_RATE_
         wav.setsampwidth(2)
         wav.setframerate(rate_hz)
         wav.writeframes(pcm.astype("<i2").tobytes())
+
+
+def whole_frames(samples: np.ndarray, frame_ms: int = 20) -> np.ndarray:
+    """16 kHz samples as rows of whole `frame_ms` frames (a last partial frame dropped)."""
+    frame = RECOGNIZER_RATE_HZ * frame_ms // 1000
+    return samples[: samples.size - samples.size % frame].reshape(-1, frame)

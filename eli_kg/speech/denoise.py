@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, resample, to_pcm16
+from eli_kg.speech.audio import RECOGNIZER_RATE_HZ, resample, to_pcm16, whole_frames
 
 # Spectral gating of steady noise (noisereduce, stationary mode), with the noise profile
 # taken from the quietest fifth of the recording's 20 ms frames: a profile from the
@@ -44,9 +44,8 @@ def load_noise_gate() -> None:
 
 def gate_noise(pcm: np.ndarray) -> np.ndarray:
     """16 kHz int16 samples with steady background noise gated out (same length)."""
-    frame = RECOGNIZER_RATE_HZ // 50
     samples = pcm.astype(np.float32)
-    frames = samples[: samples.size - samples.size % frame].reshape(-1, frame)
+    frames = whole_frames(samples)
     if frames.shape[0] < 2 * NOISE_PROFILE_MIN_FRAMES:
         return pcm
     quietest = max(NOISE_PROFILE_MIN_FRAMES, int(NOISE_PROFILE_FRACTION * frames.shape[0]))

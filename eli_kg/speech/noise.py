@@ -14,7 +14,7 @@ import subprocess
 
 import numpy as np
 
-from eli_kg.speech.audio import INT16_MAX, RECOGNIZER_RATE_HZ
+from eli_kg.speech.audio import INT16_MAX, RECOGNIZER_RATE_HZ, whole_frames
 
 SOX = "sox"
 SOX_TIMEOUT_S = 30.0
@@ -57,8 +57,7 @@ def add_noise(pcm: np.ndarray, snr_db: float, seed: int, colour: str = "white") 
     trailing silence does not make the speech look quieter than it is.
     """
     signal = pcm.astype(np.float64)
-    frame = RECOGNIZER_RATE_HZ // 50
-    usable = signal[: signal.size - signal.size % frame].reshape(-1, frame)
+    usable = whole_frames(signal)
     noise = sox_noise(signal.size, colour, seed)   # first: an unknown colour is refused even for silence
     if usable.size == 0:
         return pcm.copy()
