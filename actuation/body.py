@@ -88,3 +88,6 @@ class Body:
     sim_time: Callable[[], float]
     wait_user_click_in_zone: Callable[[], bool]
     limits: ArmLimits = ArmLimits()
+    # Asked right before the hand lets go of an object to the person (HandOff): only the
+    # supervisor's approval, with the dose recorded, may answer True. Fail safe: keep hold.
+    may_release: Callable[[], bool] = lambda: False

@@ -55,6 +55,7 @@ class Steps(Routine):
         super().__init__(body, target, numbers)
         self._factories = list(self.steps())
         self._current: Routine | None = None
+        self.started = 0  # how many children have been started; the current one is started - 1
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         """The children, as factories called when each one starts."""
@@ -66,6 +67,7 @@ class Steps(Routine):
                 if not self._factories:
                     return Status.SUCCESS
                 self._current = self._factories.pop(0)()
+                self.started += 1
             status = self._current.update()
             if status is Status.RUNNING:
                 return status
@@ -146,6 +148,13 @@ class Wait(Routine):
         if self._until is None:
             self._until = now + self.seconds
         return Status.SUCCESS if now >= self._until else Status.RUNNING
+
+
+class ReleaseGate(Routine):
+    """Ask, right before letting go to the person, whether the release may happen."""
+
+    def update(self) -> Status:
+        return Status.SUCCESS if self.body.may_release() else self.fail("not_released")
 
 
 class WaitForUser(Routine):

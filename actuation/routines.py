@@ -45,7 +45,7 @@ from .constants import (
 )
 from .hand import TRANSFER
 from .pose import HandPose
-from .routine import MoveHand, Relative, Routine, Status, Steps, SwingHand, Wait, WaitForUser
+from .routine import MoveHand, Relative, ReleaseGate, Routine, Status, Steps, SwingHand, Wait, WaitForUser
 
 __all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "check", "run_routine"]
 
@@ -256,20 +256,30 @@ class Point(Steps):
         ]
 
 
+HANDOFF_HOLDING = (1, 4)  # HandOff's steps from the carry to the release gate: the object is held
+
+
 class HandOff(Steps):
     """Bring the object to the transfer zone, release it to the user's hand, regrab it
-    when the hand brings it back, and return it to where it was."""
+    when the hand brings it back, and return it to where it was.
+
+    The release itself is gated (`Body.may_release`, asked once the user's hand is
+    there). If the gate says no, or anything fails while the object is still held, the
+    object is put back where it was and the routine fails with the first reason.
+    """
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
         zone = Target(TRANSFER.x, TRANSFER.y, self.body.limits.radial_angle(TRANSFER.x, TRANSFER.y), self.target.width)
         offer = grasp_pose(zone, GRASP_HEIGHT + LIFT_HEIGHT)
+        self._failure: str | None = None
         return [
             lambda: TableLift(self.body, self.target),
             # a rising line from lift height to carry height over the zone (see TableDeposit)
             lambda: MoveHand(self.body, grasp_pose(zone, CARRY_HEIGHT)),
             lambda: MoveHand(self.body, offer, APPROACH_SPEED),
             lambda: WaitForUser(self.body),
+            lambda: ReleaseGate(self.body),
             lambda: OpenHand(self.body),
             lambda: ExtendHand(self.body, None, (-1.0,)),
             lambda: WaitForUser(self.body),
@@ -279,6 +289,20 @@ class HandOff(Steps):
             lambda: Wait(self.body, 0.5),
             lambda: TableDeposit(self.body, self.target),
         ]
+
+    def update(self) -> Status:
+        status = super().update()
+        if status is not Status.FAILURE or self._failure is not None:
+            if status is Status.SUCCESS and self._failure is not None:
+                return self.fail(self._failure)  # put back after a failure: still a failure
+            return status
+        if not HANDOFF_HOLDING[0] <= self.started - 1 <= HANDOFF_HOLDING[1]:
+            return status  # nothing lifted yet, or already let go: nothing to put back
+        self._failure = self.reason or "failed"
+        self.reason = None
+        self._factories = [lambda: TableDeposit(self.body, self.target)]
+        self._current = None
+        return Status.RUNNING
 
 
 # --- the registry, refusals and the runner --------------------------------------------
@@ -291,6 +315,7 @@ class RoutineSpec:
     numbers: tuple[str, ...]
     grasps: bool
     summary: str
+    releases_to_person: bool = False  # lets go of the object into the person's hand
 
 
 ROUTINES: dict[str, RoutineSpec] = {
@@ -304,7 +329,8 @@ ROUTINES: dict[str, RoutineSpec] = {
     "CloseHand": RoutineSpec(CloseHand, False, (), False, "close the gripper until it feels a force"),
     "GoHome": RoutineSpec(GoHome, False, (), False, "back to the rest pose"),
     "Point": RoutineSpec(Point, True, (), False, "hover above the object, pointing down"),
-    "HandOff": RoutineSpec(HandOff, True, (), True, "give the object to the user and take it back"),
+    "HandOff": RoutineSpec(HandOff, True, (), True, "give the object to the user and take it back",
+                           releases_to_person=True),
 }
 
 MAX_NUMBER = 3.0  # largest |k| a routine accepts

@@ -8,6 +8,7 @@ gestures from the camera image). The robot only ever knows what perception tells
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -17,7 +18,7 @@ from actuation.body import ArmLimits, Target
 from actuation.calibration import Homography
 from actuation.constants import PHYSICS_DT
 from actuation.hand import TRANSFER
-from actuation.routines import run_routine
+from actuation.routines import ROUTINES, run_routine
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
@@ -31,6 +32,11 @@ BOX_FILL = 0.88  # a blob filling this much of its enclosing rectangle is a box 
 FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a gesture
 POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
+
+
+def keep_hold() -> bool:
+    """The release gate's answer when nobody approved a release: keep the object."""
+    return False
 
 
 def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) -> Target | None:
@@ -116,11 +122,12 @@ class SimRobot:
 
     # -- acting ------------------------------------------------------------------
     def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
-            target_iri: URIRef | None = None) -> ActionRecord:
+            target_iri: URIRef | None = None, may_release: Callable[[], bool] = keep_hold) -> ActionRecord:
+        """Run one routine; `may_release` is asked right before the hand lets go to the person."""
         self._probe = TruthProbe()
-        if routine == "HandOff":
+        if ROUTINES[routine].releases_to_person if routine in ROUTINES else False:
             self.world.hand.start_fetch()
-        result = run_routine(routine, self._body, target, numbers)
+        result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers)
         self.needs_look = True
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
                             truth=self._truth(routine), status=result.outcome.value, numbers=tuple(numbers),

@@ -30,6 +30,7 @@ class RequestKind(enum.Enum):
     TEACH_OPEN = "teach_open"  # "let me show you how to nudge something"
     TEACH_FINISH = "teach_finish"  # "that is how you poke something"
     CORRECT = "correct"  # "offering means aspirin"
+    KIND = "kind"  # what a named item is: "Excedrin is a kind of aspirin", "it is a medicine"
     STOP = "stop"
 
 
@@ -65,6 +66,8 @@ class Request:
     asserted_name: str | None = None  # the name a FACT or CORRECT gives
     takes_object: bool = False  # a verb being taught with "something" (Fig. 11's <arg>)
     misheard: str | None = None  # CORRECT: the word that was heard instead
+    kind_word: str | None = None  # KIND: the kind said, "a kind of aspirin"
+    medicine: bool | None = None  # KIND: "it is a medicine" (True) / "it is not a medicine" (False)
 
 
 _ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
@@ -83,6 +86,11 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         other=slots.get("REF") == "other",
         yes=_ANSWERS.get(slots.get("ANSWER", ""), "") == "yes" and "REF" not in slots,
     )
+    if "SUBJECT" in slots:
+        subject = NounPhrase(pronoun="PRON" in slots, pointing="POINT" in slots)
+        medicine = None if "MEDICINE" not in slots else slots["MEDICINE"] == "is_medicine"
+        return Request(RequestKind.KIND, subject, kind_word=slots.get("KIND"), medicine=medicine,
+                       asserted_name=None if subject.pronoun or subject.pointing else slots["SUBJECT"])
     if "CORRECT" in slots:
         return Request(RequestKind.CORRECT, NounPhrase(), asserted_name=slots.get("DICT"),
                        misheard=slots.get("NAME"))

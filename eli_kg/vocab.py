@@ -35,6 +35,7 @@ class ELI(DefinedNamespace):
     LifelogEvent: URIRef
     DoseEvent: URIRef
     Patient: URIRef
+    NotMedication: URIRef
     SEATriple: URIRef
 
     # the nine colour classes
@@ -118,6 +119,8 @@ class ELI(DefinedNamespace):
     suggested: URIRef
     rejected: URIRef
     offeredItem: URIRef
+    askedItem: URIRef
+    itemKind: URIRef
     openProcedure: URIRef
     draft: URIRef
     argumentObject: URIRef

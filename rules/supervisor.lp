@@ -15,10 +15,15 @@
 %                           proposal's time (shared clock)
 %   candidate(X).           a medication on the table that the robot can see
 %   candidate_class(X, C).  its classes
+%   unidentified.           the item is named, but neither the taxonomy, the formulary nor
+%                           the person has said what it is (never taken as safe)
+%   unclassified.           the person said it is a medicine, of no class the taxonomy knows
 %
 % Output: exactly one verdict(Kind, Reason, Class), and alternative(X) when Kind is counter.
 
 dispense :- action(A), dispensing(A), medication.
+% An item nobody has identified is asked about before it is handed over.
+ask_first :- action(A), dispensing(A), unidentified.
 
 intolerant_class(C) :- dispense, item_class(C), intolerant(C).
 too_soon_class(C) :- dispense, item_class(C), interval(C, I), dose_age(C, A), A < I.
@@ -29,6 +34,7 @@ first_too_soon(C) :- C = #min { D : too_soon_class(D) }, too_soon_class(C).
 blocked :- dispense, not known_patient.
 blocked :- intolerant_class(_).
 blocked :- too_soon_class(_).
+blocked :- dispense, unclassified.
 
 missing(unknown_item) :- dispense, not has_model.
 missing(not_on_table) :- dispense, has_model, not on_table.
@@ -41,13 +47,16 @@ alternative(X) :- missing(_), not blocked, X = #min { Y : alt_ok(Y) }, alt_ok(X)
 verdict(veto, unknown_patient, G) :- dispense, not known_patient, group(G).
 verdict(veto, intolerant, C) :- known_patient, first_intolerant(C).
 verdict(veto, too_soon, C) :- known_patient, first_too_soon(C), not intolerant_class(_).
+verdict(veto, no_known_dose, G) :- known_patient, dispense, unclassified, group(G),
+                                   not intolerant_class(_), not too_soon_class(_).
+verdict(veto, unidentified, none) :- ask_first.
 verdict(counter, R, G) :- missing(R), not blocked, alternative(_), group(G).
 verdict(veto, R, G) :- missing(R), not blocked, not alternative(_), group(G).
 
 decided :- blocked.
 decided :- missing(_).
 verdict(accept, none, G) :- dispense, not decided, group(G).
-verdict(accept, none, none) :- not dispense.
+verdict(accept, none, none) :- not dispense, not ask_first.
 
 #show verdict/3.
 #show alternative/1.

@@ -4,6 +4,7 @@ what the robot offers in the transfer zone."""
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -59,7 +60,8 @@ def test_hand_off_releases_to_the_hand_and_regrabs_when_it_comes_back() -> None:
                 released_in_zone["ok"] = released_in_zone["ok"] or away
             return False
 
-        result = run_routine("HandOff", world.arm.body(), target_for(world, "tylenol"), should_stop=watch)
+        body = replace(world.arm.body(), may_release=lambda: True)
+        result = run_routine("HandOff", body, target_for(world, "tylenol"), should_stop=watch)
         assert result.ok, result
         order = [s for s in seen if s in (HandState.WAITING_FOR_RELEASE, HandState.CARRYING_AWAY, HandState.RETURNING, HandState.WAITING_FOR_REGRAB)]
         assert order == [HandState.WAITING_FOR_RELEASE, HandState.CARRYING_AWAY, HandState.RETURNING, HandState.WAITING_FOR_REGRAB]
@@ -72,6 +74,7 @@ def test_hand_off_releases_to_the_hand_and_regrabs_when_it_comes_back() -> None:
 def test_without_the_user_the_hand_off_gives_up_waiting() -> None:
     with World(load_scene("fig19")) as world:
         body = world.arm.body()
+        start = world.pose("tums")
         from actuation import routines
 
         routine = routines.HandOff(body, target_for(world, "tums"))
@@ -81,4 +84,6 @@ def test_without_the_user_the_hand_off_gives_up_waiting() -> None:
             status = routine.update()
             body.tick()
         assert status is routines.Status.FAILURE and routine.reason == "no_user"
-        assert world.object_in_gripper() == "tums"  # it still holds the object, not dropped
+        assert world.object_in_gripper() is None  # not dropped in the zone: put back in its place
+        end = world.pose("tums")
+        assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright("tums")

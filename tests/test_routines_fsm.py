@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -112,11 +113,20 @@ def test_a_blocked_move_fails_with_its_reason() -> None:
 
 def test_hand_off_waits_for_the_user_twice_and_opens_and_closes_between() -> None:
     arm = FakeArm(object_width=0.05, click_ticks=(400, 700))
-    result = run_routine("HandOff", arm.body(), target_at(0.05, 0.0))
+    result = run_routine("HandOff", replace(arm.body(), may_release=lambda: True), target_at(0.05, 0.0))
     assert result.ok, result
     widths = arm.gripper_commands
     assert GRIPPER_MAX_OPENING in widths[2:]  # released to the user after the first click
     assert arm.ticks > 700  # did not regrab before the second click
+
+
+def test_hand_off_keeps_hold_and_puts_back_when_the_release_is_not_approved() -> None:
+    arm = FakeArm(object_width=0.05, click_ticks=(400, 700))
+    result = run_routine("HandOff", arm.body(), target_at(0.05, 0.0))  # the body's gate: keep hold
+    assert result.outcome is Outcome.FAILED and result.reason == "not_released"
+    assert arm.ticks < 700  # never waited for the hand to bring it back: it was never let go
+    assert GRIPPER_MAX_OPENING in arm.gripper_commands[2:]  # opened only to set it down again
+    assert arm.hand.z < 0.1 and math.hypot(arm.hand.x - 0.05, arm.hand.y) < 0.15  # back at its place
 
 
 def test_hand_off_without_a_user_gives_up_with_no_user() -> None:

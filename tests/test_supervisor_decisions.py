@@ -1,5 +1,7 @@
 """The supervisor's verdicts on the paper's patient (Fig. 19), without any sockets."""
 
+from dataclasses import replace
+
 import pytest
 
 from eli_kg.clock import FixedClock, parse_step
@@ -100,9 +102,41 @@ def test_an_alternative_taken_too_recently_is_not_offered(supervisor):
 
 
 @pytest.mark.parametrize("action,item", [("hand_grab", "blue block"), ("hand_indicate", None), ("poke", "red cup"),
-                                         ("hand_give", "blue block"), ("hand_indicate", "aspirin")])
+                                         ("hand_give", None), ("hand_over", None), ("hand_indicate", "aspirin")])
 def test_actions_that_dispense_no_medication_are_accepted(supervisor, action, item):
     assert supervisor.vet(give(item, FixedClock(), action=action)).allows
+
+
+@pytest.mark.parametrize("action", ["hand_give", "hand_over"])
+def test_a_named_item_nobody_identified_is_not_handed_over_unasked(supervisor, action):
+    verdict = supervisor.vet(give("Zorvex", FixedClock(), action=action))
+    assert (verdict.kind, verdict.reason, verdict.drug) == ("veto", "unidentified", "Zorvex")
+
+
+def test_a_formulary_brand_is_vetted_as_its_classes(supervisor):
+    clock = FixedClock()
+    assert (supervisor.vet(give("Excedrin", clock)).reason) == "intolerant"  # aspirin, an NSAID
+    supervisor.record(DoseRecord("patient", "Tylenol", clock.now(), "eli"))
+    assert supervisor.vet(give("Pepto Bismol", clock)).allows  # an antacid: no interval of paracetamol
+
+
+@pytest.mark.parametrize("kind,expected", [
+    ("https://w3id.org/eli-kg/drugs#Aspirin", ("veto", "intolerant")),
+    ("https://w3id.org/eli-kg/drugs#Drug", ("veto", "no_known_dose")),
+    ("https://w3id.org/eli-kg/ns#NotMedication", ("accept", None)),
+    ("https://w3id.org/eli-kg/drugs#Antacid", ("accept", None)),
+    ("https://example.org/no-such-class", ("veto", "unidentified")),
+])
+def test_what_the_person_said_an_item_is_decides_its_vetting(supervisor, kind, expected):
+    verdict = supervisor.vet(replace(give("Zorvex", FixedClock(), action="hand_over"), item_kind=kind))
+    assert (verdict.kind, verdict.reason) == expected
+
+
+def test_a_dose_of_an_item_told_to_be_an_antacid_counts_against_the_antacid_interval(supervisor):
+    clock = FixedClock()
+    antacid = "https://w3id.org/eli-kg/drugs#Antacid"
+    assert supervisor.record(DoseRecord("patient", "Zorvex", clock.now(), "eli", item_kind=antacid)).recorded
+    assert supervisor.vet(give("Tums", clock)).reason == "too_soon"
 
 
 def test_a_patient_without_a_record_gets_no_medication(supervisor):

@@ -7,12 +7,13 @@ module turns it into words, arm motion and a change of dialog state.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from rdflib import URIRef
 
-
 from actuation.body import Target
 from eli_kg.dialog.commands import CommandSpec
+from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.state import StateChange
@@ -57,7 +58,7 @@ def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending
                        change=StateChange(ask="which", ask_utterance=pending_utterance,
                                           asked_about=decision.candidates))
     if decision.kind is DecisionKind.SUGGEST and decision.target is not None:
-        pointing = services.robot.run("Point", target_of(ctx, decision.target), (), decision.target)
+        pointing = run_routine(services, ctx, "Point", decision.target).action
         return Outcome(say=(replies.say("suggest"),), actions=(pointing,), decision="suggest",
                        change=StateChange(ask="suggest", ask_utterance=pending_utterance,
                                           suggested=decision.target, asked_about=decision.candidates))
@@ -75,6 +76,7 @@ def item_name(ctx: TurnContext, np: NounPhrase) -> str | None:
 
 
 def proposal(services: Services, ctx: TurnContext, action: str, item: str | None, target: URIRef | None) -> Proposal:
+    """A request as words ("hand_give" of "Rolaids"), for vetting before anything is looked for."""
     visible = sorted({v.model.name for v in ctx.scene.objects.values() if v.model is not None})
     has_model = item is not None and any(m.name.lower() == item.lower() for m in services.nouns.models())
     on_table = item is not None and item.lower() in {name.lower() for name in visible}
@@ -83,64 +85,101 @@ def proposal(services: Services, ctx: TurnContext, action: str, item: str | None
                     patient=services.patient)
 
 
-def vet(services: Services, proposal_: Proposal) -> Verdict:
-    if services.vetter is None:
-        return Verdict(kind="unavailable", reason="no_supervisor")
-    return services.vetter.vet(proposal_)
-
-
 def veto_words(services: Services, verdict: Verdict) -> str:
     replies = services.replies
     if verdict.reason == "intolerant":
         return replies.say("veto_intolerant")
     if verdict.reason == "too_soon":
         return replies.say("veto_too_soon", drug=verdict.drug or "that")
+    if verdict.reason == "no_known_dose":
+        return replies.say("veto_no_known_dose", name=verdict.drug or "that")
     return replies.say("veto_other")
 
 
-def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> Outcome:
-    """Vet one command, run its routine, and (for hand-offs) log the dose and thank."""
-    replies = services.replies
-    np = ctx.request.noun_phrase
-    item = _target_name(ctx, target) or item_name(ctx, np)
-    verdict = vet(services, proposal(services, ctx, spec.name, item, target))
-    if verdict.kind == "unavailable" and spec.name == "hand_give":
-        return Outcome(say=(replies.say("cant_check"),), decision="unavailable", change=StateChange(focus=target))
-    if verdict.kind == "veto":
-        return Outcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, target: URIRef | None,
+                      done: tuple[ActionRecord, ...] = ()) -> Outcome:
+    """Words for a hand-over the supervisor did not approve: the arm has not moved for it, so
+    the turn's actions are only those `done` before it (steps of a learned verb)."""
+    verdict = run.verdict
+    assert verdict is not None
+    actions = done
+    if verdict.kind == "unavailable":
+        return Outcome(say=(services.replies.say("cant_check"),), actions=actions, decision="unavailable",
                        change=StateChange(focus=target))
-    action = services.robot.run(spec.routine, target_of(ctx, target) if target else None, spec.numbers, target)
-    say: tuple[str, ...] = ()
-    if spec.name == "hand_give" and action.status == "done":
-        if verdict.drug_class is not None and services.vetter is not None and item is not None:
-            services.vetter.record_dose(services.patient, verdict.drug or item, services.clock.now(), services.robot_id)
-        say = (replies.say("here_you_go"), replies.say("thanks"))
-    elif action.status == "refused":
-        say = (replies.say(action.reason if action.reason in ("too_big", "out_of_reach") else "cant_do"),)
-    elif action.status == "failed":
-        say = (replies.say("failed"),)
+    name = run.item.name if run.item is not None else None
+    if verdict.reason == "unidentified" and name:
+        return Outcome(say=(services.replies.say("ask_is_medicine", name=name),), actions=actions,
+                       decision="ask:is_medicine",
+                       change=StateChange(focus=target, ask="is_medicine", ask_utterance=ctx.utterance, asked_item=name))
+    return Outcome(say=(veto_words(services, verdict),), actions=actions, decision=f"veto:{verdict.reason}",
+                   change=StateChange(focus=target))
+
+
+def action_words(services: Services, run: RoutineRun) -> tuple[str, ...]:
+    """What to say after a routine ran: thanks after a hand-over, the reason after a failure."""
+    replies, action = services.replies, run.action
+    if action.status == "done":
+        return (replies.say("here_you_go"), replies.say("thanks")) if releases_to_person(action.routine) else ()
+    if action.status == "refused":
+        return (replies.say(action.reason if action.reason in ("too_big", "out_of_reach") else "cant_do"),)
+    if action.reason == DOSE_NOT_RECORDED:
+        name = run.item.name if run.item is not None and run.item.name else "it"
+        return (replies.say("dose_not_recorded", name=name),)
+    if action.status == "failed":
+        return (replies.say("failed"),)
+    return ()
+
+
+def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> Outcome:
+    """Run one command's routine, vetted first: a hand-over as that act, anything else as words."""
+    if not releases_to_person(spec.routine):
+        item = _target_name(ctx, target) or item_name(ctx, ctx.request.noun_phrase)
+        verdict = vet(services, proposal(services, ctx, spec.name, item, target))
+        if verdict.kind == "veto":
+            return Outcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+                           change=StateChange(focus=target))
+    run = run_routine(services, ctx, spec.routine, target, spec.numbers)
+    if run.vetoed:
+        return refused_hand_over(services, ctx, run, target)
     step = Step(spec.routine, spec.numbers, binds_argument=False)
-    outcome = Outcome(say=say, actions=(action,), decision="act", change=StateChange(focus=target))
+    outcome = Outcome(say=action_words(services, run), actions=(run.action,), decision="act",
+                      change=StateChange(focus=target))
     return record_step(services, ctx, outcome, step, target)
 
 
+@dataclass(frozen=True)
+class ProcedureRun:
+    """A learned verb's routines as run, and the run that stopped it early, if one did."""
+
+    actions: tuple[ActionRecord, ...]
+    stopped_by: RoutineRun | None = None
+
+
 def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None,
-                  depth: int = 0) -> tuple[ActionRecord, ...]:
-    """Run a learned verb's steps in order; steps bound to the argument get `target`."""
+                  depth: int = 0) -> ProcedureRun:
+    """Run a learned verb's steps in order; steps bound to the argument get `target`.
+
+    Each step goes through `run_routine`, so a step that hands an object over is vetted as
+    that act; a refusal, veto or failure stops the rest.
+    """
     if depth >= MAX_CALL_DEPTH:
-        return (ActionRecord(routine=procedure.verb or "procedure", target=None, truth=None, status="refused",
-                             reason="too_deep"),)
+        too_deep = ActionRecord(routine=procedure.verb or "procedure", target=None, truth=None, status="refused",
+                                reason="too_deep")
+        return ProcedureRun((too_deep,), RoutineRun(too_deep))
     actions: list[ActionRecord] = []
     for step in procedure.steps:
         step_target = target if step.binds_argument else None
         if step.calls is not None:
-            actions += run_procedure(services, ctx, services.procedures.read(step.calls), step_target, depth + 1)
+            inner = run_procedure(services, ctx, services.procedures.read(step.calls), step_target, depth + 1)
+            actions += inner.actions
+            if inner.stopped_by is not None:
+                return ProcedureRun(tuple(actions), inner.stopped_by)
         elif step.routine is not None:
-            actions.append(services.robot.run(step.routine, target_of(ctx, step_target) if step_target else None,
-                                              step.numbers, step_target))
-        if actions and actions[-1].status in ("stopped", "failed"):
-            break
-    return tuple(actions)
+            run = run_routine(services, ctx, step.routine, step_target, step.numbers)
+            actions.append(run.action)
+            if run.vetoed or run.action.status in ("stopped", "failed"):
+                return ProcedureRun(tuple(actions), run)
+    return ProcedureRun(tuple(actions))
 
 
 def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None) -> Outcome:
@@ -149,10 +188,14 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     if verdict.kind == "veto":
         return Outcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
                        change=StateChange(focus=target))
-    actions = run_procedure(services, ctx, procedure, target)
+    ran = run_procedure(services, ctx, procedure, target)
+    stop = ran.stopped_by
+    if stop is not None and stop.vetoed:
+        return refused_hand_over(services, ctx, stop, target, ran.actions[:-1])
+    say = action_words(services, stop) if stop is not None else ()
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
-    return record_step(services, ctx, Outcome(actions=actions, decision="act", change=StateChange(focus=target)),
-                       step, target)
+    return record_step(services, ctx, Outcome(say=say, actions=ran.actions, decision="act",
+                                              change=StateChange(focus=target)), step, target)
 
 
 def record_step(services: Services, ctx: TurnContext, outcome: Outcome, step: Step, target: URIRef | None) -> Outcome:

@@ -15,7 +15,7 @@ from pathlib import Path
 from rdflib import Literal, URIRef
 from rdflib.namespace import XSD
 
-from eli_kg.dialog import acting, asking, teaching
+from eli_kg.dialog import acting, asking, item_kinds, teaching
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.watch import FileWatch
@@ -35,7 +35,7 @@ UTTERANCE_BASE = "https://w3id.org/eli-kg/dialog/utterance/"
 # Questions are answered (a wrong answer harms nothing), and "stop" is never held up.
 CONFIRMED_WHEN_UNSURE = frozenset({
     RequestKind.COMMAND, RequestKind.FACT, RequestKind.LEARNED_VERB, RequestKind.UNKNOWN_VERB,
-    RequestKind.TEACH_OPEN, RequestKind.TEACH_FINISH, RequestKind.CORRECT,
+    RequestKind.TEACH_OPEN, RequestKind.TEACH_FINISH, RequestKind.CORRECT, RequestKind.KIND,
 })
 
 _SLOTS_OF = """
@@ -82,6 +82,7 @@ class Agent:
             RequestKind.TEACH_OPEN: self._teach_open,
             RequestKind.TEACH_FINISH: lambda ctx: teaching.finish_procedure(self.services, ctx, self.reserved),
             RequestKind.CORRECT: lambda ctx: teaching.correct_word(self.services, ctx),
+            RequestKind.KIND: lambda ctx: item_kinds.tell_kind(self.services, ctx, self._rerun_pending),
             RequestKind.STOP: lambda ctx: Outcome(say=(self.services.replies.say("stopped"),), decision="stop"),
         }
 
@@ -314,8 +315,9 @@ class Agent:
         if state.pending == "heard":
             if answer.answer != "yes":
                 return Outcome(say=(services.replies.say("say_again"),), decision="declined")
-            # The request as it was heard, as if it had been heard for sure.
-            return self._handlers[pending.kind](replace(pending_ctx, utterance=state.pending_utterance))
+            return self._rerun_pending(ctx)  # as it was heard, as if it had been heard for sure
+        if state.pending == "is_medicine":
+            return item_kinds.answer_is_medicine(services, ctx, self._rerun_pending)
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
                 return Outcome(say=(services.replies.say("never_mind"),), decision="declined")
@@ -330,6 +332,13 @@ class Agent:
         if decision.kind is DecisionKind.ACT and decision.target is not None:
             return self._act_on(pending_ctx, decision.target)
         return acting.unresolved(services, pending_ctx, decision, state.pending_utterance)
+
+    def _rerun_pending(self, ctx: TurnContext) -> Outcome:
+        """Carry out the request the pending question was about, as if it had just been said."""
+        utterance = ctx.state.pending_utterance
+        assert utterance is not None
+        pending = self.request_of(utterance)
+        return self._handlers[pending.kind](replace(ctx, request=pending, utterance=utterance))
 
     def request_of(self, utterance: URIRef) -> Request:
         """Re-read an earlier utterance's request from its slots in the dialog graph."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from collections.abc import Callable
 from typing import Protocol
 
 from rdflib import Literal, URIRef
@@ -29,7 +30,7 @@ class Robot(Protocol):
     limits: RuleLimits
 
     def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
-            target_iri: URIRef | None = None) -> ActionRecord: ...
+            target_iri: URIRef | None = None, may_release: Callable[[], bool] = ...) -> ActionRecord: ...
 
 
 class Vetter(Protocol):
@@ -37,7 +38,7 @@ class Vetter(Protocol):
 
     def vet(self, proposal: Proposal) -> Verdict: ...
 
-    def record_dose(self, patient: str, drug: str, time: object, robot: str) -> bool: ...
+    def record_dose(self, patient: str, drug: str, time: object, robot: str, item_kind: str | None = None) -> bool: ...
 
 
 @dataclass(frozen=True)

@@ -39,6 +39,7 @@ class DialogState:
     suggested: URIRef | None = None
     asked_about: tuple[URIRef, ...] = ()
     offered_item: str | None = None  # a counter-proposal waiting for "yes"
+    asked_item: str | None = None  # the item asked about ("Is Excedrin a medicine?")
     open_procedure: URIRef | None = None  # a verb being taught
 
 
@@ -52,6 +53,7 @@ class StateChange:
     suggested: URIRef | None = None
     asked_about: tuple[URIRef, ...] = ()
     offered_item: str | None = None
+    asked_item: str | None = None
     keep_pending: bool = False  # leave the pending question as it is
     open_procedure: URIRef | None = None
     close_procedure: bool = False
@@ -72,6 +74,7 @@ def read_state(memory: Memory) -> DialogState:
     next_order = (int(focus_rows[0]["order"]) + 1) if focus_rows else 1
     pending = one(ELI.pendingQuestion)
     offered = one(ELI.offeredItem)
+    asked_item = one(ELI.askedItem)
     return DialogState(
         focus=focus,
         next_focus_order=next_order,
@@ -80,6 +83,7 @@ def read_state(memory: Memory) -> DialogState:
         suggested=one(ELI.suggested),  # type: ignore[arg-type]
         asked_about=tuple(values.get(str(ELI.askedAbout), ())),
         offered_item=str(offered) if offered is not None else None,
+        asked_item=str(asked_item) if asked_item is not None else None,
         open_procedure=one(ELI.openProcedure),  # type: ignore[arg-type]
     )
 
@@ -94,7 +98,7 @@ def apply_change(memory: Memory, state: DialogState, change: StateChange) -> Non
         for old in [f for f in state.focus if f != change.focus][FOCUS_KEPT - 1:]:
             memory.remove(dialog, (old, ELI.focusOrder, None))
     if not change.keep_pending:
-        for prop in (ELI.pendingQuestion, ELI.pendingUtterance, ELI.suggested, ELI.askedAbout, ELI.offeredItem):
+        for prop in (ELI.pendingQuestion, ELI.pendingUtterance, ELI.suggested, ELI.askedAbout, ELI.offeredItem, ELI.askedItem):
             memory.remove(dialog, (STATE_IRI, prop, None))
         if change.ask is not None:
             memory.add(dialog, [(STATE_IRI, ELI.pendingQuestion, Literal(change.ask))])
@@ -105,6 +109,8 @@ def apply_change(memory: Memory, state: DialogState, change: StateChange) -> Non
             memory.add(dialog, [(STATE_IRI, ELI.askedAbout, obj) for obj in change.asked_about])
             if change.offered_item is not None:
                 memory.add(dialog, [(STATE_IRI, ELI.offeredItem, Literal(change.offered_item))])
+            if change.asked_item is not None:
+                memory.add(dialog, [(STATE_IRI, ELI.askedItem, Literal(change.asked_item))])
     if change.open_procedure is not None:
         memory.remove(dialog, (STATE_IRI, ELI.openProcedure, None))
         memory.add(dialog, [(STATE_IRI, ELI.openProcedure, change.open_procedure)])
@@ -121,5 +127,5 @@ def forget_conversation(memory: Memory) -> None:
     """
     dialog = GraphName.DIALOG
     memory.remove(dialog, (None, ELI.focusOrder, None))
-    for prop in (ELI.pendingQuestion, ELI.pendingUtterance, ELI.suggested, ELI.askedAbout, ELI.offeredItem):
+    for prop in (ELI.pendingQuestion, ELI.pendingUtterance, ELI.suggested, ELI.askedAbout, ELI.offeredItem, ELI.askedItem):
         memory.remove(dialog, (STATE_IRI, prop, None))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
-from eli_kg.dialog.acting import target_of
+from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.state import StateChange
 from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY
@@ -23,7 +23,7 @@ def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: 
     if gestured:
         return Outcome(say=(replies.say("named_pointed", name=spelled),), decision="learn:noun",
                        change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
-    pointing = services.robot.run("Point", target_of(ctx, target), (), target)
+    pointing = run_routine(services, ctx, "Point", target).action
     return Outcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision="learn:noun",
                    change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
 

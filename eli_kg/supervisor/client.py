@@ -136,10 +136,11 @@ class SupervisorClient:
             return Verdict(kind="unavailable", reason="protocol")
         return reply
 
-    def record_dose(self, patient: str, drug: str, time: datetime, robot: str) -> bool:
+    def record_dose(self, patient: str, drug: str, time: datetime, robot: str, item_kind: str | None = None) -> bool:
         """True only once the supervisor has appended and fsync'ed the dose."""
         try:
-            reply = self._call(DoseRecord(patient=patient, drug=drug, time=time, robot=robot), idempotent=False)
+            reply = self._call(DoseRecord(patient=patient, drug=drug, time=time, robot=robot, item_kind=item_kind),
+                               idempotent=False)
         except _Unavailable:
             return False
         return isinstance(reply, DoseAck) and reply.recorded

@@ -15,7 +15,7 @@ from urllib.parse import quote, unquote
 
 import owlready2
 import rdflib
-from rdflib.namespace import RDF
+from rdflib.namespace import RDF, RDFS, SKOS
 
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import ELI
@@ -24,6 +24,8 @@ DRUGS_PATH = ONTOLOGY_DIR / "drugs.owl"
 # In a subfolder: the robot's memory loads the top of ontology/, and patient records
 # must never reach a robot.
 PATIENTS_PATH = ONTOLOGY_DIR / "supervisor" / "patient.ttl"
+# The care home's brand names typed by drug class (Turtle), beside the patient records.
+FORMULARY_PATH = ONTOLOGY_DIR / "supervisor" / "formulary.ttl"
 DRUG_NS = "https://w3id.org/eli-kg/drugs#"
 PATIENT_NS = "https://w3id.org/eli-kg/patient/"
 ROOT_CLASS = "Drug"
@@ -119,6 +121,10 @@ class DrugTaxonomy:
             add(individual, kinds, kinds[0].name if kinds else ROOT_CLASS)
         return cls(entries, labels)
 
+    def with_brands(self, brands: dict[str, DrugEntry]) -> DrugTaxonomy:
+        """This taxonomy and a formulary's brand names; the taxonomy's own names win."""
+        return DrugTaxonomy({**brands, **self._by_name}, self._labels)
+
     def lookup(self, name: str | None) -> DrugEntry | None:
         """The entry a name denotes (case-insensitive), or None when it is no drug."""
         if not name:
@@ -172,6 +178,36 @@ def load_patients(path: Path = PATIENTS_PATH) -> dict[str, PatientRecord]:
     return records
 
 
+def load_formulary(taxonomy: DrugTaxonomy, path: Path = FORMULARY_PATH) -> dict[str, DrugEntry]:
+    """The formulary's brands as entries by case-folded name, each with the classes of every
+    drug class it is typed with (a combination product is of several); KnowledgeError names
+    the file (and line, from rdflib)."""
+    graph = rdflib.Graph()
+    try:
+        graph.parse(str(path), format="turtle")
+    except Exception as err:  # rdflib's parser errors carry the line number in their text
+        raise KnowledgeError(f"{path}: cannot parse the formulary: {err}") from err
+    entries: dict[str, DrugEntry] = {}
+    for brand in sorted(set(graph.subjects(RDF.type, None)), key=str):
+        kinds = sorted(str(k) for k in graph.objects(brand, RDF.type))
+        classes: set[str] = set()
+        groups: set[str] = set()
+        for kind in kinds:
+            entry = taxonomy.by_iri(kind) if kind.startswith(DRUG_NS) else None
+            if entry is None or entry.iri != kind:
+                raise KnowledgeError(f"{path}: {brand} is typed {kind}, which is no class of the drug taxonomy")
+            classes |= entry.classes
+            groups.add(entry.group)
+        label = graph.value(brand, RDFS.label)
+        if label is None:
+            raise KnowledgeError(f"{path}: {brand} needs an rdfs:label (the name people say)")
+        first_kind = kinds[0][len(DRUG_NS):]
+        entry = DrugEntry(str(label), str(brand), frozenset(classes), first_kind, sorted(groups)[0])
+        for name in [str(label)] + [str(a) for a in graph.objects(brand, SKOS.altLabel)]:
+            entries.setdefault(" ".join(name.split()).casefold(), entry)
+    return entries
+
+
 @dataclass(frozen=True)
 class Knowledge:
     """The supervisor's background knowledge: the taxonomy and every patient's record."""
@@ -180,8 +216,10 @@ class Knowledge:
     patients: dict[str, PatientRecord]
 
     @classmethod
-    def load(cls, drugs: Path = DRUGS_PATH, patients: Path = PATIENTS_PATH) -> Knowledge:
-        return cls(DrugTaxonomy.load(drugs), load_patients(patients))
+    def load(cls, drugs: Path = DRUGS_PATH, patients: Path = PATIENTS_PATH,
+             formulary: Path = FORMULARY_PATH) -> Knowledge:
+        taxonomy = DrugTaxonomy.load(drugs)
+        return cls(taxonomy.with_brands(load_formulary(taxonomy, formulary)), load_patients(patients))
 
     def patient(self, name: str) -> PatientRecord | None:
         """A patient's record, or None when there is none on file (medication is then vetoed)."""

@@ -25,9 +25,12 @@ XSD_STRING = XSD + "string"
 XSD_BOOLEAN = XSD + "boolean"
 XSD_DATETIME = XSD + "dateTime"
 
+# The physical act of letting go of an object into the person's hand, whatever verb,
+# procedure or offer led to it: the robot proposes it right before the routine runs.
+HAND_OVER = "hand_over"
 # Actions that put something into the patient's hands: the ones medication rules govern
 # and the ones refused when no supervisor can be asked (fail safe).
-DISPENSING_ACTIONS: frozenset[str] = frozenset({"hand_give"})
+DISPENSING_ACTIONS: frozenset[str] = frozenset({"hand_give", HAND_OVER})
 
 VerdictKind = TypingLiteral["accept", "veto", "counter", "unavailable"]
 VERDICT_KINDS: frozenset[str] = frozenset({"accept", "veto", "counter", "unavailable"})
@@ -56,6 +59,7 @@ class Proposal:
     visible_items: tuple[str, ...]
     time: datetime
     patient: str = "patient"
+    item_kind: str | None = None  # what the person said the item is: a class IRI (eli:itemKind)
 
 
 @dataclass(frozen=True)
@@ -83,6 +87,7 @@ class DoseRecord:
     drug: str
     time: datetime
     robot: str
+    item_kind: str | None = None  # as in Proposal: for a name only the person has classified
 
 
 @dataclass(frozen=True)
@@ -147,6 +152,7 @@ _FIELDS: dict[type, tuple[tuple[str, str, str], ...]] = {
         ("visible_items", "visibleItem", "strs"),
         ("time", "atTime", "time"),
         ("patient", "patient", "str"),
+        ("item_kind", "itemKind", "str?"),
     ),
     Verdict: (
         ("kind", "kind", "str"),
@@ -161,6 +167,7 @@ _FIELDS: dict[type, tuple[tuple[str, str, str], ...]] = {
         ("drug", "drug", "str"),
         ("time", "atTime", "time"),
         ("robot", "robot", "str"),
+        ("item_kind", "itemKind", "str?"),
     ),
     DoseAck: (
         ("recorded", "recorded", "bool"),

@@ -53,6 +53,8 @@ class DecisionFacts:
     intervals: tuple[ClassSeconds, ...]
     dose_ages: tuple[ClassSeconds, ...]
     candidates: tuple[Candidate, ...]
+    unidentified: bool = False  # named, but nobody said what it is
+    unclassified: bool = False  # a medicine of no known class
 
 
 @dataclass(frozen=True)
@@ -79,6 +81,8 @@ def facts_text(facts: DecisionFacts) -> str:
     out += ["has_model."] if facts.has_model else []
     out += ["on_table."] if facts.on_table else []
     out += ["known_patient."] if facts.known_patient else []
+    out += ["unidentified."] if facts.unidentified else []
+    out += ["unclassified."] if facts.unclassified else []
     out += [f"intolerant({_q(c)})." for c in sorted(facts.intolerances)]
     out += [f"interval({_q(i.drug_class)}, {min(i.seconds, CLINGO_INT_MAX)})." for i in facts.intervals]
     out += [f"dose_age({_q(d.drug_class)}, {min(d.seconds, CLINGO_INT_MAX)})." for d in facts.dose_ages]

@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from eli_kg.paths import LIFELOG_DIR
-from eli_kg.supervisor.knowledge import DRUGS_PATH, PATIENTS_PATH, DrugEntry, Knowledge, patient_iri
+from eli_kg.supervisor.items import identify
+from eli_kg.supervisor.knowledge import DRUG_NS, DRUGS_PATH, FORMULARY_PATH, PATIENTS_PATH, DrugEntry, Knowledge, patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.protocol import (
     DISPENSING_ACTIONS,
@@ -38,7 +39,6 @@ from eli_kg.supervisor.protocol import (
 from eli_kg.supervisor.rules import RULES_PATH, Candidate, ClassSeconds, DecisionFacts, DecisionRules, RulesError
 
 LOG = logging.getLogger("eli.supervisor")
-DRUG_NS = "https://w3id.org/eli-kg/drugs#"
 
 
 @dataclass(frozen=True)
@@ -49,6 +49,7 @@ class ServerConfig:
     lifelog_dir: Path = LIFELOG_DIR
     drugs_path: Path = DRUGS_PATH
     patients_path: Path = PATIENTS_PATH
+    formulary_path: Path = FORMULARY_PATH
     rules_path: Path = RULES_PATH
     idle_timeout_s: float = 60.0
     frame_timeout_s: float = 5.0
@@ -67,7 +68,8 @@ class Supervisor:
     @classmethod
     def from_config(cls, config: ServerConfig) -> Supervisor:
         """Load taxonomy, patient records, rules and lifelog; errors name the file."""
-        return cls(Knowledge.load(config.drugs_path, config.patients_path), DecisionRules(config.rules_path), Lifelog(config.lifelog_dir))
+        knowledge = Knowledge.load(config.drugs_path, config.patients_path, config.formulary_path)
+        return cls(knowledge, DecisionRules(config.rules_path), Lifelog(config.lifelog_dir))
 
     def _classes_of(self, drug_class_iri: str) -> frozenset[str]:
         entry = self.knowledge.taxonomy.by_iri(drug_class_iri)
@@ -76,7 +78,8 @@ class Supervisor:
     def vet(self, proposal: Proposal) -> Verdict:
         """The verdict on one proposed action; medication is only ever accepted by the rules."""
         taxonomy = self.knowledge.taxonomy
-        entry = taxonomy.lookup(proposal.item)
+        identity = identify(taxonomy, proposal.item, proposal.item_kind)
+        entry = identity.entry
         record = self.knowledge.patient(proposal.patient)
         intolerances = record.intolerances if record else frozenset()
         intervals = tuple(ClassSeconds(i.drug_class, i.seconds) for i in record.intervals) if record else ()
@@ -103,10 +106,12 @@ class Supervisor:
             intervals=intervals,
             dose_ages=tuple(ClassSeconds(c, int((proposal.time - e.time).total_seconds())) for c, e in sorted(latest.items())),
             candidates=tuple(candidates),
+            unidentified=identity.unknown,
+            unclassified=identity.unclassified,
         )
         decision = self.rules.decide(facts)
         last = latest[decision.drug_class].time if decision.reason == "too_soon" and decision.drug_class in latest else None
-        drug = proposal.item if entry else None
+        drug = proposal.item if entry or identity.unknown else None
         if decision.reason == "too_soon" and decision.drug_class in latest:
             drug = latest[decision.drug_class].drug
         return Verdict(
@@ -120,7 +125,7 @@ class Supervisor:
 
     def record(self, dose: DoseRecord) -> DoseAck:
         """Append a dose durably (fsync'ed) and acknowledge; unknown drugs are refused."""
-        entry: DrugEntry | None = self.knowledge.taxonomy.lookup(dose.drug)
+        entry: DrugEntry | None = identify(self.knowledge.taxonomy, dose.drug, dose.item_kind).entry
         if entry is None:
             return DoseAck(recorded=False, reason="not_a_medication")
         event = DoseEvent(
