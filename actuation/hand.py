@@ -236,6 +236,11 @@ class UserHand:
             if self._carried_body is not None and held is None and touched is None:
                 self.state = HandState.CARRYING_AWAY
                 self._goal = (TRANSFER_AWAY[0], TRANSFER_AWAY[1], self._tip[2])
+            elif held is not None and not self._in_zone(held):
+                # The robot takes it away again instead of letting go: a person lets go too.
+                self._release()
+                self.state = HandState.LEAVING
+                self._goal = (HAND_ENTRY[0], HAND_ENTRY[1], self._tip[2])
         elif state is HandState.CARRYING_AWAY and self._advance(dt):
             self._pause_left = HAND_PAUSE
             self._after_pause = HandState.RETURNING
@@ -249,6 +254,10 @@ class UserHand:
                 self._pause_left = 0.3
                 self._after_pause = HandState.LEAVING
                 self.state = HandState.PAUSED
+
+    def _in_zone(self, object_id: str) -> bool:
+        pose = self.world.pose(object_id)
+        return TRANSFER.contains(pose.x, pose.y)
 
     def _carried_id(self) -> str | None:
         for object_id in self.world.object_ids:

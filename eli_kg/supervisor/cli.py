@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from eli_kg.paths import LIFELOG_DIR
-from eli_kg.supervisor.knowledge import DRUGS_PATH, PATIENTS_PATH, KnowledgeError
+from eli_kg.supervisor.knowledge import DRUGS_PATH, FORMULARY_PATH, PATIENTS_PATH, KnowledgeError
 from eli_kg.supervisor.rules import RULES_PATH, RulesError
 from eli_kg.supervisor.server import ServerConfig, Supervisor, SupervisorServer
 
@@ -31,6 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     serve.add_argument("--lifelog", type=Path, default=LIFELOG_DIR, help="lifelog folder (default data/lifelog)")
     serve.add_argument("--drugs", type=Path, default=DRUGS_PATH, help="OWL drug taxonomy (RDF/XML)")
     serve.add_argument("--patients", type=Path, default=PATIENTS_PATH, help="patient records (Turtle)")
+    serve.add_argument("--formulary", type=Path, default=FORMULARY_PATH,
+                       help="the care home's brand names typed by drug class (Turtle)")
     serve.add_argument("--rules", type=Path, default=RULES_PATH, help="clingo decision rules")
     serve.add_argument("--idle-timeout", type=float, default=60.0, help="seconds before a silent client is dropped")
 
@@ -62,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"eli supervisor: no token; set {TOKEN_ENV} or pass --token-file", file=sys.stderr)
         return 2
     config = ServerConfig(token=token, lifelog_dir=args.lifelog, drugs_path=args.drugs, patients_path=args.patients,
-                          rules_path=args.rules, idle_timeout_s=args.idle_timeout)
+                          formulary_path=args.formulary, rules_path=args.rules, idle_timeout_s=args.idle_timeout)
     try:
         supervisor = Supervisor.from_config(config)
     except (KnowledgeError, RulesError, OSError) as err:
