@@ -12,12 +12,14 @@ import argparse
 import statistics
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from rdflib import Literal, URIRef
 
 from actuation.body import Target
+from actuation.routines import ROUTINES
 from eli_kg.bench.memory import lifelog
 from eli_kg.bench.perception import grid_scene
 from eli_kg.clock import FixedClock
@@ -26,6 +28,7 @@ from eli_kg.dialog.commands import CommandTable
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.replies import Replies
+from eli_kg.embodiment import keep_hold
 from eli_kg.language import Grammar
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
@@ -54,8 +57,11 @@ class StillRobot:
     limits: RuleLimits = field(default_factory=lambda: RuleLimits(68, 800, (0.0, 0.6)))
 
     def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
-            target_iri: URIRef | None = None) -> ActionRecord:
-        return ActionRecord(routine, str(target_iri) if target_iri else None, None, "done", tuple(numbers))
+            target_iri: URIRef | None = None, may_release: Callable[[], bool] = keep_hold) -> ActionRecord:
+        iri = str(target_iri) if target_iri else None
+        if ROUTINES[routine].releases_to_person and not may_release():  # the release gate holds here too
+            return ActionRecord(routine, iri, None, "failed", tuple(numbers), reason="not_released")
+        return ActionRecord(routine, iri, None, "done", tuple(numbers))
 
 
 class TimedReasoner(Reasoner):
