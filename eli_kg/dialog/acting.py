@@ -6,35 +6,21 @@ module turns it into words, arm motion and a change of dialog state.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 from rdflib import URIRef
 
-from actuation.body import Target
 from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.state import StateChange
-from eli_kg.embodiment import target_from_detection
 from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
-
-
-def target_of(ctx: TurnContext, iri: URIRef) -> Target | None:
-    """The arm's target for a scene object, from what perception saw of it."""
-    view = ctx.scene.objects.get(iri)
-    return target_from_detection(view.detected) if view is not None else None
-
-
-def resolve(services: Services, ctx: TurnContext, needs: Sequence[str], extra: Sequence[str] = ()) -> Decision:
-    facts = services.facts.build(ctx.utterance, tuple(needs), tuple(extra))
-    return services.reasoner.decide(facts)
 
 
 def describe(np: NounPhrase) -> str:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
-from eli_kg.dialog.acting import target_of
+from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import Decision
@@ -24,7 +24,7 @@ def answer_about(services: Services, ctx: TurnContext, target: URIRef) -> Outcom
         return Outcome(say=(replies.say("name_is", name=view.model.name),), decision="answer",
                        change=StateChange(focus=target))
     if query == "where":
-        pointing = services.robot.run("Point", target_of(ctx, target), (), target)
+        pointing = run_routine(services, ctx, "Point", target).action
         return Outcome(say=(replies.say("here"),), actions=(pointing,), decision="answer",
                        change=StateChange(focus=target))
     return Outcome(say=(replies.say("cant_do"),), decision="unsupported")
