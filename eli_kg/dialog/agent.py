@@ -111,11 +111,11 @@ class Agent:
             self.refresh_scene()
         at = Literal(services.clock.now(), datatype=XSD.dateTime)
         iri = URIRef(UTTERANCE_BASE + uuid.uuid4().hex)
-        memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, heard_text, slots, request, at))
         ctx = TurnContext(iri, request, state, self.scene, at)
         # A pointing gesture counts for this utterance only, so it cannot wait for a "yes".
         confirm = unsure and request.kind in CONFIRMED_WHEN_UNSURE and self.scene.pointed is None
-        with memory.transaction():
+        with memory.transaction():  # a turn that fails leaves no trace, not even its utterance
+            memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, heard_text, slots, request, at))
             outcome = self._confirm_heard(ctx, heard_text) if confirm else self._handlers[request.kind](ctx)
             apply_change(memory, state, outcome.change)
             if self.scene.pointed is not None:
