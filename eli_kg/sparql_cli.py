@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from eli_kg.memory import Memory, MemoryError_
+from eli_kg.memory.errors import StoreReadOnly
 from eli_kg.memory.render import FORMATS, RenderError, render
 from eli_kg.memory.sparql_text import is_query
 
@@ -55,12 +56,25 @@ def _run_on_lifelog(text: str, args: argparse.Namespace) -> int:
     return 0
 
 
+def _open(setting: str | None, querying: bool) -> Memory:
+    """The memory to run on; a read-only store folder still answers queries, as it is stored."""
+    try:
+        return Memory.open(setting)
+    except StoreReadOnly as err:
+        if not querying:
+            raise
+        memory = Memory.open(setting, read_only=True)
+        print(f"eli sparql: note: memory folder {err.folder} is read-only: answering from it as stored "
+              f"(ontology files not reloaded)", file=sys.stderr)
+        return memory
+
+
 def run(args: argparse.Namespace) -> int:
     try:
         text = _read_request(args)
         if args.lifelog is not None:
             return _run_on_lifelog(text, args)
-        with Memory.open(args.memory) as memory:
+        with _open(args.memory, is_query(text)) as memory:
             for problem in memory.ontology_problems:
                 print(f"eli sparql: warning: {problem} (its previous triples are kept)", file=sys.stderr)
             if is_query(text):

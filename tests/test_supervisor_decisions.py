@@ -130,13 +130,20 @@ def test_a_broken_rules_file_is_reported_with_its_file_and_line(tmp_path):
     assert str(bad) in str(err.value) and ":" + str(len(bad.read_text().splitlines()) + 1) in str(err.value)
 
 
-def test_rules_that_give_no_verdict_refuse_instead_of_approving(tmp_path, knowledge):
+def test_rules_that_give_no_verdict_are_refused_when_loaded(tmp_path):
     empty = tmp_path / "supervisor.lp"
     empty.write_text("% nothing decided\n")
-    sup = Supervisor(knowledge, DecisionRules(empty), Lifelog(tmp_path / "log"))
+    with pytest.raises(RulesError, match=f"{empty}: expected one verdict, the rules gave 0"):
+        DecisionRules(empty)
+
+
+def test_rules_that_give_no_verdict_for_a_proposal_refuse_instead_of_approving(tmp_path, knowledge):
+    narrow = tmp_path / "supervisor.lp"  # a verdict on the test proposal's item only
+    narrow.write_text('verdict(veto, too_soon, "Paracetamol") :- item_class("Paracetamol").\n')
+    sup = Supervisor(knowledge, DecisionRules(narrow), Lifelog(tmp_path / "log"))
     with pytest.raises(RulesError):
-        sup.vet(give("Tylenol", FixedClock()))
-    envelope = Envelope(message=give("Tylenol", FixedClock()), request_id="1", token="tok")
+        sup.vet(give("Tums", FixedClock()))
+    envelope = Envelope(message=give("Tums", FixedClock()), request_id="1", token="tok")
     assert sup.answer(envelope, "tok").reason == "internal"
     sup.lifelog.close()
 

@@ -130,8 +130,9 @@ class Agent:
                           outcome.decision, timings, warnings)
 
     def _reload_edited_files(self) -> tuple[str, ...]:
-        """Pick up edits to rules/ and grammar/; a broken file is named and the last good one kept."""
-        warnings: list[str] = []
+        """Pick up edits to rules/, grammar/ and ontology/; a broken file is named and the last
+        good one kept."""
+        warnings = [f"{problem}; keeping its previous triples" for problem in self.services.memory.reload_edited_ontology()]
         if self._rules_watch.changed():
             warnings += [f"{err}; keeping the previous rules" for err in self.services.reasoner.rules.reload()]
         if self._grammar_watch.changed():

@@ -12,9 +12,14 @@ from pathlib import Path
 
 from eli_kg.clock import Clock
 from eli_kg.dialog.record import TurnRecord
-from eli_kg.dialog.script import ActionKind, ScriptError, UserAction, Utterance, load_script, parse_action
+from eli_kg.dialog.script import (ActionKind, ScriptError, ScriptLine, UserAction, Utterance, decode_text,
+                                  load_script, parse_action)
 from eli_kg.dialog.session import Session
-from eli_kg.memory import Memory
+from eli_kg.language.grammar import GrammarError
+from eli_kg.last_good import last_good_folder, user_data_folder
+from eli_kg.memory import Memory, MemoryError_
+from eli_kg.memory.errors import StoreError
+from eli_kg.reasoning.rulebook import RulesError
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
 
@@ -34,39 +39,72 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Every bad input (script, store, rules, grammar, ontology) is one line on stderr and
+    status 2, with memory as it was; nothing here ends in a traceback."""
     try:
         lines = load_script(args.script) if args.script else None
     except (OSError, ScriptError) as err:
         print(f"eli chat: {err}", file=sys.stderr)
         return 2
     try:
+        memory = Memory.open(args.memory)
+    except MemoryError_ as err:
+        print(f"eli chat: {err}", file=sys.stderr)
+        return 2
+    for problem in memory.ontology_problems:
+        print(f"eli chat: warning: {problem}; keeping its previous triples", file=sys.stderr)
+    session = None
+    try:
         supervisor = open_supervisor(args.supervisor, args.lifelog)
     except (OSError, ValueError) as err:
         print(f"eli chat: cannot use the supervisor: {err}", file=sys.stderr)
-        return 2
-    memory = Memory.open(args.memory)
-    session = Session.open(args.scene, memory, Clock(), supervisor, gui=args.gui)
+        return _close(None, memory, 2)
+    try:
+        session = Session.open(args.scene, memory, Clock(), supervisor, gui=args.gui, last_good=last_good_folder())
+    except (RulesError, GrammarError, MemoryError_) as err:
+        supervisor.close()
+        print(f"eli chat: {err}", file=sys.stderr)
+        return _close(None, memory, 2)
+    for warning in session.warnings:
+        print(f"eli chat: warning: {warning}", file=sys.stderr)
     printer = _Printer(args.json, _speaker(args.speak))
     voice_input = _LazyVoice(session)
     try:
         if lines is not None:
-            for line in lines:
-                if isinstance(line.item, Utterance):
-                    printer.turn(session.say(line.item.text))
-                elif line.item.kind is ActionKind.SAY:
-                    try:
-                        printer.turn(voice_input.turn_from_file(Path(line.item.path or "")))
-                    except ValueError as err:   # an unreadable recording (AudioError) or grammar
-                        print(f"eli chat: {args.script}:{line.number}: {err}", file=sys.stderr)
-                        return 2
-                else:
-                    printer.action(line.item)
-                    session.perform(line.item)
-            return 0
-        return _interactive(session, printer, args.voice, voice_input)
-    finally:
+            return _close(session, memory, _replay(session, lines, printer, voice_input, args.script))
+        return _close(session, memory, _interactive(session, printer, args.voice, voice_input))
+    except StoreError as err:  # the store failed under a turn (disk full): that turn left no trace
+        print(f"eli chat: {err}", file=sys.stderr)
+        return _close(session, memory, 2)
+
+
+def _replay(session: Session, lines: list[ScriptLine], printer: "_Printer", voice_input: "_LazyVoice",
+            script: Path) -> int:
+    for line in lines:
+        if isinstance(line.item, Utterance):
+            printer.turn(session.say(line.item.text))
+        elif line.item.kind is ActionKind.SAY:
+            try:
+                printer.turn(voice_input.turn_from_file(Path(line.item.path or "")))
+            except ValueError as err:   # an unreadable recording (AudioError) or grammar
+                print(f"eli chat: {script}:{line.number}: {err}", file=sys.stderr)
+                return 2
+        else:
+            printer.action(line.item)
+            session.perform(line.item)
+    return 0
+
+
+def _close(session: Session | None, memory: Memory, status: int) -> int:
+    """Close the session and memory; a store that cannot save (disk full) turns status into 2."""
+    if session is not None:
         session.close()
+    try:
         memory.close()
+    except StoreError as err:
+        print(f"eli chat: {err}", file=sys.stderr)
+        return 2
+    return status
 
 
 class _Printer:
@@ -156,19 +194,33 @@ def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: 
         printer.turn(session.say(text))
 
 
+class _PipedLines:
+    """Lines from a pipe, decoded one at a time: a line that is not UTF-8 is named and skipped."""
+
+    def __init__(self, stream):
+        self.stream = stream
+        self.number = 0
+
+    def read(self) -> str:
+        while True:
+            raw = self.stream.readline()
+            if not raw:
+                raise EOFError
+            self.number += 1
+            try:
+                return decode_text(raw, "standard input", self.number)
+            except ScriptError as err:
+                print(f"eli chat: {err}; line skipped", file=sys.stderr, flush=True)
+
+
 def _prompt():
     """prompt_toolkit with history on a terminal; plain lines from a pipe."""
     if not sys.stdin.isatty():
-        def read() -> str:
-            line = sys.stdin.readline()
-            if not line:
-                raise EOFError
-            return line
-        return read
-    from platformdirs import user_data_path
+        return _PipedLines(sys.stdin.buffer).read
     from prompt_toolkit import PromptSession
     from prompt_toolkit.history import FileHistory
 
-    folder = user_data_path("eli-kg", ensure_exists=True)
+    folder = user_data_folder()
+    folder.mkdir(parents=True, exist_ok=True)
     session = PromptSession(history=FileHistory(str(folder / "chat_history")))
     return lambda: session.prompt("You: ")

@@ -96,5 +96,16 @@ def parse_script(text: str, path: str = "<script>") -> list[ScriptLine]:
     return lines
 
 
+def decode_text(data: bytes, where: str, first_line: int = 1) -> str:
+    """UTF-8 bytes to text; ScriptError names the line (and column) of the first bad byte."""
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = first_line + data.count(b"\n", 0, err.start)
+        column = err.start - (data.rfind(b"\n", 0, err.start) + 1) + 1
+        raise ScriptError(where, line, f"not UTF-8 text (byte 0x{data[err.start]:02x} at column {column})") from None
+
+
 def load_script(path: Path) -> list[ScriptLine]:
-    return parse_script(path.read_text(encoding="utf-8"), str(path))
+    """Read and parse a script file; OSError if it cannot be read, ScriptError for a bad line."""
+    return parse_script(decode_text(path.read_bytes(), str(path)), str(path))

@@ -27,6 +27,7 @@ from eli_kg.dialog.state import forget_conversation
 from eli_kg.dialog.script import ActionKind, ScriptLine, UserAction, Utterance
 from eli_kg.embodiment import SimRobot
 from eli_kg.language import Grammar
+from eli_kg.last_good import LastGoodCopies
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
@@ -46,22 +47,28 @@ class Session:
     agent: Agent
     clock: Clock
     supervisor: SupervisorLink | None
+    warnings: tuple[str, ...] = ()  # broken files replaced by their last good copies at start
 
     @classmethod
     def open(cls, scene: Scene | str | Path, memory: Memory, clock: Clock,
-             supervisor: SupervisorLink | None, gui: bool = False) -> "Session":
+             supervisor: SupervisorLink | None, gui: bool = False,
+             last_good: Path | None = None) -> "Session":
+        """With `last_good` (a folder), each rules and grammar file that loads is copied there,
+        and a file that is broken at start is replaced by its copy (named in `warnings`);
+        RulesError or GrammarError when a broken file has no copy."""
+        rules = RuleBook(RULES_DIR, copies=LastGoodCopies(last_good / "rules") if last_good else None)
+        grammar = Grammar.load(GRAMMAR_DIR, copies=LastGoodCopies(last_good / "grammar") if last_good else None)
         scene = scene if isinstance(scene, Scene) else load_scene(scene)
         world = World(scene, gui=gui)
         robot = SimRobot(world, default_homography())
-        rules = RuleBook(RULES_DIR)
         services = Services(
             memory=memory, robot=robot, clock=clock, vetter=supervisor.client if supervisor else None,
             reasoner=Reasoner(rules), facts=FactBuilder(memory, robot.limits), replies=Replies.load(),
             commands=CommandTable.load(), nouns=Nouns(memory), procedures=ProcedureStore(memory),
         )
         forget_conversation(memory)  # a new conversation; what was learned stays
-        agent = Agent(services, Grammar.load(GRAMMAR_DIR), robot.look)
-        return cls(memory, robot, agent, clock, supervisor)
+        agent = Agent(services, grammar, robot.look)
+        return cls(memory, robot, agent, clock, supervisor, rules.start_warnings + grammar.warnings)
 
     def say(self, text: str, heard: str | None = None) -> TurnRecord:
         return self.agent.turn(text, heard)

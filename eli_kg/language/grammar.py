@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 
+from eli_kg.last_good import LastGoodCopies
 from eli_kg.paths import GRAMMAR_DIR
 
 START_RULE = "top_level"
@@ -124,40 +125,74 @@ class GrammarReload:
 
 @dataclass(frozen=True)
 class Grammar:
-    """All rules of a grammar folder; `vocabulary` is every literal word, normalized."""
+    """All rules of a grammar folder; `vocabulary` is every literal word, normalized.
+    `warnings` says which broken files were replaced by their last good copies at load;
+    `copies` is where each file's text is kept whenever the grammar loads."""
 
     rules: Mapping[str, Rule]
     vocabulary: frozenset[str]
     files: tuple[Path, ...] = field(default=())
+    warnings: tuple[str, ...] = field(default=(), compare=False)
+    copies: LastGoodCopies | None = field(default=None, compare=False)
 
     @classmethod
-    def load(cls, folder: Path | str = GRAMMAR_DIR) -> "Grammar":
-        """Read every `*.grammar` file in `folder` (sorted); raise GrammarError if any is bad."""
+    def load(cls, folder: Path | str = GRAMMAR_DIR, copies: LastGoodCopies | None = None) -> "Grammar":
+        """Read every `*.grammar` file in `folder` (sorted); raise GrammarError if any is bad.
+        With `copies`, a bad file is replaced by its last good copy (named in `warnings`),
+        and every file that loads is kept as the new last good copy."""
         folder = Path(folder)
         paths = tuple(sorted(folder.glob("*.grammar")))
         if not paths:
             raise GrammarError(folder, 0, "no *.grammar files in this folder")
-        return cls.from_files(paths)
+        texts: dict[Path, str | GrammarError] = {path: _read(path) for path in paths}
+        warnings: list[str] = []
+        replaced: set[Path] = set()
+        while True:
+            try:
+                grammar = cls.from_texts(texts)
+                break
+            except GrammarError as err:
+                if copies is None:
+                    raise
+                kept = copies.read(err.path.name) if err.path in texts and err.path not in replaced else None
+                if kept is None:
+                    raise GrammarError(err.path, err.line, f"{err.reason}; no last good copy in {copies.folder} "
+                                                           "to use instead") from None
+                warnings.append(f"{err}; using the last good copy {copies.path_of(err.path.name)}")
+                texts[err.path] = kept
+                replaced.add(err.path)
+        if copies is not None:
+            for path, text in texts.items():
+                if path not in replaced and isinstance(text, str):
+                    copies.keep(path.name, text)
+        return replace(grammar, warnings=tuple(warnings), copies=copies)
 
     @classmethod
     def reload(cls, folder: Path | str, last_good: "Grammar") -> GrammarReload:
         """Load `folder` again; if it is malformed keep `last_good` and report why."""
         try:
-            return GrammarReload(cls.load(folder), None)
+            grammar = cls.load(folder)
         except GrammarError as err:
             return GrammarReload(last_good, err)
+        if last_good.copies is not None:
+            for path in grammar.files:
+                last_good.copies.keep(path.name, path.read_text(encoding="utf-8"))
+        return GrammarReload(replace(grammar, copies=last_good.copies), None)
 
     @classmethod
     def from_files(cls, paths: Iterable[Path]) -> "Grammar":
         """Parse and check the given files as one grammar; rules of one name are merged."""
-        paths = tuple(paths)
+        return cls.from_texts({path: _read(path) for path in paths})
+
+    @classmethod
+    def from_texts(cls, texts: Mapping[Path, "str | GrammarError"]) -> "Grammar":
+        """Parse and check files' texts (a GrammarError for one that could not be read)."""
+        paths = tuple(texts)
         collected: dict[str, tuple[Path, int, list[Expansion]]] = {}
         references: list[tuple[str, Path, int]] = []
-        for path in paths:
-            try:
-                text = path.read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError) as err:
-                raise GrammarError(path, 0, f"cannot read the file: {err}") from err
+        for path, text in texts.items():
+            if isinstance(text, GrammarError):
+                raise text
             _parse_file(path, text, collected, references)
         for name, path, line in references:
             if name not in collected:
@@ -175,6 +210,19 @@ class Grammar:
             word.text for rule in rules.values() for exp in rule.expansions for word in _words(exp.items)
         )
         return cls(MappingProxyType(rules), vocabulary, paths)
+
+
+def _read(path: Path) -> "str | GrammarError":
+    """A file's text, or the GrammarError saying why it cannot be read (line of a bad byte)."""
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        return GrammarError(path, 0, f"cannot read the file: {err.strerror or err}")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        return GrammarError(path, data.count(b"\n", 0, err.start) + 1,
+                            f"not UTF-8 text (byte 0x{data[err.start]:02x})")
 
 
 def _parse_file(

@@ -25,12 +25,13 @@ from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Backend, Pattern, Triple
 from eli_kg.memory.errors import MemoryError_, OntologyError
 from eli_kg.memory.graphs import GraphName, is_ontology_file_graph, ontology_file_graph
-from eli_kg.memory.ontology import ontology_files, parse_ontology_file
+from eli_kg.memory.ontology import FORMATS, ontology_files, parse_ontology_file
 from eli_kg.memory.settings import StoreSetting, parse_setting
 from eli_kg.memory.sparql_text import graphs_named
 from eli_kg.memory.terms import from_ox, from_ox_graph, to_ox
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import GRAPH_NS, PREFIXES
+from eli_kg.watch import FileWatch
 
 IMPORT_FORMATS: dict[str, ox.RdfFormat] = {
     ".trig": ox.RdfFormat.TRIG, ".nq": ox.RdfFormat.N_QUADS, ".ttl": ox.RdfFormat.TURTLE,
@@ -48,7 +49,7 @@ class _Undo:
     triples: Any
 
 
-def _open_backend(setting: StoreSetting) -> Backend:
+def _open_backend(setting: StoreSetting, read_only: bool = False) -> Backend:
     if setting.kind == "memory":
         from eli_kg.memory.rdflib_backend import RdflibMemoryBackend
 
@@ -59,7 +60,7 @@ def _open_backend(setting: StoreSetting) -> Backend:
         return SparqlEndpointBackend(setting.location)
     from eli_kg.memory.oxigraph_backend import OxigraphBackend
 
-    return OxigraphBackend.open_folder(Path(setting.location))
+    return OxigraphBackend.open_folder(Path(setting.location), read_only=read_only)
 
 
 class Memory:
@@ -71,15 +72,28 @@ class Memory:
         self._depth = 0
         self._undo: list[_Undo] = []
         self.ontology_problems: tuple[OntologyError, ...] = ()
+        self._ontology_watch: FileWatch | None = None
 
     @classmethod
-    def open(cls, setting: str | None = None, *, ontology: Path | None = ONTOLOGY_DIR) -> "Memory":
+    def open(cls, setting: str | None = None, *, ontology: Path | None = ONTOLOGY_DIR,
+             read_only: bool = False) -> "Memory":
         """Open the store the setting names (None: $ELI_MEMORY or the default folder) and load
-        the ontology folder; files that do not parse are kept in `ontology_problems`."""
+        the ontology folder; files that do not parse are kept in `ontology_problems`.
+        A store that cannot be used is a StoreError (in use, read-only, disk full).
+        `read_only` (an embedded folder only) opens it for queries, ontology as stored."""
         parsed = parse_setting(setting)
-        memory = cls(_open_backend(parsed), parsed)
-        if ontology is not None:
-            memory.ontology_problems = memory.load_ontology(ontology)
+        if read_only and parsed.kind != "folder":
+            raise MemoryError_(f"only an embedded store folder opens read-only, not {parsed.kind!r}")
+        memory = cls(_open_backend(parsed, read_only), parsed)
+        if ontology is not None and not read_only:
+            memory._ontology_watch = FileWatch(Path(ontology), *(f"*{suffix}" for suffix in FORMATS))
+            try:
+                with memory.transaction():
+                    memory.ontology_problems = memory.load_ontology(ontology)
+            except BaseException:
+                with contextlib.suppress(MemoryError_):  # the first error is the one to report
+                    memory._backend.close()
+                raise
         return memory
 
     def describe(self) -> str:
@@ -186,6 +200,16 @@ class Memory:
                 self._replace(graph, [])
         self._rebuild_ontology_union()
         return tuple(problems)
+
+    def reload_edited_ontology(self) -> tuple[OntologyError, ...]:
+        """Between turns: if a file of the ontology folder loaded at open changed, load the folder
+        again (all or nothing); the problems (file, line, reason) of files that keep old triples."""
+        watch = self._ontology_watch
+        if watch is None or not watch.changed():
+            return ()
+        with self.transaction():
+            self.ontology_problems = self.load_ontology(watch.folder)
+        return self.ontology_problems
 
     def reload_ontology_file(self, path: Path) -> None:
         """Re-read one edited file, replacing only its triples; OntologyError leaves all as it was."""

@@ -69,3 +69,38 @@ class OntologyError(MemoryError_):
     def __str__(self) -> str:
         where = f"{self.path}:{self.line}" if self.line is not None else str(self.path)
         return f"{where}: {self.reason}"
+
+
+class StoreError(MemoryError_):
+    """The store itself cannot be used as asked (held, read-only, full); nothing was changed."""
+
+    def __init__(self, message: str, folder: Path | None = None) -> None:
+        super().__init__(message)
+        self.folder = folder
+
+
+class StoreInUse(StoreError):
+    """Another process (or this one) holds the embedded store's lock."""
+
+
+class StoreReadOnly(StoreError):
+    """The store can be read but not written: queries still work, turns and updates cannot."""
+
+
+class StoreFull(StoreError):
+    """The disk under the store has no space left."""
+
+
+def store_error(folder: Path, reason: str, doing: str) -> StoreError:
+    """The StoreError a message from the embedded store (RocksDB via Oxigraph) stands for."""
+    reason = " ".join(reason.split())
+    lowered = reason.lower()
+    if "no space left" in lowered or "disk quota" in lowered:
+        return StoreFull(f"the disk holding memory folder {folder} is full: cannot {doing} it (free some space)", folder)
+    if "permission denied" in lowered or "read-only file system" in lowered or "read-write instances" in lowered:
+        return StoreReadOnly(f"memory folder {folder} is read-only: cannot {doing} it "
+                             f"(eli sparql can still query it)", folder)
+    if "lock" in lowered:
+        return StoreInUse(f"memory folder {folder} is already open (by another ELI process?): cannot {doing} it "
+                          f"until the other eli chat, sparql or memory command ends", folder)
+    return StoreError(f"cannot {doing} memory folder {folder}: {reason}", folder)

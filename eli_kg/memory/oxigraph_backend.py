@@ -6,6 +6,7 @@ pays no parser warm-up and lookups stay in Rust; rdflib sees the same store via 
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -17,7 +18,7 @@ from rdflib.term import Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
-from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
+from eli_kg.memory.errors import MemoryError_, QuerySyntaxError, StoreError, store_error
 from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.vocab import PREFIXES
 from eli_kg.memory.terms import XSD_STRING, from_ox, from_ox_graph, to_ox, to_ox_graph
@@ -54,22 +55,37 @@ class OxigraphBackend:
 
     supports_blank_nodes = True
 
-    def __init__(self, store: ox.Store) -> None:
+    def __init__(self, store: ox.Store, folder: Path | None = None, read_only: bool = False) -> None:
         self._store = store
+        self._folder = folder
+        self.read_only = read_only
         self._rdflib_store: Store | None = None
         self._joined: set[str] = set()  # queries whose bindings go in as a VALUES block
 
     @classmethod
-    def open_folder(cls, folder: Path) -> "OxigraphBackend":
-        """Open (creating) the store folder; a folder another process holds is a clear error."""
+    def open_folder(cls, folder: Path, read_only: bool = False) -> "OxigraphBackend":
+        """Open (creating) the store folder; a folder that is held, read-only or on a full disk
+        is a StoreError saying which. `read_only` opens an existing store for queries only."""
+        doing = "read" if read_only else "open"
         try:
+            if read_only:
+                if not (folder / "CURRENT").is_file():
+                    raise StoreError(f"memory folder {folder} holds no store to read")
+                return cls(ox.Store.read_only(str(folder)), folder, read_only=True)
             folder.mkdir(parents=True, exist_ok=True)
-            return cls(ox.Store(str(folder)))
-        except OSError as err:
-            reason = " ".join(str(err).split())
-            if "lock" in reason.lower():
-                raise MemoryError_(f"memory folder {folder} is already open (by another ELI process?)") from None
-            raise MemoryError_(f"cannot open memory folder {folder}: {reason}") from None
+            return cls(ox.Store(str(folder)), folder)
+        except (OSError, RuntimeError) as err:  # RocksDB reports a bad folder as either
+            raise store_error(folder, str(err), doing) from None
+
+    @contextlib.contextmanager
+    def _writing(self, doing: str) -> Iterator[None]:
+        """A write the store refuses (full disk, read-only store) becomes a StoreError."""
+        try:
+            yield
+        except (OSError, RuntimeError) as err:
+            if isinstance(err, RuntimeError) and "read-write" not in str(err):
+                raise
+            raise store_error(self._folder or Path("(in RAM)"), str(err), doing) from None
 
     @classmethod
     def in_ram(cls) -> "OxigraphBackend":
@@ -115,23 +131,27 @@ class OxigraphBackend:
             self._store.update(full, prefixes=PREFIXES)
         except SyntaxError as err:
             raise QuerySyntaxError.from_oxigraph(full, err) from None
-        except OSError as err:
-            raise MemoryError_(f"update failed: {err}") from None
+        except (OSError, RuntimeError) as err:
+            if isinstance(err, RuntimeError) and "read-write" not in str(err):
+                raise
+            raise store_error(self._folder or Path("(in RAM)"), str(err), "update") from None
 
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """One transactional write; very large batches use Oxigraph's bulk loader, then compact."""
         name = to_ox_graph(graph)
         quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples]
-        if len(quads) > BULK_THRESHOLD:
-            self._store.bulk_extend(quads)
-            self._store.optimize()  # compact now, so later small writes (a turn's) stay fast
-        else:
-            self._store.extend(quads)
+        with self._writing("write to"):
+            if len(quads) > BULK_THRESHOLD:
+                self._store.bulk_extend(quads)
+                self._store.optimize()  # compact now, so later small writes (a turn's) stay fast
+            else:
+                self._store.extend(quads)
 
     def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         name = to_ox_graph(graph)
-        for s, p, o in triples:
-            self._store.remove(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name))
+        with self._writing("write to"):
+            for s, p, o in triples:
+                self._store.remove(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name))
 
     def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
         s, p, o = pattern
@@ -146,7 +166,8 @@ class OxigraphBackend:
         """Write only the difference when most triples stay (a still scene); else clear and refill."""
         name = to_ox_graph(graph)
         new = dict.fromkeys(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples)
-        self._swap(name, list(new))
+        with self._writing("write to"):
+            self._swap(name, list(new))
 
     def _swap(self, name: ox.NamedNode | ox.DefaultGraph, quads: list[ox.Quad]) -> None:
         old = set(self._store.quads_for_pattern(None, None, None, name))
@@ -165,7 +186,8 @@ class OxigraphBackend:
         return list(self._store.quads_for_pattern(None, None, None, to_ox_graph(graph)))
 
     def restore(self, graph: URIRef | None, snapshot: list[ox.Quad]) -> None:
-        self._swap(to_ox_graph(graph), snapshot)
+        with self._writing("write to"):
+            self._swap(to_ox_graph(graph), snapshot)
 
     def count(self, graph: URIRef | None) -> int:
         if graph is None:
@@ -194,6 +216,11 @@ class OxigraphBackend:
         return self._rdflib_store
 
     def close(self) -> None:
-        self._store.flush()
-        self._rdflib_store = None
-        del self._store
+        """Flush and release; a flush the disk refuses is a StoreError (the store is released all the same)."""
+        try:
+            if not self.read_only:
+                with self._writing("save"):
+                    self._store.flush()
+        finally:
+            self._rdflib_store = None
+            del self._store

@@ -11,8 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-import platformdirs
-
+from eli_kg.last_good import user_data_folder
 from eli_kg.memory.errors import MemoryError_
 
 ENV_VARIABLE = "ELI_MEMORY"
@@ -28,8 +27,9 @@ class StoreSetting:
 
 
 def default_folder() -> Path:
-    """The embedded store's folder when nothing else is said: <user data dir>/eli-kg/memory."""
-    return platformdirs.user_data_path("eli-kg", appauthor=False) / "memory"
+    """The embedded store's folder when nothing else is said: <user data dir>/eli-kg/memory
+    (the user data folder is $ELI_DATA_DIR when that is set)."""
+    return user_data_folder() / "memory"
 
 
 def parse_setting(setting: str | None) -> StoreSetting:

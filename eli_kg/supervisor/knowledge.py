@@ -7,6 +7,7 @@ Patient records (intolerances, minimum dose intervals) come from Turtle via rdfl
 
 from __future__ import annotations
 
+import logging
 import re
 from dataclasses import dataclass
 from datetime import timedelta
@@ -17,8 +18,13 @@ import owlready2
 import rdflib
 from rdflib.namespace import RDF
 
+from eli_kg.memory.errors import OntologyError
+from eli_kg.memory.ontology import parse_ontology_file
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import ELI
+from eli_kg.watch import FileWatch
+
+LOG = logging.getLogger("eli.supervisor")
 
 DRUGS_PATH = ONTOLOGY_DIR / "drugs.owl"
 # In a subfolder: the robot's memory loads the top of ontology/, and patient records
@@ -31,6 +37,15 @@ ROOT_CLASS = "Drug"
 
 class KnowledgeError(ValueError):
     """A knowledge file that cannot be read; the message names the file (and line)."""
+
+
+def _check_rdf_xml(path: Path) -> None:
+    """Parse the file as RDF/XML first (Oxigraph, then expat for the line), so a broken file is
+    named by file and line; owlready2 would say neither for some errors, and print a traceback."""
+    try:
+        parse_ontology_file(Path(path))
+    except OntologyError as err:
+        raise KnowledgeError(f"{err}") from None
 
 
 @dataclass(frozen=True)
@@ -81,6 +96,7 @@ class DrugTaxonomy:
     @classmethod
     def load(cls, path: Path = DRUGS_PATH) -> DrugTaxonomy:
         """Read an RDF/XML OWL file; KnowledgeError names the file when it is malformed."""
+        _check_rdf_xml(path)
         world = owlready2.World()
         try:
             onto = world.get_ontology(Path(path).resolve().as_uri()).load()
@@ -172,16 +188,36 @@ def load_patients(path: Path = PATIENTS_PATH) -> dict[str, PatientRecord]:
     return records
 
 
-@dataclass(frozen=True)
 class Knowledge:
-    """The supervisor's background knowledge: the taxonomy and every patient's record."""
+    """The supervisor's background knowledge: the taxonomy and every patient's record.
 
-    taxonomy: DrugTaxonomy
-    patients: dict[str, PatientRecord]
+    The drug taxonomy file is watched: an edit is picked up at the next request, and an
+    edit that breaks it is logged (file and line) while the last good taxonomy stays."""
+
+    def __init__(self, taxonomy: DrugTaxonomy, patients: dict[str, PatientRecord],
+                 drugs_watch: FileWatch | None = None, drugs_path: Path | None = None) -> None:
+        self._taxonomy = taxonomy
+        self.patients = patients
+        self._drugs_watch = drugs_watch
+        self.drugs_path = drugs_path
+        self.taxonomy_problem: KnowledgeError | None = None
 
     @classmethod
     def load(cls, drugs: Path = DRUGS_PATH, patients: Path = PATIENTS_PATH) -> Knowledge:
-        return cls(DrugTaxonomy.load(drugs), load_patients(patients))
+        watch = FileWatch(Path(drugs).parent, Path(drugs).name)  # before loading: no edit slips by
+        return cls(DrugTaxonomy.load(drugs), load_patients(patients), watch, Path(drugs))
+
+    @property
+    def taxonomy(self) -> DrugTaxonomy:
+        """The taxonomy now: reloaded if the file changed, the last good one if the edit broke it."""
+        if self._drugs_watch is not None and self.drugs_path is not None and self._drugs_watch.changed():
+            try:
+                self._taxonomy = DrugTaxonomy.load(self.drugs_path)
+                self.taxonomy_problem = None
+            except KnowledgeError as err:
+                self.taxonomy_problem = err
+                LOG.warning("%s; keeping the previous drug taxonomy", err)
+        return self._taxonomy
 
     def patient(self, name: str) -> PatientRecord | None:
         """A patient's record, or None when there is none on file (medication is then vetoed)."""

@@ -12,8 +12,10 @@ from pathlib import Path
 import clingo
 
 from eli_kg.paths import RULES_DIR
+from eli_kg.reasoning.rulebook import clingo_error
 
 RULES_PATH = RULES_DIR / "supervisor.lp"
+CHECK_PROPOSAL = RULES_DIR / "check" / "supervisor_proposal.lp"
 CLINGO_INT_MAX = 2**31 - 1  # clingo integers are 32-bit: longer ages are clamped
 
 
@@ -97,34 +99,40 @@ def _text(symbol: clingo.Symbol) -> str | None:
 class DecisionRules:
     """The loaded rules file; `decide` maps one proposal's facts to one Decision."""
 
-    def __init__(self, path: Path = RULES_PATH) -> None:
+    def __init__(self, path: Path = RULES_PATH, check_proposal: Path = CHECK_PROPOSAL) -> None:
         self.path = Path(path)
         try:
             self.program = self.path.read_text(encoding="utf-8")
         except (OSError, UnicodeError) as err:
             raise RulesError(f"{self.path}: cannot read rules: {err}") from err
-        self._solve("")  # syntax and safety errors surface now, naming file and line
+        # Syntax, safety and "no verdict" errors surface now, naming the file (and line),
+        # by solving a fixed test proposal, rather than refusing every proposal later.
+        try:
+            self._verdict(self._solve(check_proposal.read_text(encoding="utf-8")))
+        except RulesError as err:
+            raise RulesError(f"{err} (on the test proposal {check_proposal})") from None
 
     def _solve(self, facts: str) -> list[clingo.Symbol]:
         messages: list[str] = []
         ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: messages.append(msg), message_limit=5)
         try:
-            ctl.load(str(self.path)) if not facts else ctl.add("base", [], self.program)
+            ctl.add("base", [], self.program)
+        except RuntimeError:
+            raise RulesError(str(clingo_error(self.path, messages, "clingo could not parse it"))) from None
+        try:
             ctl.add("base", [], facts)
             ctl.ground([("base", [])])
-        except RuntimeError as err:
-            detail = "; ".join(m.strip() for m in messages) or str(err)
-            raise RulesError(f"{self.path}: {detail}") from err
+        except RuntimeError:
+            raise RulesError(str(clingo_error(self.path, messages, "clingo could not ground it"))) from None
         shown: list[clingo.Symbol] = []
         ctl.solve(on_model=lambda model: shown.extend(model.symbols(shown=True)))
         return shown
 
     def decide(self, facts: DecisionFacts) -> Decision:
         """Ground the rules with the facts; RulesError unless exactly one verdict results."""
-        try:
-            symbols = self._solve(facts_text(facts))
-        except RulesError as err:
-            raise RulesError(str(err).replace("<block>", str(self.path))) from err
+        return self._verdict(self._solve(facts_text(facts)))
+
+    def _verdict(self, symbols: list[clingo.Symbol]) -> Decision:
         verdicts = [s for s in symbols if s.name == "verdict" and len(s.arguments) == 3]
         alternatives = [s for s in symbols if s.name == "alternative" and len(s.arguments) == 1]
         if len(verdicts) != 1:
