@@ -3,10 +3,15 @@
 Each dose is one block of lines written with a single write, then flushed and
 fsync'ed before the supervisor acknowledges it. Reading skips (and reports) a torn
 last line or an incomplete block left by a crash; earlier events are never lost.
+
+In memory the events are also indexed by (patient, most specific drug class), each
+list in log order (time, then order of logging), so vetting finds "the latest dose of
+each class at or before T" by bisection instead of scanning every dose ever given.
 """
 
 from __future__ import annotations
 
+import bisect
 import os
 import uuid
 from dataclasses import dataclass
@@ -132,6 +137,25 @@ def load_lifelog(directory: Path) -> rdflib.Graph:
     return graph
 
 
+@dataclass
+class _ClassDoses:
+    """One patient's doses of one (most specific) drug class, in log order: time, then logging order."""
+
+    times: list[datetime]
+    events: list[DoseEvent]
+    orders: list[int]  # position in the whole log's order, to merge classes as a full scan would
+
+    def add(self, event: DoseEvent, order: int) -> None:
+        at = bisect.bisect_right(self.times, event.time)  # after equal times: logged later, later in order
+        self.times.insert(at, event.time)
+        self.events.insert(at, event)
+        self.orders.insert(at, order)
+
+    def latest(self, time: datetime) -> tuple[int, DoseEvent] | None:
+        at = bisect.bisect_right(self.times, time)
+        return (self.orders[at - 1], self.events[at - 1]) if at else None
+
+
 class Lifelog:
     """An append-only, fsync'ed dose log in one folder; one writer (the supervisor)."""
 
@@ -140,7 +164,11 @@ class Lifelog:
         self.directory.mkdir(parents=True, exist_ok=True)
         self.path = self.directory / LIFELOG_FILE
         reading = read_lifelog(self.directory)
-        self.events: list[DoseEvent] = list(reading.events)
+        self.events: list[DoseEvent] = []
+        self._by_class: dict[str, dict[str, _ClassDoses]] = {}  # patient IRI -> class IRI -> doses
+        self._logged = 0
+        for event in reading.events:
+            self._remember(event)
         self.skipped: tuple[SkippedLine, ...] = reading.skipped
         existed = self.path.exists()
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o600)
@@ -164,13 +192,30 @@ class Lifelog:
         """Write one event as a single block and fsync it; returns only once it is on disk."""
         body = ox.serialize(_event_triples(event), format=ox.RdfFormat.N_TRIPLES)
         self._write(body)
-        self.events.append(event)
-        self.events.sort(key=lambda e: e.time)
+        self._remember(event)
+
+    def _remember(self, event: DoseEvent) -> None:
+        bisect.insort_right(self.events, event, key=lambda e: e.time)  # as a stable sort by time would place it
+        doses = self._by_class.setdefault(event.patient, {}).setdefault(event.drug_class, _ClassDoses([], [], []))
+        # Orders only grow and an event logged later goes after equal-time ones, so sorting
+        # by (time, order) gives the order of self.events.
+        doses.add(event, self._logged)
+        self._logged += 1
 
     def doses_for(self, patient: str) -> tuple[DoseEvent, ...]:
         """The patient's doses, oldest first (the patient named as robots name them)."""
         wanted = patient_iri(patient)
         return tuple(e for e in self.events if e.patient == wanted)
+
+    def latest_doses(self, patient: str, time: datetime) -> tuple[DoseEvent, ...]:
+        """For each drug class the patient was given, the latest dose at or before `time`, in log order.
+
+        Per ancestor class, the last of these (in this order) is the last such dose a full
+        scan of doses_for(patient) would find: the latest dose of an ancestor is the latest
+        of some specific class, and this order is the log's."""
+        classes = self._by_class.get(patient_iri(patient), {})
+        found = [hit for doses in classes.values() if (hit := doses.latest(time)) is not None]
+        return tuple(event for _order, event in sorted(found, key=lambda hit: (hit[1].time, hit[0])))
 
     def close(self) -> None:
         if self._fd >= 0:

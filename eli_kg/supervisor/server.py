@@ -84,9 +84,9 @@ class Supervisor:
         intolerances = record.intolerances if record else frozenset()
         intervals = tuple(ClassSeconds(i.drug_class, i.seconds) for i in record.intervals) if record else ()
         latest: dict[str, DoseEvent] = {}
-        for event in self.lifelog.doses_for(proposal.patient):
+        for event in self.lifelog.latest_doses(proposal.patient, proposal.time):  # indexed, not a scan
             for klass in self._classes_of(event.drug_class):
-                if event.time <= proposal.time and (klass not in latest or event.time >= latest[klass].time):
+                if klass not in latest or event.time >= latest[klass].time:
                     latest[klass] = event
         candidates = []
         for name in proposal.visible_items:
