@@ -16,8 +16,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from eli_kg.supervisor.client import SupervisorClient
-from eli_kg.supervisor.knowledge import Knowledge
-from eli_kg.supervisor.lifelog import Lifelog
+from eli_kg.supervisor.knowledge import DRUG_NS, Knowledge, patient_iri
+from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.local import start_local_supervisor
 from eli_kg.supervisor.protocol import DoseRecord, Proposal, decode, encode, parse_header
 from eli_kg.supervisor.rules import DecisionRules
@@ -289,3 +289,20 @@ def test_a_dose_logged_after_the_proposal_time_is_not_counted(knowledge, rules, 
         assert supervisor.vet(give("Tylenol", T0 + timedelta(hours=5))).allows
     finally:
         supervisor.lifelog.close()
+
+
+def test_a_history_appended_at_once_is_read_back_and_counted(knowledge, rules, tmp_path):
+    history = [DoseEvent(iri=new_event_iri(), patient=patient_iri("patient"), drug=drug, drug_class=DRUG_NS + klass,
+                         time=T0 - timedelta(hours=hours), robot="import")
+               for drug, klass, hours in (("Tums", "Antacid", 0.5), ("Tylenol", "Paracetamol", 5), ("Panadol", "Paracetamol", 3))]
+    log = Lifelog(tmp_path)
+    log.append_all(history)
+    log.close()
+    supervisor = Supervisor(knowledge, rules, Lifelog(tmp_path))
+    try:
+        assert supervisor.lifelog.events == sorted(history, key=lambda e: e.time)
+        tylenol, tums = supervisor.vet(give("Tylenol")), supervisor.vet(give("Tums"))
+    finally:
+        supervisor.lifelog.close()
+    assert (tylenol.reason, tylenol.drug, tylenol.last_dose) == ("too_soon", "Panadol", T0 - timedelta(hours=3))
+    assert (tums.reason, tums.drug) == ("too_soon", "Tums")

@@ -14,6 +14,7 @@ from __future__ import annotations
 import bisect
 import os
 import uuid
+from collections.abc import Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -193,6 +194,13 @@ class Lifelog:
         body = ox.serialize(_event_triples(event), format=ox.RdfFormat.N_TRIPLES)
         self._write(body)
         self._remember(event)
+
+    def append_all(self, events: Sequence[DoseEvent]) -> None:
+        """Write many events as one block with one fsync (an imported history, a benchmark's)."""
+        body = ox.serialize([t for event in events for t in _event_triples(event)], format=ox.RdfFormat.N_TRIPLES)
+        self._write(body)
+        for event in events:
+            self._remember(event)
 
     def _remember(self, event: DoseEvent) -> None:
         bisect.insort_right(self.events, event, key=lambda e: e.time)  # as a stable sort by time would place it
