@@ -35,6 +35,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                        help="the care home's brand names typed by drug class (Turtle)")
     serve.add_argument("--rules", type=Path, default=RULES_PATH, help="clingo decision rules")
     serve.add_argument("--idle-timeout", type=float, default=60.0, help="seconds before a silent client is dropped")
+    serve.add_argument("--auth-deadline", type=float, default=2.0,
+                       help="seconds a new connection has to present the token (default 2)")
+    serve.add_argument("--max-unauthenticated", type=int, default=256,
+                       help="connections without a token at once, from all addresses (default 256)")
+    serve.add_argument("--max-unauthenticated-per-peer", type=int, default=16,
+                       help="connections without a token at once from one address (default 16)")
 
 
 def _token(args: argparse.Namespace) -> str | None:
@@ -64,7 +70,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"eli supervisor: no token; set {TOKEN_ENV} or pass --token-file", file=sys.stderr)
         return 2
     config = ServerConfig(token=token, lifelog_dir=args.lifelog, drugs_path=args.drugs, patients_path=args.patients,
-                          formulary_path=args.formulary, rules_path=args.rules, idle_timeout_s=args.idle_timeout)
+                          formulary_path=args.formulary, rules_path=args.rules, idle_timeout_s=args.idle_timeout,
+                          auth_deadline_s=args.auth_deadline, max_unauthenticated=args.max_unauthenticated,
+                          max_unauthenticated_per_peer=args.max_unauthenticated_per_peer)
     try:
         supervisor = Supervisor.from_config(config)
     except (KnowledgeError, RulesError, OSError) as err:
