@@ -3,13 +3,16 @@
 A memoized top-down chart parser: one chart cell per rule and start word, as in Earley's
 completion, without left recursion (the grammar loader rejects it). Every dictated or
 free word costs and must be a word the grammar does not know; the cheapest complete
-parse wins, so known words beat dictation and a misplaced known word is an error.
-Learned words are looked up in a dict by their first word, not scanned.
+parse wins, so known words beat dictation and a misplaced known word is an error. A
+filler costs more than a dictated word, so `+` takes every unknown word it can and the
+`*` only what no dictation can ("this is Pepto Bismol" names "Pepto Bismol", whole).
+Text is NFC-normalized first; learned words are looked up, casefolded, in a dict by their
+first word, not scanned.
 """
 
 from __future__ import annotations
 
-import re
+import unicodedata
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -30,14 +33,14 @@ from eli_kg.language.grammar import (
     normalize_word,
     nullable_rules,
 )
-from eli_kg.language.lexicon import CATEGORIES, Lexicon
+from eli_kg.language.lexicon import CATEGORIES, Lexicon, fold_word
 from eli_kg.language.messages import message
 from eli_kg.language.slots import extract_slots
 
 DICTATION_COST = 1.0  # per dictated word: a known word always wins over dictation
-FREE_WORD_COST = 0.9  # per filler word of `*`: extra unknown words go to fillers before dictation
+FREE_WORD_COST = 1.1  # per filler word of `*`: dearer than dictation, so names are kept as said
 
-_WORD = re.compile(r"[^\W_]+(?:['\u2019\-][^\W_]+)*")
+_JOINERS = "'\u2019-"  # inside a word: "O'Brien", "WD-40"
 
 
 @dataclass(frozen=True)
@@ -91,9 +94,33 @@ class _Starts:
 
 
 def tokenize(text: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """Split text into words ignoring punctuation: (normalized words, words as typed)."""
-    typed = tuple(w for w in _WORD.findall(text) if normalize_word(w))
+    """Split NFC text into words ignoring punctuation: (normalized words, words as typed, NFC)."""
+    typed = tuple(w for w in split_words(unicodedata.normalize("NFC", text)) if normalize_word(w))
     return tuple(normalize_word(w) for w in typed), typed
+
+
+def split_words(text: str) -> list[str]:
+    """Runs of letters and digits with their combining marks, joined inside by ' or -.
+
+    A regex `\\w` would cut a combining mark with no precomposed form (q + U+0301) out of its word.
+    """
+    words: list[str] = []
+    pos, n = 0, len(text)
+    while pos < n:
+        if not text[pos].isalnum():
+            pos += 1
+            continue
+        start = pos
+        while pos < n:
+            ch = text[pos]
+            if ch.isalnum() or unicodedata.category(ch).startswith("M"):
+                pos += 1
+            elif ch in _JOINERS and pos + 1 < n and text[pos + 1].isalnum():
+                pos += 1
+            else:
+                break
+        words.append(text[start:pos])
+    return words
 
 
 class Parser:
@@ -164,6 +191,7 @@ class _Chart:
         self.memo: dict[tuple[str, int], dict[int, tuple[float, tuple]]] = {}
         self.furthest = 0
         self.unknown = tuple(w not in self.vocabulary for w in words)
+        self.folded = tuple(fold_word(w) for w in typed)  # learned words match casefolded
 
     def has_attention(self) -> bool:
         """Whether an attention word opens or closes the utterance."""
@@ -180,7 +208,7 @@ class _Chart:
         word = self.words[pos]
         if word in start.words or (start.unknown and self.unknown[pos]):
             return True
-        return any(word in self.index.get(cat, {}) for cat in start.categories)
+        return any(self.folded[pos] in self.index.get(cat, {}) for cat in start.categories)
 
     def rule(self, name: str, pos: int) -> dict[int, tuple[float, tuple]]:
         key = (name, pos)
@@ -196,9 +224,9 @@ class _Chart:
                 if end not in results or cost < results[end][0]:
                     results[end] = (cost, (name, exp.value, pos, end, kids))
         if pos < self.n:
-            for tokens, canonical in self.index.get(name, {}).get(self.words[pos], ()):
+            for tokens, canonical in self.index.get(name, {}).get(self.folded[pos], ()):
                 end = pos + len(tokens)
-                if self.words[pos:end] == tokens:
+                if self.folded[pos:end] == tokens:
                     self.furthest = max(self.furthest, end)
                     if end not in results or results[end][0] > 0.0:
                         results[end] = (0.0, (name, canonical, pos, end, ()))
@@ -262,13 +290,13 @@ def _to_tree(node: tuple, typed: tuple[str, ...]) -> ParseTree:
 
 
 def _lexicon_index(lexicon: Lexicon) -> Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]]:
-    """category -> first word -> ((words, canonical spelling), ...), longest first."""
+    """category -> first folded word -> ((folded words, canonical spelling), ...), longest first."""
     index: dict[str, dict[str, list[tuple[tuple[str, ...], str]]]] = {}
     for category, words in lexicon.by_category().items():
         table = index.setdefault(category, {})
         for word in words:
             for label in (word.label,) + word.hidden:
-                tokens, _typed = tokenize(label)
+                tokens = tuple(fold_word(w) for w in tokenize(label)[1])
                 if tokens:
                     table.setdefault(tokens[0], []).append((tokens, word.label))
     return {
