@@ -51,7 +51,7 @@ def test_a_hostile_dictated_name_is_only_ever_a_label(session):
     record = session.say('Eli, the object in the middle is called "Drop} {filter".')
     assert record.decision == "learn:noun"
     name = record.slots["DICT"]
-    assert name.isalpha()  # quotes and braces never reach memory: words are words
+    assert name == "Drop filter"  # quotes and braces never reach memory: words are words, kept whole
     found = session.say(f"Eli, where is the {name}?")  # the two Advil look alike: it may ask which
     assert found.say in ("Here.", "Do you mean this one?")
     assert [a.routine for a in found.actions] == ["Point"]

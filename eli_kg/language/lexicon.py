@@ -3,24 +3,43 @@
 Each word is an `eli:Word` with a `skos:prefLabel` (its canonical spelling), an
 `eli:category` naming the grammar rule it extends (NAME, ACT-0, ACT-1), `skos:hiddenLabel`s
 for misheard forms and `prov:generatedAtTime`; the parser merges them without a restart.
+Spellings are kept NFC-normalized and compared casefolded, so "Éclair" typed precomposed or
+decomposed, or "ÉCLAIR", is one word.
 """
 
 from __future__ import annotations
 
+import unicodedata
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import datetime
 from types import MappingProxyType
 
 from rdflib import RDF, XSD, Graph, Literal, URIRef
 from rdflib.namespace import PROV, SKOS
 
+from eli_kg.language.grammar import normalize_word
 from eli_kg.vocab import ELI
 
 NAME_CATEGORY = "NAME"
 VERB0_CATEGORY = "ACT-0"
 VERB1_CATEGORY = "ACT-1"
 CATEGORIES = (NAME_CATEGORY, VERB0_CATEGORY, VERB1_CATEGORY)
+
+
+def normalize_name(text: str) -> str:
+    """A spelling as kept: NFC, words separated by single spaces."""
+    return " ".join(unicodedata.normalize("NFC", text).split())
+
+
+def fold_word(word: str) -> str:
+    """How one word of a learned spelling is compared: normalized, casefolded, NFC again."""
+    return unicodedata.normalize("NFC", normalize_word(unicodedata.normalize("NFC", word)).casefold())
+
+
+def name_key(text: str) -> str:
+    """How spellings are compared: word by word, casefolded ("STRASSE" is "Straße")."""
+    return " ".join(folded for folded in map(fold_word, normalize_name(text).split()) if folded)
 
 
 @dataclass(frozen=True)
@@ -58,13 +77,14 @@ class Lexicon:
         )
 
     def with_word(self, word: LearnedWord) -> "Lexicon":
-        """This lexicon plus `word`; a word of the same spelling and category is replaced."""
+        """This lexicon plus `word` (spelling NFC); a word of the same spelling and category is replaced."""
         if word.category not in CATEGORIES:
             raise ValueError(f"unknown word category {word.category!r}; expected one of {', '.join(CATEGORIES)}")
-        key = word.label.lower()
+        word = replace(word, label=normalize_name(word.label))
+        key = name_key(word.label)
 
         def put(words: tuple[LearnedWord, ...]) -> tuple[LearnedWord, ...]:
-            return tuple(w for w in words if w.label.lower() != key) + (word,)
+            return tuple(w for w in words if name_key(w.label) != key) + (word,)
 
         if word.category == NAME_CATEGORY:
             return Lexicon(put(self.names), self.verbs0, self.verbs1)

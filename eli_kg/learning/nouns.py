@@ -3,7 +3,8 @@
 "NP is called X" adds X to the lexicon under NAME (a label first: a misheard "offering"
 works as well as "aspirin") and stores the object's visual model with it; the same name
 taught again on a different-looking view adds a model only when the view is far enough
-from the old ones (section 3.2).
+from the old ones (section 3.2). Names are kept NFC-normalized, as said, and compared
+casefolded; one longer than MAX_NAME_CHARS is refused before memory changes.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from dataclasses import dataclass
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, SKOS
 
-from eli_kg.language.lexicon import LearnedWord, word_triples
+from eli_kg.language.lexicon import LearnedWord, name_key, normalize_name, word_triples
 from eli_kg.memory import GraphName, Memory
 from eli_kg.scene_bridge import ModelEntry
 from eli_kg.vocab import ELI
@@ -24,6 +25,7 @@ from perception.types import VisualFeatures
 
 WORD_BASE = "https://w3id.org/eli-kg/lexicon/word/"
 MODEL_BASE = "https://w3id.org/eli-kg/model/"
+MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, and unsayable back
 
 _MODELS = """
 PREFIX eli: <https://w3id.org/eli-kg/ns#>
@@ -33,14 +35,22 @@ SELECT ?model ?name ?vector WHERE {
   GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word skos:prefLabel ?name }
 }
 """
-_WORD = """
+# SPARQL has no casefold: the (small) lexicon is read whole and compared in Python.
+_WORDS = """
 PREFIX eli: <https://w3id.org/eli-kg/ns#>
 PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
-SELECT ?word ?label ?category WHERE {
+SELECT ?word ?label ?category ?hidden WHERE {
   GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word a eli:Word ; skos:prefLabel ?label ; eli:category ?category .
-    OPTIONAL { ?word skos:hiddenLabel ?hidden } }
-  FILTER(LCASE(STR(?label)) = LCASE(STR(?wanted)) || LCASE(STR(?hidden)) = LCASE(STR(?wanted))) }
+    OPTIONAL { ?word skos:hiddenLabel ?hidden } } }
+ORDER BY ?word
 """
+
+
+def name_refusal(name: str) -> str | None:
+    """The reply key for why `name` cannot be learned, or None if it can."""
+    if len(normalize_name(name)) > MAX_NAME_CHARS:
+        return "name_too_long"
+    return None
 
 
 @dataclass(frozen=True)
@@ -73,14 +83,16 @@ class Nouns:
         return entries
 
     def find_word(self, text: str) -> WordEntry | None:
-        """The learned word spelled (or misheard as) `text`, case-insensitively."""
-        rows = self.memory.query(_WORD, {"wanted": Literal(text)}).rows
-        if not rows:
-            return None
-        row = rows[0]
-        return WordEntry(row["word"], str(row["label"]), str(row["category"]))
+        """The learned word spelled (or misheard as) `text`, casefolded and NFC."""
+        wanted = name_key(text)
+        for row in self.memory.query(_WORDS).rows:
+            hidden = row.get("hidden")
+            if name_key(str(row["label"])) == wanted or (hidden is not None and name_key(str(hidden)) == wanted):
+                return WordEntry(row["word"], str(row["label"]), str(row["category"]))
+        return None
 
     def add_word(self, label: str, category: str, at: Literal) -> WordEntry:
+        label = normalize_name(label)
         iri = URIRef(WORD_BASE + uuid.uuid4().hex[:12])
         word = LearnedWord(label=label, category=category, learned_at=at.toPython())
         self.memory.add(GraphName.LEXICON, word_triples(word, iri))
@@ -88,11 +100,13 @@ class Nouns:
 
     def teach_name(self, name: str, features: VisualFeatures, at: Literal) -> NamingResult:
         """Learn `name` for a view: the word if new, and a model if the view is new enough."""
+        if name_refusal(name) is not None:
+            raise ValueError(f"cannot learn the name {name!r}: {name_refusal(name)}")
         word = self.find_word(name)
         new_word = word is None
         if word is None:
             word = self.add_word(name, "NAME", at)
-        old = [m.features for m in self.models() if m.name.lower() == word.label.lower()]
+        old = [m.features for m in self.models() if name_key(m.name) == name_key(word.label)]
         new_model = is_new_view(features, old, MIN_NEW_VIEW_DIFFERENCE)
         if new_model:
             model = URIRef(MODEL_BASE + uuid.uuid4().hex[:12])
@@ -110,6 +124,7 @@ class Nouns:
         if word is None:
             return None
         self.memory.remove(GraphName.LEXICON, (word.iri, SKOS.prefLabel, None))
+        intended = normalize_name(intended)
         self.memory.add(GraphName.LEXICON, [(word.iri, SKOS.prefLabel, Literal(intended)),
                                             (word.iri, SKOS.hiddenLabel, Literal(word.label))])
         return WordEntry(word.iri, intended, word.category)
