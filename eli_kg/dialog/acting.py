@@ -174,6 +174,10 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     if verdict.kind == "veto":
         return Outcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
                        change=StateChange(focus=target))
+    lost = services.procedures.missing_call(procedure)
+    if lost is not None:  # a called verb is gone: say so, never a verb that silently does nothing
+        key, verb = ("lost_verb", lost.callee) if lost.callee else ("lost_step", lost.caller)
+        return Outcome(say=(services.replies.say(key, verb=verb),), decision="refuse:lost_verb")
     ran = run_procedure(services, ctx, procedure, target)
     stop = ran.stopped_by
     if stop is not None and stop.vetoed:

@@ -269,10 +269,8 @@ class Agent:
         return self._with_referent(ctx, ctx.utterance)
 
     def _fact(self, ctx: TurnContext) -> Outcome:
-        if (ctx.request.asserted_name or "").lower() in self.reserved:
-            return Outcome(say=(self.services.replies.say("reserved_word", name=ctx.request.asserted_name),),
-                           decision="refuse:reserved")
-        return self._with_referent(ctx, ctx.utterance)
+        refused = teaching.refuse_name(self.services, ctx.request.asserted_name or "", self.reserved)
+        return refused if refused is not None else self._with_referent(ctx, ctx.utterance)
 
     def _learned_verb(self, ctx: TurnContext) -> Outcome:
         services = self.services
@@ -319,6 +317,8 @@ class Agent:
             return self._rerun_pending(ctx)  # as it was heard, as if it had been heard for sure
         if state.pending == "is_medicine":
             return item_kinds.answer_is_medicine(services, ctx, self._rerun_pending)
+        if state.pending == teaching.RETEACH_QUESTION:
+            return teaching.answer_reteach(services, pending_ctx, answer.answer == "yes")
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
                 return Outcome(say=(services.replies.say("never_mind"),), decision="declined")

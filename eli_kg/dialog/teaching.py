@@ -1,21 +1,41 @@
-"""Being told: naming objects (nouns), and opening and closing procedures (verbs)."""
+"""Being told: naming objects (nouns), and opening and closing procedures (verbs).
+
+A verb taught again while other learned verbs call it is asked about first ("wiggle uses
+dance. Change dance anyway?"): "yes" gives it the new steps in place, "no" keeps the old.
+"""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 from rdflib import URIRef
 
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.state import StateChange
-from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY
+from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, name_key
+from eli_kg.learning.nouns import name_refusal
+
+RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught verb waits for "yes"
+
+
+def refuse_name(services: Services, name: str, reserved: frozenset[str]) -> Outcome | None:
+    """Why `name` cannot become a name (a command word, too long), or None if it can."""
+    if name_key(name) in reserved:
+        return Outcome(say=(services.replies.say("reserved_word", name=name),), decision="refuse:reserved")
+    refusal = name_refusal(name)
+    if refusal is not None:
+        return Outcome(say=(services.replies.say(refusal),), decision=f"refuse:{refusal}")
+    return None
 
 
 def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: frozenset[str]) -> Outcome:
     """'That is aspirin': learn the word if new and the object's look if new enough."""
     replies = services.replies
     name = ctx.request.asserted_name or ""
-    if name.lower() in reserved:
-        return Outcome(say=(replies.say("reserved_word", name=name),), decision="refuse:reserved")
+    refused = refuse_name(services, name, reserved)
+    if refused is not None:
+        return refused
     view = ctx.scene.objects[target]
     result = services.nouns.teach_name(name, view.detected.features, ctx.at)
     spelled = result.word.label
@@ -32,6 +52,9 @@ def correct_word(services: Services, ctx: TurnContext) -> Outcome:
     """'Offering means aspirin': later look-ups use the right spelling."""
     replies = services.replies
     heard, intended = ctx.request.misheard or "", ctx.request.asserted_name or ""
+    refusal = name_refusal(intended)
+    if refusal is not None:
+        return Outcome(say=(replies.say(refusal),), decision=f"refuse:{refusal}")
     word = services.nouns.correct(heard, intended)
     if word is None:
         return Outcome(say=(replies.say("unknown_correction", heard=heard),), decision="refuse:unknown_word")
@@ -51,13 +74,16 @@ def open_procedure(services: Services, ctx: TurnContext, verb: str | None, argum
 
 
 def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[str]) -> Outcome:
-    """'That is how you poke something': bind the recorded steps to the verb."""
+    """'That is how you poke something': bind the recorded steps to the verb.
+
+    A verb taught again that other verbs call is only asked about here (see `answer_reteach`).
+    """
     replies = services.replies
     verb = ctx.request.verb or ""
     draft_iri = ctx.state.open_procedure
     if draft_iri is None:
         return Outcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
-    if verb.lower() in reserved:
+    if name_key(verb) in reserved:
         return Outcome(say=(replies.say("reserved_word", name=verb),), decision="refuse:reserved",
                        change=StateChange(keep_pending=True))
     draft = services.procedures.read(draft_iri)
@@ -69,15 +95,55 @@ def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[s
                                         or services.procedures.calls_procedure(step.calls, existing.iri))
             for step in draft.steps):
         return Outcome(say=(replies.say("self_call", verb=verb),), decision="refuse:self_call")
+    callers = services.procedures.callers(existing.iri) if existing is not None else ()
+    if callers:  # they would change too: say so and ask; the draft stays open meanwhile
+        key = "reteach_ask" if len(callers) == 1 else "reteach_ask_many"
+        return Outcome(say=(replies.say(key, callers=_listed(callers), verb=verb),), decision="ask:reteach",
+                       change=StateChange(ask=RETEACH_QUESTION, ask_utterance=ctx.utterance))
+    return _bind_verb(services, ctx, verb)
+
+
+def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> Outcome:
+    """The answer to "wiggle uses dance. Change dance anyway?"; `ctx.request` is the closing phrase."""
+    replies = services.replies
+    verb = ctx.request.verb or ""
+    draft_iri = ctx.state.open_procedure
+    if draft_iri is None or not services.procedures.exists(draft_iri):
+        return Outcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
+    if not yes:
+        services.procedures.discard(draft_iri)
+        return Outcome(say=(replies.say("reteach_kept", verb=verb),), decision="declined",
+                       change=StateChange(close_procedure=True))
+    existing = services.procedures.by_verb(verb)
+    callers = services.procedures.callers(existing.iri) if existing is not None else ()
+    outcome = _bind_verb(services, ctx, verb)
+    if not callers:
+        return outcome
+    return replace(outcome, say=(replies.say("reteach_changed", verb=verb, callers=_listed(callers)),))
+
+
+def _bind_verb(services: Services, ctx: TurnContext, verb: str) -> Outcome:
+    """Give the open draft's steps to `verb`: a new procedure, or the old one's, in place."""
+    replies = services.replies
+    draft_iri = ctx.state.open_procedure
+    assert draft_iri is not None  # both callers checked
+    draft = services.procedures.read(draft_iri)
     # "something" in the closing phrase, or a step that used the object, makes it transitive
     arity = 1 if ctx.request.takes_object or any(step.binds_argument for step in draft.steps) else 0
     category = VERB1_CATEGORY if arity else VERB0_CATEGORY
     word = services.nouns.find_word(verb)
     if word is None or word.category != category:
         word = services.nouns.add_word(verb, category, ctx.at)
-    if existing is not None:
-        services.procedures.discard(existing.iri)  # taught again: the new steps replace the old
-    services.procedures.finish(draft_iri, verb, arity, word.iri)
+    existing = services.procedures.by_verb(verb)
+    if existing is not None:  # taught again: same IRI, so the verbs that call it do the new way
+        services.procedures.replace_in_place(existing.iri, draft_iri, arity, word.iri)
+    else:
+        services.procedures.finish(draft_iri, verb, arity, word.iri)
     key = "learned_verb" if arity else "learned_verb0"
     return Outcome(say=(replies.say(key, verb=verb),), decision="learn:verb",
                    change=StateChange(close_procedure=True), lexicon_changed=True)
+
+
+def _listed(words: tuple[str, ...]) -> str:
+    """"wiggle", "wiggle and shimmy", "wiggle, shimmy and twirl"."""
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]

@@ -1,13 +1,16 @@
 """Learned verbs as ordered rdf:Lists of steps in the procedures graph (Fig. 21).
 
 While a verb is being taught its draft lives in memory too, step by step, so a crash in
-the middle of teaching loses nothing the robot had already acknowledged.
+the middle of teaching loses nothing the robot had already acknowledged. A verb taught
+again keeps its IRI and gets the new steps in place, so the verbs that call it (a step's
+`eli:callsProcedure`) do the new way; a step also keeps the called verb's spelling, so a
+call whose procedure is gone can be named ("I no longer know how to dance.").
 """
 
 from __future__ import annotations
 
 import uuid
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.collection import Collection
@@ -27,6 +30,7 @@ class Step:
     numbers: tuple[float, ...] = ()
     binds_argument: bool = False  # the procedure's object argument is this step's target
     calls: URIRef | None = None  # another procedure (a learned verb used as a step)
+    calls_verb: str | None = None  # that procedure's verb as spelled when the step was recorded
 
 
 @dataclass(frozen=True)
@@ -39,6 +43,14 @@ class Procedure:
     argument: URIRef | None = None  # draft only: the scene object the argument stood for
 
 
+@dataclass(frozen=True)
+class MissingCall:
+    """A step of `caller` calls a procedure that is no longer in memory (`callee`: its verb, if known)."""
+
+    caller: str
+    callee: str | None
+
+
 # Filters stay outside the GRAPH block: ?wanted is bound there, not inside it.
 _BY_VERB = """
 PREFIX eli: <https://w3id.org/eli-kg/ns#>
@@ -46,6 +58,16 @@ SELECT ?procedure WHERE {
   GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?procedure a eli:Procedure ; eli:verbText ?verb .
     FILTER NOT EXISTS { ?procedure eli:draft true } }
   FILTER(LCASE(STR(?verb)) = LCASE(STR(?wanted))) }
+"""
+# Finished procedures with a step that calls ?callee (directly).
+_CALLERS = """
+PREFIX eli: <https://w3id.org/eli-kg/ns#>
+PREFIX rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#>
+SELECT DISTINCT ?caller ?verb WHERE {
+  GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?caller a eli:Procedure ; eli:verbText ?verb ;
+      eli:steps/rdf:rest*/rdf:first/eli:callsProcedure ?callee .
+    FILTER NOT EXISTS { ?caller eli:draft true } } }
+ORDER BY ?verb
 """
 
 
@@ -76,9 +98,11 @@ class ProcedureStore:
                 numbers = tuple(float(n) for n in Collection(graph, numbers_head)) if numbers_head not in (None, RDF.nil) else ()
                 routine = graph.value(node, ELI.routine)
                 binds = graph.value(node, ELI.bindsArgument)
+                called = graph.value(node, ELI.verbText)
                 steps.append(Step(str(routine) if routine is not None else None, numbers,
                                   bool(binds.toPython()) if binds is not None else False,
-                                  graph.value(node, ELI.callsProcedure)))  # type: ignore[arg-type]
+                                  graph.value(node, ELI.callsProcedure),  # type: ignore[arg-type]
+                                  str(called) if called is not None else None))
         verb = graph.value(iri, ELI.verbText)
         draft = graph.value(iri, ELI.draft)
         arity = graph.value(iri, ELI.arity)
@@ -88,6 +112,8 @@ class ProcedureStore:
 
     def add_step(self, iri: URIRef, step: Step) -> None:
         """Append one step to a draft: the whole list is rewritten (drafts are short)."""
+        if step.calls is not None and step.calls_verb is None:
+            step = replace(step, calls_verb=self.read(step.calls).verb)
         steps = list(self.read(iri).steps) + [step]
         self._write_steps(iri, steps)
 
@@ -113,6 +139,40 @@ class ProcedureStore:
         self.memory.add(GraphName.PROCEDURES, [(iri, ELI.verbText, Literal(verb)), (iri, ELI.arity, Literal(arity)),
                                                (iri, ELI.verb, word)])
         return self.read(iri)
+
+    def replace_in_place(self, iri: URIRef, draft: URIRef, arity: int, word: URIRef) -> Procedure:
+        """A verb taught again: `iri` gets the draft's steps, arity and word; the draft goes.
+
+        The IRI stays, so every step elsewhere that calls it now runs the new steps.
+        """
+        steps = list(self.read(draft).steps)
+        self.discard(draft)
+        self._write_steps(iri, steps)
+        for prop in (ELI.arity, ELI.verb):
+            self.memory.remove(GraphName.PROCEDURES, (iri, prop, None))
+        self.memory.add(GraphName.PROCEDURES, [(iri, ELI.arity, Literal(arity)), (iri, ELI.verb, word)])
+        return self.read(iri)
+
+    def callers(self, iri: URIRef) -> tuple[str, ...]:
+        """The verbs of the finished procedures that have a step calling `iri`, sorted."""
+        rows = self.memory.query(_CALLERS, {"callee": iri}).rows
+        return tuple(dict.fromkeys(str(row["verb"]) for row in rows if row["caller"] != iri))
+
+    def exists(self, iri: URIRef) -> bool:
+        """Whether `iri` is a procedure in memory (a draft or a finished verb)."""
+        return (iri, RDF.type, ELI.Procedure) in self.memory.graph(GraphName.PROCEDURES)
+
+    def missing_call(self, procedure: Procedure, seen: frozenset[URIRef] = frozenset()) -> MissingCall | None:
+        """The first call, at any depth of `procedure`'s steps, of a procedure no longer in memory."""
+        for step in procedure.steps:
+            if step.calls is None or step.calls in seen:
+                continue
+            if not self.exists(step.calls):
+                return MissingCall(procedure.verb or "that", step.calls_verb)
+            deeper = self.missing_call(self.read(step.calls), seen | {procedure.iri})
+            if deeper is not None:
+                return deeper
+        return None
 
     def discard(self, iri: URIRef) -> None:
         graph = self.memory.graph(GraphName.PROCEDURES)
@@ -146,6 +206,8 @@ def steps_triples(steps: list[Step]) -> tuple[list[tuple], URIRef | BNode]:
             triples.append((node, ELI.routine, Literal(step.routine)))
         if step.calls is not None:
             triples.append((node, ELI.callsProcedure, step.calls))
+        if step.calls_verb is not None:
+            triples.append((node, ELI.verbText, Literal(step.calls_verb)))
         numbers_head: URIRef | BNode = RDF.nil
         for number in reversed(step.numbers):
             cell = BNode()
