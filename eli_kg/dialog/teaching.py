@@ -100,7 +100,7 @@ def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[s
         key = "reteach_ask" if len(callers) == 1 else "reteach_ask_many"
         return Outcome(say=(replies.say(key, callers=_listed(callers), verb=verb),), decision="ask:reteach",
                        change=StateChange(ask=RETEACH_QUESTION, ask_utterance=ctx.utterance))
-    return _bind_verb(services, ctx, verb)
+    return _bind_verb(services, ctx, verb, draft_iri)
 
 
 def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> Outcome:
@@ -116,17 +116,15 @@ def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> Outcome:
                        change=StateChange(close_procedure=True))
     existing = services.procedures.by_verb(verb)
     callers = services.procedures.callers(existing.iri) if existing is not None else ()
-    outcome = _bind_verb(services, ctx, verb)
+    outcome = _bind_verb(services, ctx, verb, draft_iri)
     if not callers:
         return outcome
     return replace(outcome, say=(replies.say("reteach_changed", verb=verb, callers=_listed(callers)),))
 
 
-def _bind_verb(services: Services, ctx: TurnContext, verb: str) -> Outcome:
-    """Give the open draft's steps to `verb`: a new procedure, or the old one's, in place."""
+def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRef) -> Outcome:
+    """Give the draft's steps to `verb`: a new procedure, or the old one's, in place."""
     replies = services.replies
-    draft_iri = ctx.state.open_procedure
-    assert draft_iri is not None  # both callers checked
     draft = services.procedures.read(draft_iri)
     # "something" in the closing phrase, or a step that used the object, makes it transitive
     arity = 1 if ctx.request.takes_object or any(step.binds_argument for step in draft.steps) else 0
@@ -145,5 +143,5 @@ def _bind_verb(services: Services, ctx: TurnContext, verb: str) -> Outcome:
 
 
 def _listed(words: tuple[str, ...]) -> str:
-    """"wiggle", "wiggle and shimmy", "wiggle, shimmy and twirl"."""
+    """Verbs as said in a sentence: wiggle; twirl and wiggle; shimmy, twirl and wiggle."""
     return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
