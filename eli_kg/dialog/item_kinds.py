@@ -15,7 +15,7 @@ from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.state import StateChange
 from eli_kg.learning.kinds import MEDICATION, NOT_MEDICATION, ItemKinds
 
-Rerun = Callable[[TurnContext], Outcome]  # carries out the request the pending question is about
+Rerun = Callable[[], Outcome]  # carries out the request the pending question is about
 
 
 def tell_kind(services: Services, ctx: TurnContext, rerun: Rerun) -> Outcome:
@@ -61,7 +61,7 @@ def _learn(services: Services, ctx: TurnContext, name: str, kind: URIRef, kind_w
         said = replies.say("kind_learned", name=word.label, kind=kind_word)
     state = ctx.state
     if state.pending == "is_medicine" and (state.asked_item or "").casefold() == word.label.casefold():
-        done = rerun(ctx)  # the hand-over that raised the question, vetted with what was just said
+        done = rerun()  # the hand-over that raised the question, vetted with what was just said
         return Outcome(say=(said,) + done.say, actions=done.actions, decision=done.decision, change=done.change,
                        lexicon_changed=new_word or done.lexicon_changed, models_changed=done.models_changed)
     return Outcome(say=(said,), decision="learn:kind", lexicon_changed=new_word, change=_keep(ctx))

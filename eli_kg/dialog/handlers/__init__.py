@@ -1,0 +1,30 @@
+"""The request handlers, one registry: a new kind of request is one handler module and one line here."""
+
+from __future__ import annotations
+
+from eli_kg.dialog.handlers.answer import Answer
+from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.dialog.handlers.command import Command
+from eli_kg.dialog.handlers.kind import Kind
+from eli_kg.dialog.handlers.learned_verb import LearnedVerb
+from eli_kg.dialog.handlers.naming import Naming
+from eli_kg.dialog.handlers.query import Query
+from eli_kg.dialog.handlers.stop import Stop
+from eli_kg.dialog.handlers.teach import Correct, TeachFinish, TeachOpen, UnknownVerb
+from eli_kg.interpret import RequestKind
+
+HANDLERS: dict[RequestKind, Handler] = {
+    RequestKind.COMMAND: Command(),
+    RequestKind.QUERY: Query(),
+    RequestKind.FACT: Naming(),
+    RequestKind.ANSWER: Answer(),
+    RequestKind.LEARNED_VERB: LearnedVerb(),
+    RequestKind.UNKNOWN_VERB: UnknownVerb(),
+    RequestKind.TEACH_OPEN: TeachOpen(),
+    RequestKind.TEACH_FINISH: TeachFinish(),
+    RequestKind.CORRECT: Correct(),
+    RequestKind.KIND: Kind(),
+    RequestKind.STOP: Stop(),
+}
+
+__all__ = ["HANDLERS", "Handler", "Turn"]

@@ -1,0 +1,53 @@
+"""Yes / no / the other one / this one: the answer to the robot's pending question.
+
+Each kind of question (dialog graph, eli:pendingQuestion) is answered its own way; an
+answer that picks an object is resolved with the rules and carried out by the handler of
+the request the question was about.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from eli_kg.dialog import acting, item_kinds, teaching
+from eli_kg.dialog.context import Outcome
+from eli_kg.dialog.handlers import referent
+from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.interpret import NounPhrase
+from eli_kg.reasoning.decide import DecisionKind
+from eli_kg.reasoning.facts import name_term
+
+
+class Answer(Handler):
+    asks_when_unsure = False  # answering is harmless; what it leads to was asked about already
+
+    def handle(self, turn: Turn) -> Outcome:
+        services, ctx = turn.services, turn.ctx
+        state, answer = ctx.state, ctx.request
+        if state.pending is None or state.pending_utterance is None:
+            return Outcome(say=(services.replies.say("no_question"),), decision="no_question")
+        pending = turn.history.request_of(state.pending_utterance)
+        about = turn.about(replace(ctx, request=pending))
+        if state.pending == "heard":
+            if answer.answer != "yes":
+                return Outcome(say=(services.replies.say("say_again"),), decision="declined")
+            return turn.rerun_pending()  # as it was heard, as if it had been heard for sure
+        if state.pending == "is_medicine":
+            return item_kinds.answer_is_medicine(services, ctx, turn.rerun_pending)
+        if state.pending == teaching.RETEACH_QUESTION:
+            return teaching.answer_reteach(services, about.ctx, answer.answer == "yes")
+        handler = turn.handlers[pending.kind]
+        if state.pending == "offer":
+            if answer.answer != "yes" or not state.offered_item:
+                return Outcome(say=(services.replies.say("never_mind"),), decision="declined")
+            offered = turn.about(replace(ctx, request=replace(pending, noun_phrase=NounPhrase(name=state.offered_item))))
+            return referent.resolve(offered, handler, state.pending_utterance,
+                                    extra=(f"want(name,{name_term(state.offered_item)}).",), from_utterance=False)
+        if answer.answer == "no" and not answer.noun_phrase.other:
+            return Outcome(say=(services.replies.say("never_mind"),), decision="declined")
+        extra = ("want(within_question).",) if state.pending == "which" and not answer.noun_phrase.other else ()
+        facts = services.facts.build(ctx.utterance, handler.referent_needs(pending, services), extra)
+        decision = services.reasoner.decide(facts)
+        if decision.kind is DecisionKind.ACT and decision.target is not None:
+            return handler.act_on(about, decision.target)
+        return acting.unresolved(services, about.ctx, decision, state.pending_utterance)

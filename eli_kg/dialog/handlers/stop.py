@@ -1,0 +1,17 @@
+"""'Stop': never held up, never asked about."""
+
+from __future__ import annotations
+
+from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.interpret import Request
+
+
+class Stop(Handler):
+    asks_when_unsure = False
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return False
+
+    def handle(self, turn: Turn) -> Outcome:
+        return Outcome(say=(turn.services.replies.say("stopped"),), decision="stop")
