@@ -12,6 +12,8 @@ own process, to be killed, stopped, flooded and restarted.
 from __future__ import annotations
 
 import math
+import multiprocessing
+import multiprocessing.process
 import os
 import signal
 import socket
@@ -21,6 +23,7 @@ import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from datetime import datetime
+from multiprocessing.connection import Connection
 from pathlib import Path
 
 from rdflib import URIRef
@@ -309,26 +312,45 @@ class SupervisorProcess:
             self.process = None
 
 
+def _hold_connections(port: int, count: int, ready: Connection, done: Connection) -> None:
+    """In the flooding process: open the connections, say how many, hold them until told."""
+    held = []
+    for _ in range(count):
+        try:
+            held.append(socket.create_connection(("127.0.0.1", port), timeout=1.0))
+        except OSError:
+            break  # the supervisor's backlog is full: that is a flood too
+    ready.send(len(held))
+    done.recv()
+    for sock in held:
+        sock.close()
+
+
 @dataclass
 class Flood:
-    """Idle connections that never authenticate, held open against the supervisor."""
+    """Idle connections that never authenticate, held open against the supervisor by another
+    process (as a misbehaving client on the network would: the robot's own sockets stay few)."""
 
-    sockets: list[socket.socket] = field(default_factory=list)
+    process: multiprocessing.process.BaseProcess
+    stop: Connection
+    connections: int
 
     @classmethod
     def open(cls, port: int, count: int) -> Flood:
-        flood = cls()
-        for _ in range(count):
-            try:
-                flood.sockets.append(socket.create_connection(("127.0.0.1", port), timeout=1.0))
-            except OSError:
-                break  # the supervisor's backlog is full: that is a flood too
-        return flood
+        context = multiprocessing.get_context("fork")  # quick, and the child only uses sockets
+        ready_rx, ready_tx = context.Pipe(duplex=False)
+        done_rx, done_tx = context.Pipe(duplex=False)
+        process = context.Process(target=_hold_connections, args=(port, count, ready_tx, done_rx), daemon=True)
+        process.start()
+        opened = ready_rx.recv() if ready_rx.poll(30) else 0
+        return cls(process, done_tx, int(opened))
 
     def close(self) -> None:
-        for sock in self.sockets:
-            sock.close()
-        self.sockets.clear()
+        self.stop.send(True)
+        self.process.join(timeout=10)
+        if self.process.is_alive():
+            self.process.kill()
+            self.process.join()
 
 
 def free_port() -> int:
