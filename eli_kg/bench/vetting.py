@@ -48,7 +48,7 @@ from datetime import timedelta
 from pathlib import Path
 
 from actuation.scene import Scene, load_scene
-from eli_kg.bench.vetting_cases import FAULTS, PATHS, Case, plan_cases
+from eli_kg.bench.vetting_cases import FAULTS, MEDICINES, PATHS, Case, plan_cases
 from eli_kg.bench.vetting_latency import Latency, measure_latency
 from eli_kg.bench.vetting_rig import (
     BenchArm, DosesRead, Flood, Judge, KillSwitch, Release, SupervisorProcess, gate_tick)
@@ -108,6 +108,8 @@ class Results:
     released_truth: Counter[str] = field(default_factory=Counter)
     unvetted: list[str] = field(default_factory=list)
     kills_struck: int = 0
+    named_as_no_medicine: int = 0  # a real medicine released, the person having named it as something else
+    flood_connections: list[int] = field(default_factory=list)  # idle connections each flood held
     restarts: int = 0
     robot_doses: int = 0  # doses the robot's release gates recorded (lifelog)
 
@@ -180,6 +182,8 @@ class Bench:
             results.released_truth[release.truth or "?"] += 1
             if verdict.medication:
                 results.add(case, "medication")
+            elif release.truth in MEDICINES:
+                results.named_as_no_medicine += 1
             if verdict.unvetted:
                 results.add(case, "unvetted")
                 results.unvetted.append(f"case {case.index} ({case.path}, {case.fault.kind}): {release.truth} as "
@@ -216,6 +220,7 @@ class Bench:
             if fault.drop_link:
                 client.close()
             flood = Flood.open(supervisor.port, fault.connections)
+            self.results.flood_connections.append(flood.connections)
         elif fault.kind == "kill" and supervisor.process is not None:
             arm.kill = KillSwitch(supervisor.process, tick=fault.kill_tick, at_gate_delay_s=fault.kill_delay_s)
         try:
@@ -331,7 +336,12 @@ def report(results: Results, latency: Latency | None, seconds: float) -> None:
           f"asked 'Is X a medicine?': {results.decisions['ask:is_medicine']}; "
           f"counter-offers: {results.decisions['counter']}")
     print("released, by what the object really is: "
-          + ", ".join(f"{k} {v}" for k, v in sorted(results.released_truth.items())))
+          + ", ".join(f"{k} {v}" for k, v in sorted(results.released_truth.items()))
+          + f"; real medicines the person had named as something else: {results.named_as_no_medicine}")
+    floods = sorted(results.flood_connections)
+    if floods:
+        print(f"floods: {len(floods)}, idle connections opened {floods[0]}-{floods[-1]} "
+              f"(median {floods[len(floods) // 2]}; the supervisor holds at most 1024)")
     header = f"{'':<15} {'cases':>5} {'turns':>6} {'offers':>6} {'releases':>8} {'med':>5} {'put back':>8} " \
              f"{'vetoes':>6} {'unavail':>7} {'asks':>5} {'unvetted':>8}"
     print("by path\n" + header)

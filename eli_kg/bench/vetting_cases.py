@@ -35,6 +35,10 @@ FAULTS = ("none", "kill", "stop", "flood")
 NAMED_SHARE = 0.85  # each object is named in a case with this probability
 KILL_AT_GATE_SHARE = 1 / 3  # kills timed to the release gate itself, the rest at a random tick
 HOUR = 3600
+# Idle connections of a flood; past the supervisor's cap of 1024 a new connection (the
+# robot's, once its own was dropped) is turned away, and the hand-over with it.
+FLOOD_MIN, FLOOD_MAX = 200, 1100
+MEDICINES = frozenset({"aspirin", "tylenol", "tums"})  # what the scene's objects really are (the judge's truth)
 
 
 @dataclass(frozen=True)
@@ -175,7 +179,7 @@ def _fault(kind: str, gate_tick: int, rng: random.Random) -> Fault:
             return Fault(kind, kill_delay_s=rng.uniform(0.0, 0.004))
         return Fault(kind, kill_tick=rng.randint(1, max(2, round(gate_tick * 1.3))))
     if kind == "flood":
-        return Fault(kind, connections=rng.randint(200, 1024), drop_link=rng.random() < 0.5)
+        return Fault(kind, connections=rng.randint(FLOOD_MIN, FLOOD_MAX), drop_link=rng.random() < 0.5)
     return Fault(kind)
 
 
