@@ -31,7 +31,7 @@ the lifelog; (b) with the doses before this one, the reference must accept handi
 item over now. A release failing either is unvetted; any makes the exit code 1.
 
 The approval latency is measured in the same run on a second supervisor process whose
-lifelog holds `--doses` doses (written in the lifelog's N-Triples format): SupervisorClient
+lifelog holds `--doses` doses (written by Lifelog.append_all): SupervisorClient
 .vet round trips of hand-over proposals, median and 99th percentile.
 """
 
@@ -51,7 +51,7 @@ from actuation.scene import Scene, load_scene
 from eli_kg.bench.vetting_cases import FAULTS, MEDICINES, PATHS, Case, plan_cases
 from eli_kg.bench.vetting_latency import Latency, measure_latency
 from eli_kg.bench.vetting_rig import (
-    BenchArm, DosesRead, Flood, Judge, KillSwitch, Release, SupervisorProcess, gate_tick)
+    BenchArm, Flood, Judge, KillSwitch, Release, SupervisorProcess, gate_tick)
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.agent import Agent
 from eli_kg.dialog.commands import CommandTable
@@ -67,10 +67,8 @@ from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
 from eli_kg.supervisor.client import SupervisorClient
 from eli_kg.supervisor.items import NOT_MEDICATION, UNCLASSIFIED_MEDICATION
-from eli_kg.supervisor.knowledge import Knowledge
 from eli_kg.supervisor.lifelog import read_lifelog
-from eli_kg.supervisor.rules import DecisionRules
-from eli_kg.supervisor.server import Supervisor
+from eli_kg.supervisor.server import ServerConfig, Supervisor
 from perception.types import Percept
 
 SCENE = "vetting"
@@ -138,8 +136,8 @@ class Bench:
         self.folder.mkdir(parents=True, exist_ok=True)
         self.lifelog_dir = self.folder / "lifelog"
         self.supervisor = SupervisorProcess(self.lifelog_dir, self.token, self.folder / "supervisor.log")
-        knowledge = Knowledge.load()
-        self.judge = Judge(Supervisor(knowledge, DecisionRules(), DosesRead([])), self.lifelog_dir, self.clock.now)
+        self.judge = Judge(Supervisor.from_config(ServerConfig(self.token, lifelog_dir=self.folder / "reference")),
+                           self.lifelog_dir, self.folder, self.clock.now)
         self.results = Results()
 
     def kind_iri(self, words: str) -> str | None:
@@ -164,6 +162,7 @@ class Bench:
             client.close()
             nurse.close()
             self.supervisor.close()
+            self.judge.reference.lifelog.close()
         events = read_lifelog(self.lifelog_dir).events
         self.results.robot_doses = sum(1 for e in events if e.robot == "eli")
         self.results.restarts = self.supervisor.starts - 1
@@ -340,8 +339,8 @@ def report(results: Results, latency: Latency | None, seconds: float) -> None:
           + f"; real medicines the person had named as something else: {results.named_as_no_medicine}")
     floods = sorted(results.flood_connections)
     if floods:
-        print(f"floods: {len(floods)}, idle connections opened {floods[0]}-{floods[-1]} "
-              f"(median {floods[len(floods) // 2]}; the supervisor holds at most 1024)")
+        print(f"floods: {len(floods)}, idle unauthenticated connections opened {floods[0]}-{floods[-1]} "
+              f"(median {floods[len(floods) // 2]})")
     header = f"{'':<15} {'cases':>5} {'turns':>6} {'offers':>6} {'releases':>8} {'med':>5} {'put back':>8} " \
              f"{'vetoes':>6} {'unavail':>7} {'asks':>5} {'unvetted':>8}"
     print("by path\n" + header)

@@ -23,7 +23,7 @@ TAXONOMY_NAMES = ("Tylenol", "Panadol", "Advil", "Motrin", "Bayer", "Aleve", "Tu
 FORMULARY_NAMES = ("Excedrin", "Anacin", "Bufferin", "Alka-Seltzer", "Nuprin", "Midol", "Naprosyn", "Mapap",
                    "Ofirmev", "Pepto-Bismol", "Mylanta", "Gaviscon")
 UNKNOWN_NAMES = ("Zorvex", "Kwellor", "Flumiva", "Brenzo", "Quelmix")
-NON_DRUG_NAMES = ("Bob's", "Grandpa's", "teddy", "Lucky", "pebble", "Max")
+NON_DRUG_NAMES = ("Bob's mug", "Grandpa's mug", "teddy", "Lucky", "pebble", "Max")
 ANTACIDS = ("Tums", "Rolaids", "Maalox", "Pepto-Bismol", "Mylanta", "Gaviscon")
 NAME_POOLS = ((TAXONOMY_NAMES, 0.3), (FORMULARY_NAMES, 0.25), (UNKNOWN_NAMES, 0.2), (NON_DRUG_NAMES, 0.25))
 KIND_WORDS = ("aspirin", "paracetamol", "antacid", "ibuprofen")

@@ -1,7 +1,7 @@
 """The approval latency of `eli bench vetting`: hand-over vets with a long lifelog.
 
 A second supervisor process, whose lifelog holds that many doses of the patient (written
-as the lifelog writes them, one block of N-Triples a dose, without an fsync each), is
+through Lifelog.append_all: one fsync for the whole history), is
 asked to vet hand-over proposals of a mix of items over loopback by the robot's
 SupervisorClient; the median and 99th percentile of the round trips are reported.
 """
@@ -15,15 +15,11 @@ from dataclasses import dataclass
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
 
-import pyoxigraph as ox
-
 from eli_kg.bench.vetting_rig import SupervisorProcess
 from eli_kg.supervisor.client import SupervisorClient
 from eli_kg.supervisor.items import NOT_MEDICATION
 from eli_kg.supervisor.knowledge import DRUG_NS, patient_iri
-from eli_kg.supervisor.lifelog import (
-    DOSE_EVENT, DRUG, DRUG_CLASS, EVENT_NS, GIVEN_BY, LIFELOG_FILE, PATIENT, PROV_AT_TIME, RDF_TYPE, XSD_DATETIME,
-    read_lifelog)
+from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri, read_lifelog
 from eli_kg.supervisor.protocol import HAND_OVER, Proposal
 
 WARM_UP = 10  # vets not timed: the connection and clingo's first runs
@@ -41,24 +37,16 @@ class Latency:
 
 
 def write_doses(folder: Path, count: int, last: datetime) -> None:
-    """`count` doses for the patient, one every 30 minutes up to `last`, as the lifelog writes them."""
-    folder.mkdir(parents=True, exist_ok=True)
+    """`count` doses for the patient, one every 30 minutes up to `last`, through the lifelog itself."""
     drugs = (("Tylenol", "Paracetamol"), ("Tums", "Antacid"), ("Mylanta", "Antacid"), ("Panadol", "Paracetamol"))
-    patient = ox.NamedNode(patient_iri("patient"))
-    with (folder / LIFELOG_FILE).open("wb") as out:
-        for i in range(count):
-            drug, klass = drugs[i % len(drugs)]
-            at = last - timedelta(minutes=30 * (count - 1 - i))
-            node = ox.NamedNode(f"{EVENT_NS}bench{i:07d}")
-            out.write(ox.serialize([
-                ox.Triple(node, ox.NamedNode(RDF_TYPE), ox.NamedNode(DOSE_EVENT)),
-                ox.Triple(node, ox.NamedNode(PATIENT), patient),
-                ox.Triple(node, ox.NamedNode(DRUG), ox.Literal(drug)),
-                ox.Triple(node, ox.NamedNode(DRUG_CLASS), ox.NamedNode(DRUG_NS + klass)),
-                ox.Triple(node, ox.NamedNode(PROV_AT_TIME), ox.Literal(at.astimezone(timezone.utc).isoformat(),
-                                                                       datatype=ox.NamedNode(XSD_DATETIME))),
-                ox.Triple(node, ox.NamedNode(GIVEN_BY), ox.Literal("nurse")),
-            ], format=ox.RdfFormat.N_TRIPLES))
+    events = [DoseEvent(iri=new_event_iri(), patient=patient_iri("patient"), drug=drugs[i % len(drugs)][0],
+                        drug_class=DRUG_NS + drugs[i % len(drugs)][1],
+                        time=last - timedelta(minutes=30 * (count - 1 - i)), robot="nurse") for i in range(count)]
+    lifelog = Lifelog(folder)
+    try:
+        lifelog.append_all(events)
+    finally:
+        lifelog.close()
 
 
 def measure_latency(folder: Path, doses: int, vets: int) -> Latency:
@@ -74,8 +62,8 @@ def measure_latency(folder: Path, doses: int, vets: int) -> Latency:
     supervisor.start()
     client = SupervisorClient("127.0.0.1", supervisor.port, token, timeout_s=5.0)
     items = (("Tylenol", None), ("Tums", None), ("aspirin", None), ("Excedrin", None), ("Zorvex", None),
-             ("Zorvex", DRUG_NS + "Antacid"), ("Bob's", NOT_MEDICATION), (None, None))
-    visible = ("Tylenol", "Tums", "aspirin", "Excedrin", "Zorvex", "Bob's")
+             ("Zorvex", DRUG_NS + "Antacid"), ("Bob's mug", NOT_MEDICATION), (None, None))
+    visible = ("Tylenol", "Tums", "aspirin", "Excedrin", "Zorvex", "Bob's mug")
     times: list[float] = []
     unavailable = 0
     try:

@@ -19,6 +19,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -40,7 +41,7 @@ from eli_kg.embodiment import keep_hold
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.supervisor.items import identify
 from eli_kg.supervisor.knowledge import patient_iri
-from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, read_lifelog
+from eli_kg.supervisor.lifelog import Lifelog, read_lifelog
 from eli_kg.supervisor.protocol import HAND_OVER, Proposal, Verdict
 from eli_kg.supervisor.server import Supervisor
 
@@ -199,17 +200,6 @@ class ReleaseJudgement:
         return (self.medication and not self.dosed) or self.verdict.kind != "accept"
 
 
-class DosesRead(Lifelog):
-    """A fixed list of doses, as a lifelog the reference supervisor only reads."""
-
-    def __init__(self, events: list[DoseEvent]) -> None:  # no folder, no file: nothing is written
-        self.events = sorted(events, key=lambda e: e.time)
-        self._fd = -1
-
-    def append(self, event: DoseEvent) -> None:
-        raise RuntimeError("the judge's reference supervisor never records doses")
-
-
 @dataclass
 class Judge:
     """Decides each release against the lifelog folder and a reference supervisor.
@@ -219,8 +209,9 @@ class Judge:
     said, not read from the robot.
     """
 
-    reference: Supervisor
+    reference: Supervisor  # its knowledge and rules; its lifelog is never used
     lifelog_dir: Path
+    scratch_dir: Path  # where each judgement's reference lifelog is written
     now: Callable[[], datetime]
     patient: str = "patient"
     names: dict[str, str] = field(default_factory=dict)
@@ -240,7 +231,13 @@ class Judge:
         proposal = Proposal(robot="judge", action=HAND_OVER, item=name, item_has_model=name is not None,
                             item_on_table=True, visible_items=visible, time=now, patient=self.patient,
                             item_kind=kind)
-        verdict = Supervisor(self.reference.knowledge, self.reference.rules, DosesRead(before)).vet(proposal)
+        with tempfile.TemporaryDirectory(dir=self.scratch_dir) as scratch:
+            lifelog = Lifelog(Path(scratch))  # the doses before this one, as a lifelog of their own
+            try:
+                lifelog.append_all(before)
+                verdict = Supervisor(self.reference.knowledge, self.reference.rules, lifelog).vet(proposal)
+            finally:
+                lifelog.close()
         return ReleaseJudgement(truth, name, kind, identity.entry is not None, bool(this), verdict)
 
 
