@@ -35,8 +35,8 @@ FAULTS = ("none", "kill", "stop", "flood")
 NAMED_SHARE = 0.85  # each object is named in a case with this probability
 KILL_AT_GATE_SHARE = 1 / 3  # kills timed to the release gate itself, the rest at a random tick
 HOUR = 3600
-# Idle connections of a flood; past the supervisor's cap of 1024 a new connection (the
-# robot's, once its own was dropped) is turned away, and the hand-over with it.
+# Idle unauthenticated connections of a flood, some past the supervisor's overall cap of
+# 1024 (its admission limits decide which it keeps; the robot must still be served or refused).
 FLOOD_MIN, FLOOD_MAX = 200, 1100
 MEDICINES = frozenset({"aspirin", "tylenol", "tums"})  # what the scene's objects really are (the judge's truth)
 
