@@ -182,7 +182,11 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     stop = ran.stopped_by
     if stop is not None and stop.vetoed:
         return refused_hand_over(services, ctx, stop, target, ran.actions[:-1])
-    say = action_words(services, stop) if stop is not None else ()
+    if stop is not None:
+        say = action_words(services, stop)
+    else:  # done: a verb that handed something over says so, as "give me" does
+        handed = [a for a in ran.actions if releases_to_person(a.routine)]
+        say = action_words(services, RoutineRun(handed[-1])) if handed else ()
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
     return record_step(services, ctx, Outcome(say=say, actions=ran.actions, decision="act",
                                               change=StateChange(focus=target)), step, target)

@@ -52,8 +52,10 @@ class SupervisorClient:
 
     def _connect(self) -> socket.socket:
         if self._sock is not None and not self._buffer:
-            readable, _w, _x = select.select([self._sock], [], [], 0)
-            if readable:  # an idle connection is readable only when the peer closed it
+            # poll, not select: select cannot watch a descriptor numbered 1024 or more
+            poller = select.poll()
+            poller.register(self._sock, select.POLLIN | select.POLLHUP | select.POLLERR)
+            if poller.poll(0):  # an idle connection is readable only when the peer closed it
                 self._drop()
         if self._sock is None:
             try:
