@@ -17,7 +17,7 @@ from eli_kg.paths import GRAMMAR_DIR, ONTOLOGY_DIR, RULES_DIR
 from eli_kg.supervisor.knowledge import DRUGS_PATH, PATIENTS_PATH, DrugTaxonomy, Knowledge, KnowledgeError
 from eli_kg.supervisor.lifelog import Lifelog
 from eli_kg.supervisor.protocol import ItemQuery
-from eli_kg.supervisor.rules import DecisionRules
+from eli_kg.supervisor.rules import SupervisorRules
 from eli_kg.supervisor.server import Supervisor
 from test_dialog_edits import make_agent
 
@@ -79,7 +79,7 @@ def test_a_broken_drug_taxonomy_is_named_by_the_line_of_the_break(tmp_path, line
 def test_the_supervisor_picks_up_a_taxonomy_edit_and_keeps_the_last_good_one(tmp_path, caplog):
     drugs = tmp_path / "drugs.owl"
     shutil.copy(DRUGS_PATH, drugs)
-    supervisor = Supervisor(Knowledge.load(drugs, PATIENTS_PATH), DecisionRules(), Lifelog(tmp_path / "log"))
+    supervisor = Supervisor(Knowledge.load(drugs, PATIENTS_PATH), SupervisorRules(), Lifelog(tmp_path / "log"))
     try:
         assert not supervisor.query(ItemQuery("Zantac")).is_medication
         edit(drugs, drugs.read_text().replace("</rdf:RDF>", ZANTAC))

@@ -16,8 +16,7 @@ from eli_kg.paths import GRAMMAR_DIR, RULES_DIR
 from eli_kg.reasoning import DecisionKind, Reasoner, RuleBook, RulesError
 from eli_kg.reasoning.decide import FactBase
 from eli_kg.reasoning.rulebook import CHECK_SCENE, DIALOG_RULES
-from eli_kg.supervisor.rules import DecisionRules
-from eli_kg.supervisor.rules import RulesError as SupervisorRulesError
+from eli_kg.supervisor.rules import SupervisorRules
 
 UNSAFE = "unsafe(X) :- not seen(X).\n"
 
@@ -120,13 +119,13 @@ def test_supervisor_rules_that_cannot_be_ground_are_refused_with_file_and_line(t
     path = tmp_path / "supervisor.lp"
     shutil.copy(RULES_DIR / "supervisor.lp", path)
     line = append(path, UNSAFE)
-    with pytest.raises(SupervisorRulesError) as err:
-        DecisionRules(path)
+    with pytest.raises(RulesError) as err:
+        SupervisorRules(path)
     assert f"{path}:{line}:" in str(err.value) and "unsafe" in str(err.value)
 
 
 def test_an_emptied_supervisor_lp_is_refused_when_loaded(tmp_path):
     path = tmp_path / "supervisor.lp"
     path.write_text("")
-    with pytest.raises(SupervisorRulesError, match="expected one verdict, the rules gave 0"):
-        DecisionRules(path)
+    with pytest.raises(RulesError, match="expected one verdict, the rules gave 0"):
+        SupervisorRules(path)

@@ -8,7 +8,7 @@ from eli_kg.clock import FixedClock, parse_step
 from eli_kg.supervisor.knowledge import Knowledge
 from eli_kg.supervisor.lifelog import Lifelog
 from eli_kg.supervisor.protocol import DoseRecord, Envelope, Proposal
-from eli_kg.supervisor.rules import RULES_PATH, DecisionRules, RulesError
+from eli_kg.supervisor.rules import RULES_PATH, SupervisorRules, RulesError
 from eli_kg.supervisor.server import Supervisor
 
 ON_TABLE = ("aspirin", "Tums", "Tylenol")
@@ -21,7 +21,7 @@ def knowledge():
 
 @pytest.fixture
 def supervisor(knowledge, tmp_path):
-    sup = Supervisor(knowledge, DecisionRules(), Lifelog(tmp_path))
+    sup = Supervisor(knowledge, SupervisorRules(), Lifelog(tmp_path))
     yield sup
     sup.lifelog.close()
 
@@ -160,7 +160,7 @@ def test_a_broken_rules_file_is_reported_with_its_file_and_line(tmp_path):
     bad = tmp_path / "supervisor.lp"
     bad.write_text(RULES_PATH.read_text() + "\nverdict(accept, none, none) :- \n")
     with pytest.raises(RulesError) as err:
-        DecisionRules(bad)
+        SupervisorRules(bad)
     assert str(bad) in str(err.value) and ":" + str(len(bad.read_text().splitlines()) + 1) in str(err.value)
 
 
@@ -168,13 +168,13 @@ def test_rules_that_give_no_verdict_are_refused_when_loaded(tmp_path):
     empty = tmp_path / "supervisor.lp"
     empty.write_text("% nothing decided\n")
     with pytest.raises(RulesError, match=f"{empty}: expected one verdict, the rules gave 0"):
-        DecisionRules(empty)
+        SupervisorRules(empty)
 
 
 def test_rules_that_give_no_verdict_for_a_proposal_refuse_instead_of_approving(tmp_path, knowledge):
     narrow = tmp_path / "supervisor.lp"  # a verdict on the test proposal's item only
     narrow.write_text('verdict(veto, too_soon, "Paracetamol") :- item_class("Paracetamol").\n')
-    sup = Supervisor(knowledge, DecisionRules(narrow), Lifelog(tmp_path / "log"))
+    sup = Supervisor(knowledge, SupervisorRules(narrow), Lifelog(tmp_path / "log"))
     with pytest.raises(RulesError):
         sup.vet(give("Tums", FixedClock()))
     envelope = Envelope(message=give("Tums", FixedClock()), request_id="1", token="tok")

@@ -20,7 +20,7 @@ from eli_kg.supervisor.knowledge import DRUG_NS, Knowledge, patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.local import start_local_supervisor
 from eli_kg.supervisor.protocol import DoseRecord, Proposal, decode, encode, parse_header
-from eli_kg.supervisor.rules import DecisionRules
+from eli_kg.supervisor.rules import SupervisorRules
 from eli_kg.supervisor.server import ServerConfig, Supervisor
 
 T0 = datetime(2026, 1, 1, 9, tzinfo=timezone.utc)
@@ -239,7 +239,7 @@ def knowledge():
 
 @pytest.fixture(scope="module")
 def rules():
-    return DecisionRules()
+    return SupervisorRules()
 
 
 doses = st.lists(st.tuples(st.sampled_from(PATIENTS), st.sampled_from(DRUGS), st.integers(0, 48)), max_size=14)

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import clingo
 from rdflib import URIRef
 
+from eli_kg.clingo_runner import solve
 from eli_kg.reasoning.rulebook import RuleBook
 
 
@@ -50,13 +51,8 @@ class Reasoner:
 
     def decide(self, facts: FactBase) -> Decision:
         started = time.perf_counter()
-        control = clingo.Control(["--warn=none"])
-        control.add("base", [], self.rules.program)
-        control.add("base", [], "\n".join(facts.atoms))
-        control.ground([("base", [])])
-        shown: list[clingo.Symbol] = []
-        control.solve(on_model=lambda model: shown.extend(model.symbols(shown=True)))
-        return _read(shown, facts.objects, time.perf_counter() - started)
+        solution = solve(self.rules.texts, "\n".join(facts.atoms))
+        return _read(solution.shown, facts.objects, time.perf_counter() - started)
 
 
 def _read(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], seconds: float) -> Decision:

@@ -15,6 +15,7 @@ from pathlib import Path
 from rdflib import Literal, URIRef
 
 from actuation.body import ArmLimits
+from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory
 from eli_kg.reasoning.decide import FactBase
 from eli_kg.vocab import ELI
@@ -44,14 +45,12 @@ class RuleLimits:
 def term(value: str) -> str:
     """A clingo constant for grammar words, a quoted string for anything else."""
     lowered = value.lower()
-    if _CONSTANT.match(lowered):
-        return lowered
-    return '"' + lowered.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+    return lowered if _CONSTANT.match(lowered) else clingo_string(lowered)
 
 
 def name_term(value: str) -> str:
     """Names are always strings (case-folded), so 'Advil' and 'advil' are one name."""
-    return '"' + value.lower().replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+    return clingo_string(value.lower())
 
 
 def _local(iri: URIRef) -> str:

@@ -14,9 +14,10 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from eli_kg.clingo_runner import RulesError
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.knowledge import DRUGS_PATH, FORMULARY_PATH, PATIENTS_PATH, KnowledgeError
-from eli_kg.supervisor.rules import RULES_PATH, RulesError
+from eli_kg.supervisor.rules import RULES_PATH
 from eli_kg.supervisor.server import ServerConfig, Supervisor, SupervisorServer
 
 TOKEN_ENV = "ELI_SUPERVISOR_TOKEN"

@@ -1,26 +1,24 @@
 """Supervisor decisions as a clingo program (rules/supervisor.lp): facts in, one verdict out.
 
 The program is read and checked once at start-up (errors name the file and line);
-each proposal grounds it afresh with that proposal's facts, so calls share no state.
+each proposal grounds it afresh with that proposal's facts, so calls share no state. It runs through eli_kg/clingo_runner.py, as the dialog's rules
+do, but needs none of them: the supervisor is its own process.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import clingo
 
+from eli_kg.clingo_runner import RulesError, RuleText, clingo_string, read_rules, solve
 from eli_kg.paths import RULES_DIR
-from eli_kg.reasoning.rulebook import clingo_error
 
 RULES_PATH = RULES_DIR / "supervisor.lp"
 CHECK_PROPOSAL = RULES_DIR / "check" / "supervisor_proposal.lp"
 CLINGO_INT_MAX = 2**31 - 1  # clingo integers are 32-bit: longer ages are clamped
-
-
-class RulesError(ValueError):
-    """The rules file cannot be used; the message names the file and line."""
 
 
 @dataclass(frozen=True)
@@ -40,7 +38,7 @@ class ClassSeconds:
 
 
 @dataclass(frozen=True)
-class DecisionFacts:
+class ProposalFacts:
     """Everything the rules may look at for one proposal (durations in whole seconds)."""
 
     action: str
@@ -60,7 +58,7 @@ class DecisionFacts:
 
 
 @dataclass(frozen=True)
-class Decision:
+class Verdict:
     """The rules' verdict: kind, reason code, the class it concerns, an alternative."""
 
     kind: str
@@ -69,28 +67,24 @@ class Decision:
     alternative: str | None
 
 
-def _q(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-
-
-def facts_text(facts: DecisionFacts) -> str:
+def facts_text(facts: ProposalFacts) -> str:
     """The facts as clingo source; every value is a quoted string or an integer."""
-    out = [f"action({_q(facts.action)})."]
-    out += [f"dispensing({_q(a)})." for a in sorted(facts.dispensing)]
+    out = [f"action({clingo_string(facts.action)})."]
+    out += [f"dispensing({clingo_string(a)})." for a in sorted(facts.dispensing)]
     out += ["medication."] if facts.medication else []
-    out += [f"item_class({_q(c)})." for c in sorted(facts.item_classes)]
-    out += [f"group({_q(facts.group)})."] if facts.group else []
+    out += [f"item_class({clingo_string(c)})." for c in sorted(facts.item_classes)]
+    out += [f"group({clingo_string(facts.group)})."] if facts.group else []
     out += ["has_model."] if facts.has_model else []
     out += ["on_table."] if facts.on_table else []
     out += ["known_patient."] if facts.known_patient else []
     out += ["unidentified."] if facts.unidentified else []
     out += ["unclassified."] if facts.unclassified else []
-    out += [f"intolerant({_q(c)})." for c in sorted(facts.intolerances)]
-    out += [f"interval({_q(i.drug_class)}, {min(i.seconds, CLINGO_INT_MAX)})." for i in facts.intervals]
-    out += [f"dose_age({_q(d.drug_class)}, {min(d.seconds, CLINGO_INT_MAX)})." for d in facts.dose_ages]
+    out += [f"intolerant({clingo_string(c)})." for c in sorted(facts.intolerances)]
+    out += [f"interval({clingo_string(i.drug_class)}, {min(i.seconds, CLINGO_INT_MAX)})." for i in facts.intervals]
+    out += [f"dose_age({clingo_string(d.drug_class)}, {min(d.seconds, CLINGO_INT_MAX)})." for d in facts.dose_ages]
     for cand in facts.candidates:
-        out.append(f"candidate({_q(cand.name)}).")
-        out += [f"candidate_class({_q(cand.name)}, {_q(c)})." for c in sorted(cand.classes)]
+        out.append(f"candidate({clingo_string(cand.name)}).")
+        out += [f"candidate_class({clingo_string(cand.name)}, {clingo_string(c)})." for c in sorted(cand.classes)]
     return "\n".join(out) + "\n"
 
 
@@ -100,49 +94,30 @@ def _text(symbol: clingo.Symbol) -> str | None:
     return None if symbol.name == "none" else symbol.name
 
 
-class DecisionRules:
-    """The loaded rules file; `decide` maps one proposal's facts to one Decision."""
+class SupervisorRules:
+    """The loaded rules file; `decide` maps one proposal's facts to one Verdict."""
 
     def __init__(self, path: Path = RULES_PATH, check_proposal: Path = CHECK_PROPOSAL) -> None:
         self.path = Path(path)
-        try:
-            self.program = self.path.read_text(encoding="utf-8")
-        except (OSError, UnicodeError) as err:
-            raise RulesError(f"{self.path}: cannot read rules: {err}") from err
+        self.rules: RuleText = read_rules(self.path)
         # Syntax, safety and "no verdict" errors surface now, naming the file (and line),
         # by solving a fixed test proposal, rather than refusing every proposal later.
         try:
-            self._verdict(self._solve(check_proposal.read_text(encoding="utf-8")))
+            self._verdict(solve([self.rules], check_proposal.read_text(encoding="utf-8")).shown)
         except RulesError as err:
-            raise RulesError(f"{err} (on the test proposal {check_proposal})") from None
+            raise RulesError(err.path, err.line, f"{err.reason} (on the test proposal {check_proposal})") from None
 
-    def _solve(self, facts: str) -> list[clingo.Symbol]:
-        messages: list[str] = []
-        ctl = clingo.Control(["--warn=none"], logger=lambda _code, msg: messages.append(msg), message_limit=5)
-        try:
-            ctl.add("base", [], self.program)
-        except RuntimeError:
-            raise RulesError(str(clingo_error(self.path, messages, "clingo could not parse it"))) from None
-        try:
-            ctl.add("base", [], facts)
-            ctl.ground([("base", [])])
-        except RuntimeError:
-            raise RulesError(str(clingo_error(self.path, messages, "clingo could not ground it"))) from None
-        shown: list[clingo.Symbol] = []
-        ctl.solve(on_model=lambda model: shown.extend(model.symbols(shown=True)))
-        return shown
-
-    def decide(self, facts: DecisionFacts) -> Decision:
+    def decide(self, facts: ProposalFacts) -> Verdict:
         """Ground the rules with the facts; RulesError unless exactly one verdict results."""
-        return self._verdict(self._solve(facts_text(facts)))
+        return self._verdict(solve([self.rules], facts_text(facts)).shown)
 
-    def _verdict(self, symbols: list[clingo.Symbol]) -> Decision:
+    def _verdict(self, symbols: Sequence[clingo.Symbol]) -> Verdict:
         verdicts = [s for s in symbols if s.name == "verdict" and len(s.arguments) == 3]
         alternatives = [s for s in symbols if s.name == "alternative" and len(s.arguments) == 1]
         if len(verdicts) != 1:
-            raise RulesError(f"{self.path}: expected one verdict, the rules gave {len(verdicts)}: {verdicts}")
+            raise RulesError(self.path, None, f"expected one verdict, the rules gave {len(verdicts)}: {verdicts}")
         kind, reason, klass = (_text(a) for a in verdicts[0].arguments)
         alternative = _text(alternatives[0].arguments[0]) if alternatives else None
         if kind not in ("accept", "veto", "counter") or (kind == "counter" and alternative is None):
-            raise RulesError(f"{self.path}: unusable verdict {verdicts[0]}")
-        return Decision(kind=kind, reason=reason, drug_class=klass, alternative=alternative if kind == "counter" else None)
+            raise RulesError(self.path, None, f"unusable verdict {verdicts[0]}")
+        return Verdict(kind=kind, reason=reason, drug_class=klass, alternative=alternative if kind == "counter" else None)

@@ -28,6 +28,7 @@ import termios
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from eli_kg.clingo_runner import RulesError
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.admission import Admission, Caps, SlotCounts
 from eli_kg.supervisor.items import identify
@@ -51,7 +52,7 @@ from eli_kg.supervisor.protocol import (
     encode,
     parse_header,
 )
-from eli_kg.supervisor.rules import RULES_PATH, Candidate, ClassSeconds, DecisionFacts, DecisionRules, RulesError
+from eli_kg.supervisor.rules import RULES_PATH, Candidate, ClassSeconds, ProposalFacts, SupervisorRules
 
 LOG = logging.getLogger("eli.supervisor")
 FD_RESERVE = 64  # descriptors kept for the listener, the lifelog, logging and the like
@@ -80,7 +81,7 @@ class ServerConfig:
 class Supervisor:
     """Decides on proposals and records doses; one instance owns the lifelog."""
 
-    def __init__(self, knowledge: Knowledge, rules: DecisionRules, lifelog: Lifelog) -> None:
+    def __init__(self, knowledge: Knowledge, rules: SupervisorRules, lifelog: Lifelog) -> None:
         self.knowledge = knowledge
         self.rules = rules
         self.lifelog = lifelog
@@ -89,7 +90,7 @@ class Supervisor:
     def from_config(cls, config: ServerConfig) -> Supervisor:
         """Load taxonomy, patient records, rules and lifelog; errors name the file."""
         knowledge = Knowledge.load(config.drugs_path, config.patients_path, config.formulary_path)
-        return cls(knowledge, DecisionRules(config.rules_path), Lifelog(config.lifelog_dir))
+        return cls(knowledge, SupervisorRules(config.rules_path), Lifelog(config.lifelog_dir))
 
     def _classes_of(self, drug_class_iri: str) -> frozenset[str]:
         entry = self.knowledge.taxonomy.by_iri(drug_class_iri)
@@ -113,7 +114,7 @@ class Supervisor:
             seen = taxonomy.lookup(name)
             if seen is not None and (entry is None or seen.iri != entry.iri):
                 candidates.append(Candidate(name, seen.classes))
-        facts = DecisionFacts(
+        facts = ProposalFacts(
             action=proposal.action,
             dispensing=DISPENSING_ACTIONS,
             medication=entry is not None,
