@@ -1,4 +1,4 @@
-% Decisions: act, ask, suggest, refuse, count — read back by eli_kg/reasoner.py.
+% Decisions: act, ask, suggest, refuse, count — read back by eli_kg/reasoning/decide.py.
 %
 % Facts handed in besides reference.lp's:
 %   needs(grasp).  needs(reach).  the command's physical demands (from data/commands.toml)

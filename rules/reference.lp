@@ -1,6 +1,6 @@
 % Reference resolution: which scene objects a noun phrase can mean.
 %
-% Facts handed in by the reasoner (eli_kg/reasoner.py), all drawn from memory:
+% Facts handed in by the reasoner (eli_kg/reasoning/facts.py), all drawn from memory:
 %   object(O).              an object the camera sees now
 %   pixels(O,N).            its blob size in pixels (size is a ranking, not a threshold)
 %   image_x(O,X).           image column of its base point (left = small X)
