@@ -16,7 +16,8 @@ MAX_NAME_DIFFERENCE = 0.35
 MIN_NEW_VIEW_DIFFERENCE = 0.08
 """A known name gets another model only when the new view is at least this far from all."""
 MINOR_COLOR_SHARE = 0.10
-"""'The red one' may select an object with at least this fraction of red pixels."""
+"""'The red one' may select an object with at least this fraction of red pixels
+(also the dialog rules' minor_share, handed to rules/reference.lp by eli_kg/reasoning/facts.py)."""
 
 # Weights of the visual-model distance: size (log ratio), elongation, fill, colour (L1/2).
 SIZE_WEIGHT = 1.0

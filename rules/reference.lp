@@ -19,7 +19,8 @@
 #defined dominant/2. #defined looks_like/2. #defined pointed/1. #defined focus/2.
 #defined suggested/1. #defined asked_about/1. #defined want/1. #defined want/2.
 
-#const minor_share = 10.   % percent of pixels that lets a minor colour select ("the red one")
+% minor_share: percent of pixels that lets a minor colour select ("the red one"); a #const
+% given by eli_kg/reasoning/facts.py (rule_constants) from perception/config.py MINOR_COLOR_SHARE.
 
 % --- colour: dominant colour first; a minor colour only when nothing is dominant in it
 wants_color :- want(color,_).

@@ -6,7 +6,7 @@ import pytest
 from rdflib import URIRef
 
 from eli_kg.reasoning import DecisionKind, Reasoner, RuleBook, RulesError
-from eli_kg.reasoning.decide import FactBase
+from eli_kg.reasoning.facts import FactBase
 
 # The Fig. 14 table: a blue block on the left, two white objects, a big green lettuce.
 TABLE = """

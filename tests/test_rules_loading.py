@@ -14,7 +14,7 @@ from eli_kg.language.grammar import GrammarError
 from eli_kg.last_good import LastGoodCopies
 from eli_kg.paths import GRAMMAR_DIR, RULES_DIR
 from eli_kg.reasoning import DecisionKind, Reasoner, RuleBook, RulesError
-from eli_kg.reasoning.decide import FactBase
+from eli_kg.reasoning.facts import FactBase
 from eli_kg.reasoning.rulebook import CHECK_SCENE, DIALOG_RULES
 from eli_kg.supervisor.rules import SupervisorRules
 

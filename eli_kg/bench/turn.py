@@ -34,8 +34,8 @@ from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import GraphName, Memory
 from eli_kg.reasoning import Reasoner, RuleBook
-from eli_kg.reasoning.decide import Decision, FactBase
-from eli_kg.reasoning.facts import FactBuilder, RuleLimits
+from eli_kg.reasoning.decide import Decision
+from eli_kg.reasoning.facts import FactBase, FactBuilder, RuleLimits
 from perception.types import Percept
 
 UTTERANCES = (

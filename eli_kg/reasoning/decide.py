@@ -11,6 +11,7 @@ import clingo
 from rdflib import URIRef
 
 from eli_kg.clingo_runner import solve
+from eli_kg.reasoning.facts import FactBase, rule_constants
 from eli_kg.reasoning.rulebook import RuleBook
 
 
@@ -26,14 +27,6 @@ class DecisionKind(enum.Enum):
 
 
 @dataclass(frozen=True)
-class FactBase:
-    """Clingo facts for one turn, and which scene object each constant stands for."""
-
-    atoms: tuple[str, ...]
-    objects: Mapping[str, URIRef]
-
-
-@dataclass(frozen=True)
 class Decision:
     kind: DecisionKind
     target: URIRef | None = None
@@ -46,12 +39,13 @@ class Decision:
 class Reasoner:
     """Grounds and solves rules + facts with clingo; the program is deterministic (one model)."""
 
-    def __init__(self, rules: RuleBook):
+    def __init__(self, rules: RuleBook, constants: Mapping[str, int] | None = None):
         self.rules = rules
+        self.constants = rule_constants() if constants is None else constants
 
     def decide(self, facts: FactBase) -> Decision:
         started = time.perf_counter()
-        solution = solve(self.rules.texts, "\n".join(facts.atoms))
+        solution = solve(self.rules.texts, "\n".join(facts.atoms), self.constants)
         return _read(solution.shown, facts.objects, time.perf_counter() - started)
 
 

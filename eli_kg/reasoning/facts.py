@@ -1,6 +1,7 @@
 """Memory -> clingo facts for one turn: the scene, the conversation, and the request.
 
-Everything comes out of memory by the SPARQL files in queries/; values from people
+Also the #const values the rules are ground with (rule_constants), taken from the config
+that owns each number, so a threshold is set in one place. Everything comes out of memory by the SPARQL files in queries/; values from people
 (names) become quoted clingo strings, so no word can become rule text.
 """
 
@@ -8,6 +9,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -17,8 +19,8 @@ from rdflib import Literal, URIRef
 from actuation.body import ArmLimits
 from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory
-from eli_kg.reasoning.decide import FactBase
 from eli_kg.vocab import ELI
+from perception.config import MINOR_COLOR_SHARE
 
 _QUERIES = Path(__file__).parent / "queries"
 _CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -27,6 +29,19 @@ _CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
 @cache
 def query_text(name: str) -> str:
     return (_QUERIES / f"{name}.rq").read_text(encoding="utf-8")
+
+
+@dataclass(frozen=True)
+class FactBase:
+    """Clingo facts for one turn, and which scene object each constant stands for."""
+
+    atoms: tuple[str, ...]
+    objects: Mapping[str, URIRef]
+
+
+def rule_constants() -> dict[str, int]:
+    """The #const values the dialog rules are ground with, from the one config that sets each."""
+    return {"minor_share": round(MINOR_COLOR_SHARE * 100)}  # percent, as share/3 facts are
 
 
 @dataclass(frozen=True)
