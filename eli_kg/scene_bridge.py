@@ -17,14 +17,11 @@ from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.vocab import ELI, GESTURE_IRI, PERCEPT_IRI, SCENE_OBJECT_NS
 from perception.config import MAX_NAME_DIFFERENCE
 from perception.models import model_distance, nearest_model
 from perception.types import COLOR_CLASSES, Click, DetectedObject, Percept, VisualFeatures
 
-SCENE_OBJECT_BASE = "https://w3id.org/eli-kg/scene/object/"
-PERCEPT_IRI = URIRef("https://w3id.org/eli-kg/scene/percept")
-GESTURE_IRI = URIRef("https://w3id.org/eli-kg/scene/gesture")
 TRACK_RADIUS = 0.03  # metres an object may seem to move between looks and stay itself
 
 _PREVIOUS = """
@@ -112,7 +109,7 @@ class SceneBridge:
             near = [entry for entry in near if entry[0] <= TRACK_RADIUS]
             if near:
                 return min(near)[1]
-        return URIRef(SCENE_OBJECT_BASE + uuid.uuid4().hex[:12])
+        return URIRef(SCENE_OBJECT_NS + uuid.uuid4().hex[:12])
 
     def point(self, target: URIRef | None, click: Click | None) -> None:
         """Record (or clear) the user's pointing gesture for the next utterance."""

@@ -9,8 +9,22 @@ from __future__ import annotations
 from rdflib.namespace import DefinedNamespace, Namespace
 from rdflib.term import URIRef
 
+# Every IRI base of the project, here and nowhere else (modules import them from here).
 ELI_NS = "https://w3id.org/eli-kg/ns#"
 GRAPH_NS = "https://w3id.org/eli-kg/graph/"
+DRUG_NS = "https://w3id.org/eli-kg/drugs#"  # the drug taxonomy (ontology/drugs.ttl)
+PATIENT_NS = "https://w3id.org/eli-kg/patient/"  # + the patient's name, percent-encoded
+DOSE_EVENT_NS = "https://w3id.org/eli-kg/lifelog/dose/"  # + a fresh id per recorded dose
+SUPERVISOR_NS = "https://w3id.org/eli-kg/supervisor#"  # the supervisor protocol's terms
+SKOLEM_NS = "https://w3id.org/eli-kg/.well-known/genid/"  # blank nodes as stored IRIs
+SCENE_OBJECT_NS = "https://w3id.org/eli-kg/scene/object/"
+PERCEPT_IRI = URIRef("https://w3id.org/eli-kg/scene/percept")  # the current camera percept
+GESTURE_IRI = URIRef("https://w3id.org/eli-kg/scene/gesture")  # the user's current gesture
+DIALOG_STATE_IRI = URIRef("https://w3id.org/eli-kg/dialog/state")
+UTTERANCE_NS = "https://w3id.org/eli-kg/dialog/utterance/"
+WORD_NS = "https://w3id.org/eli-kg/lexicon/word/"
+MODEL_NS = "https://w3id.org/eli-kg/model/"  # visual models
+PROCEDURE_NS = "https://w3id.org/eli-kg/procedure/"
 
 
 class ELI(DefinedNamespace):
@@ -161,7 +175,7 @@ class ELIGRAPH(DefinedNamespace):
 PREFIXES: dict[str, str] = {
     "eli": ELI_NS,
     "eligraph": GRAPH_NS,
-    "drug": "https://w3id.org/eli-kg/drugs#",
+    "drug": DRUG_NS,
     "rdf": "http://www.w3.org/1999/02/22-rdf-syntax-ns#",
     "rdfs": "http://www.w3.org/2000/01/rdf-schema#",
     "owl": "http://www.w3.org/2002/07/owl#",

@@ -16,12 +16,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from eli_kg.supervisor.client import SupervisorClient
-from eli_kg.supervisor.knowledge import DRUG_NS, Knowledge, patient_iri
+from eli_kg.supervisor.knowledge import Knowledge, patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.local import start_local_supervisor
 from eli_kg.supervisor.protocol import DoseRecord, Proposal, decode, encode, parse_header
 from eli_kg.supervisor.rules import SupervisorRules
 from eli_kg.supervisor.server import ServerConfig, Supervisor
+from eli_kg.vocab import DRUG_NS
 
 T0 = datetime(2026, 1, 1, 9, tzinfo=timezone.utc)
 TOKEN = "robots-only"

@@ -23,7 +23,7 @@ from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.vocab import DOSE_EVENT_NS, ELI, PATIENT_NS
 
 LAST_DOSE = """SELECT ?t WHERE {
   GRAPH eligraph:lifelog { ?e eli:patient ?patient ; eli:drug ?drug ; prov:atTime ?t }
@@ -31,8 +31,6 @@ LAST_DOSE = """SELECT ?t WHERE {
 DRUGS = ("aspirin", "tylenol", "tums", "advil", "aleve", "maalox", "rolaids", "panadol", "motrin", "bayer")
 TRIPLES_PER_EVENT = 5
 START = datetime(2020, 1, 1, tzinfo=timezone.utc)
-PATIENT_NS = "https://w3id.org/eli-kg/patient/"
-EVENT_NS = "https://w3id.org/eli-kg/event/"
 
 
 @dataclass(frozen=True)
@@ -68,7 +66,7 @@ def lifelog(n_triples: int, patients: int, seed: int = 7) -> Lifelog:
     robot = Literal("eli-1")
     triples: list[tuple[URIRef, URIRef, URIRef | Literal]] = []
     for i in range(max(1, n_triples // TRIPLES_PER_EVENT)):
-        event = URIRef(f"{EVENT_NS}{i}")
+        event = URIRef(f"{DOSE_EVENT_NS}{i}")
         when = Literal((START + timedelta(minutes=7 * i)).strftime("%Y-%m-%dT%H:%M:%SZ"), datatype=XSD.dateTime)
         triples += [(event, RDF.type, ELI.DoseEvent), (event, ELI.patient, rng.choice(people)),
                     (event, ELI.drug, rng.choice(drugs)), (event, PROV.atTime, when), (event, ELI.givenBy, robot)]

@@ -29,9 +29,10 @@ from datetime import datetime, timedelta, timezone
 from pathlib import Path
 
 from eli_kg.supervisor.client import SupervisorClient
-from eli_kg.supervisor.knowledge import DRUG_NS, Knowledge, patient_iri
+from eli_kg.supervisor.knowledge import Knowledge, patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.protocol import Proposal
+from eli_kg.vocab import DRUG_NS
 
 TOKEN_ENV = "ELI_SUPERVISOR_TOKEN"
 TARGET_MEDIAN_MS = 2.0

@@ -12,9 +12,8 @@ from rdflib import Literal, URIRef
 from rdflib.namespace import RDF
 
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.vocab import DIALOG_STATE_IRI, ELI
 
-STATE_IRI = URIRef("https://w3id.org/eli-kg/dialog/state")
 FOCUS_KEPT = 8  # how many recently mentioned objects the dialog graph remembers
 
 _READ = """
@@ -62,7 +61,7 @@ class StateChange:
 
 def read_state(memory: Memory) -> DialogState:
     values: dict[str, list] = {}
-    for row in memory.query(_READ, {"state": STATE_IRI}).rows:
+    for row in memory.query(_READ, {"state": DIALOG_STATE_IRI}).rows:
         values.setdefault(str(row["p"]), []).append(row["o"])
 
     def one(prop: URIRef) -> object | None:
@@ -91,7 +90,7 @@ def read_state(memory: Memory) -> DialogState:
 def apply_change(memory: Memory, state: DialogState, change: StateChange) -> None:
     """Write one turn's change of dialog state (call inside the turn's transaction)."""
     dialog = GraphName.DIALOG
-    memory.add(dialog, [(STATE_IRI, RDF.type, ELI.DialogState)])
+    memory.add(dialog, [(DIALOG_STATE_IRI, RDF.type, ELI.DialogState)])
     if change.focus is not None:
         memory.remove(dialog, (change.focus, ELI.focusOrder, None))
         memory.add(dialog, [(change.focus, ELI.focusOrder, Literal(state.next_focus_order))])
@@ -99,23 +98,23 @@ def apply_change(memory: Memory, state: DialogState, change: StateChange) -> Non
             memory.remove(dialog, (old, ELI.focusOrder, None))
     if not change.keep_pending:
         for prop in (ELI.pendingQuestion, ELI.pendingUtterance, ELI.suggested, ELI.askedAbout, ELI.offeredItem, ELI.askedItem):
-            memory.remove(dialog, (STATE_IRI, prop, None))
+            memory.remove(dialog, (DIALOG_STATE_IRI, prop, None))
         if change.ask is not None:
-            memory.add(dialog, [(STATE_IRI, ELI.pendingQuestion, Literal(change.ask))])
+            memory.add(dialog, [(DIALOG_STATE_IRI, ELI.pendingQuestion, Literal(change.ask))])
             if change.ask_utterance is not None:
-                memory.add(dialog, [(STATE_IRI, ELI.pendingUtterance, change.ask_utterance)])
+                memory.add(dialog, [(DIALOG_STATE_IRI, ELI.pendingUtterance, change.ask_utterance)])
             if change.suggested is not None:
-                memory.add(dialog, [(STATE_IRI, ELI.suggested, change.suggested)])
-            memory.add(dialog, [(STATE_IRI, ELI.askedAbout, obj) for obj in change.asked_about])
+                memory.add(dialog, [(DIALOG_STATE_IRI, ELI.suggested, change.suggested)])
+            memory.add(dialog, [(DIALOG_STATE_IRI, ELI.askedAbout, obj) for obj in change.asked_about])
             if change.offered_item is not None:
-                memory.add(dialog, [(STATE_IRI, ELI.offeredItem, Literal(change.offered_item))])
+                memory.add(dialog, [(DIALOG_STATE_IRI, ELI.offeredItem, Literal(change.offered_item))])
             if change.asked_item is not None:
-                memory.add(dialog, [(STATE_IRI, ELI.askedItem, Literal(change.asked_item))])
+                memory.add(dialog, [(DIALOG_STATE_IRI, ELI.askedItem, Literal(change.asked_item))])
     if change.open_procedure is not None:
-        memory.remove(dialog, (STATE_IRI, ELI.openProcedure, None))
-        memory.add(dialog, [(STATE_IRI, ELI.openProcedure, change.open_procedure)])
+        memory.remove(dialog, (DIALOG_STATE_IRI, ELI.openProcedure, None))
+        memory.add(dialog, [(DIALOG_STATE_IRI, ELI.openProcedure, change.open_procedure)])
     if change.close_procedure:
-        memory.remove(dialog, (STATE_IRI, ELI.openProcedure, None))
+        memory.remove(dialog, (DIALOG_STATE_IRI, ELI.openProcedure, None))
     if change.extra:
         memory.add(dialog, list(change.extra))
 
@@ -128,4 +127,4 @@ def forget_conversation(memory: Memory) -> None:
     dialog = GraphName.DIALOG
     memory.remove(dialog, (None, ELI.focusOrder, None))
     for prop in (ELI.pendingQuestion, ELI.pendingUtterance, ELI.suggested, ELI.askedAbout, ELI.offeredItem, ELI.askedItem):
-        memory.remove(dialog, (STATE_IRI, prop, None))
+        memory.remove(dialog, (DIALOG_STATE_IRI, prop, None))

@@ -11,10 +11,9 @@ from pathlib import Path
 
 from rdflib import Literal, URIRef
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.vocab import DRUG_NS, ELI
 
-DRUGS_NS = "https://w3id.org/eli-kg/drugs#"
-MEDICATION = URIRef(DRUGS_NS + "Drug")  # "it is a medicine", of no class the robot was told
+MEDICATION = URIRef(DRUG_NS + "Drug")  # "it is a medicine", of no class the robot was told
 NOT_MEDICATION = ELI.NotMedication
 _QUERIES = Path(__file__).parent / "queries"
 _KIND_BY_WORD = (_QUERIES / "kind_by_word.rq").read_text(encoding="utf-8")

@@ -18,13 +18,11 @@ from rdflib.namespace import PROV, RDF, SKOS
 from eli_kg.language.lexicon import LearnedWord, name_key, normalize_name, word_triples
 from eli_kg.memory import GraphName, Memory
 from eli_kg.scene_bridge import ModelEntry
-from eli_kg.vocab import ELI
+from eli_kg.vocab import ELI, MODEL_NS, WORD_NS
 from perception.config import MIN_NEW_VIEW_DIFFERENCE
 from perception.models import is_new_view
 from perception.types import VisualFeatures
 
-WORD_BASE = "https://w3id.org/eli-kg/lexicon/word/"
-MODEL_BASE = "https://w3id.org/eli-kg/model/"
 MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, and unsayable back
 
 _MODELS = """
@@ -93,7 +91,7 @@ class Nouns:
 
     def add_word(self, label: str, category: str, at: Literal) -> WordEntry:
         label = normalize_name(label)
-        iri = URIRef(WORD_BASE + uuid.uuid4().hex[:12])
+        iri = URIRef(WORD_NS + uuid.uuid4().hex[:12])
         word = LearnedWord(label=label, category=category, learned_at=at.toPython())
         self.memory.add(GraphName.LEXICON, word_triples(word, iri))
         return WordEntry(iri, label, category)
@@ -109,7 +107,7 @@ class Nouns:
         old = [m.features for m in self.models() if name_key(m.name) == name_key(word.label)]
         new_model = is_new_view(features, old, MIN_NEW_VIEW_DIFFERENCE)
         if new_model:
-            model = URIRef(MODEL_BASE + uuid.uuid4().hex[:12])
+            model = URIRef(MODEL_NS + uuid.uuid4().hex[:12])
             self.memory.add(GraphName.MODELS, [
                 (model, RDF.type, ELI.VisualModel),
                 (model, ELI.namesWord, word.iri),

@@ -17,9 +17,8 @@ from rdflib.collection import Collection
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.vocab import ELI, PROCEDURE_NS
 
-PROCEDURE_BASE = "https://w3id.org/eli-kg/procedure/"
 
 
 @dataclass(frozen=True)
@@ -78,7 +77,7 @@ class ProcedureStore:
         self.memory = memory
 
     def open_draft(self, verb: str | None, arity: int, argument: URIRef | None, at: Literal) -> URIRef:
-        iri = URIRef(PROCEDURE_BASE + uuid.uuid4().hex[:12])
+        iri = URIRef(PROCEDURE_NS + uuid.uuid4().hex[:12])
         triples = [(iri, RDF.type, ELI.Procedure), (iri, ELI.draft, Literal(True)),
                    (iri, ELI.arity, Literal(arity)), (iri, PROV.generatedAtTime, at), (iri, ELI.steps, RDF.nil)]
         if verb:

@@ -22,7 +22,7 @@ from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
 from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.memory.terms import to_ox, to_ox_graph
-from eli_kg.vocab import PREFIXES
+from eli_kg.vocab import PREFIXES, SKOLEM_NS
 
 DEFAULT_GRAPH = URIRef("urn:x-rdflib:default")
 
@@ -169,7 +169,6 @@ class RdflibMemoryBackend(DatasetBackend):
         self.dataset.update(text, initNs=PREFIXES, initBindings=init)
 
 
-SKOLEM_NS = "https://w3id.org/eli-kg/.well-known/genid/"
 
 
 def _skolem(term: Any) -> Any:

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from eli_kg.supervisor.knowledge import DRUG_NS, ROOT_CLASS, DrugEntry, DrugTaxonomy
-from eli_kg.vocab import ELI
+from eli_kg.supervisor.knowledge import ROOT_CLASS, DrugEntry, DrugTaxonomy
+from eli_kg.vocab import DRUG_NS, ELI
 
 NOT_MEDICATION = str(ELI.NotMedication)
 UNCLASSIFIED_MEDICATION = DRUG_NS + ROOT_CLASS

@@ -21,7 +21,7 @@ from rdflib.namespace import RDF, RDFS, SKOS
 from eli_kg.memory.errors import OntologyError
 from eli_kg.memory.ontology import parse_ontology_file
 from eli_kg.paths import ONTOLOGY_DIR
-from eli_kg.vocab import ELI
+from eli_kg.vocab import DRUG_NS, ELI, PATIENT_NS
 from eli_kg.watch import FileWatch
 
 LOG = logging.getLogger("eli.supervisor")
@@ -32,8 +32,6 @@ DRUGS_PATH = ONTOLOGY_DIR / "drugs.owl"
 PATIENTS_PATH = ONTOLOGY_DIR / "supervisor" / "patient.ttl"
 # The care home's brand names typed by drug class (Turtle), beside the patient records.
 FORMULARY_PATH = ONTOLOGY_DIR / "supervisor" / "formulary.ttl"
-DRUG_NS = "https://w3id.org/eli-kg/drugs#"
-PATIENT_NS = "https://w3id.org/eli-kg/patient/"
 ROOT_CLASS = "Drug"
 
 

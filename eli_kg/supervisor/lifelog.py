@@ -24,13 +24,12 @@ import rdflib
 
 from eli_kg.supervisor.knowledge import patient_iri
 from eli_kg.supervisor.protocol import parse_time
-from eli_kg.vocab import ELI
+from eli_kg.vocab import DOSE_EVENT_NS, ELI
 
 LIFELOG_FILE = "doses.nt"
 PROV_AT_TIME = "http://www.w3.org/ns/prov#atTime"
 RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
 XSD_DATETIME = "http://www.w3.org/2001/XMLSchema#dateTime"
-EVENT_NS = "https://w3id.org/eli-kg/lifelog/dose/"
 DOSE_EVENT, PATIENT, DRUG, DRUG_CLASS, GIVEN_BY = (str(t) for t in (ELI.DoseEvent, ELI.patient, ELI.drug, ELI.drugClass, ELI.givenBy))
 
 
@@ -78,7 +77,7 @@ def _event_triples(event: DoseEvent) -> list[ox.Triple]:
 
 def new_event_iri() -> str:
     """A fresh, globally unique IRI for a dose event."""
-    return EVENT_NS + uuid.uuid4().hex
+    return DOSE_EVENT_NS + uuid.uuid4().hex
 
 
 def read_lifelog(directory: Path) -> LifelogReading:

@@ -15,10 +15,11 @@ from typing import Literal as TypingLiteral
 
 import pyoxigraph as ox
 
+from eli_kg.vocab import SUPERVISOR_NS
+
 PROTOCOL = "ELI-SUP/1"
 MAX_FRAME_BYTES = 64 * 1024
 MAX_HEADER_BYTES = 32
-SUP = "https://w3id.org/eli-kg/supervisor#"
 RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
 XSD = "http://www.w3.org/2001/XMLSchema#"
 XSD_STRING = XSD + "string"
@@ -178,7 +179,7 @@ _FIELDS: dict[type, tuple[tuple[str, str, str], ...]] = {
     ItemAnswer: (("item", "item", "str"), ("is_medication", "isMedication", "bool")),
     Refusal: (("reason", "reason", "str"), ("detail", "detail", "str")),
 }
-_TYPE_BY_IRI: dict[str, type] = {SUP + cls.__name__: cls for cls in _FIELDS}
+_TYPE_BY_IRI: dict[str, type] = {SUPERVISOR_NS + cls.__name__: cls for cls in _FIELDS}
 _MESSAGE_NODE = ox.BlankNode("msg")
 
 
@@ -217,14 +218,14 @@ def encode(message: Message, request_id: str, token: str | None = None) -> bytes
     """One message (with its request id and, for requests, the token) as a complete frame."""
     node = _MESSAGE_NODE
     triples = [
-        ox.Triple(node, ox.NamedNode(RDF_TYPE), ox.NamedNode(SUP + type(message).__name__)),
-        ox.Triple(node, ox.NamedNode(SUP + "requestId"), ox.Literal(request_id)),
+        ox.Triple(node, ox.NamedNode(RDF_TYPE), ox.NamedNode(SUPERVISOR_NS + type(message).__name__)),
+        ox.Triple(node, ox.NamedNode(SUPERVISOR_NS + "requestId"), ox.Literal(request_id)),
     ]
     if token is not None:
-        triples.append(ox.Triple(node, ox.NamedNode(SUP + "token"), ox.Literal(token)))
+        triples.append(ox.Triple(node, ox.NamedNode(SUPERVISOR_NS + "token"), ox.Literal(token)))
     for attr, local, kind in _FIELDS[type(message)]:
         value = getattr(message, attr)
-        predicate = ox.NamedNode(SUP + local)
+        predicate = ox.NamedNode(SUPERVISOR_NS + local)
         if value is None:
             continue
         if kind == "strs":
@@ -286,7 +287,7 @@ def decode(body: bytes) -> Envelope:
     cls = _TYPE_BY_IRI[types[0].value]
 
     def single(local: str, required: bool) -> ox.Literal | None:
-        found = values.pop(SUP + local, [])
+        found = values.pop(SUPERVISOR_NS + local, [])
         if len(found) > 1:
             raise ProtocolError("bad_message", f"{local} given {len(found)} times")
         if not found:
@@ -302,7 +303,7 @@ def decode(body: bytes) -> Envelope:
     kwargs: dict[str, object] = {}
     for attr, local, kind in _FIELDS[cls]:
         if kind == "strs":
-            found = values.pop(SUP + local, [])
+            found = values.pop(SUPERVISOR_NS + local, [])
             kwargs[attr] = tuple(sorted(str(_convert("str", _literal(o, local), local)) for o in found))
             continue
         lit = single(local, not kind.endswith("?") and not (cls is Proposal and attr == "patient"))

@@ -32,7 +32,7 @@ from eli_kg.clingo_runner import RulesError
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.admission import Admission, Caps, SlotCounts
 from eli_kg.supervisor.items import identify
-from eli_kg.supervisor.knowledge import DRUG_NS, DRUGS_PATH, FORMULARY_PATH, PATIENTS_PATH, DrugEntry, Knowledge, patient_iri
+from eli_kg.supervisor.knowledge import DRUGS_PATH, FORMULARY_PATH, PATIENTS_PATH, DrugEntry, Knowledge, patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
 from eli_kg.supervisor.protocol import (
     DISPENSING_ACTIONS,
@@ -53,6 +53,7 @@ from eli_kg.supervisor.protocol import (
     parse_header,
 )
 from eli_kg.supervisor.rules import RULES_PATH, Candidate, ClassSeconds, ProposalFacts, SupervisorRules
+from eli_kg.vocab import DRUG_NS
 
 LOG = logging.getLogger("eli.supervisor")
 FD_RESERVE = 64  # descriptors kept for the listener, the lifelog, logging and the like
