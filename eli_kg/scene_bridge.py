@@ -12,6 +12,7 @@ import math
 import uuid
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
@@ -24,11 +25,8 @@ from perception.types import COLOR_CLASSES, Click, DetectedObject, Percept, Visu
 
 TRACK_RADIUS = 0.03  # metres an object may seem to move between looks and stay itself
 
-_PREVIOUS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?object ?x ?y ?dominant WHERE { GRAPH <https://w3id.org/eli-kg/graph/scene> {
-  ?object a eli:SceneObject ; eli:tableX ?x ; eli:tableY ?y ; eli:dominantColor ?dominant } }
-"""
+_QUERIES = Path(__file__).parent / "queries"
+_PREVIOUS = (_QUERIES / "scene_positions.rq").read_text(encoding="utf-8")
 
 
 @dataclass(frozen=True)

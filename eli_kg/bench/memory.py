@@ -25,9 +25,8 @@ from rdflib.namespace import PROV, RDF, XSD
 from eli_kg.memory import GraphName, Memory
 from eli_kg.vocab import DOSE_EVENT_NS, ELI, PATIENT_NS
 
-LAST_DOSE = """SELECT ?t WHERE {
-  GRAPH eligraph:lifelog { ?e eli:patient ?patient ; eli:drug ?drug ; prov:atTime ?t }
-} ORDER BY DESC(?t) LIMIT 1"""
+_QUERIES = Path(__file__).parent / "queries"
+LAST_DOSE = (_QUERIES / "last_dose.rq").read_text(encoding="utf-8")
 DRUGS = ("aspirin", "tylenol", "tums", "advil", "aleve", "maalox", "rolaids", "panadol", "motrin", "bayer")
 TRIPLES_PER_EVENT = 5
 START = datetime(2020, 1, 1, tzinfo=timezone.utc)

@@ -7,6 +7,7 @@ memory carries on where the last one stopped.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import RDF
@@ -16,15 +17,9 @@ from eli_kg.vocab import DIALOG_STATE_IRI, ELI
 
 FOCUS_KEPT = 8  # how many recently mentioned objects the dialog graph remembers
 
-_READ = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?p ?o WHERE { GRAPH <https://w3id.org/eli-kg/graph/dialog> { ?state ?p ?o } }
-"""
-_FOCUS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?object ?order WHERE { GRAPH <https://w3id.org/eli-kg/graph/dialog> { ?object eli:focusOrder ?order } }
-ORDER BY DESC(?order)
-"""
+_QUERIES = Path(__file__).parent / "queries"
+_READ = (_QUERIES / "dialog_state.rq").read_text(encoding="utf-8")
+_FOCUS = (_QUERIES / "focus_order.rq").read_text(encoding="utf-8")
 
 
 @dataclass(frozen=True)

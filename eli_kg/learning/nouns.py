@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass
+from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, SKOS
@@ -25,23 +26,9 @@ from perception.types import VisualFeatures
 
 MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, and unsayable back
 
-_MODELS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
-SELECT ?model ?name ?vector WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/models> { ?model a eli:VisualModel ; eli:namesWord ?word ; eli:featureVector ?vector }
-  GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word skos:prefLabel ?name }
-}
-"""
-# SPARQL has no casefold: the (small) lexicon is read whole and compared in Python.
-_WORDS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
-SELECT ?word ?label ?category ?hidden WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word a eli:Word ; skos:prefLabel ?label ; eli:category ?category .
-    OPTIONAL { ?word skos:hiddenLabel ?hidden } } }
-ORDER BY ?word
-"""
+_QUERIES = Path(__file__).parent / "queries"
+_MODELS = (_QUERIES / "visual_models.rq").read_text(encoding="utf-8")
+_WORDS = (_QUERIES / "lexicon_words.rq").read_text(encoding="utf-8")
 
 
 def name_refusal(name: str) -> str | None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.collection import Collection
@@ -50,24 +51,9 @@ class MissingCall:
     callee: str | None
 
 
-# Filters stay outside the GRAPH block: ?wanted is bound there, not inside it.
-_BY_VERB = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?procedure WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?procedure a eli:Procedure ; eli:verbText ?verb .
-    FILTER NOT EXISTS { ?procedure eli:draft true } }
-  FILTER(LCASE(STR(?verb)) = LCASE(STR(?wanted))) }
-"""
-# Finished procedures with a step that calls ?callee (directly).
-_CALLERS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-PREFIX rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#>
-SELECT DISTINCT ?caller ?verb WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?caller a eli:Procedure ; eli:verbText ?verb ;
-      eli:steps/rdf:rest*/rdf:first/eli:callsProcedure ?callee .
-    FILTER NOT EXISTS { ?caller eli:draft true } } }
-ORDER BY ?verb
-"""
+_QUERIES = Path(__file__).parent / "queries"
+_BY_VERB = (_QUERIES / "procedure_by_verb.rq").read_text(encoding="utf-8")
+_CALLERS = (_QUERIES / "procedure_callers.rq").read_text(encoding="utf-8")
 
 
 class ProcedureStore:
