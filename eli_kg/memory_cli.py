@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from eli_kg.memory import GraphName, Memory, MemoryError_
+from eli_kg.memory import GraphName, Memory, MemoryInputError
 
 
 MEMORY_HELP = ("a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
                     print(f"  {name.value:<11} {memory.count(name):>9}")
                 for problem in memory.ontology_problems:
                     print(f"  ontology problem: {problem}")
-    except (MemoryError_, ValueError) as err:
+    except (MemoryInputError, ValueError) as err:
         print(f"eli memory: {err}", file=sys.stderr)
         return 2
     return 0

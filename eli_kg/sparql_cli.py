@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from eli_kg.memory import Memory, MemoryError_
+from eli_kg.memory import Memory, MemoryInputError
 from eli_kg.memory.errors import StoreReadOnly
 from eli_kg.memory.render import FORMATS, RenderError, render
 from eli_kg.memory.sparql_text import is_query
@@ -30,14 +30,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _read_request(args: argparse.Namespace) -> str:
     if args.file is not None and args.query is not None:
-        raise MemoryError_("give the query as text or with -f FILE, not both")
+        raise MemoryInputError("give the query as text or with -f FILE, not both")
     if args.file is not None:
         try:
             return args.file.read_text(encoding="utf-8")
         except OSError as err:
-            raise MemoryError_(f"cannot read {args.file}: {err.strerror or err}") from None
+            raise MemoryInputError(f"cannot read {args.file}: {err.strerror or err}") from None
     if args.query is None:
-        raise MemoryError_("say what to run: eli sparql 'SELECT …' or eli sparql -f FILE")
+        raise MemoryInputError("say what to run: eli sparql 'SELECT …' or eli sparql -f FILE")
     return args.query
 
 
@@ -47,7 +47,7 @@ def _run_on_lifelog(text: str, args: argparse.Namespace) -> int:
     from eli_kg.supervisor.lifelog import load_lifelog, read_lifelog
 
     if not is_query(text):
-        raise MemoryError_("the lifelog is append-only: it answers queries, not updates")
+        raise MemoryInputError("the lifelog is append-only: it answers queries, not updates")
     for skipped in read_lifelog(args.lifelog).skipped:
         print(f"eli sparql: {skipped.file}:{skipped.line}: skipped a torn or incomplete lifelog line", file=sys.stderr)
     with Memory.open("memory:") as memory:
@@ -84,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
                 memory.update(text)
                 after = memory.count()
                 print(f"updated: memory holds {after} triples ({after - before:+d})")
-    except (MemoryError_, RenderError) as err:
+    except (MemoryInputError, RenderError) as err:
         print(f"eli sparql: {err}", file=sys.stderr)
         return 2
     return 0

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from rdflib import Literal, URIRef
 
-from eli_kg.memory import GraphName, Memory, MemoryError_, default_folder
+from eli_kg.memory import GraphName, Memory, MemoryInputError, default_folder
 from eli_kg.paths import PROJECT_ROOT
 from eli_kg.vocab import ELI
 
@@ -60,7 +60,7 @@ def test_a_folder_that_is_already_open_is_refused_with_a_message(tmp_path):
     folder = str(tmp_path / "store")
     with Memory.open(folder, ontology=None) as first:
         first.add(GraphName.DIALOG, [(URIRef("urn:u"), ELI.text, Literal("hi"))])
-        with pytest.raises(MemoryError_, match="already open"):
+        with pytest.raises(MemoryInputError, match="already open"):
             Memory.open(folder, ontology=None)
         assert first.count(GraphName.DIALOG) == 1
 

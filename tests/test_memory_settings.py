@@ -2,7 +2,7 @@
 
 import pytest
 
-from eli_kg.memory import MemoryError_, StoreSetting, default_folder, parse_setting
+from eli_kg.memory import MemoryInputError, StoreSetting, default_folder, parse_setting
 
 
 @pytest.mark.parametrize("text, expected", [
@@ -25,7 +25,7 @@ def test_no_setting_means_eli_memory_or_else_the_default_folder(monkeypatch):
 
 @pytest.mark.parametrize("text", ["sparql:", "sparql:localhost:8890", "sparql:file:///etc/passwd"])
 def test_a_sparql_setting_without_an_http_url_is_refused(text):
-    with pytest.raises(MemoryError_, match="sparql:http://HOST/PATH"):
+    with pytest.raises(MemoryInputError, match="sparql:http://HOST/PATH"):
         parse_setting(text)
 
 
@@ -37,5 +37,5 @@ def test_an_unreachable_endpoint_is_a_plain_error_not_a_traceback():
     with socket.socket() as probe:  # a port that was free a moment ago: nobody listens there
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    with pytest.raises(MemoryError_, match=f"SPARQL endpoint http://127.0.0.1:{port}/sparql"):
+    with pytest.raises(MemoryInputError, match=f"SPARQL endpoint http://127.0.0.1:{port}/sparql"):
         Memory.open(f"sparql:http://127.0.0.1:{port}/sparql")

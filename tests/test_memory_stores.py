@@ -14,7 +14,7 @@ from rdflib import BNode, Graph, Literal, Namespace, compare
 from rdflib.collection import Collection
 from rdflib.namespace import RDF, RDFS, SKOS, XSD
 
-from eli_kg.memory import GraphName, Memory, MemoryError_, OntologyError, QuerySyntaxError
+from eli_kg.memory import GraphName, Memory, MemoryInputError, OntologyError, QuerySyntaxError
 from eli_kg.memory.sparql_server import serve
 from eli_kg.vocab import ELI
 
@@ -232,7 +232,7 @@ def test_a_malformed_backup_is_refused_with_its_line_and_nothing_changes(memory,
     memory.add(LIFELOG, [(EX.kept, RDF.type, ELI.DoseEvent)])
     bad = tmp_path / "bad.trig"
     bad.write_text("<https://w3id.org/eli-kg/graph/lifelog> {\n <urn:a> <urn:b> <urn:c> .\n <urn:a> <urn:b> .\n}\n")
-    with pytest.raises(MemoryError_, match=r"bad.trig:3"):
+    with pytest.raises(MemoryInputError, match=r"bad.trig:3"):
         memory.import_file(bad)
     assert triples_of(memory, LIFELOG) == {(EX.kept, RDF.type, ELI.DoseEvent)}
 

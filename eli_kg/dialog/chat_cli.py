@@ -17,7 +17,7 @@ from eli_kg.dialog.script import (ActionKind, ScriptError, ScriptLine, UserActio
 from eli_kg.dialog.session import Session
 from eli_kg.language.grammar import GrammarError
 from eli_kg.last_good import last_good_folder, user_data_folder
-from eli_kg.memory import Memory, MemoryError_
+from eli_kg.memory import Memory, MemoryInputError
 from eli_kg.memory.errors import StoreError
 from eli_kg.reasoning.rulebook import RulesError
 from eli_kg.paths import LIFELOG_DIR
@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
         return 2
     try:
         memory = Memory.open(args.memory)
-    except MemoryError_ as err:
+    except MemoryInputError as err:
         print(f"eli chat: {err}", file=sys.stderr)
         return 2
     for problem in memory.ontology_problems:
@@ -61,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
         return _close(None, memory, 2)
     try:
         session = Session.open(args.scene, memory, Clock(), supervisor, gui=args.gui, last_good=last_good_folder())
-    except (RulesError, GrammarError, MemoryError_) as err:
+    except (RulesError, GrammarError, MemoryInputError) as err:
         supervisor.close()
         print(f"eli chat: {err}", file=sys.stderr)
         return _close(None, memory, 2)

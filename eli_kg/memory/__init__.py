@@ -6,11 +6,11 @@
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.core import Memory
-from eli_kg.memory.errors import MemoryError_, OntologyError, QuerySyntaxError
+from eli_kg.memory.errors import MemoryInputError, OntologyError, QuerySyntaxError
 from eli_kg.memory.graphs import GraphName
 from eli_kg.memory.settings import StoreSetting, default_folder, parse_setting
 
 __all__ = [
-    "GraphName", "Memory", "MemoryError_", "OntologyError", "QueryAnswer", "QuerySyntaxError",
+    "GraphName", "Memory", "MemoryInputError", "OntologyError", "QueryAnswer", "QuerySyntaxError",
     "StoreSetting", "default_folder", "parse_setting",
 ]

@@ -23,7 +23,7 @@ from rdflib.term import Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Backend, Pattern, Triple
-from eli_kg.memory.errors import MemoryError_, OntologyError
+from eli_kg.memory.errors import MemoryInputError, OntologyError
 from eli_kg.memory.graphs import GraphName, is_ontology_file_graph, ontology_file_graph
 from eli_kg.memory.ontology import FORMATS, ontology_files, parse_ontology_file
 from eli_kg.memory.settings import StoreSetting, parse_setting
@@ -83,7 +83,7 @@ class Memory:
         `read_only` (an embedded folder only) opens it for queries, ontology as stored."""
         parsed = parse_setting(setting)
         if read_only and parsed.kind != "folder":
-            raise MemoryError_(f"only an embedded store folder opens read-only, not {parsed.kind!r}")
+            raise MemoryInputError(f"only an embedded store folder opens read-only, not {parsed.kind!r}")
         memory = cls(_open_backend(parsed, read_only), parsed)
         if ontology is not None and not read_only:
             memory._ontology_watch = FileWatch(Path(ontology), *(f"*{suffix}" for suffix in FORMATS))
@@ -91,7 +91,7 @@ class Memory:
                 with memory.transaction():
                     memory.ontology_problems = memory.load_ontology(ontology)
             except BaseException:
-                with contextlib.suppress(MemoryError_):  # the first error is the one to report
+                with contextlib.suppress(MemoryInputError):  # the first error is the one to report
                     memory._backend.close()
                 raise
         return memory
@@ -240,7 +240,7 @@ class Memory:
         try:
             self._backend.dump_trig(Path(path))
         except OSError as err:
-            raise MemoryError_(f"cannot write {path}: {err.strerror or err}") from None
+            raise MemoryInputError(f"cannot write {path}: {err.strerror or err}") from None
 
     def import_file(self, path: Path, into: GraphName | None = None) -> int:
         """Restore from a backup: each graph in the file replaces that graph, all together.
@@ -249,21 +249,21 @@ class Memory:
         path = Path(path)
         fmt = IMPORT_FORMATS.get(path.suffix.lower())
         if fmt is None:
-            raise MemoryError_(f"{path}: cannot import this kind of file (use {', '.join(sorted(IMPORT_FORMATS))})")
+            raise MemoryInputError(f"{path}: cannot import this kind of file (use {', '.join(sorted(IMPORT_FORMATS))})")
         try:
             quads = list(ox.parse(path=str(path), format=fmt))
         except SyntaxError as err:
             line = f":{err.lineno}" if err.lineno else ""
-            raise MemoryError_(f"{path}{line}: {err.args[0] if err.args else err}") from None
+            raise MemoryInputError(f"{path}{line}: {err.args[0] if err.args else err}") from None
         except OSError as err:
-            raise MemoryError_(f"cannot read {path}: {err.strerror or err}") from None
+            raise MemoryInputError(f"cannot read {path}: {err.strerror or err}") from None
         graphs: dict[URIRef | None, list[Triple]] = {}
         for q in quads:
             graph = from_ox_graph(q.graph_name)
             graphs.setdefault(graph, []).append((from_ox(q.subject), from_ox(q.predicate), from_ox(q.object)))
         if None in graphs:
             if into is None:
-                raise MemoryError_(f"{path}: has triples outside any named graph; say which graph they go into")
+                raise MemoryInputError(f"{path}: has triples outside any named graph; say which graph they go into")
             graphs.setdefault(into.iri, []).extend(graphs.pop(None))
         with self.transaction():
             for graph, triples in graphs.items():

@@ -11,14 +11,15 @@ from pathlib import Path
 _OX_POSITION = re.compile(r"^error at (\d+):(\d+):\s*(.*)$", re.S)
 
 
-class MemoryError_(ValueError):
-    """A problem with memory that a person caused and can fix; the memory is unchanged."""
+class MemoryInputError(ValueError):
+    """Bad input to memory (a setting, a query, a store or ontology file) that a person caused
+    and can fix; the memory is unchanged. (Named apart from Python's built-in MemoryError.)"""
 
     def __str__(self) -> str:
         return " ".join(str(self.args[0]).split()) if self.args else "memory error"
 
 
-class QuerySyntaxError(MemoryError_):
+class QuerySyntaxError(MemoryInputError):
     """A SPARQL query or update that does not parse: where (1-based line and column) and why."""
 
     def __init__(self, reason: str, line: int, column: int, position: int) -> None:
@@ -57,7 +58,7 @@ def _tidy(reason: str) -> str:
     return reason if len(reason) <= 160 else reason[:157] + "..."
 
 
-class OntologyError(MemoryError_):
+class OntologyError(MemoryInputError):
     """An ontology file that does not parse; the previous good graph of that file stays."""
 
     def __init__(self, path: Path, line: int | None, reason: str) -> None:
@@ -71,7 +72,7 @@ class OntologyError(MemoryError_):
         return f"{where}: {self.reason}"
 
 
-class StoreError(MemoryError_):
+class StoreError(MemoryInputError):
     """The store itself cannot be used as asked (held, read-only, full); nothing was changed."""
 
     def __init__(self, message: str, folder: Path | None = None) -> None:

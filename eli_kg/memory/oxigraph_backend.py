@@ -18,7 +18,7 @@ from rdflib.term import Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
-from eli_kg.memory.errors import MemoryError_, QuerySyntaxError, StoreError, store_error
+from eli_kg.memory.errors import MemoryInputError, QuerySyntaxError, StoreError, store_error
 from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.vocab import PREFIXES
 from eli_kg.memory.terms import XSD_STRING, from_ox, from_ox_graph, to_ox, to_ox_graph
@@ -123,7 +123,7 @@ class OxigraphBackend:
                 graph.add((from_ox(triple.subject), from_ox(triple.predicate), from_ox(triple.object)))
             return QueryAnswer("graph", graph=graph)
         except OSError as err:
-            raise MemoryError_(f"query failed: {err}") from None
+            raise MemoryInputError(f"query failed: {err}") from None
 
     def update(self, text: str, bindings: Mapping[str, Node]) -> None:
         full = inject_into_where(text, bindings)

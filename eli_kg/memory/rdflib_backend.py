@@ -19,7 +19,7 @@ from rdflib.term import BNode, Node, URIRef, Variable
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
-from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
+from eli_kg.memory.errors import MemoryInputError, QuerySyntaxError
 from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.memory.terms import to_ox, to_ox_graph
 from eli_kg.vocab import PREFIXES, SKOLEM_NS
@@ -217,9 +217,9 @@ class SparqlEndpointBackend(DatasetBackend):
         try:
             result = call()
         except (URLError, OSError) as err:
-            raise MemoryError_(f"SPARQL endpoint {self.url}: {action} failed: {err}") from None
+            raise MemoryInputError(f"SPARQL endpoint {self.url}: {action} failed: {err}") from None
         if isinstance(result, tuple) and len(result) == 3 and result[2] is None:
-            raise MemoryError_(f"SPARQL endpoint {self.url}: {action} failed: {result[1]}")
+            raise MemoryInputError(f"SPARQL endpoint {self.url}: {action} failed: {result[1]}")
         return result
 
     def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:

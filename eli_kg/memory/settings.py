@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Literal
 
 from eli_kg.last_good import user_data_folder
-from eli_kg.memory.errors import MemoryError_
+from eli_kg.memory.errors import MemoryInputError
 
 ENV_VARIABLE = "ELI_MEMORY"
 StoreKind = Literal["folder", "memory", "sparql"]
@@ -42,6 +42,6 @@ def parse_setting(setting: str | None) -> StoreSetting:
     if text.startswith("sparql:"):
         url = text[len("sparql:"):].strip()
         if not url.startswith(("http://", "https://")):
-            raise MemoryError_(f"memory setting {text!r}: a SPARQL endpoint is sparql:http://HOST/PATH")
+            raise MemoryInputError(f"memory setting {text!r}: a SPARQL endpoint is sparql:http://HOST/PATH")
         return StoreSetting("sparql", url)
     return StoreSetting("folder", str(Path(text).expanduser()))

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 
 from rdflib.term import BNode, Node
 
-from eli_kg.memory.errors import MemoryError_, QuerySyntaxError
+from eli_kg.memory.errors import MemoryInputError, QuerySyntaxError
 from eli_kg.memory.terms import to_ox
 
 _TOKEN = re.compile(
@@ -41,7 +41,7 @@ def check_variable_names(bindings: Mapping[str, Node]) -> None:
     """Binding names must be plain SPARQL variable names (given without '?')."""
     for name in bindings:
         if not _VARIABLE_NAME.match(name.lstrip("?$")):
-            raise MemoryError_(f"not a SPARQL variable name: {name!r}")
+            raise MemoryInputError(f"not a SPARQL variable name: {name!r}")
 
 
 def values_block(bindings: Mapping[str, Node]) -> str:
@@ -50,7 +50,7 @@ def values_block(bindings: Mapping[str, Node]) -> str:
     names, terms = [], []
     for name, node in bindings.items():
         if isinstance(node, BNode):
-            raise MemoryError_(f"cannot bind ?{name} to a blank node on this store")
+            raise MemoryInputError(f"cannot bind ?{name} to a blank node on this store")
         names.append("?" + name.lstrip("?$"))
         terms.append(str(to_ox(node)))
     return f" VALUES ({' '.join(names)}) {{ ({' '.join(terms)}) }} "
