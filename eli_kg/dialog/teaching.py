@@ -15,6 +15,7 @@ from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.state import StateChange
 from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, name_key
 from eli_kg.learning.nouns import name_refusal
+from eli_kg.learning.words import verb_word
 
 RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught verb waits for "yes"
 
@@ -129,9 +130,7 @@ def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRe
     # "something" in the closing phrase, or a step that used the object, makes it transitive
     arity = 1 if ctx.request.takes_object or any(step.binds_argument for step in draft.steps) else 0
     category = VERB1_CATEGORY if arity else VERB0_CATEGORY
-    word = services.nouns.find_word(verb)
-    if word is None or word.category != category:
-        word = services.nouns.add_word(verb, category, ctx.at)
+    word = verb_word(services.memory, verb, category, ctx.at)
     existing = services.procedures.by_verb(verb)
     if existing is not None:  # taught again: same IRI, so the verbs that call it do the new way
         services.procedures.replace_in_place(existing.iri, draft_iri, arity, word.iri)

@@ -16,10 +16,11 @@ from pathlib import Path
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, SKOS
 
-from eli_kg.language.lexicon import LearnedWord, name_key, normalize_name, word_triples
+from eli_kg.language.lexicon import name_key, normalize_name
+from eli_kg.learning.words import WordEntry, add_word, find_word
 from eli_kg.memory import GraphName, Memory
 from eli_kg.scene_bridge import ModelEntry
-from eli_kg.vocab import ELI, MODEL_NS, WORD_NS
+from eli_kg.vocab import ELI, MODEL_NS
 from perception.config import MIN_NEW_VIEW_DIFFERENCE
 from perception.models import is_new_view
 from perception.types import VisualFeatures
@@ -28,7 +29,6 @@ MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, an
 
 _QUERIES = Path(__file__).parent / "queries"
 _MODELS = (_QUERIES / "visual_models.rq").read_text(encoding="utf-8")
-_WORDS = (_QUERIES / "lexicon_words.rq").read_text(encoding="utf-8")
 
 
 def name_refusal(name: str) -> str | None:
@@ -36,13 +36,6 @@ def name_refusal(name: str) -> str | None:
     if len(normalize_name(name)) > MAX_NAME_CHARS:
         return "name_too_long"
     return None
-
-
-@dataclass(frozen=True)
-class WordEntry:
-    iri: URIRef
-    label: str
-    category: str
 
 
 @dataclass(frozen=True)
@@ -69,19 +62,11 @@ class Nouns:
 
     def find_word(self, text: str) -> WordEntry | None:
         """The learned word spelled (or misheard as) `text`, casefolded and NFC."""
-        wanted = name_key(text)
-        for row in self.memory.query(_WORDS).rows:
-            hidden = row.get("hidden")
-            if name_key(str(row["label"])) == wanted or (hidden is not None and name_key(str(hidden)) == wanted):
-                return WordEntry(row["word"], str(row["label"]), str(row["category"]))
-        return None
+        return find_word(self.memory, text)
 
     def add_word(self, label: str, category: str, at: Literal) -> WordEntry:
-        label = normalize_name(label)
-        iri = URIRef(WORD_NS + uuid.uuid4().hex[:12])
-        word = LearnedWord(label=label, category=category, learned_at=at.toPython())
-        self.memory.add(GraphName.LEXICON, word_triples(word, iri))
-        return WordEntry(iri, label, category)
+        """A new name word (a taught verb's word comes from learning.words.verb_word)."""
+        return add_word(self.memory, label, category, at)
 
     def teach_name(self, name: str, features: VisualFeatures, at: Literal) -> NamingResult:
         """Learn `name` for a view: the word if new, and a model if the view is new enough."""
