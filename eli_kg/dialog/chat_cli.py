@@ -10,16 +10,15 @@ import argparse
 import sys
 from pathlib import Path
 
+from eli_kg.clingo_runner import RulesError
 from eli_kg.clock import Clock
 from eli_kg.dialog.record import TurnRecord
-from eli_kg.dialog.script import (ActionKind, ScriptError, ScriptLine, UserAction, Utterance, decode_text,
-                                  load_script, parse_action)
+from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, decode_text, load_script, parse_action
 from eli_kg.dialog.session import Session
 from eli_kg.language.grammar import GrammarError
 from eli_kg.last_good import last_good_folder, user_data_folder
 from eli_kg.memory import Memory, MemoryInputError
 from eli_kg.memory.errors import StoreError
-from eli_kg.reasoning.rulebook import RulesError
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
 
@@ -80,18 +79,13 @@ def run(args: argparse.Namespace) -> int:
 
 def _replay(session: Session, lines: list[ScriptLine], printer: "_Printer", voice_input: "_LazyVoice",
             script: Path) -> int:
-    for line in lines:
-        if isinstance(line.item, Utterance):
-            printer.turn(session.say(line.item.text))
-        elif line.item.kind is ActionKind.SAY:
-            try:
-                printer.turn(voice_input.turn_from_file(Path(line.item.path or "")))
-            except ValueError as err:   # an unreadable recording (AudioError) or grammar
-                print(f"eli chat: {script}:{line.number}: {err}", file=sys.stderr)
-                return 2
-        else:
-            printer.action(line.item)
-            session.perform(line.item)
+    try:
+        for record in session.run_script(lines, hear=voice_input.turn_from_file, on_action=printer.action,
+                                         source=str(script)):
+            printer.turn(record)
+    except ScriptError as err:
+        print(f"eli chat: {err}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -7,7 +7,7 @@ The CLI, the end-to-end tests and `eli bench turn` all use this.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from datetime import timedelta
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,7 +24,7 @@ from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.replies import Replies
 from eli_kg.dialog.state import forget_conversation
-from eli_kg.dialog.script import ActionKind, ScriptLine, UserAction, Utterance
+from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, Utterance
 from eli_kg.embodiment import SimRobot
 from eli_kg.language import Grammar
 from eli_kg.last_good import LastGoodCopies
@@ -114,12 +114,27 @@ class Session:
         world.step(24)
         self.robot.needs_look = True
 
-    def run_script(self, lines: Iterable[ScriptLine]) -> Iterator[TurnRecord]:
+    def run_script(self, lines: Iterable[ScriptLine], hear: Callable[[Path], TurnRecord] | None = None,
+                   on_action: Callable[[UserAction], None] | None = None,
+                   source: str = "script") -> Iterator[TurnRecord]:
+        """The turn of each utterance; other lines are user actions, performed in order.
+        `hear` turns an `@say FILE` recording into a turn (without it @say is refused);
+        `on_action` sees each other action just before it is performed. A recording that
+        cannot be heard is a ScriptError naming `source` and the line."""
         for line in lines:
-            if isinstance(line.item, Utterance):
-                yield self.say(line.item.text)
+            item = line.item
+            if isinstance(item, Utterance):
+                yield self.say(item.text)
+            elif item.kind is ActionKind.SAY and hear is not None:
+                try:
+                    record = hear(Path(item.path or ""))
+                except ValueError as err:  # an unreadable recording (AudioError) or grammar
+                    raise ScriptError(source, line.number, str(err)) from None
+                yield record
             else:
-                self.perform(line.item)
+                if on_action is not None:
+                    on_action(item)
+                self.perform(item)
 
     def close(self) -> None:
         self.robot.close()
