@@ -12,12 +12,12 @@ import math
 import uuid
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI, GESTURE_IRI, PERCEPT_IRI, SCENE_OBJECT_NS
 from perception.config import MAX_NAME_DIFFERENCE
 from perception.models import model_distance, nearest_model
@@ -25,8 +25,7 @@ from perception.types import COLOR_CLASSES, Click, DetectedObject, Percept, Visu
 
 TRACK_RADIUS = 0.03  # metres an object may seem to move between looks and stay itself
 
-_QUERIES = Path(__file__).parent / "queries"
-_PREVIOUS = (_QUERIES / "scene_positions.rq").read_text(encoding="utf-8")
+_PREVIOUS = read_query(__file__, "scene_positions")
 
 
 @dataclass(frozen=True)

@@ -23,10 +23,10 @@ from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import DOSE_EVENT_NS, ELI, PATIENT_NS
 
-_QUERIES = Path(__file__).parent / "queries"
-LAST_DOSE = (_QUERIES / "last_dose.rq").read_text(encoding="utf-8")
+LAST_DOSE = read_query(__file__, "last_dose")
 DRUGS = ("aspirin", "tylenol", "tums", "advil", "aleve", "maalox", "rolaids", "panadol", "motrin", "bayer")
 TRIPLES_PER_EVENT = 5
 START = datetime(2020, 1, 1, tzinfo=timezone.utc)

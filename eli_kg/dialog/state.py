@@ -7,19 +7,18 @@ memory carries on where the last one stopped.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import RDF
 
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import DIALOG_STATE_IRI, ELI
 
 FOCUS_KEPT = 8  # how many recently mentioned objects the dialog graph remembers
 
-_QUERIES = Path(__file__).parent / "queries"
-_READ = (_QUERIES / "dialog_state.rq").read_text(encoding="utf-8")
-_FOCUS = (_QUERIES / "focus_order.rq").read_text(encoding="utf-8")
+_READ = read_query(__file__, "dialog_state")
+_FOCUS = read_query(__file__, "focus_order")
 
 
 @dataclass(frozen=True)

@@ -7,17 +7,16 @@ eli:NotMedication. The robot sends it to the supervisor with every hand-over of 
 
 from __future__ import annotations
 
-from pathlib import Path
 
 from rdflib import Literal, URIRef
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import DRUG_NS, ELI
 
 MEDICATION = URIRef(DRUG_NS + "Drug")  # "it is a medicine", of no class the robot was told
 NOT_MEDICATION = ELI.NotMedication
-_QUERIES = Path(__file__).parent / "queries"
-_KIND_BY_WORD = (_QUERIES / "kind_by_word.rq").read_text(encoding="utf-8")
-_ITEM_KIND = (_QUERIES / "item_kind.rq").read_text(encoding="utf-8")
+_KIND_BY_WORD = read_query(__file__, "kind_by_word")
+_ITEM_KIND = read_query(__file__, "item_kind")
 
 
 class ItemKinds:

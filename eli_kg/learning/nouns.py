@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass
-from pathlib import Path
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, SKOS
@@ -19,6 +18,7 @@ from rdflib.namespace import PROV, RDF, SKOS
 from eli_kg.language.lexicon import name_key, normalize_name
 from eli_kg.learning.words import WordEntry, add_word, find_word
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.scene_bridge import ModelEntry
 from eli_kg.vocab import ELI, MODEL_NS
 from perception.config import MIN_NEW_VIEW_DIFFERENCE
@@ -27,8 +27,7 @@ from perception.types import VisualFeatures
 
 MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, and unsayable back
 
-_QUERIES = Path(__file__).parent / "queries"
-_MODELS = (_QUERIES / "visual_models.rq").read_text(encoding="utf-8")
+_MODELS = read_query(__file__, "visual_models")
 
 
 def name_refusal(name: str) -> str | None:

@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.collection import Collection
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI, PROCEDURE_NS
 
 
@@ -51,9 +51,8 @@ class MissingCall:
     callee: str | None
 
 
-_QUERIES = Path(__file__).parent / "queries"
-_BY_VERB = (_QUERIES / "procedure_by_verb.rq").read_text(encoding="utf-8")
-_CALLERS = (_QUERIES / "procedure_callers.rq").read_text(encoding="utf-8")
+_BY_VERB = read_query(__file__, "procedure_by_verb")
+_CALLERS = read_query(__file__, "procedure_callers")
 
 
 class ProcedureStore:

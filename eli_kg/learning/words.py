@@ -9,16 +9,15 @@ from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass
-from pathlib import Path
 
 from rdflib import Literal, URIRef
 
 from eli_kg.language.lexicon import LearnedWord, name_key, normalize_name, word_triples
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import WORD_NS
 
-_QUERIES = Path(__file__).parent / "queries"
-_WORDS = (_QUERIES / "lexicon_words.rq").read_text(encoding="utf-8")
+_WORDS = read_query(__file__, "lexicon_words")
 
 
 @dataclass(frozen=True)

@@ -11,24 +11,17 @@ import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import cache
-from pathlib import Path
 
 from rdflib import Literal, URIRef
 
 from actuation.body import ArmLimits
 from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI
 from perception.config import MINOR_COLOR_SHARE
 
-_QUERIES = Path(__file__).parent / "queries"
 _CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
-
-
-@cache
-def query_text(name: str) -> str:
-    return (_QUERIES / f"{name}.rq").read_text(encoding="utf-8")
 
 
 @dataclass(frozen=True)
@@ -90,7 +83,7 @@ class FactBuilder:
                 ids[obj] = f"o{len(ids) + 1}"
             return ids[obj]
 
-        for row in self.memory.query(query_text("scene_objects")).rows:
+        for row in self.memory.query(read_query(__file__, "scene_objects")).rows:
             o = ident(row["object"])
             atoms += [f"object({o}).", f"pixels({o},{int(row['pixels'])}).",
                       f"image_x({o},{int(float(row['baseX']))}).",
@@ -103,14 +96,14 @@ class FactBuilder:
                 atoms.append(f"distance_mm({o},{round(distance * 1000)}).")
             if row.get("name") is not None:
                 atoms.append(f"looks_like({o},{name_term(str(row['name']))}).")
-        for row in self.memory.query(query_text("scene_colors")).rows:
+        for row in self.memory.query(read_query(__file__, "scene_colors")).rows:
             if row["object"] in ids:
                 percent = round(float(row["fraction"]) * 100)
                 atoms.append(f"share({ids[row['object']]},{term(_local(row['color']))},{percent}).")
-        for row in self.memory.query(query_text("pointing")).rows:
+        for row in self.memory.query(read_query(__file__, "pointing")).rows:
             if row["object"] in ids:
                 atoms.append(f"pointed({ids[row['object']]}).")
-        for row in self.memory.query(query_text("dialog_context")).rows:
+        for row in self.memory.query(read_query(__file__, "dialog_context")).rows:
             obj = row["object"]
             if obj not in ids:
                 continue  # talked about, but no longer on the table
@@ -129,7 +122,7 @@ class FactBuilder:
     def request_atoms(self, utterance: URIRef) -> list[str]:
         """The utterance's query pattern (its `eli:asks` node) as want/1,2 facts."""
         atoms: list[str] = []
-        rows = self.memory.query(query_text("request_pattern"), {"utterance": utterance}).rows
+        rows = self.memory.query(read_query(__file__, "request_pattern"), {"utterance": utterance}).rows
         for row in rows:
             prop, value = row["property"], row["value"]
             if prop == ELI.wantColor:
