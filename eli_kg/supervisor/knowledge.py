@@ -167,13 +167,19 @@ def _seconds(value: rdflib.Literal, path: Path) -> int:
     return int(days * 86400 + hours * 3600 + minutes * 60 + secs)
 
 
-def load_patients(path: Path = PATIENTS_PATH) -> dict[str, PatientRecord]:
-    """All eli:Patient records in a Turtle file, by name; KnowledgeError names file and line."""
+def _parse_turtle(path: Path, what: str) -> rdflib.Graph:
+    """A Turtle file as a graph; KnowledgeError naming the file (and line, from rdflib)."""
     graph = rdflib.Graph()
     try:
         graph.parse(str(path), format="turtle")
     except Exception as err:  # rdflib's parser errors carry the line number in their text
-        raise KnowledgeError(f"{path}: cannot parse patient records: {err}") from err
+        raise KnowledgeError(f"{path}: cannot parse {what}: {err}") from err
+    return graph
+
+
+def load_patients(path: Path = PATIENTS_PATH) -> dict[str, PatientRecord]:
+    """All eli:Patient records in a Turtle file, by name; KnowledgeError names file and line."""
+    graph = _parse_turtle(path, "patient records")
     records: dict[str, PatientRecord] = {}
     for subject in graph.subjects(RDF.type, ELI.Patient):
         iri = str(subject)
@@ -196,11 +202,7 @@ def load_formulary(taxonomy: DrugTaxonomy, path: Path = FORMULARY_PATH) -> dict[
     """The formulary's brands as entries by case-folded name, each with the classes of every
     drug class it is typed with (a combination product is of several); KnowledgeError names
     the file (and line, from rdflib)."""
-    graph = rdflib.Graph()
-    try:
-        graph.parse(str(path), format="turtle")
-    except Exception as err:  # rdflib's parser errors carry the line number in their text
-        raise KnowledgeError(f"{path}: cannot parse the formulary: {err}") from err
+    graph = _parse_turtle(path, "the formulary")
     entries: dict[str, DrugEntry] = {}
     for brand in sorted(set(graph.subjects(RDF.type, None)), key=str):
         kinds = sorted(str(k) for k in graph.objects(brand, RDF.type))
