@@ -1,6 +1,6 @@
 % Reference resolution: which scene objects a noun phrase can mean.
 %
-% Facts handed in by the reasoner (eli_kg/reasoner.py), all drawn from memory:
+% Facts handed in by the reasoner (eli_kg/reasoning/facts.py), all drawn from memory:
 %   object(O).              an object the camera sees now
 %   pixels(O,N).            its blob size in pixels (size is a ranking, not a threshold)
 %   image_x(O,X).           image column of its base point (left = small X)
@@ -19,7 +19,8 @@
 #defined dominant/2. #defined looks_like/2. #defined pointed/1. #defined focus/2.
 #defined suggested/1. #defined asked_about/1. #defined want/1. #defined want/2.
 
-#const minor_share = 10.   % percent of pixels that lets a minor colour select ("the red one")
+% minor_share: percent of pixels that lets a minor colour select ("the red one"); a #const
+% given by eli_kg/reasoning/facts.py (rule_constants) from perception/config.py MINOR_COLOR_SHARE.
 
 % --- colour: dominant colour first; a minor colour only when nothing is dominant in it
 wants_color :- want(color,_).

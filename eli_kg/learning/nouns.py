@@ -15,35 +15,19 @@ from dataclasses import dataclass
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, SKOS
 
-from eli_kg.language.lexicon import LearnedWord, name_key, normalize_name, word_triples
+from eli_kg.language.lexicon import name_key, normalize_name
+from eli_kg.learning.words import WordEntry, add_word, find_word
 from eli_kg.memory import GraphName, Memory
+from eli_kg.memory.query_files import read_query
 from eli_kg.scene_bridge import ModelEntry
-from eli_kg.vocab import ELI
+from eli_kg.vocab import ELI, MODEL_NS
 from perception.config import MIN_NEW_VIEW_DIFFERENCE
 from perception.models import is_new_view
 from perception.types import VisualFeatures
 
-WORD_BASE = "https://w3id.org/eli-kg/lexicon/word/"
-MODEL_BASE = "https://w3id.org/eli-kg/model/"
 MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, and unsayable back
 
-_MODELS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
-SELECT ?model ?name ?vector WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/models> { ?model a eli:VisualModel ; eli:namesWord ?word ; eli:featureVector ?vector }
-  GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word skos:prefLabel ?name }
-}
-"""
-# SPARQL has no casefold: the (small) lexicon is read whole and compared in Python.
-_WORDS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-PREFIX skos: <http://www.w3.org/2004/02/skos/core#>
-SELECT ?word ?label ?category ?hidden WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/lexicon> { ?word a eli:Word ; skos:prefLabel ?label ; eli:category ?category .
-    OPTIONAL { ?word skos:hiddenLabel ?hidden } } }
-ORDER BY ?word
-"""
+_MODELS = read_query(__file__, "visual_models")
 
 
 def name_refusal(name: str) -> str | None:
@@ -51,13 +35,6 @@ def name_refusal(name: str) -> str | None:
     if len(normalize_name(name)) > MAX_NAME_CHARS:
         return "name_too_long"
     return None
-
-
-@dataclass(frozen=True)
-class WordEntry:
-    iri: URIRef
-    label: str
-    category: str
 
 
 @dataclass(frozen=True)
@@ -84,19 +61,11 @@ class Nouns:
 
     def find_word(self, text: str) -> WordEntry | None:
         """The learned word spelled (or misheard as) `text`, casefolded and NFC."""
-        wanted = name_key(text)
-        for row in self.memory.query(_WORDS).rows:
-            hidden = row.get("hidden")
-            if name_key(str(row["label"])) == wanted or (hidden is not None and name_key(str(hidden)) == wanted):
-                return WordEntry(row["word"], str(row["label"]), str(row["category"]))
-        return None
+        return find_word(self.memory, text)
 
     def add_word(self, label: str, category: str, at: Literal) -> WordEntry:
-        label = normalize_name(label)
-        iri = URIRef(WORD_BASE + uuid.uuid4().hex[:12])
-        word = LearnedWord(label=label, category=category, learned_at=at.toPython())
-        self.memory.add(GraphName.LEXICON, word_triples(word, iri))
-        return WordEntry(iri, label, category)
+        """A new name word (a taught verb's word comes from learning.words.verb_word)."""
+        return add_word(self.memory, label, category, at)
 
     def teach_name(self, name: str, features: VisualFeatures, at: Literal) -> NamingResult:
         """Learn `name` for a view: the word if new, and a model if the view is new enough."""
@@ -109,7 +78,7 @@ class Nouns:
         old = [m.features for m in self.models() if name_key(m.name) == name_key(word.label)]
         new_model = is_new_view(features, old, MIN_NEW_VIEW_DIFFERENCE)
         if new_model:
-            model = URIRef(MODEL_BASE + uuid.uuid4().hex[:12])
+            model = URIRef(MODEL_NS + uuid.uuid4().hex[:12])
             self.memory.add(GraphName.MODELS, [
                 (model, RDF.type, ELI.VisualModel),
                 (model, ELI.namesWord, word.iri),

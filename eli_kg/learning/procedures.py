@@ -17,9 +17,9 @@ from rdflib.collection import Collection
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.memory.query_files import read_query
+from eli_kg.vocab import ELI, PROCEDURE_NS
 
-PROCEDURE_BASE = "https://w3id.org/eli-kg/procedure/"
 
 
 @dataclass(frozen=True)
@@ -51,24 +51,8 @@ class MissingCall:
     callee: str | None
 
 
-# Filters stay outside the GRAPH block: ?wanted is bound there, not inside it.
-_BY_VERB = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?procedure WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?procedure a eli:Procedure ; eli:verbText ?verb .
-    FILTER NOT EXISTS { ?procedure eli:draft true } }
-  FILTER(LCASE(STR(?verb)) = LCASE(STR(?wanted))) }
-"""
-# Finished procedures with a step that calls ?callee (directly).
-_CALLERS = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-PREFIX rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#>
-SELECT DISTINCT ?caller ?verb WHERE {
-  GRAPH <https://w3id.org/eli-kg/graph/procedures> { ?caller a eli:Procedure ; eli:verbText ?verb ;
-      eli:steps/rdf:rest*/rdf:first/eli:callsProcedure ?callee .
-    FILTER NOT EXISTS { ?caller eli:draft true } } }
-ORDER BY ?verb
-"""
+_BY_VERB = read_query(__file__, "procedure_by_verb")
+_CALLERS = read_query(__file__, "procedure_callers")
 
 
 class ProcedureStore:
@@ -78,7 +62,7 @@ class ProcedureStore:
         self.memory = memory
 
     def open_draft(self, verb: str | None, arity: int, argument: URIRef | None, at: Literal) -> URIRef:
-        iri = URIRef(PROCEDURE_BASE + uuid.uuid4().hex[:12])
+        iri = URIRef(PROCEDURE_NS + uuid.uuid4().hex[:12])
         triples = [(iri, RDF.type, ELI.Procedure), (iri, ELI.draft, Literal(True)),
                    (iri, ELI.arity, Literal(arity)), (iri, PROV.generatedAtTime, at), (iri, ELI.steps, RDF.nil)]
         if verb:
