@@ -26,17 +26,13 @@ from eli_kg.interpret import Request, request_from_slots, utterance_triples
 from eli_kg.language import Grammar, Lexicon, Parser, lexicon_from_graph
 from eli_kg.language.grammar import Word
 from eli_kg.memory import GraphName
+from eli_kg.memory.query_files import read_query
 from eli_kg.paths import GRAMMAR_DIR
 from eli_kg.scene_bridge import SceneBridge, SceneSnapshot
+from eli_kg.vocab import UTTERANCE_NS
 from perception.types import Click, Percept
 
-UTTERANCE_BASE = "https://w3id.org/eli-kg/dialog/utterance/"
-
-_SLOTS_OF = """
-PREFIX eli: <https://w3id.org/eli-kg/ns#>
-SELECT ?name ?value WHERE { GRAPH <https://w3id.org/eli-kg/graph/dialog> {
-  ?utterance eli:slot ?slot . ?slot eli:slotName ?name ; eli:slotValue ?value } }
-"""
+_SLOTS_OF = read_query(__file__, "utterance_slots")
 
 
 def reserved_words(grammar: Grammar) -> frozenset[str]:
@@ -95,7 +91,7 @@ class Agent:
         if handler.looks_at_table(request, services):
             self.refresh_scene()
         at = Literal(services.clock.now(), datatype=XSD.dateTime)
-        iri = URIRef(UTTERANCE_BASE + uuid.uuid4().hex)
+        iri = URIRef(UTTERANCE_NS + uuid.uuid4().hex)
         turn = Turn(services, TurnContext(iri, request, state, self.scene, at), self.reserved, HANDLERS, self)
         # A pointing gesture counts for this utterance only, so it cannot wait for a "yes".
         confirm = unsure and handler.asks_when_unsure and self.scene.pointed is None
