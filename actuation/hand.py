@@ -96,6 +96,7 @@ class UserHand:
         self._zone_arrivals = 0
         self._arrivals_seen = 0
         self.handoffs_done = 0
+        self.takes_offers = True  # False: a user who never reaches for what the robot offers
 
     # --- requests ---------------------------------------------------------------------
     def start_point(self, object_id: str, pause: float = HAND_PAUSE) -> None:
@@ -112,10 +113,16 @@ class UserHand:
         self._enter(tip, pause, HandState.LEAVING)
 
     def start_fetch(self) -> None:
-        """Wait for the robot to offer an object in the transfer zone, then take it and give it back."""
+        """Wait for the robot to offer an object in the transfer zone, then take it and give it back
+        (unless `takes_offers` is False: then the hand stays away)."""
         self._release()
         self._park()
-        self.state = HandState.WAITING_FOR_OFFER
+        self.state = HandState.WAITING_FOR_OFFER if self.takes_offers else HandState.IDLE
+
+    def stop_waiting(self) -> None:
+        """The robot gave up on a hand-off before offering anything: stop watching for an offer."""
+        if self.state is HandState.WAITING_FOR_OFFER:
+            self.state = HandState.IDLE
 
     @property
     def busy(self) -> bool:

@@ -171,4 +171,4 @@ class WaitForUser(Routine):
             self._until = now + self.timeout
         if self.body.wait_user_click_in_zone():
             return Status.SUCCESS
-        return self.fail("no_user") if now >= self._until else Status.RUNNING
+        return self.fail("no_hand") if now >= self._until else Status.RUNNING

@@ -50,6 +50,8 @@ from .routine import MoveHand, Relative, ReleaseGate, Routine, Status, Steps, Sw
 __all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "check", "run_routine"]
 
 DEFAULT_OBJECT_HEIGHT = 0.12  # metres, when perception gives no height
+OFFER_WAIT = 8.0  # seconds an offered object is held out for a hand; the simulated grip creeps
+# and an object held still that long starts to slip (dropped after 10-20 s in tests)
 HOME_CLEARANCE = 0.30  # metres: a hand lower than this goes home before a new approach
 DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down without carrying
 
@@ -278,7 +280,7 @@ class HandOff(Steps):
             # a rising line from lift height to carry height over the zone (see TableDeposit)
             lambda: MoveHand(self.body, grasp_pose(zone, CARRY_HEIGHT)),
             lambda: MoveHand(self.body, offer, APPROACH_SPEED),
-            lambda: WaitForUser(self.body),
+            lambda: WaitForUser(self.body, OFFER_WAIT),
             lambda: ReleaseGate(self.body),
             lambda: OpenHand(self.body),
             lambda: ExtendHand(self.body, None, (-1.0,)),

@@ -22,6 +22,7 @@ from actuation.routines import ROUTINES, run_routine
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
+from eli_kg.zone_wait import ZoneWait
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object
 from perception.pipeline import perceive
@@ -89,9 +90,10 @@ class SimRobot:
         self._arm_body = self.world.arm.body()
         self.limits = RuleLimits.of(self._arm_body.limits)
         self._probe = TruthProbe()
-        # Hand-off waits use the world's own sensing of the user's hand resting in the
-        # transfer zone; perception's zone clicks are not wired in (see README, "Limits").
-        self._body = replace(self._arm_body, tick=self._tick)
+        # Hand-off waits watch the camera for a click in the transfer zone (Fig. 8), never
+        # the simulator's own knowledge of its simulated hand.
+        self.zone_wait = ZoneWait(lambda: _rgb8(self.world.render().rgb), self.world.sim_time, self.config)
+        self._body = replace(self._arm_body, tick=self._tick, wait_user_click_in_zone=self.zone_wait)
 
     # -- seeing ------------------------------------------------------------------
     def look(self) -> Percept | None:
@@ -125,9 +127,13 @@ class SimRobot:
             target_iri: URIRef | None = None, may_release: Callable[[], bool] = keep_hold) -> ActionRecord:
         """Run one routine; `may_release` is asked right before the hand lets go to the person."""
         self._probe = TruthProbe()
-        if ROUTINES[routine].releases_to_person if routine in ROUTINES else False:
+        self.zone_wait.reset()
+        releases = ROUTINES[routine].releases_to_person if routine in ROUTINES else False
+        if releases:
             self.world.hand.start_fetch()
         result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers)
+        if releases:
+            self.world.hand.stop_waiting()  # the robot gave up before offering: the user stops waiting
         self.needs_look = True
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
                             truth=self._truth(routine), status=result.outcome.value, numbers=tuple(numbers),

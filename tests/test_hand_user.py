@@ -71,19 +71,14 @@ def test_hand_off_releases_to_the_hand_and_regrabs_when_it_comes_back() -> None:
         assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright("tylenol")
 
 
-def test_without_the_user_the_hand_off_gives_up_waiting() -> None:
+def test_a_user_who_never_takes_it_gets_the_object_put_back_on_the_table() -> None:
     with World(load_scene("fig19")) as world:
-        body = world.arm.body()
         start = world.pose("tums")
-        from actuation import routines
-
-        routine = routines.HandOff(body, target_for(world, "tums"))
-        routine._factories[3] = lambda: routines.WaitForUser(body, timeout=1.0)  # a short wait
-        status = routines.Status.RUNNING
-        while status is routines.Status.RUNNING:
-            status = routine.update()
-            body.tick()
-        assert status is routines.Status.FAILURE and routine.reason == "no_user"
-        assert world.object_in_gripper() is None  # not dropped in the zone: put back in its place
+        world.hand.takes_offers = False
+        world.hand.start_fetch()
+        result = run_routine("HandOff", world.arm.body(), target_for(world, "tums"))
+        assert result.outcome.value == "failed" and result.reason == "no_hand"
+        assert world.hand.handoffs_done == 0
         end = world.pose("tums")
+        assert world.object_in_gripper() is None and end.bottom < 0.005  # let go, standing on the table
         assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright("tums")

@@ -129,6 +129,8 @@ def test_hand_off_keeps_hold_and_puts_back_when_the_release_is_not_approved() ->
     assert arm.hand.z < 0.1 and math.hypot(arm.hand.x - 0.05, arm.hand.y) < 0.15  # back at its place
 
 
-def test_hand_off_without_a_user_gives_up_with_no_user() -> None:
-    result = run_routine("HandOff", FakeArm(object_width=0.05).body(), target_at(0.05, 0.0))
-    assert result.outcome is Outcome.FAILED and result.reason == "no_user"
+def test_hand_off_without_a_user_gives_up_with_no_hand_and_lets_go_of_the_object() -> None:
+    arm = FakeArm(object_width=0.05)
+    result = run_routine("HandOff", arm.body(), target_at(0.05, 0.0))
+    assert result.outcome is Outcome.FAILED and result.reason == "no_hand"
+    assert arm.gripper_commands[-1] == GRIPPER_MAX_OPENING  # set down and released, not held up

@@ -1,0 +1,81 @@
+"""Waiting for the user's hand at the transfer zone, by the camera (paper section 2.3, Fig. 8).
+
+While a hand-off waits, the robot looks at camera frames. Once the view has held still
+(the arm at rest at its offer pose, nothing else moving) it snaps that frame as the
+background, so only the hand's motion differs from it; then each frame goes to
+perception's gesture tracker, and a click inside the transfer zone ends the wait.
+The simulator's own knowledge of its simulated hand is not used here.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from perception.config import PerceptionConfig
+from perception.gesture import GestureTracker, find_motion, motion_mask
+
+FRAME_PERIOD = 0.1  # simulated seconds between the frames looked at while waiting
+SETTLE_FRAMES = 3  # this many unchanged frames in a row make the view still enough for a background
+
+
+@dataclass
+class ZoneWait:
+    """One camera's watch for a click in the transfer zone; call it once per control tick.
+
+    `render` gives one HxWx3 uint8 RGB frame, `sim_time` the simulated clock. Each call
+    answers whether the hand has clicked in the zone since the wait began; after a click
+    (or `reset`) the next wait snaps a new background.
+    """
+
+    render: Callable[[], np.ndarray]
+    sim_time: Callable[[], float]
+    config: PerceptionConfig
+    frame_period: float = FRAME_PERIOD
+    settle_frames: int = SETTLE_FRAMES
+    frames_seen: int = field(default=0, init=False)
+
+    def __post_init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the background and any gesture: the next call starts a new wait."""
+        self._tracker = GestureTracker(self.config)
+        self._background: np.ndarray | None = None
+        self._previous: np.ndarray | None = None
+        self._still = 0
+        self._next_frame = -math.inf
+
+    def __call__(self) -> bool:
+        now = self.sim_time()
+        if now < self._next_frame:
+            return False
+        self._next_frame = now + self.frame_period
+        frame = self.render()
+        self.frames_seen += 1
+        if self._background is None:
+            self._settle(frame)
+            return False
+        click = self._tracker.update(frame)
+        if click is None:
+            return False
+        if click.in_transfer_zone:
+            self.reset()
+            return True
+        # The hand paused somewhere else: keep the background and watch for the next gesture.
+        self._tracker.snapshot(self._background)
+        return False
+
+    def _settle(self, frame: np.ndarray) -> None:
+        """Count frames unchanged from the one before; enough of them make the background."""
+        cfg = self.config
+        unchanged = self._previous is not None and find_motion(
+            motion_mask(frame, self._previous, cfg.motion_threshold), cfg.motion_min_pixels) is None
+        self._still = self._still + 1 if unchanged else 0
+        self._previous = frame
+        if self._still >= self.settle_frames:
+            self._background = frame
+            self._tracker.snapshot(frame)
