@@ -83,6 +83,9 @@ class SimRobot:
     homography: Homography
     config: PerceptionConfig = field(default_factory=PerceptionConfig)
     needs_look: bool = True
+    # Called on every control tick of a routine: `eli bench arm` times planning up to the
+    # first one (everything a turn does before the arm moves).
+    on_tick: Callable[[], None] | None = None
 
     def __post_init__(self) -> None:
         zone = self._zone_box()
@@ -158,6 +161,8 @@ class SimRobot:
         return None
 
     def _tick(self) -> None:
+        if self.on_tick is not None:
+            self.on_tick()
         self._arm_body.tick()
         held = self.world.object_in_gripper()
         if held is not None and self._probe.grasped is None:

@@ -11,7 +11,7 @@ import importlib
 
 BENCHMARKS: dict[str, tuple[str, str]] = {
     "memory": ("eli_kg.bench.memory", "last-dose query, embedded store vs rdflib in-memory"),
-    "arm": ("eli_kg.bench.arm", "GrabCycle success rate on randomized scenes"),
+    "arm": ("eli_kg.bench.arm", "grab, give and point commands on cluttered tables, judged by the physics"),
     "perception": ("eli_kg.bench.perception", "frame to object records, ms per frame"),
     "parse": ("eli_kg.bench.parse", "parse time with a lexicon of 500 learned names"),
     "turn": ("eli_kg.bench.turn", "utterance to reply and decision, with the clingo share"),
