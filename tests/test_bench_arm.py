@@ -1,0 +1,104 @@
+"""`eli bench arm`: its cluttered tables keep their rules, its commands parse to the
+intended command, and a tiny run prints every field of the report."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from actuation.constants import GRASPABLE_MAX_HEIGHT, GRASPABLE_MAX_WIDTH, REACH_RADIUS
+from actuation.hand import TRANSFER
+from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
+from eli_kg.bench.arm_trial import oracle_attempt
+from eli_kg.bench.clutter_scenes import (
+    MIN_GAP,
+    ClutterCommand,
+    clutter_commands,
+    clutter_scene,
+    color_word,
+    footprint_radius,
+    load_kinds,
+)
+from eli_kg.cli import main
+from eli_kg.dialog.commands import CommandTable
+from eli_kg.language import Grammar, Lexicon, Parser
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), count=st.integers(1, len(COLOR_WORDS)))
+def test_a_cluttered_table_keeps_its_rules(seed: int, count: int) -> None:
+    scene = clutter_scene(np.random.default_rng(seed), count, "t")
+    objects = scene.objects
+    assert len(objects) == count
+    bodies = [color_word(o) for o in objects]
+    assert len(set(bodies)) == count  # "the red object" means one thing
+    for o in objects:
+        r = footprint_radius(o)
+        assert math.hypot(*o.at) + r <= REACH_RADIUS + 1e-9
+        assert math.hypot(o.at[0] - TRANSFER.x, o.at[1] - TRANSFER.y) >= TRANSFER.radius + r
+        assert min(o.size[:2]) <= GRASPABLE_MAX_WIDTH and o.height <= GRASPABLE_MAX_HEIGHT
+        assert o.cap is None or o.cap not in [COLOR_WORDS[c] for c in bodies]
+    for i, a in enumerate(objects):
+        for b in objects[i + 1:]:
+            gap = math.hypot(a.at[0] - b.at[0], a.at[1] - b.at[1]) - footprint_radius(a) - footprint_radius(b)
+            assert gap >= MIN_GAP - 1e-9
+
+
+def test_the_tables_have_boxes_cylinders_and_capped_bottles_some_tall() -> None:
+    rng = np.random.default_rng(3)
+    objects = [o for _ in range(30) for o in clutter_scene(rng, 5, "t").objects]
+    assert {o.shape for o in objects} == {"box", "cylinder"}
+    bottles = [o for o in objects if o.cap is not None]
+    assert bottles and any(o.height >= 0.15 for o in bottles)
+
+
+def test_the_same_seed_gives_the_same_commands() -> None:
+    kinds = list(load_kinds().values())
+    first = clutter_commands(np.random.default_rng([1, 5]), 5, kinds, 4)
+    again = clutter_commands(np.random.default_rng([1, 5]), 5, kinds, 4)
+    assert first == again
+    assert [c.kind.name for c in first] == ["grab", "give", "point", "grab"]
+
+
+@pytest.mark.parametrize("kind", sorted(load_kinds()))
+def test_every_command_kind_parses_to_its_command_for_every_colour(kind: str) -> None:
+    spec = load_kinds()[kind]
+    parser = Parser(Grammar.load(), Lexicon())
+    assert spec.command in CommandTable.load().commands
+    for color in COLOR_WORDS:
+        result = parser.parse(spec.utterance(color))
+        assert result.ok, spec.utterance(color)
+        assert result.slots.get("CMD") == spec.command and result.slots.get("COLOR") == color
+
+
+def test_the_oracle_can_grab_a_lone_box_and_cannot_grab_one_too_tall() -> None:
+    kinds = load_kinds()
+    grab = CommandTable.load().commands[kinds["grab"].command]
+    lone = Scene("lone", (SceneObjectSpec("red_box", "box", (0.04, 0.04, 0.08), COLOR_WORDS["red"], (0.05, 0.05)),))
+    assert oracle_attempt(ClutterCommand(lone, kinds["grab"], "red_box", "red"), grab)
+    tall = Scene("tall", (SceneObjectSpec("red_box", "box", (0.04, 0.04, 0.26), COLOR_WORDS["red"], (0.05, 0.05)),))
+    assert not oracle_attempt(ClutterCommand(tall, kinds["grab"], "red_box", "red"), grab)
+
+
+def test_a_tiny_run_reports_every_field_per_level_and_kind(capsys) -> None:
+    assert main(["bench", "arm", "--objects", "3", "--commands", "3", "--seed", "2"]) == 0
+    out = capsys.readouterr().out
+    assert "objects 3" in out
+    for kind in ("grab", "give", "point"):
+        line = next(line for line in out.splitlines() if line.strip().startswith(kind))
+        assert "1 commands: success" in line and "collateral" in line
+    for field in ("refused", "the oracle could do", "wrong object", "failed", "no action",
+                  "planning time median", "p90"):
+        assert out.count(field) == 3, field
+
+
+def test_bad_options_get_a_clear_message(capsys) -> None:
+    assert main(["bench", "arm", "--kinds", "juggle"]) == 2
+    assert "unknown kind(s) juggle" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        main(["bench", "arm", "--objects", "3,10"])
+    assert "one object per colour word" in capsys.readouterr().err
