@@ -33,6 +33,8 @@ from .constants import (
 if TYPE_CHECKING:
     from .world import World
 
+REACTION_TIME = 1.5  # seconds an offer is held still before the user reaches for it, as a person would
+
 
 @dataclass(frozen=True)
 class TransferZone:
@@ -97,6 +99,7 @@ class UserHand:
         self._arrivals_seen = 0
         self.handoffs_done = 0
         self.takes_offers = True  # False: a user who never reaches for what the robot offers
+        self._offer_still_for = 0.0
 
     # --- requests ---------------------------------------------------------------------
     def start_point(self, object_id: str, pause: float = HAND_PAUSE) -> None:
@@ -118,6 +121,7 @@ class UserHand:
         self._release()
         self._park()
         self.state = HandState.WAITING_FOR_OFFER if self.takes_offers else HandState.IDLE
+        self._offer_still_for = 0.0
 
     def stop_waiting(self) -> None:
         """The robot gave up on a hand-off before offering anything: stop watching for an offer."""
@@ -236,7 +240,7 @@ class UserHand:
             self._park()
             self.state = HandState.IDLE
         elif state is HandState.WAITING_FOR_OFFER:
-            self._watch_for_offer()
+            self._watch_for_offer(dt)
         elif state is HandState.WAITING_FOR_RELEASE:
             held = self.world.object_in_gripper()
             touched = self.world.object_touched_by_hand()
@@ -272,13 +276,18 @@ class UserHand:
                 return object_id
         return None
 
-    def _watch_for_offer(self) -> None:
+    def _watch_for_offer(self, dt: float) -> None:
         held = self.world.object_in_gripper()
         if held is None:
+            self._offer_still_for = 0.0
             return
         pose = self.world.pose(held)
         speed = p.getBaseVelocity(self.world.body_id(held), physicsClientId=self.world.client_id)[0]
         if not TRANSFER.contains(pose.x, pose.y) or math.hypot(*speed) > 0.01 or not self.world.lifted(held, 0.02):
+            self._offer_still_for = 0.0
+            return
+        self._offer_still_for += dt
+        if self._offer_still_for < REACTION_TIME:
             return
         spec = self.world.spec(held)
         heading = math.atan2(pose.y - HAND_ENTRY[1], pose.x - HAND_ENTRY[0])

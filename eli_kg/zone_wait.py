@@ -19,7 +19,7 @@ from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, find_motion, motion_mask
 
 FRAME_PERIOD = 0.1  # simulated seconds between the frames looked at while waiting
-SETTLE_FRAMES = 3  # this many unchanged frames in a row make the view still enough for a background
+SETTLE_FRAMES = 2  # this many unchanged frames in a row make the view still enough for a background
 
 
 @dataclass
@@ -65,8 +65,10 @@ class ZoneWait:
         if click.in_transfer_zone:
             self.reset()
             return True
-        # The hand paused somewhere else: keep the background and watch for the next gesture.
-        self._tracker.snapshot(self._background)
+        # Something came to rest outside the zone (the arm settling on its joints, a hand
+        # pausing on its way): that is part of the still scene now; watch for the next gesture.
+        self._background = frame
+        self._tracker.snapshot(frame)
         return False
 
     def _settle(self, frame: np.ndarray) -> None:
