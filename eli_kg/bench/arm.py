@@ -46,7 +46,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--objects", type=_levels, default=[3, 5, 7],
                         help="clutter levels: objects on the table, comma separated (default 3,5,7)")
     parser.add_argument("--commands", type=int, default=20,
-                        help="commands per level, the kinds taken in turn (default 20)")
+                        help="commands per level, the kinds taken in turn (default 20; the issue's 1,000 "
+                             "seven-object grasps: --objects 7 --kinds grab --commands 1000)")
     parser.add_argument("--kinds", default="grab,give,point",
                         help="command kinds from data/bench/arm_commands.toml (default grab,give,point)")
     parser.add_argument("--seed", type=int, default=1, help="random seed of the tables and targets (default 1)")
