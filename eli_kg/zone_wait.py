@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -20,6 +20,11 @@ from perception.gesture import GestureTracker, find_motion, motion_mask
 
 FRAME_PERIOD = 0.1  # simulated seconds between the frames looked at while waiting
 SETTLE_FRAMES = 2  # this many unchanged frames in a row make the view still enough for a background
+# A hand reaching for an offered object slides under the arm, out of the camera's sight, and
+# its visible corner can stall for a few frames before it arrives: a click in the zone needs
+# the corner to rest this many frames (half a second), and a corner pulling back is no click
+# here (the robot must not let go of an object to a hand that has not come).
+ZONE_STILL_FRAMES = 5
 
 
 @dataclass
@@ -39,11 +44,14 @@ class ZoneWait:
     frames_seen: int = field(default=0, init=False)
 
     def __post_init__(self) -> None:
+        self._tracker_config = replace(self.config, still_frames=ZONE_STILL_FRAMES, retreat_px=math.inf)
         self.reset()
 
     def reset(self) -> None:
         """Forget the background and any gesture: the next call starts a new wait."""
-        self._tracker = GestureTracker(self.config)
+        # Only the largest changed region: the offered object creeping in the fingers is a
+        # small change in the zone that would otherwise pin the corner there.
+        self._tracker = GestureTracker(self._tracker_config, largest_blob=True)
         self._background: np.ndarray | None = None
         self._previous: np.ndarray | None = None
         self._still = 0

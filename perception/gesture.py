@@ -39,12 +39,25 @@ def motion_mask(rgb: np.ndarray, background: np.ndarray, threshold: int) -> np.n
     return cv2.morphologyEx(mask, cv2.MORPH_OPEN, _OPEN)
 
 
-def find_motion(mask: np.ndarray, min_pixels: int) -> Motion | None:
-    """Bounding box of the motion and its corner farthest from the lower-left of the image."""
-    pixels = int(cv2.countNonZero(mask))
-    if pixels < min_pixels:
-        return None
-    x, y, w, h = cv2.boundingRect(mask)
+def find_motion(mask: np.ndarray, min_pixels: int, largest_blob: bool = False) -> Motion | None:
+    """Bounding box of the motion and its corner farthest from the lower-left of the image.
+
+    With `largest_blob` only the largest connected changed region counts: a small change
+    elsewhere (an object settling in the robot's fingers) cannot pin the box's corner.
+    """
+    if largest_blob:
+        count, _labels, stats, _centroids = cv2.connectedComponentsWithStats(mask, connectivity=8)
+        if count <= 1:
+            return None
+        best = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+        x, y, w, h, pixels = (int(v) for v in stats[best])
+        if pixels < min_pixels:
+            return None
+    else:
+        pixels = int(cv2.countNonZero(mask))
+        if pixels < min_pixels:
+            return None
+        x, y, w, h = cv2.boundingRect(mask)
     height = mask.shape[0]
     corner = (float(x + w - 1), float(y))
     return Motion(bbox=BBox(x, y, x + w, y + h), pixels=pixels, corner=corner,
@@ -54,8 +67,9 @@ def find_motion(mask: np.ndarray, min_pixels: int) -> Motion | None:
 class GestureTracker:
     """Turns a stream of frames into clicks; one tracker per camera, state kept inside."""
 
-    def __init__(self, config: PerceptionConfig = PerceptionConfig()) -> None:
+    def __init__(self, config: PerceptionConfig = PerceptionConfig(), largest_blob: bool = False) -> None:
         self.config = config
+        self.largest_blob = largest_blob  # track only the largest changed region (see find_motion)
         self._background: np.ndarray | None = None
         self._reset()
 
@@ -84,7 +98,7 @@ class GestureTracker:
         if rgb.shape != self._background.shape:
             raise ValueError(f"frame {rgb.shape} does not match the background {self._background.shape}")
         return find_motion(motion_mask(rgb, self._background, self.config.motion_threshold),
-                           self.config.motion_min_pixels)
+                           self.config.motion_min_pixels, self.largest_blob)
 
     def update(self, rgb: np.ndarray) -> Click | None:
         """Feed one frame; returns a Click when the tracked corner stops or pulls back."""

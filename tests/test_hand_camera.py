@@ -57,3 +57,36 @@ def test_a_hand_that_never_comes_fails_with_no_hand_and_the_object_is_put_back(s
     end = world.pose("green_bottle")
     assert world.object_in_gripper() is None and end.bottom < 0.005  # standing on the table, let go
     assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright("green_bottle")
+
+
+def test_a_small_change_in_the_zone_does_not_pin_the_click_before_the_hand_arrives() -> None:
+    """The offered object creeping in the fingers changes a few pixels in the zone; the
+    hand's click must still wait for the hand itself (the largest changed region)."""
+    import numpy as np
+
+    from perception.config import PerceptionConfig
+    from perception.gesture import GestureTracker
+    from perception.types import BBox
+
+    height, width = 120, 160
+    background = np.full((height, width, 3), (190, 140, 90), np.uint8)
+    zone = BBox(90, 20, 130, 60)
+    config = PerceptionConfig(still_frames=2, transfer_zone=zone)
+
+    def frame(tip: tuple[int, int] | None) -> np.ndarray:
+        image = background.copy()
+        image[40:48, 112:124] = (200, 30, 30)  # the creep: a sliver of the object's cap, in the zone
+        if tip is not None:
+            x, y = tip
+            image[y:min(height, y + 14), max(0, x - 40):x + 1] = (235, 185, 150)  # the hand from the lower left
+        return image
+
+    approach = [None, None, (20, 110), (45, 95), (70, 80), (95, 62), (110, 50), (110, 50), (110, 50)]
+    whole, largest = GestureTracker(config), GestureTracker(config, largest_blob=True)
+    for tracker in (whole, largest):
+        tracker.snapshot(background)
+    clicks = {name: [(i, c) for i, c in enumerate(t.update(frame(tip)) for tip in approach) if c is not None]
+              for name, t in (("whole", whole), ("largest", largest))}
+    assert clicks["whole"][0][0] < 5  # the sliver alone pins the corner in the zone: a click with no hand there
+    (at, click), = clicks["largest"]
+    assert at >= 7 and click.in_transfer_zone and (click.x, click.y) == (110.0, 50.0)
