@@ -21,6 +21,7 @@ from .constants import (
     ROBOT_MAX_REACH,
     ROBOT_MIN_REACH,
 )
+from .obstacles import Obstacle
 from .pose import HandPose
 
 
@@ -61,7 +62,9 @@ class Target:
     """What perception tells the arm about one object (never ground truth).
 
     x, y: the object's base point on the table (metres); approach_angle: the direction
-    the hand travels towards it (radians from table +x); width across the approach.
+    the hand travels towards it (radians from table +x); width across the approach;
+    height: its top above the table (from depth); shape: its perceived solid, whose id
+    names it among the obstacles (the planner keeps clear of every other one).
     """
 
     x: float
@@ -69,6 +72,7 @@ class Target:
     approach_angle: float
     width: float
     height: float | None = None
+    shape: Obstacle | None = None
 
 
 @dataclass(frozen=True)

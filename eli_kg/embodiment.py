@@ -15,6 +15,7 @@ import numpy as np
 from rdflib import URIRef
 
 from actuation.body import ArmLimits, Target
+from actuation.obstacles import Obstacle
 from actuation.calibration import Homography
 from actuation.constants import PHYSICS_DT
 from actuation.hand import TRANSFER
@@ -22,6 +23,7 @@ from actuation.routines import ROUTINES, run_routine
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
+from eli_kg.scene_bridge import OBSTACLE_PREFIX
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object
 from perception.pipeline import perceive
@@ -48,7 +50,8 @@ def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) ->
     """
     if d.table_xy is None:
         return None
-    x, y = d.table_xy
+    # the footprint's centre from depth, where known: the base point is a guess from the outline
+    x, y = d.solid.centre if d.solid is not None else d.table_xy
     radial = limits.radial_angle(x, y)
     approach = radial
     boxy = d.features.vector[2] >= BOX_FILL  # fills its enclosing rectangle: a box seen from above
@@ -59,7 +62,26 @@ def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) ->
         best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(_wrap(a - radial)))
         if abs(_wrap(best - radial)) <= limits.max_approach_off_radial:
             approach = best
-    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0)
+    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0, height=d.height_m,
+                  shape=obstacle_of(d))
+
+
+def obstacle_id(d: DetectedObject) -> str:
+    """The id an object carries in the arm's obstacle model (`SceneSnapshot.object_seen_as`)."""
+    return f"{OBSTACLE_PREFIX}{d.index}"
+
+
+def obstacle_of(d: DetectedObject) -> Obstacle | None:
+    """One perceived object as an obstacle (its solid from depth), or None without depth."""
+    s = d.solid
+    if s is None:
+        return None
+    return Obstacle(obstacle_id(d), s.shape, s.centre[0], s.centre[1], s.length, s.width, s.angle, s.height)
+
+
+def obstacles_of(percept: Percept) -> tuple[Obstacle, ...]:
+    """Every perceived object with a solid, as the planner's obstacles."""
+    return tuple(o for o in (obstacle_of(d) for d in percept.objects) if o is not None)
 
 
 def _wrap(angle: float) -> float:
@@ -85,7 +107,7 @@ class SimRobot:
 
     def __post_init__(self) -> None:
         zone = self._zone_box()
-        self.config = replace(self.config, transfer_zone=zone)
+        self.config = replace(self.config, transfer_zone=zone, focal_px=self.world.camera.focal_px)
         self._arm_body = self.world.arm.body()
         self.limits = RuleLimits.of(self._arm_body.limits)
         self._probe = TruthProbe()
@@ -101,7 +123,7 @@ class SimRobot:
         self._park()
         frame = self.world.render()
         self.needs_look = False
-        return perceive(_rgb8(frame.rgb), self.homography.array, None, self.config)
+        return perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
 
     def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
         """The simulated user points at an object; perception turns the motion into a click."""

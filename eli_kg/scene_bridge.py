@@ -23,6 +23,7 @@ from perception.config import MAX_NAME_DIFFERENCE
 from perception.models import model_distance, nearest_model
 from perception.types import COLOR_CLASSES, Click, DetectedObject, Percept, VisualFeatures
 
+OBSTACLE_PREFIX = "seen:"  # obstacle ids are this and the object's index in the percept
 TRACK_RADIUS = 0.03  # metres an object may seem to move between looks and stay itself
 
 _PREVIOUS = read_query(__file__, "scene_positions")
@@ -54,6 +55,14 @@ class SceneSnapshot:
     objects: Mapping[URIRef, SceneObjectView]
     pointed: URIRef | None = None
     rearranged: bool = False  # objects appeared or vanished since the previous look
+
+    def object_seen_as(self, obstacle_id: str | None) -> URIRef | None:
+        """The scene object an obstacle id of the arm's planner stands for (see
+        `eli_kg.embodiment.obstacle_id`): the blocking or bumped object of an action."""
+        for iri, view in self.objects.items():
+            if obstacle_id is not None and obstacle_id == f"{OBSTACLE_PREFIX}{view.detected.index}":
+                return iri
+        return None
 
 
 def color_iri(name: str) -> URIRef:
@@ -147,6 +156,13 @@ def object_triples(iri: URIRef, d: DetectedObject, model: ModelEntry | None, dis
         triples.append((iri, ELI.approachAngle, Literal(float(d.approach_angle))))
     if d.width_m is not None:
         triples.append((iri, ELI.widthMetres, Literal(float(d.width_m))))
+    if d.height_m is not None:
+        triples.append((iri, ELI.heightMetres, Literal(float(d.height_m))))
+    if d.solid is not None:
+        s = d.solid
+        triples += [(iri, ELI.solidShape, Literal(s.shape)), (iri, ELI.footprintX, Literal(float(s.centre[0]))),
+                    (iri, ELI.footprintY, Literal(float(s.centre[1]))), (iri, ELI.footprintLength, Literal(float(s.length))),
+                    (iri, ELI.footprintWidth, Literal(float(s.width))), (iri, ELI.footprintAngle, Literal(float(s.angle)))]
     for name, fraction in zip(COLOR_CLASSES, d.colors.fractions):
         if fraction > 0:
             share = URIRef(f"{iri}/share/{name}")  # not a blank node: an unchanged share is an unchanged triple

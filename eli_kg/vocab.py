@@ -78,6 +78,13 @@ class ELI(DefinedNamespace):
     baseImageY: URIRef
     approachAngle: URIRef
     widthMetres: URIRef
+    heightMetres: URIRef
+    solidShape: URIRef
+    footprintX: URIRef
+    footprintY: URIRef
+    footprintLength: URIRef
+    footprintWidth: URIRef
+    footprintAngle: URIRef
     colorShare: URIRef
     color: URIRef
     fraction: URIRef

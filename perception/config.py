@@ -60,6 +60,7 @@ class PerceptionConfig:
     depth_strips: int = 16
     depth_tolerance_m: float = 0.006
     depth_line_tolerance: float = 0.02  # relative spread of compatible strip slopes
+    focal_px: float | None = None  # the camera's focal length in pixels: heights from depth need it
     # Objects (Fig. 5).
     smoothing_px: int = 5
     min_object_pixels: int = 40

@@ -15,9 +15,10 @@ from perception.config import PerceptionConfig
 from perception.homography import area_scale, to_table
 from perception.models import features_of
 from perception.objects import Blob, BlobGeometry, Blobs, blobs_geometry, find_blobs
+from perception.solids import solids_of
 from perception.table_color import fit_table_color, opponent_images, table_mask_from_color
 from perception.table_depth import fit_table_plane, table_mask_from_depth
-from perception.types import ColorHistogram, ColorTableModel, DepthTableModel, DetectedObject, Percept
+from perception.types import ColorHistogram, ColorTableModel, DepthTableModel, DetectedObject, Percept, Solid
 
 _CM2_PER_M2 = 1.0e4
 
@@ -62,8 +63,13 @@ def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndar
     colors = objects_colors(crops, [b.mask for b in ordered], config)
     nadir = config.nadir_px or (rgb.shape[1] / 2.0, rgb.shape[0] / 2.0)
     shapes = blobs_geometry(ordered, nadir, config)
-    objects = tuple(_describe(i, blob, c, g, homography)
-                    for i, (blob, c, g) in enumerate(zip(ordered, colors, shapes)))
+    solids: list[Solid | None] = [None] * len(ordered)
+    if depth is not None and homography is not None and config.focal_px is not None:
+        # heights come from the depth plane even when the table was found by colour
+        plane = table if isinstance(table, DepthTableModel) else fit_table_plane(depth, config)
+        solids = solids_of(depth, [b.mask for b in ordered], [b.bbox for b in ordered], plane, config.focal_px, homography)
+    objects = tuple(_describe(i, blob, c, g, homography, s)
+                    for i, (blob, c, g, s) in enumerate(zip(ordered, colors, shapes, solids)))
     h, w = rgb.shape[:2]
     percept = Percept(objects=objects, table=table, width=w, height=h, table_pixels=blobs.table_pixels)
     return Detection(percept=percept, outlines=tuple(b.contour for b in ordered))
@@ -81,7 +87,7 @@ def _reading_order(blobs: Blobs) -> list[Blob]:
 
 
 def _describe(index: int, blob: Blob, colors: ColorHistogram, geometry: BlobGeometry,
-              homography: np.ndarray | None) -> DetectedObject:
+              homography: np.ndarray | None, solid: Solid | None = None) -> DetectedObject:
     b = blob.bbox
     table_xy = approach = width_m = face = None
     size = math.sqrt(blob.pixels)
@@ -96,6 +102,7 @@ def _describe(index: int, blob: Blob, colors: ColorHistogram, geometry: BlobGeom
         axis_angle=geometry.axis_angle, base_px=geometry.base, table_xy=table_xy,
         approach_angle=approach, width_m=width_m, colors=colors,
         features=features_of(size, geometry.elongation, geometry.fill, colors), face_angle=face,
+        height_m=solid.height if solid is not None else None, solid=solid,
     )
 
 

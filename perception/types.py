@@ -84,6 +84,23 @@ class NameMatch:
 
 
 @dataclass(frozen=True)
+class Solid:
+    """An object as the depth image shows it: a box or an upright cylinder on the table.
+
+    centre: the footprint's centre (table metres); length >= width its sides (a cylinder:
+    both its diameter); angle: table radians of the long side; height: its top above the
+    table, metres.
+    """
+
+    shape: str  # "box" | "cylinder"
+    centre: tuple[float, float]
+    length: float
+    width: float
+    angle: float
+    height: float
+
+
+@dataclass(frozen=True)
 class DetectedObject:
     """One object blob on the table and its properties (Fig. 5).
 
@@ -106,6 +123,8 @@ class DetectedObject:
     colors: ColorHistogram
     features: VisualFeatures
     face_angle: float | None = None  # table radians of a side of the blob's enclosing rectangle (a box's face)
+    height_m: float | None = None  # its top above the table, metres (from depth)
+    solid: Solid | None = None  # its footprint and height (from depth and the homography)
 
 
 @dataclass(frozen=True)

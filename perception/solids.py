@@ -1,0 +1,100 @@
+"""Heights and solid shapes of the objects from the depth image (section 2.1, depth plane).
+
+The table plane fitted in inverse depth (`table_depth.py`) also says how far the camera
+is from the table: a plane 1/d = a*x + b*y + c seen by a pinhole camera of focal length
+f (pixels) and principal point (cx, cy) has the unnormalised normal m = (a f, b f,
+c + a cx + b cy) over its distance k, so k = 1 / |m|. A pixel whose depth is d where the
+table would be at d_table then lies h = k * (1 - d / d_table) above the table. Each
+object pixel is dropped along the plane normal to its foot on the table, and the feet,
+mapped to the table through the homography, are the object's footprint: a box (its
+smallest enclosing rectangle) or a cylinder (its smallest enclosing circle).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import cv2
+import numpy as np
+
+from perception.types import BBox, DepthTableModel, Solid
+
+SURFACE_MIN_HEIGHT = 0.004  # metres: pixels lower than this are table, not object
+TOP_PERCENTILE = 98.0  # the object's top: this percentile of its pixels' heights
+CIRCLE_FILL = 0.82  # footprints filling more of their enclosing circle are cylinders (a square: 2/pi)
+EDGE_ERODE_PX = 1  # blob pixels this close to the edge are left out (mixed depths)
+
+
+def camera_height(model: DepthTableModel, focal_px: float, centre: tuple[float, float]) -> tuple[float, np.ndarray]:
+    """The camera's distance from the table plane (metres) and the plane's unit normal
+    in camera coordinates (x right, y down the image, z along the optical axis)."""
+    m = np.array([model.a * focal_px, model.b * focal_px, model.c + model.a * centre[0] + model.b * centre[1]])
+    k = 1.0 / float(np.linalg.norm(m))
+    return k, m * k
+
+
+def solid_of(depth: np.ndarray, mask: np.ndarray, bbox: BBox, model: DepthTableModel, focal_px: float,
+             homography: np.ndarray) -> Solid | None:
+    """The object under one blob (mask cropped to `bbox`) as a solid on the table, or None
+    when its pixels have no usable depth."""
+    h_img, w_img = depth.shape
+    centre = (w_img / 2.0, h_img / 2.0)
+    k, normal = camera_height(model, focal_px, centre)
+    inner = cv2.erode(mask, np.ones((2 * EDGE_ERODE_PX + 1,) * 2, np.uint8)) if min(mask.shape) > 4 else mask
+    rows, cols = np.nonzero(inner)
+    if len(rows) == 0:
+        return None
+    v = rows.astype(np.float64) + bbox.y0
+    u = cols.astype(np.float64) + bbox.x0
+    d = depth[rows + bbox.y0, cols + bbox.x0].astype(np.float64)
+    plane_inverse = model.a * u + model.b * v + model.c
+    valid = np.isfinite(d) & (d > 0) & (plane_inverse > 0)
+    if not valid.any():
+        return None
+    u, v, d, plane_inverse = u[valid], v[valid], d[valid], plane_inverse[valid]
+    heights = k * (1.0 - d * plane_inverse)
+    surface = heights >= SURFACE_MIN_HEIGHT
+    if surface.sum() < 3:
+        return None
+    u, v, d, heights = u[surface], v[surface], d[surface], heights[surface]
+    # camera-frame points, dropped along the normal (towards the table) by their height
+    points = np.stack([d * (u - centre[0]) / focal_px, d * (v - centre[1]) / focal_px, d], axis=1)
+    feet = points + heights[:, None] * normal[None, :]
+    foot_u = focal_px * feet[:, 0] / feet[:, 2] + centre[0]
+    foot_v = focal_px * feet[:, 1] / feet[:, 2] + centre[1]
+    table = _to_table_many(homography, foot_u, foot_v)
+    return footprint_solid(table, float(np.percentile(heights, TOP_PERCENTILE)))
+
+
+def footprint_solid(table_points: np.ndarray, height: float) -> Solid:
+    """A box or a cylinder around footprint points (Nx2, metres) of the given height."""
+    pts = (table_points * 1000.0).astype(np.float32)  # millimetres: cv2's geometry wants floats of some size
+    hull = cv2.convexHull(pts)
+    (rx, ry), (side_a, side_b), degrees = cv2.minAreaRect(pts)
+    (cx, cy), radius = cv2.minEnclosingCircle(pts)
+    if cv2.contourArea(hull) / max(math.pi * radius * radius, 1e-6) < CIRCLE_FILL:
+        long_side, short_side = max(side_a, side_b), min(side_a, side_b)
+        angle = math.radians(degrees) + (0.0 if side_a >= side_b else math.pi / 2)
+        return Solid("box", (float(rx) / 1000, float(ry) / 1000), float(long_side) / 1000,
+                     float(short_side) / 1000, _wrap_half(angle), height)
+    diameter = 2.0 * float(radius) / 1000
+    return Solid("cylinder", (float(cx) / 1000, float(cy) / 1000), diameter, diameter, 0.0, height)
+
+
+def solids_of(depth: np.ndarray, masks: Sequence[np.ndarray], boxes: Sequence[BBox], model: DepthTableModel,
+              focal_px: float, homography: np.ndarray) -> list[Solid | None]:
+    """`solid_of` for every blob, in order."""
+    return [solid_of(depth, m, b, model, focal_px, homography) for m, b in zip(masks, boxes)]
+
+
+def _to_table_many(homography: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    h = homography
+    w = h[2, 0] * u + h[2, 1] * v + h[2, 2]
+    return np.stack([(h[0, 0] * u + h[0, 1] * v + h[0, 2]) / w, (h[1, 0] * u + h[1, 1] * v + h[1, 2]) / w], axis=1)
+
+
+def _wrap_half(angle: float) -> float:
+    """An undirected line's angle in [-pi/2, pi/2)."""
+    return (angle + math.pi / 2) % math.pi - math.pi / 2
+
