@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import pybullet as p
 
-from .body import ArmLimits, Body, MoveStatus
+from .body import ArmLimits, Body, Contact, MoveStatus
 from .constants import (
     ARRIVAL_TIMEOUT,
     ARRIVAL_LOOSE_TOLERANCE,
@@ -25,18 +25,13 @@ from .constants import (
     STEPS_PER_TICK,
     TICK_DT,
 )
-from .pose import HandPose, angle_difference, interpolate, pose_from_link, pose_quaternion
+from .kinematics import ARM_JOINTS, FINGER_JOINTS, TIP_LINK, PandaModel
+from .pose import HandPose, angle_difference, interpolate, pose_from_link
 
-ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
-FINGER_JOINTS = (9, 10)
-TIP_LINK = 11  # panda_grasptarget: between the finger pads
 JOINT_SPEED = 1.2  # rad/s for joint-space moves home
 ANGLE_TOLERANCE = 0.06  # radians of pointing error accepted on arrival
-IK_GOOD_ERROR = 0.003  # metres: a transit solution this good is kept
 IK_MAX_ERROR = 0.008  # metres: a waypoint solved worse than this is not commanded
 MAX_JOINT_STEP = 0.15  # radians a line move may change any joint's command in one tick
-# The IK's rest pose (null-space pull, transit seed): elbow up, the hand out in front, level.
-IK_REST_JOINTS = (0.0, 0.3, 0.0, -2.0, 0.0, 2.6, 0.785)
 
 
 @dataclass(frozen=True)
@@ -77,6 +72,7 @@ class Arm:
         self.robot_id = robot_id
         # A copy of the arm in a second, never-stepped client, for solving IK.
         self.ik_client, self.shadow_id = shadow
+        self.shadow = PandaModel(self.ik_client, self.shadow_id)
         self._step = step
         self._sim_time = sim_time
         self.limits = limits or ArmLimits()
@@ -118,32 +114,28 @@ class Arm:
     def move_status(self) -> MoveStatus:
         return self._status
 
+    def contacts(self) -> tuple[Contact, ...]:
+        """The contact sensor: where any link touches anything, and where the object held
+        between both fingers touches anything else (a wrist force sensor's view)."""
+        c, robot = self.client_id, self.robot_id
+        points = p.getContactPoints(bodyA=robot, physicsClientId=c)
+        found = [Contact(tuple(pt[5]), pt[3]) for pt in points if pt[2] != robot]
+        left = {pt[2] for pt in points if pt[3] == FINGER_JOINTS[0]}
+        right = {pt[2] for pt in points if pt[3] == FINGER_JOINTS[1]}
+        for held in left & right:
+            found += [Contact(tuple(pt[5]), -2) for pt in p.getContactPoints(bodyA=held, physicsClientId=c)
+                      if pt[2] != robot]
+        return tuple(found)
+
     # --- kinematics -------------------------------------------------------------------
     def inverse_kinematics(self, pose: HandPose, seed: tuple[float, ...] | None = None, rounds: int = 1) -> tuple[float, ...]:
         """Joint angles putting the grasp point at `pose`, refined on the shadow arm from `seed`
         (default: the current joints, so consecutive solutions stay on one branch)."""
-        c, shadow = self.ik_client, self.shadow_id
-        solution = tuple(self.joint_positions() if seed is None else seed)
-        for joint, angle in zip(ARM_JOINTS, solution):
-            p.resetJointState(shadow, joint, angle, physicsClientId=c)
-        position = pose.position
-        quaternion = pose_quaternion(pose)
-        for _ in range(rounds):
-            raw = p.calculateInverseKinematics(
-                shadow, TIP_LINK, position, quaternion,
-                lowerLimits=self._lower, upperLimits=self._upper, jointRanges=self._ranges,
-                restPoses=[*IK_REST_JOINTS, 0.04, 0.04], maxNumIterations=40 if rounds < 3 else 200, residualThreshold=1e-5,
-                physicsClientId=c,
-            )
-            solution = tuple(raw[: len(ARM_JOINTS)])
-            for joint, angle in zip(ARM_JOINTS, solution):
-                p.resetJointState(shadow, joint, angle, physicsClientId=c)
-        return solution
+        return self.shadow.inverse_kinematics(pose, tuple(self.joint_positions() if seed is None else seed), rounds)
 
     def ik_error(self, pose: HandPose) -> float:
         """How far (metres) the shadow arm's last solution left the grasp point from `pose`."""
-        state = p.getLinkState(self.shadow_id, TIP_LINK, computeForwardKinematics=True, physicsClientId=self.ik_client)
-        return math.dist(state[4], pose.position)
+        return self.shadow.ik_error(pose)
 
     def reset_home(self) -> None:
         """Put the arm at rest instantly (world construction only)."""
@@ -178,16 +170,7 @@ class Arm:
 
     def solve_offline(self, pose: HandPose) -> tuple[float, ...]:
         """Joint angles for `pose` found from the rest pose (for transit moves)."""
-        best: tuple[float, ...] = HOME_JOINTS
-        best_error = math.inf
-        for seed in (IK_REST_JOINTS, self.joint_positions()):
-            solution = self.inverse_kinematics(pose, seed=seed, rounds=5)
-            error = self.ik_error(pose)
-            if error <= IK_GOOD_ERROR:
-                return solution  # the rest pose's branch first: every transit lands on the same branch
-            if error < best_error:
-                best, best_error = solution, error
-        return best
+        return self.shadow.solve_offline(pose, self.joint_positions())[0]
 
     def hold_still(self) -> None:
         """Stop any motion now and hold the joints where they are (a held object stays held)."""
@@ -291,4 +274,5 @@ class Arm:
             sim_time=self._sim_time,
             wait_user_click_in_zone=lambda: self._click_source(),
             limits=self.limits,
+            contacts=self.contacts,
         )

@@ -58,6 +58,25 @@ class ArmLimits:
 
 
 @dataclass(frozen=True)
+class Grasp:
+    """A planned grasp: the hand's pointing (yaw, pitch) and grasp point height z, how wide
+    it opens before (`opening`) and what it should feel once closed (`grip_width`); the
+    heights of its transit and of carrying over the table."""
+
+    kind: str  # "level" | "pitched" | "top"
+    yaw: float
+    pitch: float
+    z: float
+    opening: float
+    grip_width: float
+    transit_z: float
+    carry_z: float
+
+    def pose(self, x: float, y: float, z: float | None = None) -> HandPose:
+        return HandPose(x, y, self.z if z is None else z, self.yaw, self.pitch)
+
+
+@dataclass(frozen=True)
 class Target:
     """What perception tells the arm about one object (never ground truth).
 
@@ -73,6 +92,16 @@ class Target:
     width: float
     height: float | None = None
     shape: Obstacle | None = None
+    grasp: Grasp | None = None  # chosen by the planner; None: the paper's level grasp
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One point where the arm (or what it holds) touches something: the simulated
+    contact sensor (in pybullet, the contact points of the arm's links)."""
+
+    position: tuple[float, float, float]  # table frame, metres
+    link: int  # the arm link touching (-2: the object held between the fingers)
 
 
 @dataclass(frozen=True)
@@ -95,3 +124,4 @@ class Body:
     # Asked right before the hand lets go of an object to the person (HandOff): only the
     # supervisor's approval, with the dose recorded, may answer True. Fail safe: keep hold.
     may_release: Callable[[], bool] = lambda: False
+    contacts: Callable[[], tuple[Contact, ...]] = lambda: ()  # what touches the arm now

@@ -85,7 +85,13 @@ def pose_from_link(position: tuple[float, float, float], quaternion: tuple[float
     zy = 2 * (qy * qz - qw * qx)
     zz = 1 - 2 * (qx * qx + qy * qy)
     pitch = math.asin(max(-1.0, min(1.0, -zz)))
-    yaw = math.atan2(zy, zx) if math.hypot(zx, zy) > 1e-6 else 0.0
+    if math.hypot(zx, zy) > 0.3:
+        yaw = math.atan2(zy, zx)
+    else:
+        # Pointing (nearly) down, the yaw is the closing axis's: y = (-sin yaw, cos yaw, 0).
+        yx = 2 * (qx * qy - qw * qz)
+        yy = 1 - 2 * (qx * qx + qz * qz)
+        yaw = math.atan2(-yx, yy)
     return HandPose(position[0], position[1], position[2], yaw, pitch)
 
 

@@ -11,10 +11,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from functools import partial
 from dataclasses import dataclass
 from enum import Enum
 
+from dataclasses import replace
+
 from .body import ArmLimits, Body, MoveStatus, Target
+from .contact import back_off_pose, target_places, unexpected
+from .grasps import expected_grip
+from .obstacles import Obstacle, nearest_obstacle
+from .planner import Planner
 from .constants import (
     APPROACH_PITCH,
     APPROACH_SPEED,
@@ -47,33 +54,66 @@ from .hand import TRANSFER
 from .pose import HandPose
 from .routine import MoveHand, Relative, ReleaseGate, Routine, Status, Steps, SwingHand, Wait, WaitForUser
 
-__all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "check", "run_routine"]
+__all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "Surroundings", "check",
+           "run_routine"]
 
 DEFAULT_OBJECT_HEIGHT = 0.12  # metres, when perception gives no height
 HOME_CLEARANCE = 0.30  # metres: a hand lower than this goes home before a new approach
 DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down without carrying
+WRONG_WIDTH = 0.012  # metres: a grip this far from the intended object's width holds something else
+WRONG_WIDTH_SHARE = 0.25  # ... or this share of that width, for large objects
 
 
-def via_pose(target: Target, k: float = 1.0, z: float = GRASP_HEIGHT) -> HandPose:
-    """The via point: k x 3.5 inches in front of the base point, pointing along the approach."""
+def via_pose(target: Target, k: float = 1.0) -> HandPose:
+    """The via point: k x 3.5 inches back from the grasp point along the hand's pointing
+    (the paper's: in front of the base point at grasp height, level along the approach)."""
+    if target.grasp is not None:
+        return grasp_pose(target).moved(-k * VIA_DISTANCE)
     a = target.approach_angle
-    return HandPose(target.x - k * VIA_DISTANCE * math.cos(a), target.y - k * VIA_DISTANCE * math.sin(a), z, a, APPROACH_PITCH)
+    return HandPose(target.x - k * VIA_DISTANCE * math.cos(a), target.y - k * VIA_DISTANCE * math.sin(a), GRASP_HEIGHT,
+                    a, APPROACH_PITCH)
 
 
-def grasp_pose(target: Target, z: float = GRASP_HEIGHT) -> HandPose:
-    return HandPose(target.x, target.y, z, target.approach_angle, APPROACH_PITCH)
+def grasp_pose(target: Target, lift: float = 0.0) -> HandPose:
+    """The hand closing on the target (`lift` metres higher): the planned grasp's, or the
+    paper's level one at 1.5 inches."""
+    if target.grasp is not None:
+        return target.grasp.pose(target.x, target.y, target.grasp.z + lift)
+    return HandPose(target.x, target.y, GRASP_HEIGHT + lift, target.approach_angle, APPROACH_PITCH)
+
+
+def rise_to(body: Body, z: float) -> Routine:
+    """Straight up to height z (or by TRANSIT_RISE if already that high), keeping the hand's
+    pointing: every transit starts this way, before any joint-space move."""
+    return Relative(body, lambda here: HandPose(here.x, here.y, max(z, here.z), here.yaw, here.pitch))
+
+
+def zone_target(target: Target, limits: ArmLimits) -> Target:
+    """The transfer zone as a place to bring the target to, with its grasp turned as the
+    arm's base turns (the paper's: level along the arm's ray there)."""
+    radial = limits.radial_angle(TRANSFER.x, TRANSFER.y)
+    if target.grasp is None:
+        return Target(TRANSFER.x, TRANSFER.y, radial, target.width)
+    turn = radial - limits.radial_angle(target.x, target.y)
+    return replace(target, x=TRANSFER.x, y=TRANSFER.y, approach_angle=radial,
+                   grasp=replace(target.grasp, yaw=target.grasp.yaw + turn))
 
 
 # --- the paper's routines ----------------------------------------------------------------
 class OpenHand(Routine):
-    """Open the gripper fully."""
+    """Open the gripper fully (or, given a width, only as wide as that)."""
+
+    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = (),
+                 width: float = GRIPPER_MAX_OPENING) -> None:
+        super().__init__(body, target, numbers)
+        self.width = min(width, GRIPPER_MAX_OPENING)
 
     def update(self) -> Status:
         now = self.body.sim_time()
         if not hasattr(self, "_until"):
             self._until = now + GRIPPER_TIMEOUT
-            self.body.set_gripper(GRIPPER_MAX_OPENING, OPEN_SPEED, FINGER_FORCE_LIMIT)
-        if self.body.gripper_width() >= GRIPPER_MAX_OPENING - 0.003:
+            self.body.set_gripper(self.width, OPEN_SPEED, FINGER_FORCE_LIMIT)
+        if self.body.gripper_width() >= self.width - 0.003:
             return Status.SUCCESS
         return self.fail("gripper_blocked") if now >= self._until else Status.RUNNING
 
@@ -122,10 +162,20 @@ class ShutHand(Routine):
 
 
 class CheckHolding(Routine):
-    """Succeed only if the closed gripper has something between its fingers."""
+    """Succeed only if the closed gripper has something between its fingers (and, given
+    the width the intended object should have there, something that wide)."""
+
+    def __init__(self, body: Body, expected: float | None = None) -> None:
+        super().__init__(body)
+        self.expected = expected
 
     def update(self) -> Status:
-        return Status.SUCCESS if self.body.gripper_width() > GRASP_CHECK_WIDTH else self.fail("missed")
+        width = self.body.gripper_width()
+        if width <= GRASP_CHECK_WIDTH:
+            return self.fail("missed")
+        if self.expected is not None and abs(width - self.expected) > max(WRONG_WIDTH, WRONG_WIDTH_SHARE * self.expected):
+            return self.fail("wrong_object")
+        return Status.SUCCESS
 
 
 class GoHome(Routine):
@@ -169,15 +219,16 @@ class GotoVia(Steps):
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
         via = via_pose(self.target, self.number(0, 1.0))
-        above = HandPose(via.x, via.y, via.z + TRANSIT_RISE, via.yaw, via.pitch)
+        grasp = self.target.grasp
+        transit = via.z + TRANSIT_RISE if grasp is None else max(grasp.transit_z, via.z)
+        above = HandPose(via.x, via.y, transit, via.yaw, via.pitch)
         steps: list[Callable[[], Routine]] = []
-        if self.body.hand_pose().z < HOME_CLEARANCE:
-            # Up from wherever the last routine left the hand, then by way of the rest pose,
-            # so every approach starts from the same arm configuration and nothing is swept.
-            steps += [
-                lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, here.z + TRANSIT_RISE, here.yaw, here.pitch)),
-                lambda: GoHome(self.body),
-            ]
+        here = self.body.hand_pose()
+        if here.z < HOME_CLEARANCE:
+            # Straight up from wherever the last routine left the hand, then by way of the
+            # rest pose, so every approach starts from the same arm configuration.
+            rise = here.z + TRANSIT_RISE if grasp is None else max(here.z + TRANSIT_RISE, grasp.transit_z)
+            steps += [lambda: rise_to(self.body, rise), lambda: GoHome(self.body)]
         return [*steps, lambda: SwingHand(self.body, above), lambda: MoveHand(self.body, via)]
 
 
@@ -194,13 +245,14 @@ class TableLift(Steps):
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
         grasp = grasp_pose(self.target)
-        lifted = grasp_pose(self.target, GRASP_HEIGHT + LIFT_HEIGHT)
+        lifted = grasp_pose(self.target, LIFT_HEIGHT)
+        opening = self.target.grasp.opening if self.target.grasp is not None else GRIPPER_MAX_OPENING
         return [
             lambda: GotoVia(self.body, self.target, (1.0,)),
-            lambda: OpenHand(self.body),
+            lambda: OpenHand(self.body, width=opening),
             lambda: MoveHand(self.body, grasp, APPROACH_SPEED),
             lambda: CloseHand(self.body),
-            lambda: CheckHolding(self.body),
+            lambda: CheckHolding(self.body, expected_grip(self.target)),
             lambda: MoveHand(self.body, lifted, APPROACH_SPEED),
         ]
 
@@ -212,20 +264,23 @@ class TableDeposit(Steps):
         assert self.target is not None
         # Back over the place on a falling line from carry height: near the arm's base the
         # Panda cannot hold a level hand at carry height, but it can at lift height.
-        above = grasp_pose(self.target, GRASP_HEIGHT + LIFT_HEIGHT)
-        down = grasp_pose(self.target, GRASP_HEIGHT + DEPOSIT_CLEARANCE)
+        above = grasp_pose(self.target, LIFT_HEIGHT)
+        down = grasp_pose(self.target, DEPOSIT_CLEARANCE)
+        grasp = self.target.grasp
         here = self.body.hand_pose()
-        if math.hypot(here.x - self.target.x, here.y - self.target.y) < DEPOSIT_IN_PLACE:
-            carrying: list[Callable[[], Routine]] = []  # already above the place (GrabCycle)
-        else:
-            carrying = [
-                lambda: Relative(self.body, lambda h: HandPose(h.x, h.y, max(h.z, CARRY_HEIGHT), h.yaw, h.pitch)),
-                lambda: MoveHand(self.body, above),
-            ]
+        carrying: list[Callable[[], Routine]] = []  # already above the place (GrabCycle)
+        if math.hypot(here.x - self.target.x, here.y - self.target.y) >= DEPOSIT_IN_PLACE and grasp is None:
+            carrying = [lambda: rise_to(self.body, CARRY_HEIGHT), lambda: MoveHand(self.body, above)]
+        elif math.hypot(here.x - self.target.x, here.y - self.target.y) >= DEPOSIT_IN_PLACE and grasp is not None:
+            # up, across at carrying height, and straight down: never low over the others
+            high = grasp_pose(self.target, grasp.carry_z - grasp.z)
+            carrying = [lambda: rise_to(self.body, grasp.carry_z), lambda: MoveHand(self.body, high),
+                        lambda: MoveHand(self.body, above)]
+        opening = grasp.opening if grasp is not None else GRIPPER_MAX_OPENING
         return [
             *carrying,
             lambda: MoveHand(self.body, down, APPROACH_SPEED),
-            lambda: OpenHand(self.body),
+            lambda: OpenHand(self.body, width=opening),
             lambda: MoveHand(self.body, via_pose(self.target), APPROACH_SPEED),
         ]
 
@@ -250,13 +305,27 @@ class Point(Steps):
         yaw = self.target.approach_angle
         pose = HandPose(self.target.x, self.target.y, height + POINT_CLEARANCE, yaw, POINT_PITCH)
         return [
-            lambda: Relative(self.body, lambda here: HandPose(here.x, here.y, max(here.z, GRASP_HEIGHT + TRANSIT_RISE), here.yaw, here.pitch)),
+            lambda: rise_to(self.body, GRASP_HEIGHT + TRANSIT_RISE),
             lambda: SwingHand(self.body, pose),
             lambda: MoveHand(self.body, pose),
         ]
 
 
 HANDOFF_HOLDING = (1, 4)  # HandOff's steps from the carry to the release gate: the object is held
+
+
+class Carry(Steps):
+    """Carry the held object over the table to above a place: for the paper's grasp a
+    rising line to carry height there; for a planned grasp straight up to its carrying
+    height, then across, so nothing standing on the way is swept."""
+
+    def steps(self) -> Sequence[Callable[[], Routine]]:
+        assert self.target is not None
+        grasp = self.target.grasp
+        if grasp is None:
+            return [lambda: MoveHand(self.body, grasp_pose(self.target, CARRY_HEIGHT - GRASP_HEIGHT))]
+        return [lambda: rise_to(self.body, grasp.carry_z),
+                lambda: MoveHand(self.body, grasp_pose(self.target, grasp.carry_z - grasp.z))]
 
 
 class HandOff(Steps):
@@ -270,13 +339,12 @@ class HandOff(Steps):
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
-        zone = Target(TRANSFER.x, TRANSFER.y, self.body.limits.radial_angle(TRANSFER.x, TRANSFER.y), self.target.width)
-        offer = grasp_pose(zone, GRASP_HEIGHT + LIFT_HEIGHT)
+        zone = zone_target(self.target, self.body.limits)
+        offer = grasp_pose(zone, LIFT_HEIGHT)
         self._failure: str | None = None
         return [
             lambda: TableLift(self.body, self.target),
-            # a rising line from lift height to carry height over the zone (see TableDeposit)
-            lambda: MoveHand(self.body, grasp_pose(zone, CARRY_HEIGHT)),
+            lambda: Carry(self.body, zone),
             lambda: MoveHand(self.body, offer, APPROACH_SPEED),
             lambda: WaitForUser(self.body),
             lambda: ReleaseGate(self.body),
@@ -366,6 +434,11 @@ class RoutineResult:
     reason: str | None
     sim_seconds: float
     ticks: int
+    blocking: str | None = None  # refused "blocked": the obstacle in the way (its id)
+    bumped: tuple[str, ...] = ()  # stopped at a bump: the obstacle(s) touched (ids; "unseen" if none)
+    planned: Target | None = None  # the target as run, with the grasp the planner chose
+    clearance: float | None = None  # metres the planned motion keeps from every obstacle
+    plan_seconds: float = 0.0  # wall-clock planning time (benchmarks only)
 
     @property
     def ok(self) -> bool:
@@ -404,6 +477,18 @@ def check(name: str, target: Target | None, numbers: Sequence[float], limits: Ar
     return None
 
 
+@dataclass(frozen=True)
+class Surroundings:
+    """What the planner needs besides the routine: the obstacles perceived, what the hand
+    holds, and the object the hand is already at (a poke touches it on purpose)."""
+
+    planner: Planner
+    obstacles: tuple[Obstacle, ...] = ()
+    held: Obstacle | None = None
+    attending: str | None = None
+    held_grasp_z: float = GRASP_HEIGHT  # the held object's grasp point above its bottom
+
+
 def run_routine(
     name: str,
     body: Body,
@@ -411,26 +496,72 @@ def run_routine(
     numbers: Sequence[float] = (),
     should_stop: Callable[[], bool] = lambda: False,
     timeout: float = ROUTINE_TIMEOUT,
+    surroundings: Surroundings | None = None,
 ) -> RoutineResult:
-    """Check, then tick the named routine to its end; stopping holds the arm still."""
+    """Check, plan (given the surroundings), then tick the named routine to its end;
+    stopping holds the arm still; an unexpected touch stops it and backs it off."""
     start = body.sim_time()
     refusal = check(name, target, numbers, body.limits)
     if refusal is not None:
         return RoutineResult(name, Outcome.REFUSED, refusal.reason, 0.0, 0)
-    routine = ROUTINES[name].routine(body, target, tuple(float(n) for n in numbers))
+    values = tuple(float(n) for n in numbers)
+    spec = ROUTINES[name]
+    clearance: float | None = None
+    plan_seconds = 0.0
+    obstacles: tuple[Obstacle, ...] = ()
+    if surroundings is not None:
+        obstacles = surroundings.obstacles
+        plan = surroundings.planner.plan(name, lambda b, t: spec.routine(b, t, values), target, body.limits,
+                                         obstacles, spec.grasps, surroundings.held, surroundings.attending,
+                                         surroundings.held_grasp_z)
+        if not plan.safe:
+            return RoutineResult(name, Outcome.REFUSED, plan.reason, 0.0, 0, blocking=plan.blocking,
+                                 clearance=plan.clearance, plan_seconds=plan.seconds)
+        target, clearance, plan_seconds = plan.target, plan.clearance, plan.seconds
+    routine = spec.routine(body, target, values)
+    places = target_places(target, (TRANSFER.x, TRANSFER.y) if name == "HandOff" else None)
+    if target is None and surroundings is not None:
+        # a step without an object (ExtendHand) may touch what the hand was sent to, or holds
+        places = tuple(o for o in obstacles if o.id in (surroundings.attending, surroundings.held and surroundings.held.id))
+    done = partial(RoutineResult, name, planned=target, clearance=clearance, plan_seconds=plan_seconds)
     ticks = 0
+    trail = [body.hand_pose()]
     while True:
         if should_stop():
             body.hold_still()
-            return RoutineResult(name, Outcome.STOPPED, "stopped", body.sim_time() - start, ticks)
+            return done(Outcome.STOPPED, "stopped", body.sim_time() - start, ticks)
         status = routine.update()
         if status is Status.SUCCESS:
-            return RoutineResult(name, Outcome.DONE, None, body.sim_time() - start, ticks)
+            return done(Outcome.DONE, None, body.sim_time() - start, ticks)
         if status is Status.FAILURE:
             body.hold_still()
-            return RoutineResult(name, Outcome.FAILED, routine.reason, body.sim_time() - start, ticks)
+            if routine.reason == "wrong_object":
+                _settle(body, [OpenHand(body), Relative(body, lambda here: here.moved(-VIA_DISTANCE), APPROACH_SPEED)])
+            return done(Outcome.FAILED, routine.reason, body.sim_time() - start, ticks)
         if body.sim_time() - start > timeout:
             body.hold_still()
-            return RoutineResult(name, Outcome.FAILED, "timeout", body.sim_time() - start, ticks)
+            return done(Outcome.FAILED, "timeout", body.sim_time() - start, ticks)
         body.tick()
         ticks += 1
+        here = body.hand_pose()
+        trail = [*trail[-4:], here]
+        bump = unexpected(body.contacts(), here, body.gripper_width(), places)
+        if bump is not None:
+            body.hold_still()
+            _settle(body, [MoveHand(body, back_off_pose(here, trail[0]), APPROACH_SPEED)])
+            touched = nearest_obstacle(obstacles, *bump.position)
+            return done(Outcome.FAILED, "bumped", body.sim_time() - start, ticks,
+                        bumped=(touched.id if touched is not None else UNSEEN,))
+
+
+UNSEEN = "unseen"  # what a bump touched when it is on no perceived object
+SETTLE_TIMEOUT = 3.0  # seconds a recovery move (backing off, letting go) may take
+
+
+def _settle(body: Body, steps: list[Routine]) -> None:
+    """Run recovery steps (no contact checks: they move away from what was touched)."""
+    until = body.sim_time() + SETTLE_TIMEOUT
+    for step in steps:
+        while step.update() is Status.RUNNING and body.sim_time() < until:
+            body.tick()
+    body.hold_still()

@@ -19,7 +19,10 @@ from actuation.obstacles import Obstacle
 from actuation.calibration import Homography
 from actuation.constants import PHYSICS_DT
 from actuation.hand import TRANSFER
-from actuation.routines import ROUTINES, run_routine
+from actuation.body import MoveStatus
+from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT
+from actuation.planner import planner_for
+from actuation.routines import ROUTINES, Outcome, RoutineResult, Surroundings, run_routine
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
@@ -33,6 +36,8 @@ ROUND_ELONGATION = 1.3  # below this length-to-width ratio a blob counts as roun
 BOX_FILL = 0.88  # a blob filling this much of its enclosing rectangle is a box (a disc fills pi/4)
 FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a gesture
 POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
+PARK_RISE = 0.25  # metres: how high the hand rises before going home when the direct way looks blocked
+DISTURBED_DISTANCE = 0.01  # metres another object may move before it counts as disturbed
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
 
 
@@ -111,6 +116,11 @@ class SimRobot:
         self._arm_body = self.world.arm.body()
         self.limits = RuleLimits.of(self._arm_body.limits)
         self._probe = TruthProbe()
+        self._planner = planner_for(self.world.arm)
+        self._percept: Percept | None = None
+        self._held: Obstacle | None = None  # what the hand holds, as perceived before it was taken
+        self._held_grasp_z = GRASP_HEIGHT
+        self._attending: str | None = None  # the object the hand was last sent to
         # Hand-off waits use the world's own sensing of the user's hand resting in the
         # transfer zone; perception's zone clicks are not wired in (see README, "Limits").
         self._body = replace(self._arm_body, tick=self._tick)
@@ -123,7 +133,8 @@ class SimRobot:
         self._park()
         frame = self.world.render()
         self.needs_look = False
-        return perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        return self._percept
 
     def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
         """The simulated user points at an object; perception turns the motion into a click."""
@@ -147,13 +158,45 @@ class SimRobot:
             target_iri: URIRef | None = None, may_release: Callable[[], bool] = keep_hold) -> ActionRecord:
         """Run one routine; `may_release` is asked right before the hand lets go to the person."""
         self._probe = TruthProbe()
+        before = self._physical_state()
         if ROUTINES[routine].releases_to_person if routine in ROUTINES else False:
             self.world.hand.start_fetch()
-        result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers)
+        result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers,
+                             surroundings=self._surroundings())
+        self._remember(routine, result)
         self.needs_look = True
+        truth = self._truth(routine)
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
-                            truth=self._truth(routine), status=result.outcome.value, numbers=tuple(numbers),
-                            reason=result.reason)
+                            truth=truth, status=result.outcome.value, numbers=tuple(numbers),
+                            reason=result.reason, disturbed=self._disturbed(before, truth),
+                            blocking=result.blocking, bumped=result.bumped)
+
+    def _surroundings(self) -> Surroundings:
+        """The planner's view: the obstacles of the last look, what is held, what the hand is at."""
+        obstacles = obstacles_of(self._percept) if self._percept is not None else ()
+        return Surroundings(self._planner, obstacles, self._held, self._attending, self._held_grasp_z)
+
+    def _remember(self, routine: str, result: RoutineResult) -> None:
+        """Keep track of what the hand holds and which object it is at, for the next step."""
+        planned = result.planned
+        if planned is not None and planned.shape is not None:
+            self._attending = planned.shape.id
+        if routine == "TableLift" and result.ok and planned is not None:
+            self._held = planned.shape
+            self._held_grasp_z = planned.grasp.z if planned.grasp is not None else GRASP_HEIGHT
+        elif routine in ("GrabCycle", "HandOff", "TableDeposit", "OpenHand"):
+            self._held = None
+        if self._arm_body.gripper_width() <= GRASP_CHECK_WIDTH:
+            self._held = None  # closed on nothing
+
+    def _physical_state(self) -> dict[str, tuple[float, float, bool]]:
+        """Where every object is and whether it stands (physics: for the record's `disturbed`)."""
+        return {oid: (*self.world.positions()[oid][:2], self.world.upright(oid)) for oid in self.world.object_ids}
+
+    def _disturbed(self, before: dict[str, tuple[float, float, bool]], truth: str | None) -> tuple[str, ...]:
+        after = self._physical_state()
+        return tuple(oid for oid, (x, y, up) in before.items() if oid != truth and oid in after and
+                     (math.hypot(after[oid][0] - x, after[oid][1] - y) > DISTURBED_DISTANCE or (up and not after[oid][2])))
 
     def _truth(self, routine: str) -> str | None:
         if self._probe.grasped is not None:
@@ -183,8 +226,15 @@ class SimRobot:
             self._probe.touched = touched
 
     def _park(self) -> None:
-        """Fold the arm out of the camera's way before looking."""
-        run_routine("GoHome", self._arm_body)
+        """Fold the arm out of the camera's way before looking (checked like any motion;
+        should the way home look blocked, straight up first, then home)."""
+        if run_routine("GoHome", self._arm_body, surroundings=self._surroundings()).outcome is Outcome.REFUSED:
+            here = self._arm_body.hand_pose()
+            up = replace(here, z=max(here.z, PARK_RISE))
+            self._arm_body.move_hand_to(up, APPROACH_SPEED)
+            while self._arm_body.move_status() is MoveStatus.MOVING:
+                self._arm_body.tick()
+            run_routine("GoHome", self._arm_body)
 
     def _zone_box(self) -> BBox:
         """The transfer zone as an image rectangle (x0, y0, x1, y1), through the homography."""
@@ -203,6 +253,7 @@ class SimRobot:
         self.needs_look = True
 
     def close(self) -> None:
+        self._planner.close()
         self.world.close()
 
 

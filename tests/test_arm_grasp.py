@@ -11,7 +11,9 @@ from actuation.constants import EXTEND_STEP, GRASP_HEIGHT, VIA_DISTANCE
 from actuation.routines import Outcome, run_routine
 from actuation.scene import load_scene
 from actuation.truth import target_for
+from actuation.planner import planner_for
 from actuation.world import World
+from seen import look
 
 GRASP_SCENES = ["fig14_one", "fig14", "fig16", "fig19", "fig20"]
 
@@ -25,25 +27,32 @@ def world(request: pytest.FixtureRequest) -> Iterator[World]:
 
 def test_every_graspable_object_is_grabbed_lifted_held_and_set_back(world: World) -> None:
     body = world.arm.body()
+    planner = planner_for(world.arm)
     for object_id in world.object_ids:
-        target = target_for(world, object_id)
+        seen = look(world)
+        target = seen.targets[object_id]
         if target.width > body.limits.max_grasp_width:
             continue
+        others = {o: world.pose(o) for o in world.object_ids if o != object_id}
         start = world.pose(object_id)
-        seen = {"lifted": False, "held": False}
+        held = {"lifted": False, "held": False}
 
         def watch() -> bool:
             if world.lifted(object_id, 0.05):
-                seen["lifted"] = True
-                seen["held"] = seen["held"] or world.object_in_gripper() == object_id
+                held["lifted"] = True
+                held["held"] = held["held"] or world.object_in_gripper() == object_id
             return False
 
-        result = run_routine("GrabCycle", body, target, should_stop=watch)
+        result = run_routine("GrabCycle", body, target, should_stop=watch, surroundings=seen.around(planner))
         end = world.pose(object_id)
         assert result.ok, (object_id, result)
-        assert seen["lifted"] and seen["held"], object_id
+        assert held["lifted"] and held["held"], object_id
         assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright(object_id), object_id
         assert not world.lifted(object_id, 0.01)
+        for other, before in others.items():  # nothing else moved
+            after = world.pose(other)
+            assert math.hypot(after.x - before.x, after.y - before.y) < 0.005 and world.upright(other), (object_id, other)
+    planner.close()
 
 
 def test_the_lettuce_is_refused_as_too_big_and_nothing_moves() -> None:
@@ -58,8 +67,10 @@ def test_the_lettuce_is_refused_as_too_big_and_nothing_moves() -> None:
 def test_poke_as_taught_touches_the_object_and_comes_back() -> None:
     with World(load_scene("fig20")) as world:
         body = world.arm.body()
-        target = target_for(world, "red_block")
-        assert run_routine("TablePoint", body, target, (1.0,)).ok
+        planner = planner_for(world.arm)
+        seen = look(world)
+        target = seen.targets["red_block"]
+        assert run_routine("TablePoint", body, target, (1.0,), surroundings=seen.around(planner)).ok
         via = body.hand_pose()
         assert math.hypot(via.x - target.x, via.y - target.y) == pytest.approx(VIA_DISTANCE, abs=0.01)
         assert via.z == pytest.approx(GRASP_HEIGHT, abs=0.01)
@@ -71,11 +82,14 @@ def test_poke_as_taught_touches_the_object_and_comes_back() -> None:
                 touched.add(found)
             return False
 
-        assert run_routine("ExtendHand", body, None, (1.0,), should_stop=watch).ok
+        # the hand was sent to the red block: touching it is what the poke is for
+        at_block = seen.around(planner, attending=target.shape.id)
+        assert run_routine("ExtendHand", body, None, (1.0,), should_stop=watch, surroundings=at_block).ok
         assert body.hand_pose().distance_to(via) == pytest.approx(EXTEND_STEP, abs=0.01)
         assert touched == {"red_block"}
-        assert run_routine("ExtendHand", body, None, (-1.0,)).ok
+        assert run_routine("ExtendHand", body, None, (-1.0,), surroundings=at_block).ok
         assert body.hand_pose().distance_to(via) < 0.01
+        planner.close()
 
 
 def test_point_hovers_clearly_above_the_intended_object() -> None:

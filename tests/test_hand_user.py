@@ -12,7 +12,9 @@ from actuation.hand import TRANSFER, HandState
 from actuation.routines import run_routine
 from actuation.scene import load_scene
 from actuation.truth import target_for
+from actuation.planner import planner_for
 from actuation.world import World
+from seen import look
 
 
 def test_pointing_comes_from_the_lower_left_and_ends_at_the_intended_object() -> None:
@@ -60,8 +62,12 @@ def test_hand_off_releases_to_the_hand_and_regrabs_when_it_comes_back() -> None:
                 released_in_zone["ok"] = released_in_zone["ok"] or away
             return False
 
+        planner = planner_for(world.arm)
+        view = look(world)  # the robot plans around what it sees (the plain paper way brushes advil_2)
         body = replace(world.arm.body(), may_release=lambda: True)
-        result = run_routine("HandOff", body, target_for(world, "tylenol"), should_stop=watch)
+        result = run_routine("HandOff", body, view.targets["tylenol"], should_stop=watch,
+                             surroundings=view.around(planner))
+        planner.close()
         assert result.ok, result
         order = [s for s in seen if s in (HandState.WAITING_FOR_RELEASE, HandState.CARRYING_AWAY, HandState.RETURNING, HandState.WAITING_FOR_REGRAB)]
         assert order == [HandState.WAITING_FOR_RELEASE, HandState.CARRYING_AWAY, HandState.RETURNING, HandState.WAITING_FOR_REGRAB]

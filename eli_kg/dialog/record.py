@@ -17,6 +17,9 @@ class ActionRecord:
     status: str = "done"  # done | refused | stopped | failed
     numbers: tuple[float, ...] = ()
     reason: str | None = None  # why it was refused or failed (a routine's reason code)
+    disturbed: tuple[str, ...] = ()  # scene-file ids of other objects moved > 1 cm or toppled (physics)
+    blocking: str | None = None  # refused "blocked": the perceived object in the way (an obstacle id, or "table")
+    bumped: tuple[str, ...] = ()  # perceived objects the arm touched or that moved (obstacle ids; the robot's own view)
 
 
 @dataclass(frozen=True)
@@ -40,7 +43,8 @@ class TurnRecord:
             "say": self.say,
             "actions": [
                 {"routine": a.routine, "target": a.target, "truth": a.truth, "status": a.status,
-                 "reason": a.reason, "numbers": list(a.numbers)} for a in self.actions
+                 "reason": a.reason, "numbers": list(a.numbers), "disturbed": list(a.disturbed),
+                 "blocking": a.blocking, "bumped": list(a.bumped)} for a in self.actions
             ],
             "decision": self.decision,
         }

@@ -1,0 +1,91 @@
+"""Grasps: where and how the hand takes an object, and the candidates the planner weighs.
+
+The paper's grasp (section 2.5) is level, 1.5 inches above the table, along the approach
+angle; it is what a Target without a chosen `grasp` gets, and the routines keep its
+geometry exactly. The other candidates come from the object's perceived solid: near top
+down on either closing axis with the gripper opened only as wide as needed, pitched
+down along the arm's ray, and level along other yaws within the allowed approach range.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from .body import ArmLimits, Grasp, Target
+from .constants import CARRY_HEIGHT, GRASP_HEIGHT, GRIPPER_MAX_OPENING, TRANSIT_RISE, VIA_DISTANCE
+from .obstacles import Obstacle
+from .pose import angle_difference
+
+TOP_PITCH = math.pi / 2  # pointing straight down
+PITCHED = 0.8  # radians below level for the pitched grasp
+OPEN_SLACK = 0.022  # metres the gripper opens wider than the object it goes around
+TOP_GRASP_DEPTH = 0.028  # metres below the object's top where a top-down grasp holds it
+FINGERTIP_CLEARANCE = 0.022  # metres: the grasp point at least this high (fingertips off the table)
+TRANSIT_MARGIN = 0.10  # metres a transit passes above the tallest object
+CARRY_MARGIN = 0.035  # metres a carried object's bottom passes above the tallest object
+MAX_TRANSIT = 0.34  # metres: transits no higher than this (reach)
+LEVEL_YAWS = (0.5, -0.5, 1.0, -1.0)  # radians off the approach angle for the other level grasps
+
+
+def across(shape: Obstacle | None, fallback: float, closing_angle: float) -> float:
+    """How wide the object is along a horizontal closing axis (the gripper's span)."""
+    if shape is None:
+        return fallback
+    if shape.shape == "cylinder":
+        return shape.width
+    off = closing_angle - shape.angle
+    return abs(shape.length * math.cos(off)) + abs(shape.width * math.sin(off))
+
+
+def expected_grip(target: Target) -> float:
+    """The width the fingers should close to on the target under its (planned) grasp."""
+    if target.grasp is not None:
+        return target.grasp.grip_width
+    return across(target.shape, target.width, target.approach_angle + math.pi / 2)
+
+
+def tallest(obstacles: Sequence[Obstacle], ignore: frozenset[str]) -> float:
+    return max((o.height for o in obstacles if o.id not in ignore), default=0.0)
+
+
+def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmLimits,
+                     ignore: frozenset[str]) -> list[Grasp]:
+    """Planned grasps for a target, in order of preference when their clearance ties."""
+    shape = target.shape
+    height = target.height if target.height is not None else (shape.height if shape else None)
+    if height is None:
+        return []
+    top = tallest(obstacles, ignore)
+    transit = min(MAX_TRANSIT, max(top + TRANSIT_MARGIN, GRASP_HEIGHT + TRANSIT_RISE))
+    radial = limits.radial_angle(target.x, target.y)
+    found: list[Grasp] = []
+
+    def add(kind: str, yaw: float, pitch: float, z: float) -> None:
+        width = across(shape, target.width, yaw + math.pi / 2)
+        if width > limits.max_grasp_width:
+            return
+        opening = min(GRIPPER_MAX_OPENING, width + OPEN_SLACK)
+        carry = max(CARRY_HEIGHT, top + CARRY_MARGIN + z)
+        via_z = z + VIA_DISTANCE * math.sin(pitch)
+        found.append(Grasp(kind, yaw, pitch, z, opening, width, min(MAX_TRANSIT, max(transit, via_z + TRANSIT_RISE)), carry))
+
+    top_z = max(FINGERTIP_CLEARANCE, height - TOP_GRASP_DEPTH)
+    if shape is not None and shape.shape == "box":
+        closing = sorted((shape.angle, shape.angle + math.pi / 2), key=lambda a: across(shape, target.width, a))
+    else:
+        closing = [radial + math.pi / 2, radial, radial + math.pi / 4, radial - math.pi / 4]
+    for angle in closing:
+        add("top", _nearest_turn(angle - math.pi / 2, radial), TOP_PITCH, top_z)
+    pitched_z = max(FINGERTIP_CLEARANCE + 0.01, min(height - TOP_GRASP_DEPTH, height / 2 + 0.01))
+    for off in (0.0, 0.5, -0.5):
+        add("pitched", radial + off, PITCHED, pitched_z)
+    for off in LEVEL_YAWS:
+        yaw = target.approach_angle + off
+        if abs(angle_difference(yaw, radial)) <= limits.max_approach_off_radial:
+            add("level", yaw, 0.0, GRASP_HEIGHT)
+    return found
+
+
+def _nearest_turn(yaw: float, radial: float) -> float:
+    """A top-down hand is the same turned half a turn: take the turn nearest the arm's ray."""
+    return min((yaw, yaw + math.pi), key=lambda a: abs(angle_difference(a, radial)))

@@ -1,0 +1,205 @@
+"""The planner: before a routine moves the arm, rehearse it against the obstacle model
+for each candidate grasp (or pointing side) and keep the one with the most clearance.
+
+Candidates are screened first by their end pose alone (one IK solve and one clearance
+query each), then rehearsed whole in that order (`rehearsal.py`): every straight move
+sampled each centimetre, every joint-space transit interpolated as the arm will. A
+candidate whose whole motion keeps `margin` from every obstacle is safe; one keeping
+`enough` is taken at once; otherwise the safest is. With none safe the routine is
+refused, naming the obstacle that blocked the candidates most often.
+
+Why no sampling planner (OMPL, pybullet-planning): on a tabletop the routines' straight
+segments, rising vertically before every joint-space transit, found a safe plan in
+every reachable clutter case measured (README, "Clutter"); a sampled path would also
+be no longer the paper's routines, which learned verbs call by name.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+
+from .body import ArmLimits, Grasp, Target
+from typing import TYPE_CHECKING
+
+from .collision import CollisionChecker
+from .constants import GRASP_HEIGHT, GRIPPER_MAX_OPENING
+from .grasps import across, expected_grip, grasp_candidates, tallest
+from .kinematics import IK_REST_JOINTS
+from .obstacles import TABLE_ID, Obstacle
+from .rehearsal import Rehearsal
+from .routine import Routine, Status
+
+PLAN_MARGIN = 0.008  # metres every part of the arm (and what it holds) keeps from every obstacle
+ENOUGH_CLEARANCE = 0.02  # metres: a candidate this clear is taken without trying the others
+# (the paper's level grasp keeps about 2.5 cm between fingertips and table: in a clear scene it is taken)
+SCREEN_ERROR = 0.02  # metres: an end pose the quick IK misses by more is not rehearsed
+MAX_REHEARSAL_TICKS = 6000
+POINT_YAWS = (0.6, -0.6, 1.2, -1.2)  # radians off the arm's ray for pointing from another side
+
+if TYPE_CHECKING:
+    from .arm import Arm
+
+RoutineFactory = Callable[[object, Target | None], Routine]
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """The planner's answer: the target to run with (its grasp chosen), or why not."""
+
+    target: Target | None
+    safe: bool
+    clearance: float  # metres, the chosen plan's least clearance (or the best failed one's)
+    blocking: str | None  # the obstacle in the way when not safe (an obstacle id or "table")
+    reason: str | None  # "blocked" | "out_of_reach" when not safe
+    rehearsed: int
+    seconds: float  # wall-clock planning time (for benchmarks, never for meaning)
+
+
+@dataclass(frozen=True)
+class _Trial:
+    target: Target | None
+    ok: bool
+    clearance: float
+    blocking: str | None
+    unreachable: bool
+
+
+class Planner:
+    """Plans routines for one arm: its collision checker and how to read its state."""
+
+    def __init__(self, checker: CollisionChecker, state: Callable[[], tuple[tuple[float, ...], float]],
+                 margin: float = PLAN_MARGIN, enough: float = ENOUGH_CLEARANCE) -> None:
+        self.checker = checker
+        self.state = state  # the real arm's joints and gripper width now
+        self.margin = margin
+        self.enough = enough
+
+    def close(self) -> None:
+        self.checker.close()
+
+    def plan(self, name: str, make: RoutineFactory, target: Target | None, limits: ArmLimits,
+             obstacles: Sequence[Obstacle], grasps: bool, held: Obstacle | None = None,
+             attending: str | None = None, held_grasp_z: float = GRASP_HEIGHT) -> PlanResult:
+        """Rehearse routine `name` (built by `make`) for each candidate and choose one."""
+        start = time.perf_counter()
+        self.checker.set_obstacles(obstacles)
+        ignore = _ignored(target, obstacles, held, attending)
+        first, *others = self._candidates(name, target, limits, obstacles, grasps, ignore)
+        trials = [self._rehearse(make, first, limits, ignore, held, held_grasp_z, grasps)]  # the paper's own, first
+        if not (trials[0].ok and trials[0].clearance >= self.enough):
+            for candidate in self._screened(others, ignore):
+                trial = self._rehearse(make, candidate, limits, ignore, held, held_grasp_z, grasps)
+                trials.append(trial)
+                if trial.ok and trial.clearance >= self.enough:
+                    break
+        safe = [t for t in trials if t.ok]
+        seconds = time.perf_counter() - start
+        if safe:
+            best = max(safe, key=lambda t: t.clearance)  # first among equals: the preferred
+            return PlanResult(best.target, True, best.clearance, None, None, len(trials), seconds)
+        blockers = Counter(t.blocking for t in trials if t.blocking is not None and not t.unreachable)
+        if not blockers:
+            return PlanResult(None, False, 0.0, None, "out_of_reach", len(trials), seconds)
+        blocking = max(blockers, key=lambda b: (blockers[b], b != TABLE_ID))
+        least = max((t.clearance for t in trials if t.blocking == blocking), default=0.0)
+        return PlanResult(None, False, least, blocking, "blocked", len(trials), seconds)
+
+    # --- candidates ----------------------------------------------------------------------
+    def _candidates(self, name: str, target: Target | None, limits: ArmLimits, obstacles: Sequence[Obstacle],
+                    grasps: bool, ignore: frozenset[str]) -> list[Target | None]:
+        if target is None:
+            return [None]
+        found: list[Target | None] = [target]  # the paper's own grasp or pointing first
+        if name == "Point":
+            radial = limits.radial_angle(target.x, target.y)
+            found += [replace(target, approach_angle=radial + off) for off in POINT_YAWS]
+        elif grasps:
+            found += [replace(target, grasp=g) for g in grasp_candidates(target, obstacles, limits, ignore)]
+        elif name in ("TablePoint", "GotoVia", "TableDeposit"):
+            found += [replace(target, grasp=g) for g in _level_transits(target, obstacles, limits, ignore)]
+        return found
+
+    def _screened(self, candidates: list[Target | None], ignore: frozenset[str]) -> list[Target | None]:
+        """Candidates whose end pose is reachable, clearest first (ties keep their order)."""
+        scored: list[tuple[float, int, Target | None]] = []
+        panda = self.checker.panda
+        for index, candidate in enumerate(candidates):
+            if candidate is None or candidate.grasp is None:
+                scored.append((-self.enough, index, candidate))  # no grasp to screen (pointing sides)
+                continue
+            g = candidate.grasp
+            pose = g.pose(candidate.x, candidate.y)
+            joints = panda.inverse_kinematics(pose, IK_REST_JOINTS, rounds=2)
+            if panda.ik_error(pose) > SCREEN_ERROR:
+                continue
+            found = self.checker.clearance(joints, g.opening, ignore)
+            if found.distance < self.margin:
+                continue
+            scored.append((-min(found.distance, self.enough), index, candidate))
+        return [c for _, _, c in sorted(scored, key=lambda s: (s[0], s[1]))]
+
+    def _rehearse(self, make: RoutineFactory, candidate: Target | None, limits: ArmLimits, ignore: frozenset[str],
+                  held: Obstacle | None, held_grasp_z: float, grasps: bool) -> _Trial:
+        joints, width = self.state()
+        grasp_z = held_grasp_z if held is not None else (
+            candidate.grasp.z if candidate is not None and candidate.grasp is not None else GRASP_HEIGHT)
+        # only a grasping routine closes on its target; otherwise the fingers close on what is held, or nothing
+        grip = expected_grip(candidate) if candidate is not None and grasps else None
+        rehearsal = Rehearsal(self.checker, joints, width, limits, ignore, held, grip, grasp_z, self.margin)
+        grasped = (candidate.shape or _solid_of(candidate)) if candidate is not None and grasps else held
+        body = rehearsal.body(grasped)
+        routine = make(body, candidate)
+        status = Status.RUNNING
+        for _ in range(MAX_REHEARSAL_TICKS):
+            status = routine.update()
+            if status is not Status.RUNNING:
+                break
+            body.tick()
+        self.checker.hold(None)
+        record = rehearsal.record
+        ok = status is Status.SUCCESS and record.clearance.distance >= self.margin
+        return _Trial(candidate, ok, record.clearance.distance, record.clearance.obstacle, record.unreachable)
+
+
+def planner_for(arm: "Arm") -> Planner:
+    """A planner for one simulated arm, with a collision checker of its own (close it)."""
+    return Planner(CollisionChecker(), lambda: (arm.joint_positions(), arm.gripper_width()))
+
+
+def _ignored(target: Target | None, obstacles: Sequence[Obstacle], held: Obstacle | None,
+             attending: str | None) -> frozenset[str]:
+    """Obstacles the arm may touch: the target itself (or what it stands on the target's
+    place), what the hand holds, and the object the hand is already at (a poke)."""
+    ids = {o for o in (attending, held.id if held else None) if o is not None}
+    if target is not None:
+        if target.shape is not None:
+            ids.add(target.shape.id)
+        ids.update(o.id for o in obstacles if o.contains(target.x, target.y, 0.0, margin=0.01))
+    return frozenset(ids)
+
+
+def _solid_of(target: Target) -> Obstacle:
+    """A target without a perceived solid, as a cylinder of its width and height."""
+    height = target.height if target.height is not None else 0.1
+    return Obstacle("target", "cylinder", target.x, target.y, target.width, target.width, 0.0, height)
+
+
+def _level_transits(target: Target, obstacles: Sequence[Obstacle], limits: ArmLimits,
+                    ignore: frozenset[str]) -> list[Grasp]:
+    """The paper's level pose at the via point, reached by a high transit, along the
+    approach angle and along other yaws in the allowed range."""
+    top = tallest(obstacles, ignore)
+    result = []
+    for off in (0.0, 0.5, -0.5, 1.0, -1.0):
+        yaw = target.approach_angle + off
+        radial = limits.radial_angle(target.x, target.y)
+        if abs(math.atan2(math.sin(yaw - radial), math.cos(yaw - radial))) > limits.max_approach_off_radial:
+            continue
+        width = across(target.shape, target.width, yaw + math.pi / 2)
+        result.append(Grasp("level", yaw, 0.0, GRASP_HEIGHT, GRIPPER_MAX_OPENING, width,
+                            transit_z=min(0.34, max(top + 0.10, GRASP_HEIGHT + 0.06)), carry_z=max(0.17, top + 0.075)))
+    return result
