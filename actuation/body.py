@@ -63,7 +63,7 @@ class Grasp:
     it opens before (`opening`) and what it should feel once closed (`grip_width`); the
     heights of its transit and of carrying over the table."""
 
-    kind: str  # "level" | "pitched" | "top"
+    kind: str  # "level" | "top"
     yaw: float
     pitch: float
     z: float

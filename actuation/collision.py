@@ -11,8 +11,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
 import pybullet as p
 
+from .camera import CameraSpec
 from .constants import TABLE_SIZE, TABLE_THICKNESS
 from .kinematics import PandaModel, load_panda
 from .obstacles import TABLE_ID, Obstacle
@@ -125,6 +127,16 @@ class CollisionChecker:
                     if point[8] < best.distance:
                         best = Clearance(point[8], oid, -2)
         return best
+
+    def arm_mask(self, joints: tuple[float, ...], width: float, camera: CameraSpec) -> np.ndarray:
+        """Where the arm at `joints` covers the camera's image (HxW bool): the robot's own
+        model drawn from the camera's place, so a glance can leave those pixels unjudged."""
+        self.panda.set_joints(joints, width)
+        _w, _h, _rgb, _depth, seg = p.getCameraImage(
+            camera.width, camera.height, viewMatrix=camera.view_matrix, projectionMatrix=camera.projection_matrix,
+            renderer=p.ER_TINY_RENDERER, physicsClientId=self.client_id)
+        ids = np.asarray(seg, dtype=np.int64).reshape(camera.height, camera.width)
+        return (ids >= 0) & ((ids & ((1 << 24) - 1)) == self.panda.body_id)
 
     def close(self) -> None:
         if not self._closed:

@@ -3,8 +3,10 @@
 The paper's grasp (section 2.5) is level, 1.5 inches above the table, along the approach
 angle; it is what a Target without a chosen `grasp` gets, and the routines keep its
 geometry exactly. The other candidates come from the object's perceived solid: near top
-down on either closing axis with the gripper opened only as wide as needed, pitched
-down along the arm's ray, and level along other yaws within the allowed approach range.
+down on either closing axis with the gripper opened only as wide as needed, and level
+along other yaws within the allowed approach range. (Grasps pitched 0.8 rad down along
+the arm's ray were tried and left out: where their rehearsal was clear, the simulated
+arm still failed 5 of 12 in the figures' scenes, stuck or brushing the table.)
 """
 
 from __future__ import annotations
@@ -17,7 +19,6 @@ from .obstacles import Obstacle
 from .pose import angle_difference
 
 TOP_PITCH = math.pi / 2  # pointing straight down
-PITCHED = 0.8  # radians below level for the pitched grasp
 OPEN_SLACK = 0.022  # metres the gripper opens wider than the object it goes around
 TOP_GRASP_DEPTH = 0.028  # metres below the object's top where a top-down grasp holds it
 FINGERTIP_CLEARANCE = 0.022  # metres: the grasp point at least this high (fingertips off the table)
@@ -75,10 +76,10 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
     else:
         closing = [radial + math.pi / 2, radial, radial + math.pi / 4, radial - math.pi / 4]
     for angle in closing:
-        add("top", _nearest_turn(angle - math.pi / 2, radial), TOP_PITCH, top_z)
-    pitched_z = max(FINGERTIP_CLEARANCE + 0.01, min(height - TOP_GRASP_DEPTH, height / 2 + 0.01))
-    for off in (0.0, 0.5, -0.5):
-        add("pitched", radial + off, PITCHED, pitched_z)
+        yaw = _nearest_turn(angle - math.pi / 2, radial)
+        add("top", yaw, TOP_PITCH, top_z)
+    for angle in closing:  # the same grasps turned half round: the wrist's offset on the other side
+        add("top", _nearest_turn(angle - math.pi / 2, radial) + math.pi, TOP_PITCH, top_z)
     for off in LEVEL_YAWS:
         yaw = target.approach_angle + off
         if abs(angle_difference(yaw, radial)) <= limits.max_approach_off_radial:
@@ -87,5 +88,5 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
 
 
 def _nearest_turn(yaw: float, radial: float) -> float:
-    """A top-down hand is the same turned half a turn: take the turn nearest the arm's ray."""
+    """A top-down hand grasps the same turned half a turn: first the turn nearest the arm's ray."""
     return min((yaw, yaw + math.pi), key=lambda a: abs(angle_difference(a, radial)))

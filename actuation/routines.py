@@ -526,6 +526,8 @@ def run_routine(
     done = partial(RoutineResult, name, planned=target, clearance=clearance, plan_seconds=plan_seconds)
     ticks = 0
     trail = [body.hand_pose()]
+    # touching something already at the start (after a bump): judged only once free of it
+    in_touch = unexpected(body.contacts(), trail[0], body.gripper_width(), places) is not None
     while True:
         if should_stop():
             body.hold_still()
@@ -546,7 +548,8 @@ def run_routine(
         here = body.hand_pose()
         trail = [*trail[-4:], here]
         bump = unexpected(body.contacts(), here, body.gripper_width(), places)
-        if bump is not None:
+        in_touch = in_touch and bump is not None
+        if bump is not None and not in_touch:
             body.hold_still()
             _settle(body, [MoveHand(body, back_off_pose(here, trail[0]), APPROACH_SPEED)])
             touched = nearest_obstacle(obstacles, *bump.position)

@@ -11,22 +11,22 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
+import cv2
 import numpy as np
 from rdflib import URIRef
 
-from actuation.body import ArmLimits, Target
-from actuation.obstacles import Obstacle
+from actuation.body import ArmLimits, MoveStatus, Target
 from actuation.calibration import Homography
-from actuation.constants import PHYSICS_DT
+from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT, PHYSICS_DT
 from actuation.hand import TRANSFER
-from actuation.body import MoveStatus
-from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT
+from actuation.obstacles import Obstacle
 from actuation.planner import planner_for
 from actuation.routines import ROUTINES, Outcome, RoutineResult, Surroundings, run_routine
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
+from perception.changes import scene_changes
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object
 from perception.pipeline import perceive
@@ -121,6 +121,7 @@ class SimRobot:
         self._held: Obstacle | None = None  # what the hand holds, as perceived before it was taken
         self._held_grasp_z = GRASP_HEIGHT
         self._attending: str | None = None  # the object the hand was last sent to
+        self._reported: set[str] = set()  # disturbed objects already reported since the last look
         # Hand-off waits use the world's own sensing of the user's hand resting in the
         # transfer zone; perception's zone clicks are not wired in (see README, "Limits").
         self._body = replace(self._arm_body, tick=self._tick)
@@ -134,6 +135,7 @@ class SimRobot:
         frame = self.world.render()
         self.needs_look = False
         self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        self._reported = set()
         return self._percept
 
     def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
@@ -164,12 +166,36 @@ class SimRobot:
         result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers,
                              surroundings=self._surroundings())
         self._remember(routine, result)
-        self.needs_look = True
+        bumped = list(result.bumped)
+        if result.outcome is not Outcome.REFUSED:
+            self.needs_look = True
+            bumped += [b for b in self._seen_disturbed(target) if b not in bumped]
         truth = self._truth(routine)
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
                             truth=truth, status=result.outcome.value, numbers=tuple(numbers),
                             reason=result.reason, disturbed=self._disturbed(before, truth),
-                            blocking=result.blocking, bumped=result.bumped)
+                            blocking=result.blocking, bumped=tuple(bumped))
+
+    def _seen_disturbed(self, target: Target | None) -> list[str]:
+        """A glance after the action, the arm where it is: the perceived objects (obstacle
+        ids) that moved, fell or vanished since the last look and were not reported yet.
+        The arm's own pixels, drawn from the robot's model of itself, are left unjudged."""
+        if self._percept is None:
+            return []
+        frame = self.world.render()
+        arm = self._planner.checker.arm_mask(self.world.arm.joint_positions(), self._arm_body.gripper_width(),
+                                             self.world.camera)
+        arm = cv2.dilate(arm.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+        glance = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        ignore = {int(i.removeprefix(OBSTACLE_PREFIX)) for i in (target.shape.id if target and target.shape else None,
+                                                                 self._attending) if i and i.startswith(OBSTACLE_PREFIX)}
+        found = []
+        for change in scene_changes(self._percept, glance, arm, ignore):
+            oid = f"{OBSTACLE_PREFIX}{change.index}"
+            if oid not in self._reported:
+                self._reported.add(oid)
+                found.append(oid)
+        return found
 
     def _surroundings(self) -> Surroundings:
         """The planner's view: the obstacles of the last look, what is held, what the hand is at."""
