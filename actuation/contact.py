@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from .body import Contact, Target
-from .obstacles import Obstacle
+from .obstacles import Obstacle, nearest_obstacle
 from .pose import HandPose, rotation_matrix
 
 FINGER_LINKS = (9, 10)
@@ -46,15 +46,23 @@ def between_fingers(point: tuple[float, float, float], hand: HandPose, width: fl
     return abs(across) <= width / 2 + PAD_SLACK and PAD_REACH[0] <= along <= PAD_REACH[1]
 
 
-def unexpected(contacts: Sequence[Contact], hand: HandPose, width: float, places: Sequence[Obstacle]) -> Contact | None:
-    """The first contact that is none of the routine's business, or None."""
+def unexpected(contacts: Sequence[Contact], hand: HandPose, width: float, places: Sequence[Obstacle],
+               others: Sequence[Obstacle] = ()) -> Contact | None:
+    """The first contact that is none of the routine's business, or None: not the table
+    top, not between the fingers, and nearer another perceived object (or none) than the
+    target's places."""
+    mine = {place.id for place in places}
     for contact in contacts:
         x, y, z = contact.position
         if z < TABLE_SURFACE:
             continue
+        if contact.link in FINGER_LINKS and between_fingers(contact.position, hand, width):
+            continue
         if any(place.contains(x, y, z, PLACE_GROWTH) for place in places):
             continue
-        if contact.link in FINGER_LINKS and between_fingers(contact.position, hand, width):
+        # the arm's convex collision shapes touch a little outside the solids: the nearest one is whose it is
+        nearest = nearest_obstacle([*places, *(o for o in others if o.id not in mine)], x, y, z)
+        if nearest is not None and nearest.id in mine:
             continue
         return contact
     return None

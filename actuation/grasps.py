@@ -19,7 +19,7 @@ from .obstacles import Obstacle
 from .pose import angle_difference
 
 TOP_PITCH = math.pi / 2  # pointing straight down
-OPEN_SLACK = 0.022  # metres the gripper opens wider than the object it goes around
+OPEN_SLACK = 0.03  # metres the gripper opens wider than the object it goes around
 TOP_GRASP_DEPTH = 0.028  # metres below the object's top where a top-down grasp holds it
 FINGERTIP_CLEARANCE = 0.022  # metres: the grasp point at least this high (fingertips off the table)
 TRANSIT_MARGIN = 0.10  # metres a transit passes above the tallest object

@@ -149,7 +149,10 @@ class Planner:
             candidate.grasp.z if candidate is not None and candidate.grasp is not None else GRASP_HEIGHT)
         # only a grasping routine closes on its target; otherwise the fingers close on what is held, or nothing
         grip = expected_grip(candidate) if candidate is not None and grasps else None
-        rehearsal = Rehearsal(self.checker, joints, width, limits, ignore, held, grip, grasp_z, self.margin)
+        # the target itself is an obstacle for joint-space transits (unless held: it travels with the hand)
+        target_id = candidate.shape.id if candidate is not None and candidate.shape is not None else None
+        transit = ignore - {target_id} if target_id is not None and (held is None or held.id != target_id) else ignore
+        rehearsal = Rehearsal(self.checker, joints, width, limits, ignore, held, grip, grasp_z, self.margin, transit)
         grasped = (candidate.shape or _solid_of(candidate)) if candidate is not None and grasps else held
         body = rehearsal.body(grasped)
         routine = make(body, candidate)

@@ -50,13 +50,14 @@ class Rehearsal:
 
     def __init__(self, checker: CollisionChecker, joints: tuple[float, ...], width: float, limits: ArmLimits,
                  ignore: frozenset[str], held: Obstacle | None, grip_width: float | None, grasp_z: float,
-                 margin: float) -> None:
+                 margin: float, transit_ignore: frozenset[str] | None = None) -> None:
         self.checker = checker
         self.panda: PandaModel = checker.panda
         self.joints = tuple(joints)
         self.width = width
         self.limits = limits
         self.ignore = ignore
+        self.transit_ignore = ignore if transit_ignore is None else transit_ignore
         self.margin = margin
         self.record = RehearsalRecord()
         self._held = held  # what the hand holds (it is not an obstacle then)
@@ -81,8 +82,8 @@ class Rehearsal:
         self.checker.hold(moved, self.joints, bottom=tip.z - self._grasp_z)
 
     # --- checking ------------------------------------------------------------------------
-    def _check(self, joints: tuple[float, ...]) -> bool:
-        found = self.checker.clearance(joints, self.width, self.ignore)
+    def _check(self, joints: tuple[float, ...], ignore: frozenset[str] | None = None) -> bool:
+        found = self.checker.clearance(joints, self.width, self.ignore if ignore is None else ignore)
         self.record.note(found)
         return found.distance >= self.margin
 
@@ -123,7 +124,8 @@ class Rehearsal:
         for i in range(1, count + 1):
             f = i / count
             joints = tuple(a + f * (b - a) for a, b in zip(start, goal))
-            if not self._check(joints):
+            # a joint-space transit must keep clear of the target too (only straight moves close in on it)
+            if not self._check(joints, self.transit_ignore):
                 return self._fail()
         self.joints = tuple(goal)
         self._status = MoveStatus.ARRIVED

@@ -527,7 +527,7 @@ def run_routine(
     ticks = 0
     trail = [body.hand_pose()]
     # touching something already at the start (after a bump): judged only once free of it
-    in_touch = unexpected(body.contacts(), trail[0], body.gripper_width(), places) is not None
+    in_touch = unexpected(body.contacts(), trail[0], body.gripper_width(), places, obstacles) is not None
     while True:
         if should_stop():
             body.hold_still()
@@ -547,7 +547,7 @@ def run_routine(
         ticks += 1
         here = body.hand_pose()
         trail = [*trail[-4:], here]
-        bump = unexpected(body.contacts(), here, body.gripper_width(), places)
+        bump = unexpected(body.contacts(), here, body.gripper_width(), places, obstacles)
         in_touch = in_touch and bump is not None
         if bump is not None and not in_touch:
             body.hold_still()

@@ -78,3 +78,22 @@ def test_the_scene_graph_keeps_each_objects_height_and_solid(memory) -> None:
           ?o eli:heightMetres ?h ; eli:solidShape ?shape ; eli:footprintLength ?l } } ORDER BY ?h""").rows
     assert [float(r["h"]) for r in rows] == pytest.approx([0.065, 0.07, 0.11], abs=0.005)  # aspirin, tums, tylenol
     assert sorted(str(r["shape"]) for r in rows) == ["box", "cylinder", "cylinder"]
+
+
+def test_an_obstacle_id_of_the_planner_names_its_scene_object(memory) -> None:
+    from rdflib import Literal
+
+    from eli_kg.dialog.record import ActionRecord, TurnRecord
+    from eli_kg.embodiment import obstacles_of
+    from eli_kg.scene_bridge import SceneBridge
+
+    with World(load_scene("fig19")) as world:
+        percept = seen(world)
+    snapshot = SceneBridge(memory).publish(percept, [], Literal("2026-01-01T00:00:00"))
+    for obstacle in obstacles_of(percept):
+        iri = snapshot.object_seen_as(obstacle.id)
+        assert snapshot.objects[iri].detected.solid.centre == (obstacle.x, obstacle.y)
+    assert snapshot.object_seen_as("table") is None
+    record = ActionRecord("GrabCycle", None, None, "refused", reason="blocked", blocking="seen:1", disturbed=("tums",))
+    line = TurnRecord("u", "u", {}, "", (record,)).to_json()
+    assert '"disturbed": ["tums"]' in line and '"blocking": "seen:1"' in line
