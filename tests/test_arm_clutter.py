@@ -120,6 +120,7 @@ def test_an_object_put_in_the_way_after_planning_stops_the_arm_and_is_reported()
     try:
         percept = robot.look()
         tums = next(d for d in percept.objects if world.object_at(*d.table_xy) == "tums")
+        aspirin = next(d for d in percept.objects if world.object_at(*d.table_xy) == "aspirin")
         target = target_from_detection(tums)
         moved = {"done": False}
         tick = robot._body.tick
@@ -136,7 +137,6 @@ def test_an_object_put_in_the_way_after_planning_stops_the_arm_and_is_reported()
         record = robot.run("GrabCycle", target, ())
         assert moved["done"]
         assert (record.status, record.reason) == ("failed", "bumped")
-        aspirin = next(d for d in percept.objects if world.object_at(*d.table_xy) == "aspirin")
         assert f"seen:{aspirin.index}" in record.bumped  # seen to have moved (the glance after the stop)
         assert world.object_in_gripper() is None and not world.lifted("aspirin", 0.01)
     finally:
