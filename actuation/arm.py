@@ -7,7 +7,6 @@ physics a fixed number of steps, so routines run as finite state machines.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -77,9 +76,6 @@ class Arm:
         self._sim_time = sim_time
         self.limits = limits or ArmLimits()
         info = [p.getJointInfo(robot_id, j, physicsClientId=client_id) for j in ARM_JOINTS]
-        self._lower = [i[8] for i in info] + [0.0, 0.0]
-        self._upper = [i[9] for i in info] + [0.04, 0.04]
-        self._ranges = [hi - lo for lo, hi in zip(self._lower, self._upper)]
         self._max_force = [i[10] for i in info]
         self._move: _LineMove | _JointMove | None = None
         self._last_command: tuple[float, ...] = HOME_JOINTS

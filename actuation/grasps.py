@@ -15,6 +15,7 @@ import math
 from collections.abc import Sequence
 from .body import ArmLimits, Grasp, Target
 from .constants import CARRY_HEIGHT, GRASP_HEIGHT, GRIPPER_MAX_OPENING, TRANSIT_RISE, VIA_DISTANCE
+from .hand import TRANSFER
 from .obstacles import Obstacle
 from .pose import angle_difference
 
@@ -25,6 +26,7 @@ FINGERTIP_CLEARANCE = 0.022  # metres: the grasp point at least this high (finge
 TRANSIT_MARGIN = 0.10  # metres a transit passes above the tallest object
 CARRY_MARGIN = 0.035  # metres a carried object's bottom passes above the tallest object
 MAX_TRANSIT = 0.34  # metres: transits no higher than this (reach)
+CARRY_CORRIDOR = 0.12  # metres either side of the carrying way within which objects are passed over
 LEVEL_YAWS = (0.5, -0.5, 1.0, -1.0)  # radians off the approach angle for the other level grasps
 
 
@@ -49,6 +51,23 @@ def tallest(obstacles: Sequence[Obstacle], ignore: frozenset[str]) -> float:
     return max((o.height for o in obstacles if o.id not in ignore), default=0.0)
 
 
+def tallest_along(obstacles: Sequence[Obstacle], ignore: frozenset[str], a: tuple[float, float],
+                  b: tuple[float, float], corridor: float = CARRY_CORRIDOR) -> float:
+    """The tallest obstacle within `corridor` of the straight way from a to b on the table."""
+    ax, ay = a
+    dx, dy = b[0] - ax, b[1] - ay
+    length2 = max(dx * dx + dy * dy, 1e-9)
+    best = 0.0
+    for o in obstacles:
+        if o.id in ignore:
+            continue
+        t = max(0.0, min(1.0, ((o.x - ax) * dx + (o.y - ay) * dy) / length2))
+        reach = corridor + max(o.length, o.width) / 2
+        if math.hypot(o.x - ax - t * dx, o.y - ay - t * dy) <= reach:
+            best = max(best, o.height)
+    return best
+
+
 def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmLimits,
                      ignore: frozenset[str]) -> list[Grasp]:
     """Planned grasps for a target, in order of preference when their clearance ties."""
@@ -57,6 +76,7 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
     if height is None:
         return []
     top = tallest(obstacles, ignore)
+    carried_over = tallest_along(obstacles, ignore, (target.x, target.y), (TRANSFER.x, TRANSFER.y))
     transit = min(MAX_TRANSIT, max(top + TRANSIT_MARGIN, GRASP_HEIGHT + TRANSIT_RISE))
     radial = limits.radial_angle(target.x, target.y)
     found: list[Grasp] = []
@@ -66,7 +86,7 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
         if width > limits.max_grasp_width:
             return
         opening = min(GRIPPER_MAX_OPENING, width + OPEN_SLACK)
-        carry = max(CARRY_HEIGHT, top + CARRY_MARGIN + z)
+        carry = max(CARRY_HEIGHT, carried_over + CARRY_MARGIN + z)  # hand-offs carry to the zone and back
         via_z = z + VIA_DISTANCE * math.sin(pitch)
         found.append(Grasp(kind, yaw, pitch, z, opening, width, min(MAX_TRANSIT, max(transit, via_z + TRANSIT_RISE)), carry))
 

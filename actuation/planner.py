@@ -38,6 +38,7 @@ ENOUGH_CLEARANCE = 0.02  # metres: a candidate this clear is taken without tryin
 # (the paper's level grasp keeps about 2.5 cm between fingertips and table: in a clear scene it is taken)
 SCREEN_ERROR = 0.02  # metres: an end pose the quick IK misses by more is not rehearsed
 MAX_REHEARSAL_TICKS = 6000
+MAX_REHEARSALS = 4  # screened candidates rehearsed after the paper's own, clearest first (bounds planning time)
 POINT_YAWS = (0.6, -0.6, 1.2, -1.2)  # radians off the arm's ray for pointing from another side
 
 if TYPE_CHECKING:
@@ -91,7 +92,7 @@ class Planner:
         first, *others = self._candidates(name, target, limits, obstacles, grasps, ignore)
         trials = [self._rehearse(make, first, limits, ignore, held, held_grasp_z, grasps)]  # the paper's own, first
         if not (trials[0].ok and trials[0].clearance >= self.enough):
-            for candidate in self._screened(others, ignore):
+            for candidate in self._screened(others, ignore)[:MAX_REHEARSALS]:
                 trial = self._rehearse(make, candidate, limits, ignore, held, held_grasp_z, grasps)
                 trials.append(trial)
                 if trial.ok and trial.clearance >= self.enough:
