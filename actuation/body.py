@@ -61,7 +61,7 @@ class ArmLimits:
 class Grasp:
     """A planned grasp: the hand's pointing (yaw, pitch) and grasp point height z, how wide
     it opens before (`opening`) and what it should feel once closed (`grip_width`); the
-    heights of its transit and of carrying over the table."""
+    heights of its transit, of carrying over the table and of offering at the zone."""
 
     kind: str  # "level" | "top"
     yaw: float
@@ -71,6 +71,7 @@ class Grasp:
     grip_width: float
     transit_z: float
     carry_z: float
+    offer_z: float = 0.0  # the grasp point's height when offering at the transfer zone (0: lift height)
 
     def pose(self, x: float, y: float, z: float | None = None) -> HandPose:
         return HandPose(x, y, self.z if z is None else z, self.yaw, self.pitch)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from .body import ArmLimits, Grasp, Target
-from .constants import CARRY_HEIGHT, GRASP_HEIGHT, GRIPPER_MAX_OPENING, TRANSIT_RISE, VIA_DISTANCE
+from .constants import CARRY_HEIGHT, GRASP_HEIGHT, GRIPPER_MAX_OPENING, LIFT_HEIGHT, TRANSIT_RISE, VIA_DISTANCE
 from .hand import TRANSFER
 from .obstacles import Obstacle
 from .pose import angle_difference
@@ -26,6 +26,7 @@ FINGERTIP_CLEARANCE = 0.022  # metres: the grasp point at least this high (finge
 TRANSIT_MARGIN = 0.10  # metres a transit passes above the tallest object
 CARRY_MARGIN = 0.035  # metres a carried object's bottom passes above the tallest object
 MAX_TRANSIT = 0.34  # metres: transits no higher than this (reach)
+ZONE_CLEARANCE = 0.14  # metres around the transfer zone within which objects are offered over
 CARRY_CORRIDOR = 0.12  # metres either side of the carrying way within which objects are passed over
 LEVEL_YAWS = (0.5, -0.5, 1.0, -1.0)  # radians off the approach angle for the other level grasps
 
@@ -77,6 +78,7 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
         return []
     top = tallest(obstacles, ignore)
     carried_over = tallest_along(obstacles, ignore, (target.x, target.y), (TRANSFER.x, TRANSFER.y))
+    by_zone = tallest_along(obstacles, ignore, (TRANSFER.x, TRANSFER.y), (TRANSFER.x, TRANSFER.y), ZONE_CLEARANCE)
     transit = min(MAX_TRANSIT, max(top + TRANSIT_MARGIN, GRASP_HEIGHT + TRANSIT_RISE))
     radial = limits.radial_angle(target.x, target.y)
     found: list[Grasp] = []
@@ -88,7 +90,10 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
         opening = min(GRIPPER_MAX_OPENING, width + OPEN_SLACK)
         carry = max(CARRY_HEIGHT, carried_over + CARRY_MARGIN + z)  # hand-offs carry to the zone and back
         via_z = z + VIA_DISTANCE * math.sin(pitch)
-        found.append(Grasp(kind, yaw, pitch, z, opening, width, min(MAX_TRANSIT, max(transit, via_z + TRANSIT_RISE)), carry))
+        # offered above whatever stands by the zone (the user's hand takes it at any height)
+        offer = max(z + LIFT_HEIGHT, min(carry, by_zone + CARRY_MARGIN + z)) if by_zone > 0 else z + LIFT_HEIGHT
+        found.append(Grasp(kind, yaw, pitch, z, opening, width, min(MAX_TRANSIT, max(transit, via_z + TRANSIT_RISE)), carry,
+                           offer))
 
     top_z = max(FINGERTIP_CLEARANCE, height - TOP_GRASP_DEPTH)
     if shape is not None and shape.shape == "box":

@@ -178,7 +178,9 @@ def _ignored(target: Target | None, obstacles: Sequence[Obstacle], held: Obstacl
              attending: str | None) -> frozenset[str]:
     """Obstacles the arm may touch: the target itself (or what it stands on the target's
     place), what the hand holds, and the object the hand is already at (a poke)."""
-    ids = {o for o in (attending, held.id if held else None) if o is not None}
+    ids = {held.id} if held is not None else set()
+    if target is None and attending is not None:
+        ids.add(attending)  # only a step without an object of its own goes on with the last one
     if target is not None:
         if target.shape is not None:
             ids.add(target.shape.id)

@@ -340,7 +340,8 @@ class HandOff(Steps):
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
         zone = zone_target(self.target, self.body.limits)
-        offer = grasp_pose(zone, LIFT_HEIGHT)
+        grasp = self.target.grasp
+        offer = grasp_pose(zone, LIFT_HEIGHT if grasp is None or not grasp.offer_z else grasp.offer_z - grasp.z)
         self._failure: str | None = None
         return [
             lambda: TableLift(self.body, self.target),
