@@ -33,7 +33,7 @@ from .obstacles import TABLE_ID, Obstacle
 from .rehearsal import Rehearsal
 from .routine import Routine, Status
 
-PLAN_MARGIN = 0.008  # metres every part of the arm (and what it holds) keeps from every obstacle
+PLAN_MARGIN = 0.005  # metres every part of the arm (and what it holds) keeps from every obstacle (transits: more)
 ENOUGH_CLEARANCE = 0.02  # metres: a candidate this clear is taken without trying the others
 # (the paper's level grasp keeps about 2.5 cm between fingertips and table: in a clear scene it is taken)
 SCREEN_ERROR = 0.02  # metres: an end pose the quick IK misses by more is not rehearsed

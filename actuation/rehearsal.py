@@ -21,6 +21,7 @@ from .kinematics import PandaModel
 from .obstacles import Obstacle
 from .pose import HandPose, angle_difference, interpolate
 
+TRANSIT_EXTRA = 0.005  # metres more room a joint-space transit keeps than a straight move
 NO_MOVE = 0.006  # metres: a straight move this short is already done (the arm's arrival tolerance)
 LINE_STEP = 0.015  # metres between checked samples of a straight move
 TURN_STEP = 0.08  # radians of hand turn between checked samples
@@ -82,10 +83,12 @@ class Rehearsal:
         self.checker.hold(moved, self.joints, bottom=tip.z - self._grasp_z)
 
     # --- checking ------------------------------------------------------------------------
-    def _check(self, joints: tuple[float, ...], ignore: frozenset[str] | None = None) -> bool:
+    def _check(self, joints: tuple[float, ...], ignore: frozenset[str] | None = None, transit: bool = False) -> bool:
         found = self.checker.clearance(joints, self.width, self.ignore if ignore is None else ignore)
-        self.record.note(found)
-        return found.distance >= self.margin
+        # a joint-space transit is followed less closely than a straight move: it keeps more room
+        needed = self.margin + (TRANSIT_EXTRA if transit else 0.0)
+        self.record.note(Clearance(found.distance - (TRANSIT_EXTRA if transit else 0.0), found.obstacle, found.link))
+        return found.distance >= needed
 
     def _fail(self) -> None:
         self._status = MoveStatus.FAILED
@@ -125,7 +128,7 @@ class Rehearsal:
             f = i / count
             joints = tuple(a + f * (b - a) for a, b in zip(start, goal))
             # a joint-space transit must keep clear of the target too (only straight moves close in on it)
-            if not self._check(joints, self.transit_ignore):
+            if not self._check(joints, self.transit_ignore, transit=True):
                 return self._fail()
         self.joints = tuple(goal)
         self._status = MoveStatus.ARRIVED

@@ -67,7 +67,7 @@ def test_the_paper_approach_would_hit_the_bottle_behind_so_another_grasp_is_used
         result = run_routine("GrabCycle", world.arm.body(), seen.targets["red_box"], surroundings=seen.around(planner))
         planner.close()
         assert result.ok and result.planned is not None and result.planned.grasp is not None
-        assert result.clearance is not None and result.clearance >= 0.008
+        assert result.clearance is not None and result.clearance >= 0.005
 
 
 @pytest.mark.parametrize("world", ["clutter_transfer"], indirect=True)
