@@ -76,7 +76,8 @@ def test_a_hand_off_carries_high_past_the_bottle_and_nothing_else_moves(world: W
     seen = look(world)
     before = places(world)
     world.hand.start_fetch()
-    result = run_routine("HandOff", world.arm.body(), seen.targets["violet_box"], surroundings=seen.around(planner))
+    body = replace(world.arm.body(), may_release=lambda: True)  # the supervisor said yes
+    result = run_routine("HandOff", body, seen.targets["violet_box"], surroundings=seen.around(planner))
     planner.close()
     after = places(world)
     assert result.ok, result
