@@ -21,6 +21,7 @@ from .constants import (
     ROBOT_MAX_REACH,
     ROBOT_MIN_REACH,
 )
+from .obstacles import Obstacle
 from .pose import HandPose
 
 
@@ -57,11 +58,33 @@ class ArmLimits:
 
 
 @dataclass(frozen=True)
+class Grasp:
+    """A planned grasp: the hand's pointing (yaw, pitch) and grasp point height z, how wide
+    it opens before (`opening`) and what it should feel once closed (`grip_width`); the
+    heights of its transit, of carrying over the table and of offering at the zone."""
+
+    kind: str  # "level" | "top"
+    yaw: float
+    pitch: float
+    z: float
+    opening: float
+    grip_width: float
+    transit_z: float
+    carry_z: float
+    offer_z: float = 0.0  # the grasp point's height when offering at the transfer zone (0: lift height)
+
+    def pose(self, x: float, y: float, z: float | None = None) -> HandPose:
+        return HandPose(x, y, self.z if z is None else z, self.yaw, self.pitch)
+
+
+@dataclass(frozen=True)
 class Target:
     """What perception tells the arm about one object (never ground truth).
 
     x, y: the object's base point on the table (metres); approach_angle: the direction
-    the hand travels towards it (radians from table +x); width across the approach.
+    the hand travels towards it (radians from table +x); width across the approach;
+    height: its top above the table (from depth); shape: its perceived solid, whose id
+    names it among the obstacles (the planner keeps clear of every other one).
     """
 
     x: float
@@ -69,6 +92,17 @@ class Target:
     approach_angle: float
     width: float
     height: float | None = None
+    shape: Obstacle | None = None
+    grasp: Grasp | None = None  # chosen by the planner; None: the paper's level grasp
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One point where the arm (or what it holds) touches something: the simulated
+    contact sensor (in pybullet, the contact points of the arm's links)."""
+
+    position: tuple[float, float, float]  # table frame, metres
+    link: int  # the arm link touching (-2: the object held between the fingers)
 
 
 @dataclass(frozen=True)
@@ -91,3 +125,4 @@ class Body:
     # Asked right before the hand lets go of an object to the person (HandOff): only the
     # supervisor's approval, with the dose recorded, may answer True. Fail safe: keep hold.
     may_release: Callable[[], bool] = lambda: False
+    contacts: Callable[[], tuple[Contact, ...]] = lambda: ()  # what touches the arm now

@@ -11,18 +11,23 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
+import cv2
 import numpy as np
 from rdflib import URIRef
 
-from actuation.body import ArmLimits, Target
+from actuation.body import ArmLimits, MoveStatus, Target
 from actuation.calibration import Homography
-from actuation.constants import PHYSICS_DT
+from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT, PHYSICS_DT
 from actuation.hand import TRANSFER
-from actuation.routines import ROUTINES, run_routine
+from actuation.obstacles import Obstacle
+from actuation.planner import planner_for
+from actuation.routines import ROUTINES, Outcome, RoutineResult, Surroundings, run_routine
 from actuation.world import World
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
+from eli_kg.scene_bridge import OBSTACLE_PREFIX
 from eli_kg.zone_wait import ZoneWait
+from perception.changes import scene_changes
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object
 from perception.pipeline import perceive
@@ -32,6 +37,8 @@ ROUND_ELONGATION = 1.3  # below this length-to-width ratio a blob counts as roun
 BOX_FILL = 0.88  # a blob filling this much of its enclosing rectangle is a box (a disc fills pi/4)
 FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a gesture
 POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
+PARK_RISE = 0.25  # metres: how high the hand rises before going home when the direct way looks blocked
+DISTURBED_DISTANCE = 0.01  # metres another object may move before it counts as disturbed
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
 
 
@@ -49,7 +56,8 @@ def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) ->
     """
     if d.table_xy is None:
         return None
-    x, y = d.table_xy
+    # the footprint's centre from depth, where known: the base point is a guess from the outline
+    x, y = d.solid.centre if d.solid is not None else d.table_xy
     radial = limits.radial_angle(x, y)
     approach = radial
     boxy = d.features.vector[2] >= BOX_FILL  # fills its enclosing rectangle: a box seen from above
@@ -60,7 +68,26 @@ def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) ->
         best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(_wrap(a - radial)))
         if abs(_wrap(best - radial)) <= limits.max_approach_off_radial:
             approach = best
-    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0)
+    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0, height=d.height_m,
+                  shape=obstacle_of(d))
+
+
+def obstacle_id(d: DetectedObject) -> str:
+    """The id an object carries in the arm's obstacle model (`SceneSnapshot.object_seen_as`)."""
+    return f"{OBSTACLE_PREFIX}{d.index}"
+
+
+def obstacle_of(d: DetectedObject) -> Obstacle | None:
+    """One perceived object as an obstacle (its solid from depth), or None without depth."""
+    s = d.solid
+    if s is None:
+        return None
+    return Obstacle(obstacle_id(d), s.shape, s.centre[0], s.centre[1], s.length, s.width, s.angle, s.height)
+
+
+def obstacles_of(percept: Percept) -> tuple[Obstacle, ...]:
+    """Every perceived object with a solid, as the planner's obstacles."""
+    return tuple(o for o in (obstacle_of(d) for d in percept.objects) if o is not None)
 
 
 def _wrap(angle: float) -> float:
@@ -89,10 +116,16 @@ class SimRobot:
 
     def __post_init__(self) -> None:
         zone = self._zone_box()
-        self.config = replace(self.config, transfer_zone=zone)
+        self.config = replace(self.config, transfer_zone=zone, focal_px=self.world.camera.focal_px)
         self._arm_body = self.world.arm.body()
         self.limits = RuleLimits.of(self._arm_body.limits)
         self._probe = TruthProbe()
+        self._planner = planner_for(self.world.arm)
+        self._percept: Percept | None = None
+        self._held: Obstacle | None = None  # what the hand holds, as perceived before it was taken
+        self._held_grasp_z = GRASP_HEIGHT
+        self._attending: str | None = None  # the object the hand was last sent to
+        self._reported: set[str] = set()  # disturbed objects already reported since the last look
         # Hand-off waits watch the camera for a click in the transfer zone (Fig. 8), never
         # the simulator's own knowledge of its simulated hand.
         self.zone_wait = ZoneWait(lambda: _rgb8(self.world.render().rgb), self.world.sim_time, self.config)
@@ -106,7 +139,9 @@ class SimRobot:
         self._park()
         frame = self.world.render()
         self.needs_look = False
-        return perceive(_rgb8(frame.rgb), self.homography.array, None, self.config)
+        self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        self._reported = set()
+        return self._percept
 
     def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
         """The simulated user points at an object; perception turns the motion into a click."""
@@ -131,16 +166,72 @@ class SimRobot:
         """Run one routine; `may_release` is asked right before the hand lets go to the person."""
         self._probe = TruthProbe()
         self.zone_wait.reset()
+        before = self._physical_state()
         releases = ROUTINES[routine].releases_to_person if routine in ROUTINES else False
         if releases:
             self.world.hand.start_fetch()
-        result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers)
+        result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers,
+                             surroundings=self._surroundings())
         if releases:
             self.world.hand.stop_waiting()  # the robot gave up before offering: the user stops waiting
-        self.needs_look = True
+        self._remember(routine, result)
+        bumped = list(result.bumped)
+        if result.outcome is not Outcome.REFUSED:
+            self.needs_look = True
+            bumped += [b for b in self._seen_disturbed(target) if b not in bumped]
+        truth = self._truth(routine)
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
-                            truth=self._truth(routine), status=result.outcome.value, numbers=tuple(numbers),
-                            reason=result.reason)
+                            truth=truth, status=result.outcome.value, numbers=tuple(numbers),
+                            reason=result.reason, disturbed=self._disturbed(before, truth),
+                            blocking=result.blocking, bumped=tuple(bumped))
+
+    def _seen_disturbed(self, target: Target | None) -> list[str]:
+        """A glance after the action, the arm where it is: the perceived objects (obstacle
+        ids) that moved, fell or vanished since the last look and were not reported yet.
+        The arm's own pixels, drawn from the robot's model of itself, are left unjudged."""
+        if self._percept is None:
+            return []
+        frame = self.world.render()
+        arm = self._planner.checker.arm_mask(self.world.arm.joint_positions(), self._arm_body.gripper_width(),
+                                             self.world.camera)
+        arm = cv2.dilate(arm.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+        glance = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        ignore = {int(i.removeprefix(OBSTACLE_PREFIX)) for i in (target.shape.id if target and target.shape else None,
+                                                                 self._attending) if i and i.startswith(OBSTACLE_PREFIX)}
+        found = []
+        for change in scene_changes(self._percept, glance, arm, ignore):
+            oid = f"{OBSTACLE_PREFIX}{change.index}"
+            if oid not in self._reported:
+                self._reported.add(oid)
+                found.append(oid)
+        return found
+
+    def _surroundings(self) -> Surroundings:
+        """The planner's view: the obstacles of the last look, what is held, what the hand is at."""
+        obstacles = obstacles_of(self._percept) if self._percept is not None else ()
+        return Surroundings(self._planner, obstacles, self._held, self._attending, self._held_grasp_z)
+
+    def _remember(self, routine: str, result: RoutineResult) -> None:
+        """Keep track of what the hand holds and which object it is at, for the next step."""
+        planned = result.planned
+        if planned is not None and planned.shape is not None:
+            self._attending = planned.shape.id
+        if routine == "TableLift" and result.ok and planned is not None:
+            self._held = planned.shape
+            self._held_grasp_z = planned.grasp.z if planned.grasp is not None else GRASP_HEIGHT
+        elif routine in ("GrabCycle", "HandOff", "TableDeposit", "OpenHand"):
+            self._held = None
+        if self._arm_body.gripper_width() <= GRASP_CHECK_WIDTH:
+            self._held = None  # closed on nothing
+
+    def _physical_state(self) -> dict[str, tuple[float, float, bool]]:
+        """Where every object is and whether it stands (physics: for the record's `disturbed`)."""
+        return {oid: (*self.world.positions()[oid][:2], self.world.upright(oid)) for oid in self.world.object_ids}
+
+    def _disturbed(self, before: dict[str, tuple[float, float, bool]], truth: str | None) -> tuple[str, ...]:
+        after = self._physical_state()
+        return tuple(oid for oid, (x, y, up) in before.items() if oid != truth and oid in after and
+                     (math.hypot(after[oid][0] - x, after[oid][1] - y) > DISTURBED_DISTANCE or (up and not after[oid][2])))
 
     def _truth(self, routine: str) -> str | None:
         if self._probe.grasped is not None:
@@ -172,8 +263,15 @@ class SimRobot:
             self._probe.touched = touched
 
     def _park(self) -> None:
-        """Fold the arm out of the camera's way before looking."""
-        run_routine("GoHome", self._arm_body)
+        """Fold the arm out of the camera's way before looking (checked like any motion;
+        should the way home look blocked, straight up first, then home)."""
+        if run_routine("GoHome", self._arm_body, surroundings=self._surroundings()).outcome is Outcome.REFUSED:
+            here = self._arm_body.hand_pose()
+            up = replace(here, z=max(here.z, PARK_RISE))
+            self._arm_body.move_hand_to(up, APPROACH_SPEED)
+            while self._arm_body.move_status() is MoveStatus.MOVING:
+                self._arm_body.tick()
+            run_routine("GoHome", self._arm_body)
 
     def _zone_box(self) -> BBox:
         """The transfer zone as an image rectangle (x0, y0, x1, y1), through the homography."""
@@ -192,6 +290,7 @@ class SimRobot:
         self.needs_look = True
 
     def close(self) -> None:
+        self._planner.close()
         self.world.close()
 
 
