@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 from rdflib import URIRef
 
-from actuation.body import ArmLimits, MoveStatus, Target
+from actuation.body import ArmLimits, Grasp, MoveStatus, Target
 from actuation.calibration import Homography
 from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT, PHYSICS_DT
 from actuation.hand import TRANSFER
@@ -124,6 +124,7 @@ class SimRobot:
         self._percept: Percept | None = None
         self._held: Obstacle | None = None  # what the hand holds, as perceived before it was taken
         self._held_grasp_z = GRASP_HEIGHT
+        self._held_grasp: Grasp | None = None  # how the held object was taken, to set it down the same way
         self._attending: str | None = None  # the object the hand was last sent to
         self._reported: set[str] = set()  # disturbed objects already reported since the last look
         # Hand-off waits watch the camera for a click in the transfer zone (Fig. 8), never
@@ -166,6 +167,8 @@ class SimRobot:
         """Run one routine; `may_release` is asked right before the hand lets go to the person."""
         self._probe = TruthProbe()
         self.zone_wait.reset()
+        if routine == "TableDeposit" and target is not None and target.grasp is None and self._held is not None:
+            target = replace(target, grasp=self._held_grasp)  # set down elsewhere as it was taken
         before = self._physical_state()
         releases = ROUTINES[routine].releases_to_person if routine in ROUTINES else False
         if releases:
@@ -219,6 +222,7 @@ class SimRobot:
         if routine == "TableLift" and result.ok and planned is not None:
             self._held = planned.shape
             self._held_grasp_z = planned.grasp.z if planned.grasp is not None else GRASP_HEIGHT
+            self._held_grasp = planned.grasp
         elif routine in ("GrabCycle", "HandOff", "TableDeposit", "OpenHand"):
             self._held = None
         if self._arm_body.gripper_width() <= GRASP_CHECK_WIDTH:

@@ -10,7 +10,9 @@ from dataclasses import dataclass
 
 from rdflib import URIRef
 
+from eli_kg.dialog.blocked import blocked_outcome
 from eli_kg.dialog.commands import CommandSpec
+from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import ActionRecord
@@ -101,19 +103,36 @@ def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, tar
                    change=StateChange(focus=target))
 
 
-def action_words(services: Services, run: RoutineRun) -> tuple[str, ...]:
-    """What to say after a routine ran: thanks after a hand-over, the reason after a failure."""
+def bump_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tuple[str, ...]:
+    """'I bumped the white bottle.' for each perceived object the arm touched or moved."""
+    seen = [ctx.scene.object_seen_as(b) for b in action.bumped]
+    return tuple(services.replies.say("bumped", what=object_words(ctx.scene.objects.get(iri)))
+                 for iri in seen if iri is not None)
+
+
+def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple[str, ...]:
+    """What to say after a routine ran: thanks after a hand-over, the reason after a failure,
+    and whatever the arm bumped on the way (no failure, and no bump, is silent)."""
     replies, action = services.replies, run.action
+    item = run.item.name if run.item is not None and run.item.name else None
+    bumps = bump_words(services, ctx, action)
     if action.status == "done":
-        return (replies.say("here_you_go"), replies.say("thanks")) if releases_to_person(action.routine) else ()
+        done = (replies.say("here_you_go"), replies.say("thanks")) if releases_to_person(action.routine) else ()
+        return done + bumps
     if action.status == "refused":
         return (replies.say(action.reason if action.reason in ("too_big", "out_of_reach") else "cant_do"),)
     if action.reason == DOSE_NOT_RECORDED:
-        name = run.item.name if run.item is not None and run.item.name else "it"
-        return (replies.say("dose_not_recorded", name=name),)
+        return (replies.say("dose_not_recorded", name=item or "it"),)
+    if action.reason == "bumped" and bumps:
+        return bumps
+    if action.reason == "wrong_object":
+        return (replies.say("wrong_object"),) + bumps
+    if action.reason == "no_hand":
+        target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
+        return (replies.say("no_hand", what=f"the {item}" if item else object_words(target)),) + bumps
     if action.status == "failed":
-        return (replies.say("failed"),)
-    return ()
+        return (replies.say("failed"),) + bumps
+    return bumps
 
 
 def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> Outcome:
@@ -127,8 +146,10 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
     run = run_routine(services, ctx, spec.routine, target, spec.numbers)
     if run.vetoed:
         return refused_hand_over(services, ctx, run, target)
+    if run.action.reason == "blocked":
+        return blocked_outcome(services, ctx, run, target)
     step = Step(spec.routine, spec.numbers, binds_argument=False)
-    outcome = Outcome(say=action_words(services, run), actions=(run.action,), decision="act",
+    outcome = Outcome(say=action_words(services, ctx, run), actions=(run.action,), decision="act",
                       change=StateChange(focus=target))
     return record_step(services, ctx, outcome, step, target)
 
@@ -182,11 +203,14 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     stop = ran.stopped_by
     if stop is not None and stop.vetoed:
         return refused_hand_over(services, ctx, stop, target, ran.actions[:-1])
+    if stop is not None and stop.action.reason == "blocked":
+        return blocked_outcome(services, ctx, stop, target, ran.actions[:-1])
     if stop is not None:
-        say = action_words(services, stop)
-    else:  # done: a verb that handed something over says so, as "give me" does
-        handed = [a for a in ran.actions if releases_to_person(a.routine)]
-        say = action_words(services, RoutineRun(handed[-1])) if handed else ()
+        say = action_words(services, ctx, stop)
+    else:  # done: a verb that handed something over says so, as "give me" does; and any bump
+        handed = any(releases_to_person(a.routine) for a in ran.actions)
+        thanks = (services.replies.say("here_you_go"), services.replies.say("thanks")) if handed else ()
+        say = thanks + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
     return record_step(services, ctx, Outcome(say=say, actions=ran.actions, decision="act",
                                               change=StateChange(focus=target)), step, target)

@@ -92,7 +92,8 @@ class Agent:
             self.refresh_scene()
         at = Literal(services.clock.now(), datatype=XSD.dateTime)
         iri = URIRef(UTTERANCE_NS + uuid.uuid4().hex)
-        turn = Turn(services, TurnContext(iri, request, state, self.scene, at), self.reserved, HANDLERS, self)
+        turn = Turn(services, TurnContext(iri, request, state, self.scene, at), self.reserved, HANDLERS, self,
+                    self.refresh_scene)
         # A pointing gesture counts for this utterance only, so it cannot wait for a "yes".
         confirm = unsure and handler.asks_when_unsure and self.scene.pointed is None
         with memory.transaction():  # a turn that fails leaves no trace, not even its utterance

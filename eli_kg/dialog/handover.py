@@ -15,6 +15,7 @@ from dataclasses import dataclass, replace
 
 from rdflib import URIRef
 
+from actuation.body import Target
 from actuation.routines import ROUTINES
 from eli_kg.dialog.context import Services, TurnContext
 from eli_kg.dialog.record import ActionRecord
@@ -76,10 +77,12 @@ def vet(services: Services, proposal: Proposal) -> Verdict:
 
 
 def run_routine(services: Services, ctx: TurnContext, routine: str, target: URIRef | None,
-                numbers: tuple[float, ...] = ()) -> RoutineRun:
-    """Run one routine on a scene object (or none); a hand-over only with the supervisor's yes."""
+                numbers: tuple[float, ...] = (), place: Target | None = None) -> RoutineRun:
+    """Run one routine on a scene object (or none); a hand-over only with the supervisor's yes.
+    `place` is where on the table the routine goes instead of the object's own place
+    (setting a held object down elsewhere)."""
     view = ctx.scene.objects.get(target) if target is not None else None
-    arm_target = target_from_detection(view.detected) if view is not None else None
+    arm_target = place or (target_from_detection(view.detected) if view is not None else None)
     if not releases_to_person(routine):
         return RoutineRun(services.robot.run(routine, arm_target, numbers, target))
     item = item_of(services, ctx, target)

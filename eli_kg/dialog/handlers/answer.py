@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from eli_kg.dialog import acting, item_kinds, teaching
+from eli_kg.dialog import acting, blocked, item_kinds, teaching
+from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.context import Outcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
@@ -37,6 +38,8 @@ class Answer(Handler):
         if state.pending == teaching.RETEACH_QUESTION:
             return teaching.answer_reteach(services, about.ctx, answer.answer == "yes")
         handler = turn.handlers[pending.kind]
+        if state.pending == blocked.MOVE_QUESTION:
+            return _move_then_do(turn, handler)
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
                 return Outcome(say=(services.replies.say("never_mind"),), decision="declined")
@@ -51,3 +54,24 @@ class Answer(Handler):
         if decision.kind is DecisionKind.ACT and decision.target is not None:
             return handler.act_on(about, decision.target)
         return acting.unresolved(services, about.ctx, decision, state.pending_utterance)
+
+
+def _move_then_do(turn: Turn, handler: Handler) -> Outcome:
+    """'Shall I move it?' - 'yes': carry the obstacle to a free spot, look again, do the request."""
+    services, ctx = turn.services, turn.ctx
+    state, replies = ctx.state, services.replies
+    if ctx.request.answer != "yes" or state.suggested is None or state.pending_utterance is None:
+        return Outcome(say=(replies.say("never_mind"),), decision="declined")
+    obstacle = ctx.scene.objects.get(state.suggested)
+    what = object_words(obstacle)
+    pending = turn.history.request_of(state.pending_utterance)
+    aim = services.reasoner.decide(services.facts.build(state.pending_utterance,
+                                                        handler.referent_needs(pending, services)))
+    meant = ctx.scene.objects.get(aim.target) if aim.target is not None else None
+    moves, where = blocked.move_out_of_the_way(services, ctx, state.suggested, [meant] if meant else [])
+    if where is None:
+        return Outcome(say=(replies.say("couldnt_move", what=what),), actions=moves, decision="failed:move")
+    seen = turn.look()  # the table changed: look again, then do what was asked
+    done = turn.about(replace(ctx, scene=seen)).rerun_pending()
+    return Outcome(say=(replies.say("moved_it", what=what, where=where),) + done.say, actions=moves + done.actions,
+                   decision=done.decision, change=done.change)

@@ -10,7 +10,7 @@ unique, graspable, reachable ...) and how to act on it once the rules have picke
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Protocol
 
@@ -18,6 +18,7 @@ from rdflib import URIRef
 
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.interpret import Request, RequestKind
+from eli_kg.scene_bridge import SceneSnapshot
 
 
 class DialogHistory(Protocol):
@@ -35,6 +36,7 @@ class Turn:
     reserved: frozenset[str]  # words a name may not be: the grammar's own
     handlers: Mapping[RequestKind, "Handler"]
     history: DialogHistory
+    look: Callable[[], SceneSnapshot]  # look at the table again (after the arm moved things)
 
     def about(self, ctx: TurnContext) -> Turn:
         """The same turn about another request (the one a pending question is about)."""

@@ -1,0 +1,76 @@
+"""Safe hands in clutter, as the person hears it (issue 19): what is in the way is named, and
+the robot offers to move it first; "yes" moves it to a free spot and then does the task.
+Judged by the physics."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import pytest
+
+from actuation.scene import load_scene
+from eli_kg.clock import FixedClock
+from eli_kg.dialog.session import Session
+from eli_kg.memory import Memory
+
+SCENES = Path(__file__).parent / "data" / "scenes"
+BOTTLES = ("white_bottle", "green_bottle", "blue_bottle", "yellow_bottle")
+
+
+def session_on(scene: str):
+    with Memory.open("memory:") as memory:
+        session = Session.open(load_scene(SCENES / f"{scene}.toml"), memory, FixedClock(), None)
+        try:
+            yield session
+        finally:
+            session.close()
+
+
+@pytest.fixture
+def hemmed_in():
+    """A red box hemmed in by four tall bottles, 12 mm away on every side."""
+    yield from session_on("clutter_boxed_in")
+
+
+@pytest.fixture
+def bottle_in_front():
+    """A red box with a tall white bottle just in front of it, on the arm's side."""
+    yield from session_on("clutter_one_in_front")
+
+
+def places(session: Session) -> dict[str, tuple[float, float, bool]]:
+    world = session.robot.world
+    return {oid: (world.pose(oid).x, world.pose(oid).y, world.upright(oid)) for oid in world.object_ids}
+
+
+def moved(before: dict, after: dict) -> list[str]:
+    return [oid for oid, (x, y, up) in before.items()
+            if math.hypot(after[oid][0] - x, after[oid][1] - y) > 0.01 or up != after[oid][2]]
+
+
+def test_what_is_in_the_way_is_named_and_the_arm_does_not_move(hemmed_in):
+    before = places(hemmed_in)
+    asked = hemmed_in.say("Eli, grab the red thing.")
+    assert re.fullmatch(r"The (white|green|blue|yellow) bottle is in the way\. Shall I move it\?", asked.say), asked.say
+    assert asked.decision == "ask:move_obstacle"
+    assert [(a.routine, a.status, a.reason) for a in asked.actions] == [("GrabCycle", "refused", "blocked")]
+    assert moved(before, places(hemmed_in)) == []
+    assert hemmed_in.say("no").say == "Okay, never mind."
+    assert moved(before, places(hemmed_in)) == []
+
+
+def test_yes_moves_the_obstacle_to_a_free_spot_then_does_the_task(bottle_in_front):
+    before = places(bottle_in_front)
+    asked = bottle_in_front.say("Eli, grab the red thing.")
+    assert asked.say == "The white bottle is in the way. Shall I move it?"
+    colour = "white"
+    done = bottle_in_front.say("yes")
+    assert re.match(rf"I moved the {colour} bottle (to the left|to the right|further back|nearer to you)\.", done.say), \
+        done.say
+    grabbed = [a for a in done.actions if a.routine == "GrabCycle"]
+    assert [(a.truth, a.status) for a in grabbed] == [("red_box", "done")]
+    after = places(bottle_in_front)
+    assert moved(before, after) == [f"{colour}_bottle"]  # only the bottle it said it would move
+    assert after[f"{colour}_bottle"][2]  # set down standing
