@@ -75,6 +75,9 @@ class Arm:
         self._step = step
         self._sim_time = sim_time
         self.limits = limits or ArmLimits()
+        # Bodies whose touch is expected, not a bump: the person's hand taking or giving back
+        # what the robot offers (the world adds the simulated user's hand).
+        self.expected_touches: set[int] = set()
         info = [p.getJointInfo(robot_id, j, physicsClientId=client_id) for j in ARM_JOINTS]
         self._max_force = [i[10] for i in info]
         self._move: _LineMove | _JointMove | None = None
@@ -115,12 +118,13 @@ class Arm:
         between both fingers touches anything else (a wrist force sensor's view)."""
         c, robot = self.client_id, self.robot_id
         points = p.getContactPoints(bodyA=robot, physicsClientId=c)
-        found = [Contact(tuple(pt[5]), pt[3]) for pt in points if pt[2] != robot]
+        ignored = self.expected_touches | {robot}
+        found = [Contact(tuple(pt[5]), pt[3]) for pt in points if pt[2] not in ignored]
         left = {pt[2] for pt in points if pt[3] == FINGER_JOINTS[0]}
         right = {pt[2] for pt in points if pt[3] == FINGER_JOINTS[1]}
         for held in left & right:
             found += [Contact(tuple(pt[5]), -2) for pt in p.getContactPoints(bodyA=held, physicsClientId=c)
-                      if pt[2] != robot]
+                      if pt[2] not in ignored]
         return tuple(found)
 
     # --- kinematics -------------------------------------------------------------------

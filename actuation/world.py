@@ -175,6 +175,7 @@ class World:
         for spec in scene.objects:
             self.add_object(spec)
         self.hand = UserHand(self)
+        self.arm.expected_touches.add(self.hand.body_id)
         self.arm.set_click_source(self.hand.consume_zone_arrival)
         self.step(24)  # let objects settle
 

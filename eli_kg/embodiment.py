@@ -39,6 +39,8 @@ FRAME_PERIOD = 0.1  # simulated seconds between camera frames while watching a g
 POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
 PARK_RISE = 0.25  # metres: how high the hand rises before going home when the direct way looks blocked
 DISTURBED_DISTANCE = 0.01  # metres another object may move before it counts as disturbed
+ZONE_CLICK_GROWTH = 1.2  # the zone as seen for clicks: a little wider than where objects are offered
+HIGHEST_OFFER = 0.30  # metres: the hand-off's offer is held at most this high (above tall neighbours)
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
 
 
@@ -278,9 +280,12 @@ class SimRobot:
             run_routine("GoHome", self._arm_body)
 
     def _zone_box(self) -> BBox:
-        """The transfer zone as an image rectangle (x0, y0, x1, y1), through the homography."""
-        corners = [self.homography.table_to_image(TRANSFER.x + sx * TRANSFER.radius, TRANSFER.y + sy * TRANSFER.radius)
-                   for sx in (-1, 1) for sy in (-1, 1)]
+        """The transfer zone as an image rectangle (x0, y0, x1, y1): where the zone is seen from
+        the table up to the highest offer (the camera's own pose, known to the robot), since the
+        hand comes to rest at the offered object, above the table."""
+        reach = TRANSFER.radius * ZONE_CLICK_GROWTH
+        corners = [self.world.camera.project((TRANSFER.x + sx * reach, TRANSFER.y + sy * reach, z))
+                   for sx in (-1, 1) for sy in (-1, 1) for z in (0.0, HIGHEST_OFFER)]
         xs, ys = [c[0] for c in corners], [c[1] for c in corners]
         return BBox(math.floor(min(xs)), math.floor(min(ys)), math.ceil(max(xs)) + 1, math.ceil(max(ys)) + 1)
 

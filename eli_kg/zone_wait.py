@@ -25,6 +25,9 @@ SETTLE_FRAMES = 2  # this many unchanged frames in a row make the view still eno
 # the corner to rest this many frames (half a second), and a corner pulling back is no click
 # here (the robot must not let go of an object to a hand that has not come).
 ZONE_STILL_FRAMES = 5
+# Only motion near the zone counts: the user's hand resting elsewhere in view when the
+# background was snapped (holding what it took, before bringing it back) must not be tracked.
+WINDOW_MARGIN_PX = 60
 
 
 @dataclass
@@ -67,7 +70,7 @@ class ZoneWait:
         if self._background is None:
             self._settle(frame)
             return False
-        click = self._tracker.update(frame)
+        click = self._tracker.update(self._near_zone(frame))
         if click is None:
             return False
         if click.in_transfer_zone:
@@ -78,6 +81,18 @@ class ZoneWait:
         self._background = frame
         self._tracker.snapshot(frame)
         return False
+
+    def _near_zone(self, frame: np.ndarray) -> np.ndarray:
+        """The frame around the zone; elsewhere the background, so nothing there moves."""
+        zone, background = self.config.transfer_zone, self._background
+        if zone is None or background is None:
+            return frame
+        height, width = frame.shape[:2]
+        x0, y0 = max(0, zone.x0 - WINDOW_MARGIN_PX), max(0, zone.y0 - WINDOW_MARGIN_PX)
+        x1, y1 = min(width, zone.x1 + WINDOW_MARGIN_PX), min(height, zone.y1 + WINDOW_MARGIN_PX)
+        near = background.copy()
+        near[y0:y1, x0:x1] = frame[y0:y1, x0:x1]
+        return near
 
     def _settle(self, frame: np.ndarray) -> None:
         """Count frames unchanged from the one before; enough of them make the background."""

@@ -50,7 +50,7 @@ def test_a_hand_that_never_comes_fails_with_no_hand_and_the_object_is_put_back(s
     world.hand.takes_offers = False
     start = world.pose("green_bottle")
     record = session.say("Eli, give me the green object.")
-    assert record.say == "Sorry, I couldn't do that."
+    assert record.say == "You didn't take it, so I put the green bottle back."
     assert [(a.routine, a.truth, a.status, a.reason) for a in record.actions] == [
         ("HandOff", "green_bottle", "failed", "no_hand")]
     assert world.hand.handoffs_done == 0

@@ -81,8 +81,11 @@ def test_a_user_who_never_takes_it_gets_the_object_put_back_on_the_table() -> No
     with World(load_scene("fig19")) as world:
         start = world.pose("tums")
         world.hand.takes_offers = False
+        planner = planner_for(world.arm)
+        view = look(world)  # the robot plans around what it sees
         world.hand.start_fetch()
-        result = run_routine("HandOff", world.arm.body(), target_for(world, "tums"))
+        result = run_routine("HandOff", world.arm.body(), view.targets["tums"], surroundings=view.around(planner))
+        planner.close()
         assert result.outcome.value == "failed" and result.reason == "no_hand"
         assert world.hand.handoffs_done == 0
         end = world.pose("tums")
