@@ -34,6 +34,7 @@ proposals = st.builds(
     visible_items=st.lists(names, max_size=5, unique=True).map(lambda xs: tuple(sorted(xs))),
     time=times,
     patient=names,
+    item_kind=st.none() | names,
 )
 verdicts = st.builds(
     Verdict,
@@ -71,6 +72,8 @@ def test_a_verdict_arrives_exactly_as_it_was_sent(verdict):
 
 @pytest.mark.parametrize("message", [
     DoseRecord(patient="patient", drug="Tylenol", time=datetime(2026, 1, 1, 9, tzinfo=timezone.utc), robot="eli"),
+    DoseRecord(patient="patient", drug="Zorvex", time=datetime(2026, 1, 1, 9, tzinfo=timezone.utc), robot="eli",
+               item_kind="https://w3id.org/eli-kg/drugs#Antacid"),
     DoseAck(recorded=True, event="https://w3id.org/eli-kg/lifelog/dose/1"),
     ItemQuery(item="Rolaids"),
     Refusal(reason="bad_token", detail="the token does not match"),
