@@ -74,3 +74,12 @@ def test_yes_moves_the_obstacle_to_a_free_spot_then_does_the_task(bottle_in_fron
     after = places(bottle_in_front)
     assert moved(before, after) == [f"{colour}_bottle"]  # only the bottle it said it would move
     assert after[f"{colour}_bottle"][2]  # set down standing
+
+
+def test_pointing_that_cannot_be_done_safely_is_refused_without_an_offer(hemmed_in):
+    before = places(hemmed_in)
+    refused = hemmed_in.say("Eli, point at the red thing.")
+    assert refused.decision == "refuse:blocked"
+    assert [(a.routine, a.status, a.reason) for a in refused.actions] == [("TablePoint", "refused", "blocked")]
+    assert re.fullmatch(r"The (white|green|blue|yellow) bottle is in the way\.", refused.say), refused.say
+    assert moved(before, places(hemmed_in)) == []

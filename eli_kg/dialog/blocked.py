@@ -15,7 +15,7 @@ from rdflib import URIRef
 
 from actuation.body import ArmLimits, Target
 from actuation.hand import TRANSFER
-from actuation.routines import check
+from actuation.routines import ROUTINES, check
 from eli_kg.clingo_runner import RulesError, clingo_string, read_rules, solve
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.describe import object_words
@@ -39,7 +39,7 @@ class BlockedDecision:
     obstacle: URIRef | None  # the scene object in the way (None: the table, or not seen)
 
 
-def decide(services: Services, ctx: TurnContext, blocking: str | None) -> BlockedDecision:
+def decide(services: Services, ctx: TurnContext, blocking: str | None, routine: str) -> BlockedDecision:
     """The rules' choice between refusing and offering to move what is in the way."""
     obstacle = ctx.scene.object_seen_as(blocking)
     view = ctx.scene.objects.get(obstacle) if obstacle is not None else None
@@ -50,6 +50,8 @@ def decide(services: Services, ctx: TurnContext, blocking: str | None) -> Blocke
     base_distance = limits.distance_from_base(*solid.centre)
     facts = (f"blocked_by({name}). width_mm({name}, {round(solid.width * 1000)}). "
              f"height_mm({name}, {round(solid.height * 1000)}). reach_mm({name}, {round(base_distance * 1000)}).")
+    spec = ROUTINES.get(routine)
+    facts += " task_grasps." if spec is not None and spec.grasps else ""
     constants = {"grip_mm": round(limits.max_grasp_width * 1000), "lift_mm": round(limits.max_grasp_height * 1000),
                  "reach_mm": round(limits.max_reach * 1000)}
     try:
@@ -64,7 +66,7 @@ def blocked_outcome(services: Services, ctx: TurnContext, run: RoutineRun, targe
                     done: tuple = ()) -> Outcome:
     """The planner found no safe way: name the obstacle, and offer to move it when the rules say so."""
     replies = services.replies
-    choice = decide(services, ctx, run.action.blocking)
+    choice = decide(services, ctx, run.action.blocking, run.action.routine)
     if choice.obstacle is None:
         what = "the table" if run.action.blocking == "table" else "something"
         return Outcome(say=(replies.say("in_the_way", what=what.capitalize()),), actions=done + (run.action,),
