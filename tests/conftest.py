@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -29,6 +30,25 @@ def lifelog_dir(tmp_path: Path) -> Path:
     folder = tmp_path / "lifelog"
     folder.mkdir()
     return folder
+
+
+@contextmanager
+def chat_session(scene: str, store: str, lifelog: Path) -> Iterator:
+    """A Session on a scene with a local supervisor logging to `lifelog`, as `eli chat` opens one."""
+    from eli_kg.dialog.session import Session
+    from eli_kg.supervisor.local import open_supervisor
+
+    with Memory.open(store) as memory:
+        session = Session.open(scene, memory, FixedClock(), open_supervisor(None, lifelog))
+        try:
+            yield session
+        finally:
+            session.close()
+
+
+def say_all(session, lines: Iterable[str]) -> list:
+    """Say each line in turn; the turn records."""
+    return [session.say(line) for line in lines]
 
 
 def replay_transcript(name: str, lifelog: Path, memory_setting: str | None = None, clock=None) -> list:

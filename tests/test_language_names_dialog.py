@@ -5,20 +5,14 @@ from __future__ import annotations
 
 import pytest
 
-from eli_kg.clock import FixedClock
-from eli_kg.dialog.session import Session
-from eli_kg.memory import GraphName, Memory
-from eli_kg.supervisor.local import open_supervisor
+from conftest import chat_session
+from eli_kg.memory import GraphName
 
 
 @pytest.fixture
 def session(tmp_path):
-    with Memory.open("memory:") as memory:
-        s = Session.open("fig20", memory, FixedClock(), open_supervisor(None, tmp_path))
-        try:
-            yield s
-        finally:
-            s.close()
+    with chat_session("fig20", "memory:", tmp_path) as s:
+        yield s
 
 
 def test_a_name_of_several_words_is_taught_whole_and_found_again(session):

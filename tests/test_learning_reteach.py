@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from eli_kg.clock import FixedClock
-from eli_kg.dialog.session import Session
-from eli_kg.memory import GraphName, Memory
-from eli_kg.supervisor.local import open_supervisor
+from conftest import chat_session, say_all
+from eli_kg.memory import GraphName
 
 DANCE = ["Eli, let me show you how to dance.", "Eli, extend your hand.", "Eli, retract your hand.",
          "Eli, that's how you dance."]
@@ -27,16 +25,9 @@ NEW_POKE = ["Eli, let me show you how to poke something.", "Eli, point at the re
 
 @pytest.fixture
 def session(tmp_path):
-    with Memory.open("memory:") as memory:
-        s = Session.open("fig20", memory, FixedClock(), open_supervisor(None, tmp_path))
-        try:
-            yield s
-        finally:
-            s.close()
+    with chat_session("fig20", "memory:", tmp_path) as s:
+        yield s
 
-
-def say_all(session, lines):
-    return [session.say(line) for line in lines]
 
 
 def moves(record):

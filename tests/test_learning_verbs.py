@@ -4,10 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from eli_kg.clock import FixedClock
-from eli_kg.dialog.session import Session
-from eli_kg.memory import GraphName, Memory
-from eli_kg.supervisor.local import open_supervisor
+from conftest import chat_session, say_all
+from eli_kg.memory import GraphName
 
 POKE_LESSON = ["Eli, poke the thing in the middle.", "Eli, point at it.", "Eli, extend your hand.",
                "Eli, retract your hand.", "Eli, that is how you poke something."]
@@ -15,16 +13,9 @@ POKE_LESSON = ["Eli, poke the thing in the middle.", "Eli, point at it.", "Eli, 
 
 @pytest.fixture
 def session(tmp_path):
-    with Memory.open(str(tmp_path / "memory")) as memory:
-        s = Session.open("fig20", memory, FixedClock(), open_supervisor(None, tmp_path))
-        try:
-            yield s
-        finally:
-            s.close()
+    with chat_session("fig20", str(tmp_path / "memory"), tmp_path) as s:
+        yield s
 
-
-def say_all(session, lines):
-    return [session.say(line) for line in lines]
 
 
 def routines(record):
