@@ -13,7 +13,7 @@ from rdflib import URIRef
 from eli_kg.dialog.blocked import blocked_outcome
 from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.describe import object_words
-from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet
+from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet, visible_items
 from eli_kg.dialog.context import Outcome, Services, TurnContext
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.state import StateChange
@@ -65,7 +65,7 @@ def item_name(ctx: TurnContext, np: NounPhrase) -> str | None:
 
 def proposal(services: Services, ctx: TurnContext, action: str, item: str | None, target: URIRef | None) -> Proposal:
     """A request as words ("hand_give" of "Rolaids"), for vetting before anything is looked for."""
-    visible = sorted({v.model.name for v in ctx.scene.objects.values() if v.model is not None})
+    visible = visible_items(ctx)
     has_model = item is not None and any(m.name.lower() == item.lower() for m in services.nouns.models())
     on_table = item is not None and item.lower() in {name.lower() for name in visible}
     return Proposal(robot=services.robot_id, action=action, item=item, item_has_model=has_model,

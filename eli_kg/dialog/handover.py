@@ -63,8 +63,13 @@ def item_of(services: Services, ctx: TurnContext, target: URIRef | None) -> Item
     return Item(view.model.name, kind)
 
 
+def visible_items(ctx: TurnContext) -> tuple[str, ...]:
+    """The learned names of what is on the table now, for the supervisor's substitutions."""
+    return tuple(sorted({v.model.name for v in ctx.scene.objects.values() if v.model is not None}))
+
+
 def hand_over_proposal(services: Services, ctx: TurnContext, item: Item) -> Proposal:
-    visible = sorted({v.model.name for v in ctx.scene.objects.values() if v.model is not None})
+    visible = visible_items(ctx)
     return Proposal(robot=services.robot_id, action=HAND_OVER, item=item.name, item_has_model=item.name is not None,
                     item_on_table=True, visible_items=tuple(visible), time=services.clock.now(),
                     patient=services.patient, item_kind=str(item.kind) if item.kind is not None else None)
