@@ -11,8 +11,6 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from eli_kg.paths import SCENES_DIR
-
 from .constants import DEFAULT_MASS
 
 SHAPES = ("box", "cylinder", "sphere")
@@ -137,24 +135,25 @@ def parse_object(table: dict[str, object], where: str) -> SceneObjectSpec:
     )
 
 
-def scene_path(name_or_path: str | Path) -> Path:
-    """A scene name (`fig14`) or a path to the file it means."""
+def scene_path(name_or_path: str | Path, scenes_dir: Path) -> Path:
+    """A scene name (`fig14`, a file in `scenes_dir`) or a path to the file it means."""
     candidate = Path(name_or_path)
     if candidate.suffix == ".toml" or candidate.exists():
         return candidate
-    return SCENES_DIR / f"{name_or_path}.toml"
+    return scenes_dir / f"{name_or_path}.toml"
 
 
-def available_scenes() -> list[str]:
-    """Names of the scenes shipped in `data/scenes/`."""
-    return sorted(path.stem for path in SCENES_DIR.glob("*.toml"))
+def available_scenes(scenes_dir: Path) -> list[str]:
+    """Names of the scenes in `scenes_dir` (the shipped ones are in `data/scenes/`)."""
+    return sorted(path.stem for path in scenes_dir.glob("*.toml"))
 
 
-def load_scene(name_or_path: str | Path) -> Scene:
-    """Read a scene by name or path; `SceneError` (with file and object) on any fault."""
-    path = scene_path(name_or_path)
+def load_scene(name_or_path: str | Path, scenes_dir: Path) -> Scene:
+    """Read a scene by name (from `scenes_dir`, which the caller knows: actuation knows no
+    project folders) or by path; `SceneError` (with file and object) on any fault."""
+    path = scene_path(name_or_path, scenes_dir)
     if not path.is_file():
-        raise SceneError(f"no scene {str(name_or_path)!r} (looked for {path}; shipped: {', '.join(available_scenes())})")
+        raise SceneError(f"no scene {str(name_or_path)!r} (looked for {path}; shipped: {', '.join(available_scenes(scenes_dir))})")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as err:

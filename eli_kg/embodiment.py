@@ -16,7 +16,6 @@ import numpy as np
 from rdflib import URIRef
 
 from actuation.body import ArmLimits, Grasp, MoveStatus, Target
-from actuation.calibration import Homography
 from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT, PHYSICS_DT
 from actuation.hand import TRANSFER
 from actuation.obstacles import Obstacle
@@ -27,6 +26,7 @@ from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
 from eli_kg.zone_wait import ZoneWait
+from perception.calibration import Homography
 from perception.changes import scene_changes
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object

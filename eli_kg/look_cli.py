@@ -16,6 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from eli_kg.paths import SCENES_DIR
 from perception.draw import draw_detection
 from perception.pipeline import detect
 from perception.types import BBox, DetectedObject
@@ -25,18 +26,14 @@ MATCH_RADIUS = 0.05  # metres: a detection farther than this from every object g
 
 
 def camera_homography(camera: object) -> np.ndarray:
-    """Image-to-table homography (3x3): actuation's calibration (Fig. 12) for the default
+    """Image-to-table homography (3x3): the calibration (Fig. 12) for the default
     camera, else one made from this camera's own projection of four table points."""
     from actuation.camera import CameraSpec
 
     if camera == CameraSpec():
-        try:
-            from actuation.calibration import default_homography
-        except ImportError:
-            pass
-        else:
-            calibrated = default_homography()
-            return np.asarray(getattr(calibrated, "array", calibrated), dtype=np.float64)
+        from eli_kg.calibration import default_homography
+
+        return default_homography().array
     project = camera.project  # type: ignore[attr-defined]
     table = np.array(_CALIBRATION_CORNERS, np.float32)
     image = np.array([project((x, y, 0.0)) for x, y in _CALIBRATION_CORNERS], np.float32)
@@ -93,7 +90,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"eli look: folder {str(args.out.parent)!r} does not exist", file=sys.stderr)
         return 2
     try:
-        scene = load_scene(args.scene)
+        scene = load_scene(args.scene, SCENES_DIR)
     except SceneError as err:
         print(f"eli look: {err}", file=sys.stderr)
         return 2

@@ -8,11 +8,11 @@ import math
 from dataclasses import dataclass
 
 from actuation.body import Target
-from actuation.calibration import default_homography
 from actuation.obstacles import Obstacle
 from actuation.planner import Planner
 from actuation.routines import Surroundings, run_routine
 from actuation.world import World
+from eli_kg.calibration import default_homography
 from eli_kg.embodiment import obstacles_of, target_from_detection
 from perception.config import PerceptionConfig
 from perception.pipeline import perceive

@@ -11,12 +11,13 @@ from pathlib import Path
 
 import pytest
 
-from actuation.calibration import default_homography
 from actuation.planner import planner_for
 from actuation.routines import Outcome, run_routine
 from actuation.scene import load_scene
 from actuation.world import World
+from eli_kg.calibration import default_homography
 from eli_kg.embodiment import SimRobot, target_from_detection
+from eli_kg.paths import SCENES_DIR
 from seen import look
 
 SCENES = Path(__file__).parent / "data" / "scenes"
@@ -34,7 +35,7 @@ def unmoved(before: dict, after: dict, but: str) -> list[str]:
 
 @pytest.fixture
 def world(request: pytest.FixtureRequest) -> Iterator[World]:
-    w = World(load_scene(SCENES / f"{request.param}.toml"))
+    w = World(load_scene(SCENES / f"{request.param}.toml", SCENES_DIR))
     yield w
     w.close()
 
@@ -61,7 +62,7 @@ def test_the_target_is_grabbed_and_set_back_and_nothing_else_moves(world: World,
 
 
 def test_the_paper_approach_would_hit_the_bottle_behind_so_another_grasp_is_used() -> None:
-    with World(load_scene(SCENES / "clutter_tall_behind.toml")) as world:
+    with World(load_scene(SCENES / "clutter_tall_behind.toml", SCENES_DIR)) as world:
         planner = planner_for(world.arm)
         seen = look(world)
         result = run_routine("GrabCycle", world.arm.body(), seen.targets["red_box"], surroundings=seen.around(planner))
@@ -102,7 +103,7 @@ def test_a_box_hemmed_in_by_bottles_is_refused_naming_one_and_the_arm_never_move
 
 
 def test_a_refusal_names_the_scene_object_in_the_way() -> None:
-    robot = SimRobot(World(load_scene(SCENES / "clutter_boxed_in.toml")), default_homography())
+    robot = SimRobot(World(load_scene(SCENES / "clutter_boxed_in.toml", SCENES_DIR)), default_homography())
     try:
         percept = robot.look()
         box = next(d for d in percept.objects if robot.world.object_at(*d.table_xy) == "red_box")
@@ -116,7 +117,7 @@ def test_a_refusal_names_the_scene_object_in_the_way() -> None:
 
 
 def test_an_object_put_in_the_way_after_planning_stops_the_arm_and_is_reported() -> None:
-    robot = SimRobot(World(load_scene("fig19")), default_homography())
+    robot = SimRobot(World(load_scene("fig19", SCENES_DIR)), default_homography())
     world = robot.world
     try:
         percept = robot.look()

@@ -13,6 +13,7 @@ from actuation.scene import load_scene
 from actuation.truth import target_for
 from actuation.planner import planner_for
 from actuation.world import World
+from eli_kg.paths import SCENES_DIR
 from seen import look
 
 GRASP_SCENES = ["fig14_one", "fig14", "fig16", "fig19", "fig20"]
@@ -20,7 +21,7 @@ GRASP_SCENES = ["fig14_one", "fig14", "fig16", "fig19", "fig20"]
 
 @pytest.fixture(scope="module", params=GRASP_SCENES)
 def world(request: pytest.FixtureRequest) -> Iterator[World]:
-    w = World(load_scene(request.param))
+    w = World(load_scene(request.param, SCENES_DIR))
     yield w
     w.close()
 
@@ -56,7 +57,7 @@ def test_every_graspable_object_is_grabbed_lifted_held_and_set_back(world: World
 
 
 def test_the_lettuce_is_refused_as_too_big_and_nothing_moves() -> None:
-    with World(load_scene("fig14")) as world:
+    with World(load_scene("fig14", SCENES_DIR)) as world:
         body = world.arm.body()
         before = body.hand_pose()
         result = run_routine("GrabCycle", body, target_for(world, "lettuce"))
@@ -65,7 +66,7 @@ def test_the_lettuce_is_refused_as_too_big_and_nothing_moves() -> None:
 
 
 def test_poke_as_taught_touches_the_object_and_comes_back() -> None:
-    with World(load_scene("fig20")) as world:
+    with World(load_scene("fig20", SCENES_DIR)) as world:
         body = world.arm.body()
         planner = planner_for(world.arm)
         seen = look(world)
@@ -93,7 +94,7 @@ def test_poke_as_taught_touches_the_object_and_comes_back() -> None:
 
 
 def test_point_hovers_clearly_above_the_intended_object() -> None:
-    with World(load_scene("fig14")) as world:
+    with World(load_scene("fig14", SCENES_DIR)) as world:
         body = world.arm.body()
         for object_id in ("white_bottle", "white_box"):
             assert run_routine("Point", body, target_for(world, object_id)).ok
@@ -104,7 +105,7 @@ def test_point_hovers_clearly_above_the_intended_object() -> None:
 
 
 def test_stop_halts_a_move_midway_and_the_arm_holds_still() -> None:
-    with World(load_scene("fig19")) as world:
+    with World(load_scene("fig19", SCENES_DIR)) as world:
         arm = world.arm
         body = arm.body()
         start = body.hand_pose()
@@ -118,7 +119,7 @@ def test_stop_halts_a_move_midway_and_the_arm_holds_still() -> None:
 
 
 def test_go_home_leaves_the_objects_in_full_view_of_the_camera() -> None:
-    with World(load_scene("fig16")) as world:
+    with World(load_scene("fig16", SCENES_DIR)) as world:
         body = world.arm.body()
         assert run_routine("TablePoint", body, target_for(world, "advil_2"), (1.0,)).ok
         assert run_routine("GoHome", body).ok

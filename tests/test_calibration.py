@@ -7,10 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from actuation.calibration import CalibrationError, Homography, calibrate, calibrate_in_simulation, default_homography, mean_error
 from actuation.camera import CameraSpec
 from actuation.scene import load_scene
 from actuation.world import World
+from eli_kg.calibration import calibrate, calibrate_in_simulation, default_homography
+from eli_kg.paths import SCENES_DIR
+from perception.calibration import CalibrationError, Homography, mean_error
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +21,7 @@ def homography() -> Homography:
 
 
 def test_calibration_error_over_the_table_is_under_5_mm(homography: Homography) -> None:
-    assert mean_error(homography, CameraSpec()) < 0.005
+    assert mean_error(homography, CameraSpec().project) < 0.005
 
 
 def test_an_image_point_maps_to_the_table_point_under_it(homography: Homography) -> None:
@@ -51,6 +53,6 @@ def test_default_homography_is_computed_once_and_cached(tmp_path: Path) -> None:
 
 
 def test_a_scene_without_the_sheet_cannot_calibrate() -> None:
-    with World(load_scene("fig14")) as world:
+    with World(load_scene("fig14", SCENES_DIR)) as world:
         with pytest.raises(CalibrationError):
-            calibrate(world.render(), load_scene("fig14"), world.camera)
+            calibrate(world.render(), load_scene("fig14", SCENES_DIR), world.camera)

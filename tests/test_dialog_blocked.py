@@ -14,6 +14,7 @@ from actuation.scene import load_scene
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.memory import Memory
+from eli_kg.paths import SCENES_DIR
 
 SCENES = Path(__file__).parent / "data" / "scenes"
 BOTTLES = ("white_bottle", "green_bottle", "blue_bottle", "yellow_bottle")
@@ -21,7 +22,7 @@ BOTTLES = ("white_bottle", "green_bottle", "blue_bottle", "yellow_bottle")
 
 def session_on(scene: str):
     with Memory.open("memory:") as memory:
-        session = Session.open(load_scene(SCENES / f"{scene}.toml"), memory, FixedClock(), None)
+        session = Session.open(load_scene(SCENES / f"{scene}.toml", SCENES_DIR), memory, FixedClock(), None)
         try:
             yield session
         finally:

@@ -14,11 +14,12 @@ from actuation.scene import load_scene
 from actuation.truth import target_for
 from actuation.planner import planner_for
 from actuation.world import World
+from eli_kg.paths import SCENES_DIR
 from seen import look
 
 
 def test_pointing_comes_from_the_lower_left_and_ends_at_the_intended_object() -> None:
-    with World(load_scene("fig16")) as world:
+    with World(load_scene("fig16", SCENES_DIR)) as world:
         empty = world.render().rgb.astype(int)
         world.hand.start_point("advil_2")
         entry = None
@@ -46,7 +47,7 @@ def test_pointing_comes_from_the_lower_left_and_ends_at_the_intended_object() ->
 
 
 def test_hand_off_releases_to_the_hand_and_regrabs_when_it_comes_back() -> None:
-    with World(load_scene("fig16")) as world:
+    with World(load_scene("fig16", SCENES_DIR)) as world:
         start = world.pose("tylenol")
         world.hand.start_fetch()
         seen: list[HandState] = []
@@ -78,7 +79,7 @@ def test_hand_off_releases_to_the_hand_and_regrabs_when_it_comes_back() -> None:
 
 
 def test_a_user_who_never_takes_it_gets_the_object_put_back_on_the_table() -> None:
-    with World(load_scene("fig19")) as world:
+    with World(load_scene("fig19", SCENES_DIR)) as world:
         start = world.pose("tums")
         world.hand.takes_offers = False
         planner = planner_for(world.arm)

@@ -8,11 +8,12 @@ from pathlib import Path
 
 import pytest
 
-from actuation.calibration import default_homography
 from actuation.routines import Outcome, run_routine
 from actuation.scene import load_scene
 from actuation.world import World
+from eli_kg.calibration import default_homography
 from eli_kg.embodiment import target_from_detection
+from eli_kg.paths import SCENES_DIR
 from perception.config import PerceptionConfig
 from perception.pipeline import perceive
 
@@ -27,7 +28,7 @@ def seen(world: World):
 
 @pytest.mark.parametrize("scene", ["fig14", "fig16", "fig19", "fig20", str(SCENES / "tall_bottle.toml")])
 def test_each_object_has_its_height_footprint_and_shape_from_depth(scene: str) -> None:
-    with World(load_scene(scene)) as world:
+    with World(load_scene(scene, SCENES_DIR)) as world:
         objects = seen(world).objects
         assert len(objects) == len(world.object_ids)
         for d in objects:
@@ -45,14 +46,14 @@ def test_each_object_has_its_height_footprint_and_shape_from_depth(scene: str) -
 
 
 def test_without_the_camera_focal_length_there_are_no_heights() -> None:
-    with World(load_scene("fig19")) as world:
+    with World(load_scene("fig19", SCENES_DIR)) as world:
         frame = world.render()
         objects = perceive(frame.rgb, default_homography().array, frame.depth, PerceptionConfig()).objects
         assert objects and all(d.height_m is None and d.solid is None for d in objects)
 
 
 def test_a_bottle_taller_than_the_gripper_can_lift_is_refused_before_moving() -> None:
-    with World(load_scene(SCENES / "tall_bottle.toml")) as world:
+    with World(load_scene(SCENES / "tall_bottle.toml", SCENES_DIR)) as world:
         body = world.arm.body()
         before = body.hand_pose()
         for d in seen(world).objects:
@@ -70,7 +71,7 @@ def test_the_scene_graph_keeps_each_objects_height_and_solid(memory) -> None:
 
     from eli_kg.scene_bridge import SceneBridge
 
-    with World(load_scene("fig19")) as world:
+    with World(load_scene("fig19", SCENES_DIR)) as world:
         percept = seen(world)
     SceneBridge(memory).publish(percept, [], Literal("2026-01-01T00:00:00"))
     rows = memory.query("""PREFIX eli: <https://w3id.org/eli-kg/ns#>
@@ -87,7 +88,7 @@ def test_an_obstacle_id_of_the_planner_names_its_scene_object(memory) -> None:
     from eli_kg.embodiment import obstacles_of
     from eli_kg.scene_bridge import SceneBridge
 
-    with World(load_scene("fig19")) as world:
+    with World(load_scene("fig19", SCENES_DIR)) as world:
         percept = seen(world)
     snapshot = SceneBridge(memory).publish(percept, [], Literal("2026-01-01T00:00:00"))
     for obstacle in obstacles_of(percept):

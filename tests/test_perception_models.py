@@ -9,6 +9,7 @@ import pytest
 from actuation.scene import load_scene
 from actuation.world import World
 from eli_kg.look_cli import camera_homography, match_ids
+from eli_kg.paths import SCENES_DIR
 from perception.config import MAX_NAME_DIFFERENCE, MIN_NEW_VIEW_DIFFERENCE
 from perception.models import features_of, is_new_view, model_distance, nearest_model
 from perception.pipeline import perceive
@@ -79,9 +80,9 @@ def move_and_turn(world: World) -> None:
 @pytest.fixture(scope="module")
 def taught() -> dict[str, list[VisualFeatures]]:
     """Models taught as in Figs. 16 and 19: aspirin, Advil (one of two), Tylenol, Tums."""
-    with World(load_scene("fig16")) as world:
+    with World(load_scene("fig16", SCENES_DIR)) as world:
         seen = views(world)
-    with World(load_scene("fig19")) as world:
+    with World(load_scene("fig19", SCENES_DIR)) as world:
         tums = views(world)["tums"]
     return {"aspirin": [seen["aspirin"]], "advil": [seen["advil_1"]], "tylenol": [seen["tylenol"]], "tums": [tums]}
 
@@ -96,7 +97,7 @@ EXPECTED = {"aspirin": "aspirin", "advil_1": "advil", "advil_2": "advil", "tylen
 
 @pytest.mark.parametrize("scene_name", ["fig16", "fig19"])
 def test_taught_models_name_every_object_again_after_it_is_moved_and_turned(taught, scene_name):
-    with World(load_scene(scene_name)) as world:
+    with World(load_scene(scene_name, SCENES_DIR)) as world:
         before = {i: name_of(f, taught) for i, f in views(world).items()}
         move_and_turn(world)
         after = {i: name_of(f, taught) for i, f in views(world).items()}
@@ -105,7 +106,7 @@ def test_taught_models_name_every_object_again_after_it_is_moved_and_turned(taug
 
 
 def test_the_two_advil_bottles_match_one_model_and_the_four_medicines_are_told_apart(taught):
-    with World(load_scene("fig16")) as world:
+    with World(load_scene("fig16", SCENES_DIR)) as world:
         seen = views(world)
     assert model_distance(seen["advil_1"], seen["advil_2"]) < MAX_NAME_DIFFERENCE
     names = list(taught)
@@ -115,7 +116,7 @@ def test_the_two_advil_bottles_match_one_model_and_the_four_medicines_are_told_a
 
 
 def test_an_object_with_no_model_is_not_given_a_name(taught):
-    with World(load_scene("fig20")) as world:
+    with World(load_scene("fig20", SCENES_DIR)) as world:
         seen = views(world)
     assert name_of(seen["blue_block"], taught) is None
     assert name_of(seen["red_block"], taught) is None

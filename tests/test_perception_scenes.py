@@ -11,6 +11,7 @@ from actuation.scene import COLOR_WORDS, available_scenes, load_scene
 from actuation.world import World
 from eli_kg.bench.perception import grid_scene
 from eli_kg.look_cli import camera_homography, match_ids
+from eli_kg.paths import SCENES_DIR
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, nearest_object
 from perception.pipeline import perceive
@@ -29,8 +30,8 @@ def expected_description(spec) -> str:
 def rendered():
     """scene name -> (scene, frame, homography, true positions)."""
     frames = {}
-    for name in available_scenes():
-        scene = load_scene(name)
+    for name in available_scenes(SCENES_DIR):
+        scene = load_scene(name, SCENES_DIR)
         with World(scene) as world:
             frames[name] = (scene, world.render(), camera_homography(world.camera), world.positions())
     return frames
@@ -40,7 +41,7 @@ def test_there_are_shipped_scenes_to_check(rendered):
     assert {"fig14", "fig16", "fig19", "fig20"} <= set(rendered)
 
 
-@pytest.mark.parametrize("name", available_scenes())
+@pytest.mark.parametrize("name", available_scenes(SCENES_DIR))
 def test_every_object_is_found_exactly_once_in_place_with_the_right_colour_words(rendered, name):
     scene, frame, homography, truth = rendered[name]
     percept = perceive(frame.rgb, homography)
@@ -53,7 +54,7 @@ def test_every_object_is_found_exactly_once_in_place_with_the_right_colour_words
         assert obj.colors.description == expected_description(spec), scene_id
 
 
-@pytest.mark.parametrize("name", available_scenes())
+@pytest.mark.parametrize("name", available_scenes(SCENES_DIR))
 def test_the_depth_plane_finds_every_object_that_stands_up_from_the_table(rendered, name):
     scene, frame, homography, truth = rendered[name]
     percept = perceive(frame.rgb, homography, frame.depth, PerceptionConfig(table_source="depth"))
@@ -90,7 +91,7 @@ FRAME_STEPS = 60  # physics steps (1/240 s) between camera frames: 4 frames a se
     ("fig14", ("white_bottle", "white_box")),
 ])
 def test_the_simulated_user_pointing_at_an_object_selects_that_object(name, targets):
-    with World(load_scene(name)) as world:
+    with World(load_scene(name, SCENES_DIR)) as world:
         background = world.render().rgb
         percept = perceive(background, camera_homography(world.camera))
         ids = match_ids(percept.objects, world.positions())
@@ -113,7 +114,7 @@ def test_the_simulated_user_pointing_at_an_object_selects_that_object(name, targ
 def test_the_robot_arm_reaching_into_view_from_its_side_is_not_an_object():
     from actuation.pose import HandPose
 
-    with World(load_scene("fig16")) as world:
+    with World(load_scene("fig16", SCENES_DIR)) as world:
         world.arm.swing_hand_to(HandPose(0.05, 0.15, 0.20, -math.pi / 2, math.pi / 2))
         for _ in range(200):
             world.step(4)

@@ -13,17 +13,18 @@ from actuation.camera import CameraSpec
 from actuation.constants import IMAGE_HEIGHT, IMAGE_WIDTH, REACH_RADIUS
 from actuation.scene import COLOR_WORDS, SceneError, SceneObjectSpec, available_scenes, load_scene, parse_object
 from actuation.world import World, WorldError
+from eli_kg.paths import SCENES_DIR
 
 SHIPPED = ["calibration", "fig14", "fig14_one", "fig16", "fig19", "fig20"]
 
 
 def test_the_scenes_the_figures_need_are_shipped() -> None:
-    assert set(SHIPPED) <= set(available_scenes())
+    assert set(SHIPPED) <= set(available_scenes(SCENES_DIR))
 
 
 @pytest.mark.parametrize("name", SHIPPED)
 def test_every_shipped_scene_loads_with_objects_in_reach_and_apart(name: str) -> None:
-    scene = load_scene(name)
+    scene = load_scene(name, SCENES_DIR)
     assert scene.objects
     for spec in scene.objects:
         assert (spec.at[0] ** 2 + spec.at[1] ** 2) ** 0.5 <= REACH_RADIUS
@@ -35,8 +36,8 @@ def test_every_shipped_scene_loads_with_objects_in_reach_and_apart(name: str) ->
 
 
 def test_fig14_has_two_white_objects_a_blue_one_leftmost_and_a_lettuce_too_wide_to_grasp() -> None:
-    scene = load_scene("fig14")
-    assert len(scene.objects) == 4 and len(load_scene("fig14_one").objects) == 1
+    scene = load_scene("fig14", SCENES_DIR)
+    assert len(scene.objects) == 4 and len(load_scene("fig14_one", SCENES_DIR).objects) == 1
     white = [s for s in scene.objects if s.color == COLOR_WORDS["white"]]
     assert len(white) == 2
     leftmost = min(scene.objects, key=lambda s: s.at[0])
@@ -47,11 +48,11 @@ def test_fig14_has_two_white_objects_a_blue_one_leftmost_and_a_lettuce_too_wide_
 
 def test_tylenol_is_a_white_bottle_with_a_red_top_and_the_tums_are_on_the_right() -> None:
     for name in ("fig16", "fig19", "fig20"):
-        tylenol = load_scene(name).get("tylenol")
+        tylenol = load_scene(name, SCENES_DIR).get("tylenol")
         assert tylenol.shape == "cylinder" and tylenol.color == COLOR_WORDS["white"] and tylenol.cap == COLOR_WORDS["red"]
-    fig19 = load_scene("fig19")
+    fig19 = load_scene("fig19", SCENES_DIR)
     assert max(fig19.objects, key=lambda s: s.at[0]).id == "tums"
-    fig16 = load_scene("fig16")
+    fig16 = load_scene("fig16", SCENES_DIR)
     assert min(fig16.objects, key=lambda s: s.at[0]).id == "aspirin"
     advils = [s for s in fig16.objects if s.id.startswith("advil")]
     assert len(advils) == 2 and advils[0].color == advils[1].color and advils[0].size == advils[1].size
@@ -74,18 +75,18 @@ def test_a_bad_scene_file_gets_a_message_naming_the_file_and_the_fault(tmp_path:
     path = tmp_path / "x.toml"
     path.write_text(body)
     with pytest.raises(SceneError) as err:
-        load_scene(path)
+        load_scene(path, SCENES_DIR)
     assert words in str(err.value) and "x.toml" in str(err.value)
 
 
 def test_an_unknown_scene_name_lists_the_shipped_ones() -> None:
     with pytest.raises(SceneError, match="fig14"):
-        load_scene("no_such_scene")
+        load_scene("no_such_scene", SCENES_DIR)
 
 
 @pytest.fixture(scope="module")
 def world() -> World:
-    w = World(load_scene("fig14"))
+    w = World(load_scene("fig14", SCENES_DIR))
     yield w
     w.close()
 
@@ -124,7 +125,7 @@ def test_ground_truth_knows_what_is_where_and_nothing_is_lifted(world: World) ->
 
 
 def test_objects_can_be_added_moved_and_removed_by_id() -> None:
-    with World(load_scene("fig14_one")) as world:
+    with World(load_scene("fig14_one", SCENES_DIR)) as world:
         world.add_object(SceneObjectSpec("cup", "cylinder", (0.05, 0.05, 0.08), COLOR_WORDS["yellow"], (0.1, -0.1)))
         world.step(60)
         assert world.object_at(0.1, -0.1) == "cup"
@@ -142,7 +143,7 @@ def test_objects_can_be_added_moved_and_removed_by_id() -> None:
 
 
 def test_each_world_has_its_own_physics_client() -> None:
-    with World(load_scene("fig14_one")) as a, World(load_scene("fig14_one")) as b:
+    with World(load_scene("fig14_one", SCENES_DIR)) as a, World(load_scene("fig14_one", SCENES_DIR)) as b:
         assert a.client_id != b.client_id
         a.move_object("white_bottle", 0.1, 0.1)
         assert b.pose("white_bottle").x == pytest.approx(-0.06, abs=0.01)

@@ -12,11 +12,11 @@ import math
 import time
 from dataclasses import dataclass
 
-from actuation.calibration import default_homography
 from actuation.routines import run_routine
 from actuation.truth import target_for
 from actuation.world import ObjectPose, World
 from eli_kg.bench.clutter_scenes import ClutterCommand
+from eli_kg.calibration import default_homography
 from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.session import Session

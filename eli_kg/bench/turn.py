@@ -86,7 +86,7 @@ class TurnTimes:
 
 def percept_of_20() -> Percept:
     """Render and perceive a 20-object table once."""
-    from actuation.calibration import default_homography
+    from eli_kg.calibration import default_homography
     from actuation.world import World
     from perception.pipeline import perceive
 

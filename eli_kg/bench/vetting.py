@@ -63,6 +63,7 @@ from eli_kg.language import Grammar
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
+from eli_kg.paths import SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
 from eli_kg.supervisor.client import SupervisorClient
@@ -286,7 +287,7 @@ class Bench:
 
 def perceived_table(scene: Scene) -> Percept:
     """Render and perceive the table once (pybullet only here)."""
-    from actuation.calibration import default_homography
+    from eli_kg.calibration import default_homography
     from actuation.world import World
     from perception.pipeline import perceive
 
@@ -296,7 +297,7 @@ def perceived_table(scene: Scene) -> Percept:
 
 def table() -> tuple[Scene, Percept]:
     """The bench's scene, and what perception makes of one rendered frame of it."""
-    scene = load_scene(SCENE)
+    scene = load_scene(SCENE, SCENES_DIR)
     percept = perceived_table(scene)
     if len(percept.objects) != len(scene.objects):
         raise RuntimeError(f"{SCENE}: perception found {len(percept.objects)} objects, the scene has {len(scene.objects)}")

@@ -14,24 +14,24 @@ from pathlib import Path
 
 from rdflib import URIRef
 
-from actuation.calibration import default_homography
 from actuation.scene import Scene, load_scene
 from actuation.world import World
+from eli_kg.calibration import default_homography
 from eli_kg.clock import Clock
 from eli_kg.dialog.agent import Agent
 from eli_kg.dialog.commands import CommandTable
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.replies import Replies
-from eli_kg.dialog.state import forget_conversation
 from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, Utterance
+from eli_kg.dialog.state import forget_conversation
 from eli_kg.embodiment import SimRobot
 from eli_kg.language import Grammar
 from eli_kg.last_good import LastGoodCopies
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
-from eli_kg.paths import GRAMMAR_DIR, RULES_DIR
+from eli_kg.paths import GRAMMAR_DIR, RULES_DIR, SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
 from eli_kg.supervisor.local import SupervisorLink
@@ -58,7 +58,7 @@ class Session:
         RulesError or GrammarError when a broken file has no copy."""
         rules = RuleBook(RULES_DIR, copies=LastGoodCopies(last_good / "rules") if last_good else None)
         grammar = Grammar.load(GRAMMAR_DIR, copies=LastGoodCopies(last_good / "grammar") if last_good else None)
-        scene = scene if isinstance(scene, Scene) else load_scene(scene)
+        scene = scene if isinstance(scene, Scene) else load_scene(scene, SCENES_DIR)
         world = World(scene, gui=gui)
         robot = SimRobot(world, default_homography())
         services = Services(
@@ -85,7 +85,7 @@ class Session:
         elif kind is ActionKind.CLOCK:
             self.clock.advance(timedelta(seconds=action.seconds or 0.0))
         elif kind is ActionKind.SCENE:
-            self.set_scene(load_scene(action.path or ""))
+            self.set_scene(load_scene(action.path or "", SCENES_DIR))
         else:
             raise ValueError(f"@{kind.value} is handled by the caller (it needs the speech recognizer)")
 
