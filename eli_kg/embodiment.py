@@ -22,7 +22,6 @@ from actuation.obstacles import Obstacle
 from actuation.planner import planner_for
 from actuation.routines import ROUTINES, Outcome, RoutineResult, Surroundings, run_routine
 from actuation.world import World
-from eli_kg.dialog.record import ActionRecord
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
 from eli_kg.zone_wait import ZoneWait
@@ -94,6 +93,21 @@ def obstacles_of(percept: Percept) -> tuple[Obstacle, ...]:
 
 def _wrap(angle: float) -> float:
     return math.atan2(math.sin(angle), math.cos(angle))
+
+
+@dataclass(frozen=True)
+class ActionRecord:
+    """One routine the arm ran; `truth` is the scene-file id the physics says it dealt with."""
+
+    routine: str
+    target: str | None  # the robot's belief: its scene-object IRI, or None
+    truth: str | None  # ground truth from the simulator, never from the robot's belief
+    status: str = "done"  # done | refused | stopped | failed
+    numbers: tuple[float, ...] = ()
+    reason: str | None = None  # why it was refused or failed (a routine's reason code)
+    disturbed: tuple[str, ...] = ()  # scene-file ids of other objects moved > 1 cm or toppled (physics)
+    blocking: str | None = None  # refused "blocked": the perceived object in the way (an obstacle id, or "table")
+    bumped: tuple[str, ...] = ()  # perceived objects the arm touched or that moved (obstacle ids; the robot's own view)
 
 
 @dataclass

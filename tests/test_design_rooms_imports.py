@@ -1,8 +1,11 @@
-"""Every import points down the rooms table of DESIGN.md, and no modules import each other in a circle.
+"""Every import points down the rooms table of DESIGN.md, and nothing imports in a circle.
 
 perception/ sees images and numbers only (numpy, OpenCV); actuation/ is the pybullet world
-and the arm (pybullet, numpy); eli_kg/ is the agent and may use both. Imports made only for
-type checking (`if TYPE_CHECKING:`) do not count: they never run.
+and the arm (pybullet, numpy); eli_kg/ is the agent and may use both. No two modules import
+each other in a circle, and neither do the folders of eli_kg/ (dialog/, memory/, ... and the
+top-level modules such as embodiment.py): a circle between folders means neither can be
+read, or moved, without the other. Imports made only for type checking
+(`if TYPE_CHECKING:`) do not count: they never run.
 """
 
 from __future__ import annotations
@@ -102,6 +105,29 @@ def test_no_modules_import_each_other_in_a_circle():
                     graph.add_edge(name, target)
     cycles = [c for c in nx.simple_cycles(graph) if len(c) > 1]
     assert not cycles, "import cycles:\n" + "\n".join(" -> ".join(c + [c[0]]) for c in sorted(cycles)[:20])
+
+
+def folder_of(module: str) -> str:
+    """The folder a module belongs to for the folder-level circle check: eli_kg's subpackages
+    and top-level modules each count as one; perception/ and actuation/ as a whole."""
+    parts = module.split(".")
+    return ".".join(parts[:2]) if parts[0] == "eli_kg" and len(parts) > 1 else parts[0]
+
+
+def test_no_folders_import_each_other_in_a_circle():
+    known = modules()
+    graph = nx.DiGraph()
+    why: dict[tuple[str, str], str] = {}
+    for name, path in known.items():
+        for target in imported(name, path, known):
+            a, b = folder_of(name), folder_of(target)
+            if target in known and a != b:
+                graph.add_edge(a, b)
+                why.setdefault((a, b), f"{path.relative_to(ROOT)} imports {target}")
+    cycles = sorted(nx.simple_cycles(graph))
+    assert not cycles, "folders that import each other in a circle:\n" + "\n".join(
+        " -> ".join(c + [c[0]]) + "\n" + "\n".join(f"    {why[(a, b)]}" for a, b in zip(c, c[1:] + c[:1]))
+        for c in cycles[:20])
 
 
 @pytest.mark.parametrize("source,expected", [

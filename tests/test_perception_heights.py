@@ -84,7 +84,8 @@ def test_the_scene_graph_keeps_each_objects_height_and_solid(memory) -> None:
 def test_an_obstacle_id_of_the_planner_names_its_scene_object(memory) -> None:
     from rdflib import Literal
 
-    from eli_kg.dialog.record import ActionRecord, TurnRecord
+    from eli_kg.dialog.record import TurnRecord
+    from eli_kg.embodiment import ActionRecord
     from eli_kg.embodiment import obstacles_of
     from eli_kg.scene_bridge import SceneBridge
 

@@ -18,10 +18,9 @@ from actuation.world import ObjectPose, World
 from eli_kg.bench.clutter_scenes import ClutterCommand
 from eli_kg.calibration import default_homography
 from eli_kg.dialog.commands import CommandSpec
-from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.session import Session
 from eli_kg.dialog.state import forget_conversation
-from eli_kg.embodiment import SimRobot
+from eli_kg.embodiment import ActionRecord, SimRobot
 
 MOVED = 0.01  # metres: another object moved farther than this was disturbed
 PUT_BACK_WITHIN = 0.02  # metres: a handed-over object must come back this close to where it stood

@@ -36,8 +36,7 @@ from actuation.fakes import FakeArm
 from actuation.hand import TRANSFER
 from actuation.routines import ROUTINES, run_routine
 from actuation.scene import Scene
-from eli_kg.dialog.record import ActionRecord
-from eli_kg.embodiment import keep_hold
+from eli_kg.embodiment import ActionRecord, keep_hold
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.supervisor.items import identify
 from eli_kg.supervisor.knowledge import patient_iri

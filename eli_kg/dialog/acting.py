@@ -15,8 +15,8 @@ from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet, visible_items
 from eli_kg.dialog.context import Outcome, Services, TurnContext
-from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.state import StateChange
+from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind

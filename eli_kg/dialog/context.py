@@ -11,9 +11,9 @@ from rdflib import Literal, URIRef
 from actuation.body import Target
 from eli_kg.clock import Clock
 from eli_kg.dialog.commands import CommandTable
-from eli_kg.dialog.record import ActionRecord
 from eli_kg.dialog.replies import Replies
 from eli_kg.dialog.state import DialogState, StateChange
+from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import Request
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore

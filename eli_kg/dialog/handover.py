@@ -18,8 +18,7 @@ from rdflib import URIRef
 from actuation.body import Target
 from actuation.routines import ROUTINES
 from eli_kg.dialog.context import Services, TurnContext
-from eli_kg.dialog.record import ActionRecord
-from eli_kg.embodiment import target_from_detection
+from eli_kg.embodiment import ActionRecord, target_from_detection
 from eli_kg.learning.kinds import ItemKinds
 from eli_kg.supervisor.protocol import HAND_OVER, Proposal, Verdict
 

@@ -6,20 +6,7 @@ import json
 from dataclasses import asdict, dataclass, field
 from typing import Mapping
 
-
-@dataclass(frozen=True)
-class ActionRecord:
-    """One routine the arm ran; `truth` is the scene-file id the physics says it dealt with."""
-
-    routine: str
-    target: str | None  # the robot's belief: its scene-object IRI, or None
-    truth: str | None  # ground truth from the simulator, never from the robot's belief
-    status: str = "done"  # done | refused | stopped | failed
-    numbers: tuple[float, ...] = ()
-    reason: str | None = None  # why it was refused or failed (a routine's reason code)
-    disturbed: tuple[str, ...] = ()  # scene-file ids of other objects moved > 1 cm or toppled (physics)
-    blocking: str | None = None  # refused "blocked": the perceived object in the way (an obstacle id, or "table")
-    bumped: tuple[str, ...] = ()  # perceived objects the arm touched or that moved (obstacle ids; the robot's own view)
+from eli_kg.embodiment import ActionRecord
 
 
 @dataclass(frozen=True)
