@@ -30,6 +30,7 @@ from .constants import GRASP_HEIGHT, GRIPPER_MAX_OPENING
 from .grasps import across, expected_grip, grasp_candidates, tallest
 from .kinematics import IK_REST_JOINTS
 from .obstacles import TABLE_ID, Obstacle
+from .pose import angle_difference
 from .rehearsal import Rehearsal
 from .routine import Routine, Status
 
@@ -203,7 +204,7 @@ def _level_transits(target: Target, obstacles: Sequence[Obstacle], limits: ArmLi
     for off in (0.0, 0.5, -0.5, 1.0, -1.0):
         yaw = target.approach_angle + off
         radial = limits.radial_angle(target.x, target.y)
-        if abs(math.atan2(math.sin(yaw - radial), math.cos(yaw - radial))) > limits.max_approach_off_radial:
+        if abs(angle_difference(yaw, radial)) > limits.max_approach_off_radial:
             continue
         width = across(target.shape, target.width, yaw + math.pi / 2)
         result.append(Grasp("level", yaw, 0.0, GRASP_HEIGHT, GRIPPER_MAX_OPENING, width,

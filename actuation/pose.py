@@ -98,7 +98,7 @@ def pose_from_link(position: tuple[float, float, float], quaternion: tuple[float
 def interpolate(start: HandPose, end: HandPose, fraction: float) -> HandPose:
     """A pose part-way along the straight line (and shortest turn) from start to end."""
     f = max(0.0, min(1.0, fraction))
-    dyaw = math.atan2(math.sin(end.yaw - start.yaw), math.cos(end.yaw - start.yaw))
+    dyaw = angle_difference(end.yaw, start.yaw)
     return HandPose(
         start.x + f * (end.x - start.x),
         start.y + f * (end.y - start.y),
@@ -108,6 +108,11 @@ def interpolate(start: HandPose, end: HandPose, fraction: float) -> HandPose:
     )
 
 
+def wrap_angle(angle: float) -> float:
+    """The same direction as an angle in (-pi, pi], radians."""
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
 def angle_difference(a: float, b: float) -> float:
     """Smallest signed difference a - b, in radians."""
-    return math.atan2(math.sin(a - b), math.cos(a - b))
+    return wrap_angle(a - b)

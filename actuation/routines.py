@@ -51,7 +51,7 @@ from .constants import (
     WIDEN_SPEED,
 )
 from .hand import TRANSFER
-from .pose import HandPose
+from .pose import HandPose, angle_difference
 from .routine import MoveHand, Relative, ReleaseGate, Routine, Status, Steps, SwingHand, Wait, WaitForUser
 
 __all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "Surroundings", "check",
@@ -469,7 +469,7 @@ def check(name: str, target: Target | None, numbers: Sequence[float], limits: Ar
         distance = limits.distance_from_base(x, y)
         if math.hypot(target.x, target.y) > limits.table_radius + 0.05 or not limits.min_reach <= distance <= limits.max_reach:
             return Refusal("out_of_reach", "that is out of my reach")
-    off = abs(math.atan2(math.sin(target.approach_angle - limits.radial_angle(target.x, target.y)), math.cos(target.approach_angle - limits.radial_angle(target.x, target.y))))
+    off = abs(angle_difference(target.approach_angle, limits.radial_angle(target.x, target.y)))
     if off > limits.max_approach_off_radial:
         return Refusal("out_of_reach", "I cannot approach it from that side")
     if spec.grasps:

@@ -20,6 +20,7 @@ from actuation.constants import APPROACH_SPEED, GRASP_CHECK_WIDTH, GRASP_HEIGHT,
 from actuation.hand import TRANSFER
 from actuation.obstacles import Obstacle
 from actuation.planner import planner_for
+from actuation.pose import angle_difference, wrap_angle
 from actuation.routines import ROUTINES, Outcome, RoutineResult, Surroundings, run_routine
 from actuation.world import World
 from eli_kg.reasoning.facts import RuleLimits
@@ -64,12 +65,12 @@ def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) ->
     boxy = d.features.vector[2] >= BOX_FILL  # fills its enclosing rectangle: a box seen from above
     if boxy and d.face_angle is not None:
         # square on to the face nearest the arm's ray, so the fingers close across two faces
-        approach = min((d.face_angle + k * math.pi / 2 for k in range(4)), key=lambda a: abs(_wrap(a - radial)))
+        approach = min((d.face_angle + k * math.pi / 2 for k in range(4)), key=lambda a: abs(angle_difference(a, radial)))
     elif d.approach_angle is not None and d.features.vector[1] >= ROUND_ELONGATION:
-        best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(_wrap(a - radial)))
-        if abs(_wrap(best - radial)) <= limits.max_approach_off_radial:
+        best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(angle_difference(a, radial)))
+        if abs(angle_difference(best, radial)) <= limits.max_approach_off_radial:
             approach = best
-    return Target(x=x, y=y, approach_angle=_wrap(approach), width=d.width_m or 0.0, height=d.height_m,
+    return Target(x=x, y=y, approach_angle=wrap_angle(approach), width=d.width_m or 0.0, height=d.height_m,
                   shape=obstacle_of(d))
 
 
@@ -89,10 +90,6 @@ def obstacle_of(d: DetectedObject) -> Obstacle | None:
 def obstacles_of(percept: Percept) -> tuple[Obstacle, ...]:
     """Every perceived object with a solid, as the planner's obstacles."""
     return tuple(o for o in (obstacle_of(d) for d in percept.objects) if o is not None)
-
-
-def _wrap(angle: float) -> float:
-    return math.atan2(math.sin(angle), math.cos(angle))
 
 
 @dataclass(frozen=True)
