@@ -18,6 +18,7 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
+from perception.homography import to_table_many
 from perception.types import BBox, DepthTableModel, Solid
 
 SURFACE_MIN_HEIGHT = 0.004  # metres: pixels lower than this are table, not object
@@ -63,7 +64,7 @@ def solid_of(depth: np.ndarray, mask: np.ndarray, bbox: BBox, model: DepthTableM
     feet = points + heights[:, None] * normal[None, :]
     foot_u = focal_px * feet[:, 0] / feet[:, 2] + centre[0]
     foot_v = focal_px * feet[:, 1] / feet[:, 2] + centre[1]
-    table = _to_table_many(homography, foot_u, foot_v)
+    table = to_table_many(homography, foot_u, foot_v)
     return footprint_solid(table, float(np.percentile(heights, TOP_PERCENTILE)))
 
 
@@ -86,12 +87,6 @@ def solids_of(depth: np.ndarray, masks: Sequence[np.ndarray], boxes: Sequence[BB
               focal_px: float, homography: np.ndarray) -> list[Solid | None]:
     """`solid_of` for every blob, in order."""
     return [solid_of(depth, m, b, model, focal_px, homography) for m, b in zip(masks, boxes)]
-
-
-def _to_table_many(homography: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    h = homography
-    w = h[2, 0] * u + h[2, 1] * v + h[2, 2]
-    return np.stack([(h[0, 0] * u + h[0, 1] * v + h[0, 2]) / w, (h[1, 0] * u + h[1, 1] * v + h[1, 2]) / w], axis=1)
 
 
 def _wrap_half(angle: float) -> float:
