@@ -109,10 +109,11 @@ class OpenHand(Routine):
                  width: float = GRIPPER_MAX_OPENING) -> None:
         super().__init__(body, target, numbers)
         self.width = min(width, GRIPPER_MAX_OPENING)
+        self._until: float | None = None  # when the gripper is given up on; set on the first tick
 
     def update(self) -> Status:
         now = self.body.sim_time()
-        if not hasattr(self, "_until"):
+        if self._until is None:
             self._until = now + GRIPPER_TIMEOUT
             self.body.set_gripper(self.width, OPEN_SPEED, FINGER_FORCE_LIMIT)
         if self.body.gripper_width() >= self.width - 0.003:
@@ -123,9 +124,14 @@ class OpenHand(Routine):
 class CloseHand(Routine):
     """Close slowly until the finger force passes a threshold, then widen until it drops."""
 
+    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
+        super().__init__(body, target, numbers)
+        self._phase: str | None = None  # None before the first tick, then "closing", then "widening"
+        self._until = 0.0  # when the current phase is given up on
+
     def update(self) -> Status:
         now = self.body.sim_time()
-        phase = getattr(self, "_phase", None)
+        phase = self._phase
         if phase is None:
             self._phase = "closing"
             self._until = now + GRIPPER_TIMEOUT
@@ -153,9 +159,13 @@ class CloseHand(Routine):
 class ShutHand(Routine):
     """Close the fingers fully (nothing to grasp: a pointing hand, fingertips together)."""
 
+    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
+        super().__init__(body, target, numbers)
+        self._until: float | None = None  # when the fingers are taken as shut; set on the first tick
+
     def update(self) -> Status:
         now = self.body.sim_time()
-        if not hasattr(self, "_until"):
+        if self._until is None:
             self._until = now + GRIPPER_TIMEOUT
             self.body.set_gripper(0.0, OPEN_SPEED, FINGER_FORCE_LIMIT)
         if self.body.gripper_width() <= GRASP_CHECK_WIDTH or now >= self._until:
@@ -183,8 +193,12 @@ class CheckHolding(Routine):
 class GoHome(Routine):
     """Back to the rest pose above the robot's base, out of the camera's view of the table."""
 
+    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
+        super().__init__(body, target, numbers)
+        self._started = False  # the move home is commanded on the first tick
+
     def update(self) -> Status:
-        if not getattr(self, "_started", False):
+        if not self._started:
             self._started = True
             self.body.move_home()
             return Status.RUNNING
