@@ -62,11 +62,11 @@ def target_from_detection(d: DetectedObject, limits: ArmLimits = ArmLimits()) ->
     x, y = d.solid.centre if d.solid is not None else d.table_xy
     radial = limits.radial_angle(x, y)
     approach = radial
-    boxy = d.features.vector[2] >= BOX_FILL  # fills its enclosing rectangle: a box seen from above
+    boxy = d.features.fill >= BOX_FILL  # fills its enclosing rectangle: a box seen from above
     if boxy and d.face_angle is not None:
         # square on to the face nearest the arm's ray, so the fingers close across two faces
         approach = min((d.face_angle + k * math.pi / 2 for k in range(4)), key=lambda a: abs(angle_difference(a, radial)))
-    elif d.approach_angle is not None and d.features.vector[1] >= ROUND_ELONGATION:
+    elif d.approach_angle is not None and d.features.elongation >= ROUND_ELONGATION:
         best = min((d.approach_angle, d.approach_angle + math.pi), key=lambda a: abs(angle_difference(a, radial)))
         if abs(angle_difference(best, radial)) <= limits.max_approach_off_radial:
             approach = best

@@ -17,24 +17,21 @@ from perception.types import COLOR_CLASSES, ColorHistogram, NameMatch, VisualFea
 __all__ = ["VisualFeatures", "NameMatch", "features_of", "model_distance", "nearest_model",
            "is_new_view", "matches_color"]
 
-_SHAPE_LENGTH = 3  # size, elongation, fill
-
-
 def features_of(size: float, elongation: float, fill: float, colors: ColorHistogram) -> VisualFeatures:
     """The model vector of one view; size and shape do not change when it is moved or turned."""
     if size <= 0 or elongation < 1.0 or not 0.0 < fill <= 1.0:
         raise ValueError(f"impossible shape: size {size}, elongation {elongation}, fill {fill}")
-    return VisualFeatures(vector=(float(size), float(elongation), float(fill), *colors.fractions))
+    return VisualFeatures(float(size), float(elongation), float(fill), tuple(colors.fractions))
 
 
 def model_distance(a: VisualFeatures, b: VisualFeatures) -> float:
     """How different two views look: weighted size ratio, shape and colour histogram gaps."""
-    if len(a.vector) != len(b.vector) or len(a.vector) != _SHAPE_LENGTH + len(COLOR_CLASSES):
+    if len(a.colors) != len(b.colors) or len(a.colors) != len(COLOR_CLASSES):
         raise ValueError("visual features of different kinds cannot be compared")
-    size = abs(math.log(a.vector[0] / b.vector[0]))
-    elongation = abs(math.log(a.vector[1] / b.vector[1]))
-    fill = abs(a.vector[2] - b.vector[2])
-    color = 0.5 * sum(abs(x - y) for x, y in zip(a.vector[_SHAPE_LENGTH:], b.vector[_SHAPE_LENGTH:]))
+    size = abs(math.log(a.size / b.size))
+    elongation = abs(math.log(a.elongation / b.elongation))
+    fill = abs(a.fill - b.fill)
+    color = 0.5 * sum(abs(x - y) for x, y in zip(a.colors, b.colors))
     return SIZE_WEIGHT * size + ELONGATION_WEIGHT * elongation + FILL_WEIGHT * fill + COLOR_WEIGHT * color
 
 

@@ -7,6 +7,7 @@ No masks or images leave perception: only these records.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 COLOR_CLASSES: tuple[str, ...] = (
@@ -68,11 +69,29 @@ class ColorHistogram:
 class VisualFeatures:
     """A visual model (section 3.2): coarse size and shape, then the colour histogram.
 
-    vector = (size, elongation, fill, *colour fractions); size is the square root of the
-    object's area in centimetres when a homography is known, else in pixels.
+    size: the square root of the object's area, in centimetres when a homography is known,
+    else in pixels; elongation: length over width (1 for a disc or a square); fill: the
+    share of its enclosing rectangle it covers (a box from above nearly 1, a disc pi/4);
+    colors: the fractions of its pixels in each of COLOR_CLASSES, in that order.
     """
 
-    vector: tuple[float, ...]
+    size: float
+    elongation: float
+    fill: float
+    colors: tuple[float, ...]
+
+    @property
+    def vector(self) -> tuple[float, ...]:
+        """The numbers as memory stores them (eli:featureVector): size, elongation, fill,
+        then the colour fractions."""
+        return (self.size, self.elongation, self.fill, *self.colors)
+
+    @staticmethod
+    def from_vector(values: Sequence[float]) -> VisualFeatures:
+        """Features read back from their stored `vector`."""
+        if len(values) < 3:
+            raise ValueError(f"a visual-features vector starts with size, elongation and fill, got {tuple(values)}")
+        return VisualFeatures(float(values[0]), float(values[1]), float(values[2]), tuple(float(v) for v in values[3:]))
 
 
 @dataclass(frozen=True)

@@ -74,7 +74,7 @@ def detected(index: int, x_px: float, table_xy: tuple[float, float], colors: dic
     return DetectedObject(index=index, pixels=900 + index, bbox=BBox(int(x_px) - 10, 100, int(x_px) + 10, 130),
                           centroid_px=(x_px, 115.0), axis_angle=0.0, base_px=(x_px, 128.0), table_xy=table_xy,
                           approach_angle=-1.57, width_m=0.05, colors=histogram,
-                          features=VisualFeatures((size, 1.2, 0.8, *fractions)))
+                          features=VisualFeatures(size, 1.2, 0.8, fractions))
 
 
 def percept(*objects: DetectedObject) -> Percept:

@@ -10,15 +10,14 @@ import pytest
 from actuation.body import ArmLimits
 from conftest import detected
 from eli_kg.embodiment import target_from_detection
-from perception.types import VisualFeatures
 
 LIMITS = ArmLimits()
 
 
 def shaped(elongation: float, fill: float, face_angle: float | None = None, approach_angle: float = 0.0):
     d = detected(0, 300, (0.1, 0.0), {"blue": 1.0})
-    vector = (d.features.vector[0], elongation, fill, *d.features.vector[3:])
-    return replace(d, features=VisualFeatures(vector), face_angle=face_angle, approach_angle=approach_angle)
+    features = replace(d.features, elongation=elongation, fill=fill)
+    return replace(d, features=features, face_angle=face_angle, approach_angle=approach_angle)
 
 
 def off_radial(angle: float) -> float:

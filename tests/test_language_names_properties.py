@@ -25,7 +25,7 @@ from perception.types import VisualFeatures
 
 GRAMMAR = Grammar.load()
 PARSER = Parser(GRAMMAR)
-VIEW = VisualFeatures((4.0, 1.2, 0.8, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0))
+VIEW = VisualFeatures(4.0, 1.2, 0.8, (0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0))
 AT = Literal(FixedClock().now(), datatype=XSD.dateTime)
 
 letters = st.characters(categories=("Lu", "Ll", "Lt", "Lo"))

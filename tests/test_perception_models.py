@@ -58,7 +58,7 @@ def test_impossible_features_are_refused():
     with pytest.raises(ValueError, match="impossible shape"):
         features_of(0.0, 1.0, 0.5, colors(white=1.0))
     with pytest.raises(ValueError, match="different kinds"):
-        model_distance(WHITE_RED, VisualFeatures(vector=(1.0, 1.0)))
+        model_distance(WHITE_RED, VisualFeatures(1.0, 1.0, 0.5, colors=(1.0,)))
 
 
 def views(world: World) -> dict[str, VisualFeatures]:

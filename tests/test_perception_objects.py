@@ -91,7 +91,7 @@ def test_the_axis_of_least_inertia_follows_the_elongation(degrees):
     (obj,) = perceive(image, config=EXACT).objects
     difference = (obj.axis_angle - math.radians(degrees)) % math.pi
     assert min(difference, math.pi - difference) < math.radians(2.0)
-    assert obj.features.vector[1] == pytest.approx(4.5, rel=0.1)  # elongation
+    assert obj.features.elongation == pytest.approx(4.5, rel=0.1)
 
 
 def test_a_round_object_has_its_base_within_a_tenth_of_its_diameter_of_its_centre():
@@ -134,7 +134,7 @@ def test_the_table_position_is_the_base_point_through_the_homography():
     bx, by = obj.base_px
     assert obj.table_xy == pytest.approx((0.002 * bx - 0.32, 0.24 - 0.002 * by))
     assert obj.width_m == pytest.approx(0.08, abs=0.004)
-    assert obj.features.vector[0] == pytest.approx(8.0, abs=0.1)  # sqrt of 64 cm^2
+    assert obj.features.size == pytest.approx(8.0, abs=0.1)  # sqrt of 64 cm^2
 
 
 def test_the_approach_angle_points_along_the_axis_towards_the_robot():

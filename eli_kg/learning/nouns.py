@@ -55,8 +55,8 @@ class Nouns:
     def models(self) -> list[ModelEntry]:
         entries = []
         for row in self.memory.query(_MODELS).rows:
-            vector = tuple(float(v) for v in str(row["vector"]).split())
-            entries.append(ModelEntry(row["model"], str(row["name"]), VisualFeatures(vector)))
+            vector = [float(v) for v in str(row["vector"]).split()]
+            entries.append(ModelEntry(row["model"], str(row["name"]), VisualFeatures.from_vector(vector)))
         return entries
 
     def find_word(self, text: str) -> WordEntry | None:
