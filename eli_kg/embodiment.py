@@ -29,7 +29,7 @@ from eli_kg.zone_wait import ZoneWait
 from perception.calibration import Homography
 from perception.changes import scene_changes
 from perception.config import PerceptionConfig
-from perception.gesture import GestureTracker, nearest_object
+from perception.gesture import GestureTracker
 from perception.pipeline import perceive
 from perception.types import BBox, Click, DetectedObject, Percept
 
@@ -157,8 +157,9 @@ class SimRobot:
         self._reported = set()
         return self._percept
 
-    def user_points_at(self, object_id: str, percept: Percept) -> Click | None:
-        """The simulated user points at an object; perception turns the motion into a click."""
+    def user_points_at(self, object_id: str) -> Click | None:
+        """The simulated user points at an object; perception turns the motion into a click
+        (which object it chose is the scene's: `SceneSnapshot.object_clicked`)."""
         self._park()
         tracker = GestureTracker(self.config)
         tracker.snapshot(_rgb8(self.world.render().rgb))
@@ -172,7 +173,7 @@ class SimRobot:
             seen = tracker.update(_rgb8(self.world.render().rgb))
             if seen is not None and click is None:
                 click = seen
-        return click if click is not None and nearest_object(click, percept.objects) is not None else None
+        return click
 
     # -- acting ------------------------------------------------------------------
     def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],

@@ -20,6 +20,7 @@ from eli_kg.memory import GraphName, Memory
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI, GESTURE_IRI, PERCEPT_IRI, SCENE_OBJECT_NS
 from perception.config import MAX_NAME_DIFFERENCE
+from perception.gesture import nearest_object
 from perception.models import model_distance, nearest_model
 from perception.types import COLOR_CLASSES, Click, DetectedObject, Percept, VisualFeatures
 
@@ -63,6 +64,13 @@ class SceneSnapshot:
             if obstacle_id is not None and obstacle_id == f"{OBSTACLE_PREFIX}{view.detected.index}":
                 return iri
         return None
+
+    def object_clicked(self, click: Click) -> URIRef | None:
+        """The scene object a pointing gesture's click chose: the one whose outline is
+        nearest the click (the one place where a click becomes an object)."""
+        views = list(self.objects.values())
+        chosen = nearest_object(click, [view.detected for view in views])
+        return next((view.iri for view in views if view.detected is chosen), None)
 
 
 def color_iri(name: str) -> URIRef:

@@ -35,7 +35,6 @@ from eli_kg.paths import GRAMMAR_DIR, RULES_DIR, SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
 from eli_kg.supervisor.local import SupervisorLink
-from perception.gesture import nearest_object
 
 
 @dataclass
@@ -91,17 +90,12 @@ class Session:
 
     def point_at(self, object_id: str) -> URIRef | None:
         """The user's hand points at a scene-file object; perception decides which object it was."""
-        self.agent.refresh_scene()
-        percept = self.agent.percept
-        if percept is None:
+        scene = self.agent.refresh_scene()
+        if self.agent.percept is None:
             return None
-        click = self.robot.user_points_at(object_id, percept)
-        if click is None:
-            self.agent.note_pointing(None, None)
-            return None
-        chosen = nearest_object(click, percept.objects)
-        target = next((iri for iri, view in self.agent.scene.objects.items() if view.detected == chosen), None)
-        self.agent.note_pointing(target, click)
+        click = self.robot.user_points_at(object_id)
+        target = scene.object_clicked(click) if click is not None else None
+        self.agent.note_pointing(target, click if target is not None else None)
         return target
 
     def set_scene(self, scene: Scene) -> None:
