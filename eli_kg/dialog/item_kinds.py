@@ -51,7 +51,7 @@ def _learn(services: Services, ctx: TurnContext, name: str, kind: URIRef, kind_w
     word = services.nouns.find_word(name)
     new_word = word is None
     if word is None:
-        word = services.nouns.add_word(name, "NAME", ctx.at)
+        word = services.nouns.add_name(name, ctx.at)
     ItemKinds(services.memory).tell(word.iri, kind)
     if kind == MEDICATION:
         said = replies.say("kind_medicine", name=word.label)

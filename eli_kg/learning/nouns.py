@@ -63,9 +63,9 @@ class Nouns:
         """The learned word spelled (or misheard as) `text`, casefolded and NFC."""
         return find_word(self.memory, text)
 
-    def add_word(self, label: str, category: str, at: Literal) -> WordEntry:
+    def add_name(self, label: str, at: Literal) -> WordEntry:
         """A new name word (a taught verb's word comes from learning.words.verb_word)."""
-        return add_word(self.memory, label, category, at)
+        return add_word(self.memory, label, "NAME", at)
 
     def teach_name(self, name: str, features: VisualFeatures, at: Literal) -> NamingResult:
         """Learn `name` for a view: the word if new, and a model if the view is new enough."""
@@ -74,7 +74,7 @@ class Nouns:
         word = self.find_word(name)
         new_word = word is None
         if word is None:
-            word = self.add_word(name, "NAME", at)
+            word = self.add_name(name, at)
         old = [m.features for m in self.models() if name_key(m.name) == name_key(word.label)]
         new_model = is_new_view(features, old, MIN_NEW_VIEW_DIFFERENCE)
         if new_model:
