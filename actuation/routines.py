@@ -54,7 +54,7 @@ from .hand import TRANSFER
 from .pose import HandPose, angle_difference
 from .routine import MoveHand, Relative, ReleaseGate, Routine, Status, Steps, SwingHand, Wait, WaitForUser
 
-__all__ = ["ROUTINES", "Outcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "Surroundings", "check",
+__all__ = ["ROUTINES", "RoutineOutcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "Surroundings", "check",
            "run_routine"]
 
 DEFAULT_OBJECT_HEIGHT = 0.12  # metres, when perception gives no height
@@ -429,7 +429,7 @@ class Refusal:
     message: str
 
 
-class Outcome(Enum):
+class RoutineOutcome(Enum):
     """How a call of `run_routine` ended."""
 
     DONE = "done"
@@ -447,7 +447,7 @@ class RoutineResult:
     """The end of one routine call: outcome, reason code, simulated seconds taken."""
 
     name: str
-    outcome: Outcome
+    outcome: RoutineOutcome
     reason: str | None
     sim_seconds: float
     ticks: int
@@ -459,7 +459,7 @@ class RoutineResult:
 
     @property
     def ok(self) -> bool:
-        return self.outcome is Outcome.DONE
+        return self.outcome is RoutineOutcome.DONE
 
 
 def check(name: str, target: Target | None, numbers: Sequence[float], limits: ArmLimits) -> Refusal | None:
@@ -520,7 +520,7 @@ def run_routine(
     start = body.sim_time()
     refusal = check(name, target, numbers, body.limits)
     if refusal is not None:
-        return RoutineResult(name, Outcome.REFUSED, refusal.reason, 0.0, 0)
+        return RoutineResult(name, RoutineOutcome.REFUSED, refusal.reason, 0.0, 0)
     values = tuple(float(n) for n in numbers)
     spec = ROUTINES[name]
     clearance: float | None = None
@@ -532,7 +532,7 @@ def run_routine(
                                          obstacles, spec.grasps, surroundings.held, surroundings.attending,
                                          surroundings.held_grasp_z)
         if not plan.safe:
-            return RoutineResult(name, Outcome.REFUSED, plan.reason, 0.0, 0, blocking=plan.blocking,
+            return RoutineResult(name, RoutineOutcome.REFUSED, plan.reason, 0.0, 0, blocking=plan.blocking,
                                  clearance=plan.clearance, plan_seconds=plan.seconds)
         target, clearance, plan_seconds = plan.target, plan.clearance, plan.seconds
     routine = spec.routine(body, target, values)
@@ -548,18 +548,18 @@ def run_routine(
     while True:
         if should_stop():
             body.hold_still()
-            return done(Outcome.STOPPED, "stopped", body.sim_time() - start, ticks)
+            return done(RoutineOutcome.STOPPED, "stopped", body.sim_time() - start, ticks)
         status = routine.update()
         if status is Status.SUCCESS:
-            return done(Outcome.DONE, None, body.sim_time() - start, ticks)
+            return done(RoutineOutcome.DONE, None, body.sim_time() - start, ticks)
         if status is Status.FAILURE:
             body.hold_still()
             if routine.reason == "wrong_object":
                 _settle(body, [OpenHand(body), Relative(body, lambda here: here.moved(-VIA_DISTANCE), APPROACH_SPEED)])
-            return done(Outcome.FAILED, routine.reason, body.sim_time() - start, ticks)
+            return done(RoutineOutcome.FAILED, routine.reason, body.sim_time() - start, ticks)
         if body.sim_time() - start > timeout:
             body.hold_still()
-            return done(Outcome.FAILED, "timeout", body.sim_time() - start, ticks)
+            return done(RoutineOutcome.FAILED, "timeout", body.sim_time() - start, ticks)
         body.tick()
         ticks += 1
         here = body.hand_pose()
@@ -570,7 +570,7 @@ def run_routine(
             body.hold_still()
             _settle(body, [MoveHand(body, back_off_pose(here, trail[0]), APPROACH_SPEED)])
             touched = nearest_obstacle(obstacles, *bump.position)
-            return done(Outcome.FAILED, "bumped", body.sim_time() - start, ticks,
+            return done(RoutineOutcome.FAILED, "bumped", body.sim_time() - start, ticks,
                         bumped=(touched.id if touched is not None else UNSEEN,))
 
 

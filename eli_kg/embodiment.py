@@ -21,7 +21,7 @@ from actuation.hand import TRANSFER
 from actuation.obstacles import Obstacle
 from actuation.planner import planner_for
 from actuation.pose import angle_difference, wrap_angle
-from actuation.routines import ROUTINES, Outcome, RoutineResult, Surroundings, run_routine
+from actuation.routines import ROUTINES, RoutineOutcome, RoutineResult, Surroundings, run_routine
 from actuation.world import World
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
@@ -193,7 +193,7 @@ class SimRobot:
             self.world.hand.stop_waiting()  # the robot gave up before offering: the user stops waiting
         self._remember(routine, result)
         bumped = list(result.bumped)
-        if result.outcome is not Outcome.REFUSED:
+        if result.outcome is not RoutineOutcome.REFUSED:
             self.needs_look = True
             bumped += [b for b in self._seen_disturbed(target) if b not in bumped]
         truth = self._truth(routine)
@@ -283,7 +283,7 @@ class SimRobot:
     def _park(self) -> None:
         """Fold the arm out of the camera's way before looking (checked like any motion;
         should the way home look blocked, straight up first, then home)."""
-        if run_routine("GoHome", self._arm_body, surroundings=self._surroundings()).outcome is Outcome.REFUSED:
+        if run_routine("GoHome", self._arm_body, surroundings=self._surroundings()).outcome is RoutineOutcome.REFUSED:
             here = self._arm_body.hand_pose()
             up = replace(here, z=max(here.z, PARK_RISE))
             self._arm_body.move_hand_to(up, APPROACH_SPEED)

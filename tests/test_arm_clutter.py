@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from actuation.planner import planner_for
-from actuation.routines import Outcome, run_routine
+from actuation.routines import RoutineOutcome, run_routine
 from actuation.scene import load_scene
 from actuation.world import World
 from eli_kg.calibration import default_homography
@@ -95,7 +95,7 @@ def test_a_box_hemmed_in_by_bottles_is_refused_naming_one_and_the_arm_never_move
     before = places(world)
     result = run_routine("GrabCycle", body, seen.targets["red_box"], surroundings=seen.around(planner))
     planner.close()
-    assert result.outcome is Outcome.REFUSED and result.reason == "blocked"
+    assert result.outcome is RoutineOutcome.REFUSED and result.reason == "blocked"
     blocker = next(o for o in seen.obstacles if o.id == result.blocking)
     assert world.object_at(blocker.x, blocker.y) in {"white_bottle", "green_bottle", "blue_bottle", "yellow_bottle"}
     assert max(abs(a - b) for a, b in zip(world.arm.joint_positions(), start)) < 1e-6

@@ -8,7 +8,7 @@ from collections.abc import Iterator
 import pytest
 
 from actuation.constants import EXTEND_STEP, GRASP_HEIGHT, VIA_DISTANCE
-from actuation.routines import Outcome, run_routine
+from actuation.routines import RoutineOutcome, run_routine
 from actuation.scene import load_scene
 from actuation.truth import target_for
 from actuation.planner import planner_for
@@ -61,7 +61,7 @@ def test_the_lettuce_is_refused_as_too_big_and_nothing_moves() -> None:
         body = world.arm.body()
         before = body.hand_pose()
         result = run_routine("GrabCycle", body, target_for(world, "lettuce"))
-        assert result.outcome is Outcome.REFUSED and result.reason == "too_big"
+        assert result.outcome is RoutineOutcome.REFUSED and result.reason == "too_big"
         assert body.hand_pose().distance_to(before) < 1e-6
 
 
@@ -110,7 +110,7 @@ def test_stop_halts_a_move_midway_and_the_arm_holds_still() -> None:
         body = arm.body()
         start = body.hand_pose()
         result = run_routine("TablePoint", body, target_for(world, "tums"), (1.0,), should_stop=lambda: world.sim_time() > 1.2)
-        assert result.outcome is Outcome.STOPPED
+        assert result.outcome is RoutineOutcome.STOPPED
         stopped = body.hand_pose()
         assert stopped.distance_to(start) > 0.02  # it was on its way
         for _ in range(60):

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from actuation.routines import Outcome, run_routine
+from actuation.routines import RoutineOutcome, run_routine
 from actuation.scene import load_scene
 from actuation.world import World
 from eli_kg.calibration import default_homography
@@ -61,7 +61,7 @@ def test_a_bottle_taller_than_the_gripper_can_lift_is_refused_before_moving() ->
             assert target.height == pytest.approx(d.height_m)
             result = run_routine("GrabCycle", body, target)
             if world.object_at(*d.table_xy) == "tall_bottle":
-                assert result.outcome is Outcome.REFUSED and result.reason == "too_big"
+                assert result.outcome is RoutineOutcome.REFUSED and result.reason == "too_big"
                 assert body.hand_pose().distance_to(before) < 1e-6
                 assert world.positions()["tall_bottle"][:2] == pytest.approx((-0.08, 0.02), abs=0.002)
 

@@ -11,7 +11,7 @@ from actuation.body import ArmLimits, Target
 from actuation.constants import EXTEND_STEP, GRASP_HEIGHT, GRIPPER_MAX_OPENING, VIA_DISTANCE
 from actuation.fakes import FakeArm
 from actuation.pose import HandPose
-from actuation.routines import ROUTINES, Outcome, check, run_routine
+from actuation.routines import ROUTINES, RoutineOutcome, check, run_routine
 
 LIMITS = ArmLimits()
 
@@ -61,13 +61,13 @@ def test_close_hand_stops_on_force_then_widens_until_it_drops() -> None:
 
 def test_table_lift_with_nothing_between_the_fingers_fails_as_missed() -> None:
     result = run_routine("TableLift", FakeArm(object_width=None).body(), target_at(0.0, 0.0))
-    assert result.outcome is Outcome.FAILED and result.reason == "missed"
+    assert result.outcome is RoutineOutcome.FAILED and result.reason == "missed"
 
 
 def test_the_too_big_object_is_refused_before_moving() -> None:
     arm = FakeArm()
     result = run_routine("GrabCycle", arm.body(), target_at(0.1, 0.0, width=0.14))
-    assert result.outcome is Outcome.REFUSED and result.reason == "too_big"
+    assert result.outcome is RoutineOutcome.REFUSED and result.reason == "too_big"
     assert arm.moves == [] and arm.ticks == 0
 
 
@@ -100,7 +100,7 @@ def test_every_point_within_the_reach_radius_is_accepted() -> None:
 def test_stop_halts_a_routine_at_the_next_tick_and_holds_still() -> None:
     arm = FakeArm(hand=HandPose(0.1, 0.0, 0.1, -math.pi / 2, 0.0))
     result = run_routine("GoHome", arm.body(), None, (), should_stop=lambda: arm.ticks >= 3)
-    assert result.outcome is Outcome.STOPPED and arm.ticks == 3
+    assert result.outcome is RoutineOutcome.STOPPED and arm.ticks == 3
     held = arm.hand
     arm.tick()
     assert arm.hand == held
@@ -108,7 +108,7 @@ def test_stop_halts_a_routine_at_the_next_tick_and_holds_still() -> None:
 
 def test_a_blocked_move_fails_with_its_reason() -> None:
     result = run_routine("TablePoint", FakeArm(blocked=True).body(), target_at(0.0, 0.0))
-    assert result.outcome is Outcome.FAILED and result.reason == "blocked"
+    assert result.outcome is RoutineOutcome.FAILED and result.reason == "blocked"
 
 
 def test_hand_off_waits_for_the_user_twice_and_opens_and_closes_between() -> None:
@@ -123,7 +123,7 @@ def test_hand_off_waits_for_the_user_twice_and_opens_and_closes_between() -> Non
 def test_hand_off_keeps_hold_and_puts_back_when_the_release_is_not_approved() -> None:
     arm = FakeArm(object_width=0.05, click_ticks=(400, 700))
     result = run_routine("HandOff", arm.body(), target_at(0.05, 0.0))  # the body's gate: keep hold
-    assert result.outcome is Outcome.FAILED and result.reason == "not_released"
+    assert result.outcome is RoutineOutcome.FAILED and result.reason == "not_released"
     assert arm.ticks < 700  # never waited for the hand to bring it back: it was never let go
     assert GRIPPER_MAX_OPENING in arm.gripper_commands[2:]  # opened only to set it down again
     assert arm.hand.z < 0.1 and math.hypot(arm.hand.x - 0.05, arm.hand.y) < 0.15  # back at its place
@@ -132,5 +132,5 @@ def test_hand_off_keeps_hold_and_puts_back_when_the_release_is_not_approved() ->
 def test_hand_off_without_a_user_gives_up_with_no_hand_and_lets_go_of_the_object() -> None:
     arm = FakeArm(object_width=0.05)
     result = run_routine("HandOff", arm.body(), target_at(0.05, 0.0))
-    assert result.outcome is Outcome.FAILED and result.reason == "no_hand"
+    assert result.outcome is RoutineOutcome.FAILED and result.reason == "no_hand"
     assert arm.gripper_commands[-1] == GRIPPER_MAX_OPENING  # set down and released, not held up

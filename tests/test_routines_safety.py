@@ -11,7 +11,7 @@ from actuation.contact import between_fingers, unexpected
 from actuation.fakes import FakeArm
 from actuation.obstacles import Obstacle
 from actuation.pose import HandPose
-from actuation.routines import Outcome, run_routine
+from actuation.routines import RoutineOutcome, run_routine
 
 LIMITS = ArmLimits()
 
@@ -23,7 +23,7 @@ def target_at(x: float, y: float, width: float = 0.045) -> Target:
 def test_a_grip_much_narrower_than_the_object_lets_go_and_reports_the_wrong_object() -> None:
     arm = FakeArm(object_width=0.02)  # something 2 cm wide between the fingers, not the 4.5 cm target
     result = run_routine("GrabCycle", arm.body(), target_at(0.05, 0.0))
-    assert (result.outcome, result.reason) == (Outcome.FAILED, "wrong_object")
+    assert (result.outcome, result.reason) == (RoutineOutcome.FAILED, "wrong_object")
     assert arm.gripper_commands[-1] == GRIPPER_MAX_OPENING  # it let go where it was
     assert max(p.z for p in arm.moves) < 0.2 and arm.hand.z < 0.05  # never lifted
 
@@ -44,7 +44,7 @@ def test_a_touch_away_from_the_target_stops_the_move_and_backs_off() -> None:
 
     from dataclasses import replace
     result = run_routine("GrabCycle", replace(body, contacts=sensed), target)
-    assert (result.outcome, result.reason, result.bumped) == (Outcome.FAILED, "bumped", ("unseen",))
+    assert (result.outcome, result.reason, result.bumped) == (RoutineOutcome.FAILED, "bumped", ("unseen",))
     stopped, backed = arm.moves[-2], arm.moves[-1]
     assert backed.z >= stopped.z - 1e-9 or math.dist(backed.position, stopped.position) > 0.02
 
