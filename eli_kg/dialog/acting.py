@@ -14,7 +14,7 @@ from eli_kg.dialog.blocked import blocked_outcome
 from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet, visible_items
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import NounPhrase
@@ -38,25 +38,25 @@ def describe(np: NounPhrase) -> str:
     return "that"
 
 
-def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending_utterance: URIRef) -> Outcome:
+def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending_utterance: URIRef) -> TurnOutcome:
     """Say why nothing was done yet: ask which, suggest one, refuse, or report none."""
     replies = services.replies
     if decision.kind is DecisionKind.CONFUSED:
-        return Outcome(say=(replies.say("confused", count=decision.count),), decision="confused",
+        return TurnOutcome(say=(replies.say("confused", count=decision.count),), decision="confused",
                        change=StateChange(ask="which", ask_utterance=pending_utterance,
                                           asked_about=decision.candidates))
     if decision.kind is DecisionKind.SUGGEST and decision.target is not None:
         pointing = run_routine(services, ctx, "Point", decision.target).action
-        return Outcome(say=(replies.say("suggest"),), actions=(pointing,), decision="suggest",
+        return TurnOutcome(say=(replies.say("suggest"),), actions=(pointing,), decision="suggest",
                        change=StateChange(ask="suggest", ask_utterance=pending_utterance,
                                           suggested=decision.target, asked_about=decision.candidates))
     if decision.kind is DecisionKind.REFUSE:
         key = "too_big" if decision.reason == "too_big" else "out_of_reach"
-        return Outcome(say=(replies.say(key),), decision=f"refuse:{decision.reason}",
+        return TurnOutcome(say=(replies.say(key),), decision=f"refuse:{decision.reason}",
                        change=StateChange(focus=decision.target))
     if not ctx.scene.objects:
-        return Outcome(say=(replies.say("nothing_on_table"),), decision="none")
-    return Outcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),), decision="none")
+        return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="none")
+    return TurnOutcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),), decision="none")
 
 
 def item_name(ctx: TurnContext, np: NounPhrase) -> str | None:
@@ -85,21 +85,21 @@ def veto_words(services: Services, verdict: Verdict) -> str:
 
 
 def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, target: URIRef | None,
-                      done: tuple[ActionRecord, ...] = ()) -> Outcome:
+                      done: tuple[ActionRecord, ...] = ()) -> TurnOutcome:
     """Words for a hand-over the supervisor did not approve: the arm has not moved for it, so
     the turn's actions are only those `done` before it (steps of a learned verb)."""
     verdict = run.verdict
     assert verdict is not None
     actions = done
     if verdict.kind == "unavailable":
-        return Outcome(say=(services.replies.say("cant_check"),), actions=actions, decision="unavailable",
+        return TurnOutcome(say=(services.replies.say("cant_check"),), actions=actions, decision="unavailable",
                        change=StateChange(focus=target))
     name = run.item.name if run.item is not None else None
     if verdict.reason == "unidentified" and name:
-        return Outcome(say=(services.replies.say("ask_is_medicine", name=name),), actions=actions,
+        return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),), actions=actions,
                        decision="ask:is_medicine",
                        change=StateChange(focus=target, ask="is_medicine", ask_utterance=ctx.utterance, asked_item=name))
-    return Outcome(say=(veto_words(services, verdict),), actions=actions, decision=f"veto:{verdict.reason}",
+    return TurnOutcome(say=(veto_words(services, verdict),), actions=actions, decision=f"veto:{verdict.reason}",
                    change=StateChange(focus=target))
 
 
@@ -135,13 +135,13 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
     return bumps
 
 
-def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> Outcome:
+def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> TurnOutcome:
     """Run one command's routine, vetted first: a hand-over as that act, anything else as words."""
     if not releases_to_person(spec.routine):
         item = _target_name(ctx, target) or item_name(ctx, ctx.request.noun_phrase)
         verdict = vet(services, proposal(services, ctx, spec.name, item, target))
         if verdict.kind == "veto":
-            return Outcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+            return TurnOutcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
                            change=StateChange(focus=target))
     run = run_routine(services, ctx, spec.routine, target, spec.numbers)
     if run.vetoed:
@@ -149,7 +149,7 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
     if run.action.reason == "blocked":
         return blocked_outcome(services, ctx, run, target)
     step = Step(spec.routine, spec.numbers, binds_argument=False)
-    outcome = Outcome(say=action_words(services, ctx, run), actions=(run.action,), decision="act",
+    outcome = TurnOutcome(say=action_words(services, ctx, run), actions=(run.action,), decision="act",
                       change=StateChange(focus=target))
     return record_step(services, ctx, outcome, step, target)
 
@@ -189,16 +189,16 @@ def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, ta
     return ProcedureRun(tuple(actions))
 
 
-def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None) -> Outcome:
+def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None) -> TurnOutcome:
     item = _target_name(ctx, target) or item_name(ctx, ctx.request.noun_phrase)
     verdict = vet(services, proposal(services, ctx, procedure.verb or "procedure", item, target))
     if verdict.kind == "veto":
-        return Outcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+        return TurnOutcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
                        change=StateChange(focus=target))
     lost = services.procedures.missing_call(procedure)
     if lost is not None:  # a called verb is gone: say so, never a verb that silently does nothing
         key, verb = ("lost_verb", lost.callee) if lost.callee else ("lost_step", lost.caller)
-        return Outcome(say=(services.replies.say(key, verb=verb),), decision="refuse:lost_verb")
+        return TurnOutcome(say=(services.replies.say(key, verb=verb),), decision="refuse:lost_verb")
     ran = run_procedure(services, ctx, procedure, target)
     stop = ran.stopped_by
     if stop is not None and stop.vetoed:
@@ -212,11 +212,11 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
         thanks = (services.replies.say("here_you_go"), services.replies.say("thanks")) if handed else ()
         say = thanks + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
-    return record_step(services, ctx, Outcome(say=say, actions=ran.actions, decision="act",
+    return record_step(services, ctx, TurnOutcome(say=say, actions=ran.actions, decision="act",
                                               change=StateChange(focus=target)), step, target)
 
 
-def record_step(services: Services, ctx: TurnContext, outcome: Outcome, step: Step, target: URIRef | None) -> Outcome:
+def record_step(services: Services, ctx: TurnContext, outcome: TurnOutcome, step: Step, target: URIRef | None) -> TurnOutcome:
     """While a verb is being taught, each command that ran becomes one of its steps."""
     draft_iri = ctx.state.open_procedure
     if draft_iri is None or not outcome.actions or outcome.actions[-1].status != "done":

@@ -17,7 +17,7 @@ from pathlib import Path
 from rdflib import Literal, URIRef
 from rdflib.namespace import XSD
 
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.handlers import HANDLERS, Turn
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.watch import FileWatch
@@ -166,9 +166,9 @@ class Agent:
     def _lexicon(self) -> Lexicon:
         return lexicon_from_graph(self.services.memory.graph(GraphName.LEXICON))
 
-    def _confirm_heard(self, turn: Turn, heard_text: str) -> Outcome:
+    def _confirm_heard(self, turn: Turn, heard_text: str) -> TurnOutcome:
         """Speech made out only on a second hearing: ask before acting on it."""
-        return Outcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision="ask:heard",
+        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision="ask:heard",
                        change=StateChange(ask="heard", ask_utterance=turn.ctx.utterance))
 
     def request_of(self, utterance: URIRef) -> Request:

@@ -5,42 +5,42 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog.handover import run_routine
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import Decision
 
 
-def answer_about(services: Services, ctx: TurnContext, target: URIRef) -> Outcome:
+def answer_about(services: Services, ctx: TurnContext, target: URIRef) -> TurnOutcome:
     """A question about one object that the rules picked out."""
     replies = services.replies
     view = ctx.scene.objects[target]
     query = ctx.request.query
     if query == "what_color":
-        return Outcome(say=(replies.say("color_is", color=view.detected.colors.description),),
+        return TurnOutcome(say=(replies.say("color_is", color=view.detected.colors.description),),
                        decision="answer", change=StateChange(focus=target))
     if query == "what_is":
         if view.model is None:
-            return Outcome(say=(replies.say("dont_know"),), decision="answer:unknown", change=StateChange(focus=target))
-        return Outcome(say=(replies.say("name_is", name=view.model.name),), decision="answer",
+            return TurnOutcome(say=(replies.say("dont_know"),), decision="answer:unknown", change=StateChange(focus=target))
+        return TurnOutcome(say=(replies.say("name_is", name=view.model.name),), decision="answer",
                        change=StateChange(focus=target))
     if query == "where":
         pointing = run_routine(services, ctx, "Point", target).action
-        return Outcome(say=(replies.say("here"),), actions=(pointing,), decision="answer",
+        return TurnOutcome(say=(replies.say("here"),), actions=(pointing,), decision="answer",
                        change=StateChange(focus=target))
-    return Outcome(say=(replies.say("cant_do"),), decision="unsupported")
+    return TurnOutcome(say=(replies.say("cant_do"),), decision="unsupported")
 
 
-def answer_count(services: Services, ctx: TurnContext, decision: Decision) -> Outcome:
+def answer_count(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
     """'How many Advil do you see?' -> 'I see two.'"""
     replies = services.replies
     np = ctx.request.noun_phrase
     name = np.name or np.dictated
     if name and not any(m.name.lower() == name.lower() for m in services.nouns.models()):
-        return Outcome(say=(replies.say("no_model", name=name),), decision="answer:unknown")
+        return TurnOutcome(say=(replies.say("no_model", name=name),), decision="answer:unknown")
     count = decision.count or 0
     if count == 0:
         what = name or " ".join(w for w in (np.color, "things") if w)
-        return Outcome(say=(replies.say("count_none", what=what),), decision="count:0")
+        return TurnOutcome(say=(replies.say("count_none", what=what),), decision="count:0")
     focus = decision.candidates[0] if count == 1 else None
-    return Outcome(say=(replies.say("count_is", count=replies.number(count)),), decision=f"count:{count}",
+    return TurnOutcome(say=(replies.say("count_is", count=replies.number(count)),), decision=f"count:{count}",
                    change=StateChange(focus=focus))

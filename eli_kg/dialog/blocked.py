@@ -17,7 +17,7 @@ from actuation.body import ArmLimits, Target
 from actuation.hand import TRANSFER
 from actuation.routines import ROUTINES, check
 from eli_kg.clingo_runner import RulesError, clingo_string, read_rules, solve
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import RoutineRun, run_routine
 from eli_kg.dialog.state import StateChange
@@ -63,22 +63,22 @@ def decide(services: Services, ctx: TurnContext, blocking: str | None, routine: 
 
 
 def blocked_outcome(services: Services, ctx: TurnContext, run: RoutineRun, target: URIRef | None,
-                    done: tuple = ()) -> Outcome:
+                    done: tuple = ()) -> TurnOutcome:
     """The planner found no safe way: name the obstacle, and offer to move it when the rules say so."""
     replies = services.replies
     choice = decide(services, ctx, run.action.blocking, run.action.routine)
     if choice.obstacle is None:
         what = "the table" if run.action.blocking == "table" else "something"
-        return Outcome(say=(replies.say("in_the_way", what=what.capitalize()),), actions=done + (run.action,),
+        return TurnOutcome(say=(replies.say("in_the_way", what=what.capitalize()),), actions=done + (run.action,),
                        decision="refuse:blocked", change=StateChange(focus=target))
     what = object_words(ctx.scene.objects.get(choice.obstacle))
     said = replies.say("in_the_way", what=what[0].upper() + what[1:])
     if choice.kind == "offer_move":
-        return Outcome(say=(said, replies.say("shall_i_move_it")), actions=done + (run.action,),
+        return TurnOutcome(say=(said, replies.say("shall_i_move_it")), actions=done + (run.action,),
                        decision="ask:move_obstacle",
                        change=StateChange(focus=target, ask=MOVE_QUESTION, ask_utterance=ctx.utterance,
                                           suggested=choice.obstacle))
-    return Outcome(say=(said,), actions=done + (run.action,), decision="refuse:blocked",
+    return TurnOutcome(say=(said,), actions=done + (run.action,), decision="refuse:blocked",
                    change=StateChange(focus=target))
 
 

@@ -1,4 +1,4 @@
-"""What every turn handler gets (TurnContext, Services) and gives back (Outcome)."""
+"""What every turn handler gets (TurnContext, Services) and gives back (TurnOutcome)."""
 
 from __future__ import annotations
 
@@ -71,7 +71,7 @@ class TurnContext:
 
 
 @dataclass(frozen=True)
-class Outcome:
+class TurnOutcome:
     """A handler's result: words to say, routines run, the decision, the state change."""
 
     say: tuple[str, ...] = ()

@@ -11,42 +11,42 @@ from collections.abc import Callable
 
 from rdflib import URIRef
 
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.learning.kinds import MEDICATION, NOT_MEDICATION, ItemKinds
 
-Rerun = Callable[[], Outcome]  # carries out the request the pending question is about
+Rerun = Callable[[], TurnOutcome]  # carries out the request the pending question is about
 
 
-def tell_kind(services: Services, ctx: TurnContext, rerun: Rerun) -> Outcome:
+def tell_kind(services: Services, ctx: TurnContext, rerun: Rerun) -> TurnOutcome:
     """'Excedrin is a kind of aspirin' / 'it is a medicine', at any time or as an answer."""
     replies, request = services.replies, ctx.request
     name = request.asserted_name or _name_meant(ctx)
     if not name:
-        return Outcome(say=(replies.say("dont_know"),), decision="none")
+        return TurnOutcome(say=(replies.say("dont_know"),), decision="none")
     kinds = ItemKinds(services.memory)
     if request.medicine is not None:
         kind: URIRef | None = MEDICATION if request.medicine else NOT_MEDICATION
     else:
         kind = kinds.kind_named(request.kind_word or "")
     if kind is None:
-        return Outcome(say=(replies.say("unknown_kind", kind=request.kind_word),), decision="refuse:unknown_kind",
+        return TurnOutcome(say=(replies.say("unknown_kind", kind=request.kind_word),), decision="refuse:unknown_kind",
                        change=_keep(ctx))
     return _learn(services, ctx, name, kind, request.kind_word, rerun)
 
 
-def answer_is_medicine(services: Services, ctx: TurnContext, rerun: Rerun) -> Outcome:
+def answer_is_medicine(services: Services, ctx: TurnContext, rerun: Rerun) -> TurnOutcome:
     """'yes' / 'no' to "Is Zorvex a medicine?"."""
     name = ctx.state.asked_item or ""
     if ctx.request.answer not in ("yes", "no"):  # only a plain yes or no is taken as the answer
-        return Outcome(say=(services.replies.say("ask_is_medicine", name=name),), decision="ask:is_medicine",
+        return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),), decision="ask:is_medicine",
                        change=StateChange(keep_pending=True))
     kind = MEDICATION if ctx.request.answer == "yes" else NOT_MEDICATION
     return _learn(services, ctx, name, kind, None, rerun)
 
 
 def _learn(services: Services, ctx: TurnContext, name: str, kind: URIRef, kind_word: str | None,
-           rerun: Rerun) -> Outcome:
+           rerun: Rerun) -> TurnOutcome:
     replies = services.replies
     word = services.nouns.find_word(name)
     new_word = word is None
@@ -62,9 +62,9 @@ def _learn(services: Services, ctx: TurnContext, name: str, kind: URIRef, kind_w
     state = ctx.state
     if state.pending == "is_medicine" and (state.asked_item or "").casefold() == word.label.casefold():
         done = rerun()  # the hand-over that raised the question, vetted with what was just said
-        return Outcome(say=(said,) + done.say, actions=done.actions, decision=done.decision, change=done.change,
+        return TurnOutcome(say=(said,) + done.say, actions=done.actions, decision=done.decision, change=done.change,
                        lexicon_changed=new_word or done.lexicon_changed, models_changed=done.models_changed)
-    return Outcome(say=(said,), decision="learn:kind", lexicon_changed=new_word, change=_keep(ctx))
+    return TurnOutcome(say=(said,), decision="learn:kind", lexicon_changed=new_word, change=_keep(ctx))
 
 
 def _name_meant(ctx: TurnContext) -> str | None:

@@ -11,7 +11,7 @@ from dataclasses import replace
 from rdflib import URIRef
 
 from eli_kg.dialog.handover import run_routine
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, name_key
 from eli_kg.learning.nouns import name_refusal
@@ -20,17 +20,17 @@ from eli_kg.learning.words import verb_word
 RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught verb waits for "yes"
 
 
-def refuse_name(services: Services, name: str, reserved: frozenset[str]) -> Outcome | None:
+def refuse_name(services: Services, name: str, reserved: frozenset[str]) -> TurnOutcome | None:
     """Why `name` cannot become a name (a command word, too long), or None if it can."""
     if name_key(name) in reserved:
-        return Outcome(say=(services.replies.say("reserved_word", name=name),), decision="refuse:reserved")
+        return TurnOutcome(say=(services.replies.say("reserved_word", name=name),), decision="refuse:reserved")
     refusal = name_refusal(name)
     if refusal is not None:
-        return Outcome(say=(services.replies.say(refusal),), decision=f"refuse:{refusal}")
+        return TurnOutcome(say=(services.replies.say(refusal),), decision=f"refuse:{refusal}")
     return None
 
 
-def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: frozenset[str]) -> Outcome:
+def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: frozenset[str]) -> TurnOutcome:
     """'That is aspirin': learn the word if new and the object's look if new enough."""
     replies = services.replies
     name = ctx.request.asserted_name or ""
@@ -42,39 +42,39 @@ def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: 
     spelled = result.word.label
     gestured = ctx.scene.pointed == target
     if gestured:
-        return Outcome(say=(replies.say("named_pointed", name=spelled),), decision="learn:noun",
+        return TurnOutcome(say=(replies.say("named_pointed", name=spelled),), decision="learn:noun",
                        change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
     pointing = run_routine(services, ctx, "Point", target).action
-    return Outcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision="learn:noun",
+    return TurnOutcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision="learn:noun",
                    change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
 
 
-def correct_word(services: Services, ctx: TurnContext) -> Outcome:
+def correct_word(services: Services, ctx: TurnContext) -> TurnOutcome:
     """'Offering means aspirin': later look-ups use the right spelling."""
     replies = services.replies
     heard, intended = ctx.request.misheard or "", ctx.request.asserted_name or ""
     refusal = name_refusal(intended)
     if refusal is not None:
-        return Outcome(say=(replies.say(refusal),), decision=f"refuse:{refusal}")
+        return TurnOutcome(say=(replies.say(refusal),), decision=f"refuse:{refusal}")
     word = services.nouns.correct(heard, intended)
     if word is None:
-        return Outcome(say=(replies.say("unknown_correction", heard=heard),), decision="refuse:unknown_word")
-    return Outcome(say=(replies.say("corrected", heard=heard, name=intended),), decision="learn:spelling",
+        return TurnOutcome(say=(replies.say("unknown_correction", heard=heard),), decision="refuse:unknown_word")
+    return TurnOutcome(say=(replies.say("corrected", heard=heard, name=intended),), decision="learn:spelling",
                    lexicon_changed=True, models_changed=True)
 
 
 def open_procedure(services: Services, ctx: TurnContext, verb: str | None, argument: URIRef | None,
-                   arity: int, reply_key: str) -> Outcome:
+                   arity: int, reply_key: str) -> TurnOutcome:
     """Start recording the steps of a new verb (Fig. 11's NEW-ACT, or an unknown verb)."""
     replies = services.replies
     if ctx.state.open_procedure is not None:
         services.procedures.discard(ctx.state.open_procedure)  # a new lesson replaces an unfinished one
     draft = services.procedures.open_draft(verb, arity, argument, ctx.at)
     say = replies.say(reply_key, verb=verb) if verb else replies.say("teach_open_anon")
-    return Outcome(say=(say,), decision="learn:open", change=StateChange(focus=argument, open_procedure=draft))
+    return TurnOutcome(say=(say,), decision="learn:open", change=StateChange(focus=argument, open_procedure=draft))
 
 
-def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[str]) -> Outcome:
+def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[str]) -> TurnOutcome:
     """'That is how you poke something': bind the recorded steps to the verb.
 
     A verb taught again that other verbs call is only asked about here (see `answer_reteach`).
@@ -83,37 +83,37 @@ def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[s
     verb = ctx.request.verb or ""
     draft_iri = ctx.state.open_procedure
     if draft_iri is None:
-        return Outcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
+        return TurnOutcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
     if name_key(verb) in reserved:
-        return Outcome(say=(replies.say("reserved_word", name=verb),), decision="refuse:reserved",
+        return TurnOutcome(say=(replies.say("reserved_word", name=verb),), decision="refuse:reserved",
                        change=StateChange(keep_pending=True))
     draft = services.procedures.read(draft_iri)
     if not draft.steps:
-        return Outcome(say=(replies.say("empty_procedure"),), decision="refuse:empty")
+        return TurnOutcome(say=(replies.say("empty_procedure"),), decision="refuse:empty")
     existing = services.procedures.by_verb(verb)
     if existing is not None and any(
             step.calls is not None and (step.calls == existing.iri
                                         or services.procedures.calls_procedure(step.calls, existing.iri))
             for step in draft.steps):
-        return Outcome(say=(replies.say("self_call", verb=verb),), decision="refuse:self_call")
+        return TurnOutcome(say=(replies.say("self_call", verb=verb),), decision="refuse:self_call")
     callers = services.procedures.callers(existing.iri) if existing is not None else ()
     if callers:  # they would change too: say so and ask; the draft stays open meanwhile
         key = "reteach_ask" if len(callers) == 1 else "reteach_ask_many"
-        return Outcome(say=(replies.say(key, callers=_listed(callers), verb=verb),), decision="ask:reteach",
+        return TurnOutcome(say=(replies.say(key, callers=_listed(callers), verb=verb),), decision="ask:reteach",
                        change=StateChange(ask=RETEACH_QUESTION, ask_utterance=ctx.utterance))
     return _bind_verb(services, ctx, verb, draft_iri)
 
 
-def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> Outcome:
+def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> TurnOutcome:
     """The answer to "wiggle uses dance. Change dance anyway?"; `ctx.request` is the closing phrase."""
     replies = services.replies
     verb = ctx.request.verb or ""
     draft_iri = ctx.state.open_procedure
     if draft_iri is None or not services.procedures.exists(draft_iri):
-        return Outcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
+        return TurnOutcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
     if not yes:
         services.procedures.discard(draft_iri)
-        return Outcome(say=(replies.say("reteach_kept", verb=verb),), decision="declined",
+        return TurnOutcome(say=(replies.say("reteach_kept", verb=verb),), decision="declined",
                        change=StateChange(close_procedure=True))
     existing = services.procedures.by_verb(verb)
     callers = services.procedures.callers(existing.iri) if existing is not None else ()
@@ -123,7 +123,7 @@ def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> Outcome:
     return replace(outcome, say=(replies.say("reteach_changed", verb=verb, callers=_listed(callers)),))
 
 
-def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRef) -> Outcome:
+def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRef) -> TurnOutcome:
     """Give the draft's steps to `verb`: a new procedure, or the old one's, in place."""
     replies = services.replies
     draft = services.procedures.read(draft_iri)
@@ -137,7 +137,7 @@ def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRe
     else:
         services.procedures.finish(draft_iri, verb, arity, word.iri)
     key = "learned_verb" if arity else "learned_verb0"
-    return Outcome(say=(replies.say(key, verb=verb),), decision="learn:verb",
+    return TurnOutcome(say=(replies.say(key, verb=verb),), decision="learn:verb",
                    change=StateChange(close_procedure=True), lexicon_changed=True)
 
 

@@ -11,7 +11,7 @@ from dataclasses import replace
 
 from eli_kg.dialog import acting, blocked, item_kinds, teaching
 from eli_kg.dialog.describe import object_words
-from eli_kg.dialog.context import Outcome
+from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
@@ -22,16 +22,16 @@ from eli_kg.reasoning.facts import name_term
 class Answer(Handler):
     asks_when_unsure = False  # answering is harmless; what it leads to was asked about already
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         state, answer = ctx.state, ctx.request
         if state.pending is None or state.pending_utterance is None:
-            return Outcome(say=(services.replies.say("no_question"),), decision="no_question")
+            return TurnOutcome(say=(services.replies.say("no_question"),), decision="no_question")
         pending = turn.history.request_of(state.pending_utterance)
         about = turn.about(replace(ctx, request=pending))
         if state.pending == "heard":
             if answer.answer != "yes":
-                return Outcome(say=(services.replies.say("say_again"),), decision="declined")
+                return TurnOutcome(say=(services.replies.say("say_again"),), decision="declined")
             return turn.rerun_pending()  # as it was heard, as if it had been heard for sure
         if state.pending == "is_medicine":
             return item_kinds.answer_is_medicine(services, ctx, turn.rerun_pending)
@@ -42,12 +42,12 @@ class Answer(Handler):
             return _move_then_do(turn, handler)
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
-                return Outcome(say=(services.replies.say("never_mind"),), decision="declined")
+                return TurnOutcome(say=(services.replies.say("never_mind"),), decision="declined")
             offered = turn.about(replace(ctx, request=replace(pending, noun_phrase=NounPhrase(name=state.offered_item))))
             return referent.resolve(offered, handler, state.pending_utterance,
                                     extra=(f"want(name,{name_term(state.offered_item)}).",), from_utterance=False)
         if answer.answer == "no" and not answer.noun_phrase.other:
-            return Outcome(say=(services.replies.say("never_mind"),), decision="declined")
+            return TurnOutcome(say=(services.replies.say("never_mind"),), decision="declined")
         extra = ("want(within_question).",) if state.pending == "which" and not answer.noun_phrase.other else ()
         facts = services.facts.build(ctx.utterance, handler.referent_needs(pending, services), extra)
         decision = services.reasoner.decide(facts)
@@ -56,12 +56,12 @@ class Answer(Handler):
         return acting.unresolved(services, about.ctx, decision, state.pending_utterance)
 
 
-def _move_then_do(turn: Turn, handler: Handler) -> Outcome:
+def _move_then_do(turn: Turn, handler: Handler) -> TurnOutcome:
     """'Shall I move it?' - 'yes': carry the obstacle to a free spot, look again, do the request."""
     services, ctx = turn.services, turn.ctx
     state, replies = ctx.state, services.replies
     if ctx.request.answer != "yes" or state.suggested is None or state.pending_utterance is None:
-        return Outcome(say=(replies.say("never_mind"),), decision="declined")
+        return TurnOutcome(say=(replies.say("never_mind"),), decision="declined")
     obstacle = ctx.scene.objects.get(state.suggested)
     what = object_words(obstacle)
     pending = turn.history.request_of(state.pending_utterance)
@@ -70,8 +70,8 @@ def _move_then_do(turn: Turn, handler: Handler) -> Outcome:
     meant = ctx.scene.objects.get(aim.target) if aim.target is not None else None
     moves, where = blocked.move_out_of_the_way(services, ctx, state.suggested, [meant] if meant else [])
     if where is None:
-        return Outcome(say=(replies.say("couldnt_move", what=what),), actions=moves, decision="failed:move")
+        return TurnOutcome(say=(replies.say("couldnt_move", what=what),), actions=moves, decision="failed:move")
     seen = turn.look()  # the table changed: look again, then do what was asked
     done = turn.about(replace(ctx, scene=seen)).rerun_pending()
-    return Outcome(say=(replies.say("moved_it", what=what, where=where),) + done.say, actions=moves + done.actions,
+    return TurnOutcome(say=(replies.say("moved_it", what=what, where=where),) + done.say, actions=moves + done.actions,
                    decision=done.decision, change=done.change)

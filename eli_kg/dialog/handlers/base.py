@@ -16,7 +16,7 @@ from typing import Protocol
 
 from rdflib import URIRef
 
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.interpret import Request, RequestKind
 from eli_kg.scene_bridge import SceneSnapshot
 
@@ -42,7 +42,7 @@ class Turn:
         """The same turn about another request (the one a pending question is about)."""
         return replace(self, ctx=ctx)
 
-    def rerun_pending(self) -> Outcome:
+    def rerun_pending(self) -> TurnOutcome:
         """Carry out the request the pending question was about, as if it had just been said."""
         utterance = self.ctx.state.pending_utterance
         assert utterance is not None
@@ -65,9 +65,9 @@ class Handler(ABC):
         return ("unique",)
 
     @abstractmethod
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         """Decide, vet and act on the request; what to say and how the dialog state changes."""
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         """Do the request to the object the rules picked (handlers about an object override this)."""
-        return Outcome(say=(turn.services.replies.say("cant_do"),), decision="unsupported")
+        return TurnOutcome(say=(turn.services.replies.say("cant_do"),), decision="unsupported")

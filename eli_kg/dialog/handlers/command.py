@@ -5,7 +5,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import acting
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import Request
@@ -20,16 +20,16 @@ class Command(Handler):
         spec = services.commands.commands.get(request.command or "")
         return spec.needs if spec else ()
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         spec = services.commands.commands.get(ctx.request.command or "")
         if spec is None:
-            return Outcome(say=(services.replies.say("cant_do"),), decision="unsupported")
+            return TurnOutcome(say=(services.replies.say("cant_do"),), decision="unsupported")
         if not spec.needs_object:
             return acting.perform_command(services, ctx, spec, None)
         return referent.resolve(turn, self, ctx.utterance)
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         services = turn.services
         return acting.perform_command(services, turn.ctx, services.commands.commands[turn.ctx.request.command or ""],
                                       target)

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 from eli_kg.dialog import item_kinds
-from eli_kg.dialog.context import Outcome
+from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 
 
 class Kind(Handler):
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         return item_kinds.tell_kind(turn.services, turn.ctx, turn.rerun_pending)

@@ -5,7 +5,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import asking
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import Request
@@ -17,8 +17,8 @@ class Query(Handler):
     def referent_needs(self, request: Request, services: Services) -> tuple[str, ...]:
         return services.commands.query_needs.get(request.query or "", ("unique",))
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         return referent.resolve(turn, self, turn.ctx.utterance)
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         return asking.answer_about(turn.services, turn.ctx, target)

@@ -9,14 +9,14 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import acting, asking
-from eli_kg.dialog.context import Outcome
+from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import DecisionKind
 
 
 def resolve(turn: Turn, handler: Handler, pending_utterance: URIRef, extra: tuple[str, ...] = (),
-            from_utterance: bool = True) -> Outcome:
+            from_utterance: bool = True) -> TurnOutcome:
     """Resolve the object the request is about, then act on it or say why not."""
     services, ctx = turn.services, turn.ctx
     needs = handler.referent_needs(ctx.request, services)
@@ -39,7 +39,7 @@ def target_if_unique(turn: Turn) -> URIRef | None:
     return decision.target if decision.kind is DecisionKind.ACT else None
 
 
-def missing_item(turn: Turn, name: str) -> Outcome:
+def missing_item(turn: Turn, name: str) -> TurnOutcome:
     """A named item that is not seen: say so, and let the supervisor offer another."""
     services, ctx = turn.services, turn.ctx
     has_model = any(m.name.lower() == name.lower() for m in services.nouns.models())
@@ -49,6 +49,6 @@ def missing_item(turn: Turn, name: str) -> Outcome:
     verdict = acting.vet(services, acting.proposal(services, ctx, action, name, None))
     if verdict.kind == "counter" and verdict.alternative:
         offer = services.replies.say("counter", drug_class=verdict.drug_class or "one", alternative=verdict.alternative)
-        return Outcome(say=(first, offer), decision="counter",
+        return TurnOutcome(say=(first, offer), decision="counter",
                        change=StateChange(ask="offer", ask_utterance=ctx.utterance, offered_item=verdict.alternative))
-    return Outcome(say=(first,), decision="none")
+    return TurnOutcome(say=(first,), decision="none")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import Request
 
@@ -13,5 +13,5 @@ class Stop(Handler):
     def looks_at_table(self, request: Request, services: Services) -> bool:
         return False
 
-    def handle(self, turn: Turn) -> Outcome:
-        return Outcome(say=(turn.services.replies.say("stopped"),), decision="stop")
+    def handle(self, turn: Turn) -> TurnOutcome:
+        return TurnOutcome(say=(turn.services.replies.say("stopped"),), decision="stop")

@@ -6,7 +6,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import teaching
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import Request
@@ -18,16 +18,16 @@ class UnknownVerb(Handler):
     def looks_at_table(self, request: Request, services: Services) -> bool:
         return not request.noun_phrase.is_empty
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         if ctx.request.noun_phrase.is_empty:
             return teaching.open_procedure(services, ctx, ctx.request.verb, None, 0, "dont_know_verb0")
         return self.act_on_or_none(turn, referent.target_if_unique(turn))
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         return self.act_on_or_none(turn, target)
 
-    def act_on_or_none(self, turn: Turn, target: URIRef | None) -> Outcome:
+    def act_on_or_none(self, turn: Turn, target: URIRef | None) -> TurnOutcome:
         return teaching.open_procedure(turn.services, turn.ctx, turn.ctx.request.verb, target, 1, "dont_know_verb")
 
 
@@ -37,7 +37,7 @@ class TeachOpen(Handler):
     def looks_at_table(self, request: Request, services: Services) -> bool:
         return not request.noun_phrase.is_empty
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         request = turn.ctx.request
         target = referent.target_if_unique(turn) if not request.noun_phrase.is_empty else None
         arity = 1 if request.takes_object else 0
@@ -51,7 +51,7 @@ class TeachFinish(Handler):
     def looks_at_table(self, request: Request, services: Services) -> bool:
         return False
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         return teaching.finish_procedure(turn.services, turn.ctx, turn.reserved)
 
 
@@ -61,5 +61,5 @@ class Correct(Handler):
     def looks_at_table(self, request: Request, services: Services) -> bool:
         return False
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         return teaching.correct_word(turn.services, turn.ctx)
