@@ -22,6 +22,7 @@ from actuation.obstacles import Obstacle
 from actuation.planner import planner_for
 from actuation.pose import angle_difference, wrap_angle
 from actuation.routines import ROUTINES, RoutineOutcome, RoutineResult, Surroundings, run_routine
+from actuation.scene import Scene
 from actuation.world import World
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
@@ -308,6 +309,15 @@ class SimRobot:
 
     def remove_object(self, object_id: str) -> None:
         self.world.remove_object(object_id)
+        self.needs_look = True
+
+    def set_out(self, scene: Scene) -> None:
+        """The user clears the table and sets out another scene's objects."""
+        for object_id in list(self.world.object_ids):
+            self.remove_object(object_id)
+        for spec in scene.objects:
+            self.world.add_object(spec)
+        self.world.step(24)  # let them settle before anyone looks
         self.needs_look = True
 
     def close(self) -> None:

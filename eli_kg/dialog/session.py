@@ -100,13 +100,7 @@ class Session:
 
     def set_scene(self, scene: Scene) -> None:
         """The user clears the table and sets out another scene's objects."""
-        world = self.robot.world
-        for object_id in list(world.object_ids):
-            self.robot.remove_object(object_id)
-        for spec in scene.objects:
-            world.add_object(spec)
-        world.step(24)
-        self.robot.needs_look = True
+        self.robot.set_out(scene)
 
     def run_script(self, lines: Iterable[ScriptLine], hear: Callable[[Path], TurnRecord] | None = None,
                    on_action: Callable[[UserAction], None] | None = None,
