@@ -23,8 +23,8 @@ from eli_kg.dialog.commands import CommandTable
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.replies import Replies
-from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, Utterance
 from eli_kg.dialog.state import forget_conversation
+from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, Utterance
 from eli_kg.embodiment import SimRobot
 from eli_kg.language import Grammar
 from eli_kg.last_good import LastGoodCopies
