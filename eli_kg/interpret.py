@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from rdflib import BNode, Literal, URIRef
 from rdflib.namespace import PROV, RDF
 
+from eli_kg.language.slots import LANDMARK_SLOTS, scoped
 from eli_kg.vocab import ELI
 
 
@@ -31,6 +32,9 @@ class RequestKind(enum.Enum):
     TEACH_FINISH = "teach_finish"  # "that is how you poke something"
     CORRECT = "correct"  # "offering means aspirin"
     KIND = "kind"  # what a named item is: "Excedrin is a kind of aspirin", "it is a medicine"
+    RELATED = "related"  # what stands in a relation: "what is next to the Tylenol?"
+    VERIFY = "verify"  # a yes/no relation or comparison: "is the blue block next to the cup?"
+    WHICH = "which"  # which of two compares: "which is bigger, the red one or the blue one?"
     STOP = "stop"
 
 
@@ -47,6 +51,13 @@ class NounPhrase:
     pointing: bool = False  # "this", "that"
     other: bool = False  # "the other one"
     yes: bool = False  # "yes", "this one": the robot's suggestion
+    shape: str | None = None  # box | round | ball (SHAPE slot: "block", "bottle", "ball")
+    height: str | None = None  # tall | short
+    width: str | None = None  # wide | narrow
+    most: str | None = None  # a colour: "the reddest thing" (MOST slot most_red)
+    closest: str | None = None  # me | you: "the bottle closest to me"
+    relation: str | None = None  # next_to, left_of, right_of, in_front_of, behind, between
+    landmarks: tuple["NounPhrase", ...] = ()  # what the relation is to (LANDMARK, LANDMARK2)
 
     @property
     def is_empty(self) -> bool:
@@ -68,13 +79,43 @@ class Request:
     misheard: str | None = None  # CORRECT: the word that was heard instead
     kind_word: str | None = None  # KIND: the kind said, "a kind of aspirin"
     medicine: bool | None = None  # KIND: "it is a medicine" (True) / "it is not a medicine" (False)
+    compare: str | None = None  # VERIFY/WHICH: bigger, smaller, taller, shorter, wider, narrower
+    relation: str | None = None  # VERIFY: the relation asked about (its landmarks: the noun phrase's)
 
 
 _ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
 
 
+def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
+    """One noun phrase's slots -> NounPhrase; a landmark's own slots come from `scoped`.
+    Without `relation` the RELATION slot is left out (a yes/no question asks about it)."""
+    landmarks = tuple(noun_phrase(scoped(slots, name)) for name in LANDMARK_SLOTS if name in slots)
+    most = slots.get("MOST")
+    return NounPhrase(
+        color=slots.get("COLOR"),
+        position=slots.get("POSITION"),
+        size=slots.get("SIZE"),
+        name=slots.get("NAME"),
+        dictated=slots.get("DICT"),
+        pronoun="PRON" in slots,
+        pointing="POINT" in slots,
+        other=slots.get("REF") == "other",
+        shape=slots.get("SHAPE"),
+        height=slots.get("HEIGHT"),
+        width=slots.get("WIDTH"),
+        most=most.removeprefix("most_") if most else None,
+        closest=slots.get("CLOSEST"),
+        relation=slots.get("RELATION") if relation else None,
+        landmarks=landmarks,
+    )
+
+
 def request_from_slots(slots: Mapping[str, str]) -> Request:
     """The paper's slot frame -> Request; slot names follow grammar/*.grammar."""
+    if "VERIFY" in slots or "COMPARE" in slots:
+        return _spatial_question(slots)
+    if "RELATED" in slots:
+        return Request(RequestKind.RELATED, noun_phrase(slots), query=slots["RELATED"])
     np = NounPhrase(
         color=slots.get("COLOR"),
         position=slots.get("POSITION"),
@@ -85,6 +126,10 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         pointing="POINT" in slots,
         other=slots.get("REF") == "other",
         yes=_ANSWERS.get(slots.get("ANSWER", ""), "") == "yes" and "REF" not in slots,
+        shape=slots.get("SHAPE"), height=slots.get("HEIGHT"), width=slots.get("WIDTH"),
+        most=(slots.get("MOST") or "").removeprefix("most_") or None, closest=slots.get("CLOSEST"),
+        relation=slots.get("RELATION"),
+        landmarks=tuple(noun_phrase(scoped(slots, name)) for name in LANDMARK_SLOTS if name in slots),
     )
     if "SUBJECT" in slots:
         subject = NounPhrase(pronoun="PRON" in slots, pointing="POINT" in slots)
@@ -117,6 +162,16 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
     raise ValueError(f"no request in slots {dict(slots)}")
 
 
+def _spatial_question(slots: Mapping[str, str]) -> Request:
+    """'is A next to B?' (the subject, the relation asked about), 'is it taller than B?',
+    'which is bigger, A or B?' (the two compared are the landmarks)."""
+    landmarks = tuple(noun_phrase(scoped(slots, name)) for name in LANDMARK_SLOTS if name in slots)
+    if "VERIFY" not in slots:
+        return Request(RequestKind.WHICH, NounPhrase(landmarks=landmarks), compare=slots["COMPARE"])
+    return Request(RequestKind.VERIFY, noun_phrase(slots, relation=False), compare=slots.get("COMPARE"),
+                   relation=None if "COMPARE" in slots else slots.get("RELATION"))
+
+
 def _verb(slots: Mapping[str, str]) -> str | None:
     return slots.get("ACT-1") or slots.get("ACT-0") or slots.get("VERB")
 
@@ -137,20 +192,34 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
                     (slot, ELI.slotValue, Literal(value))]
     asks = BNode()
     triples.append((utterance, ELI.asks, asks))
-    np = request.noun_phrase
-    for prop, value in ((ELI.wantColor, np.color), (ELI.wantPosition, np.position),
-                        (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated)):
-        if value:
-            triples.append((asks, prop, Literal(value)))
-    for prop, flag in ((ELI.wantPronoun, np.pronoun), (ELI.wantPointing, np.pointing),
-                       (ELI.wantOther, np.other), (ELI.wantSuggestion, np.yes)):
-        if flag:
-            triples.append((asks, prop, Literal(True)))
+    triples += pattern_triples(asks, request.noun_phrase)
     for prop, value in ((ELI.command, request.command), (ELI.query, request.query),
                         (ELI.verbText, request.verb)):
         if value:
             triples.append((asks, prop, Literal(value)))
+    if request.relation:
+        triples.append((asks, ELI.askedRelation, Literal(request.relation)))
     if request.asserted_name:
         asserts = BNode()
         triples += [(utterance, ELI.asserts, asserts), (asserts, ELI.assertsName, Literal(request.asserted_name))]
+    return triples
+
+
+def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple]:
+    """A noun phrase as a query pattern: its want* values, and each landmark as a pattern of its own."""
+    triples: list[tuple] = []
+    for prop, value in ((ELI.wantColor, np.color), (ELI.wantPosition, np.position),
+                        (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated),
+                        (ELI.wantShape, np.shape), (ELI.wantHeight, np.height), (ELI.wantWidth, np.width),
+                        (ELI.wantMost, np.most), (ELI.wantClosest, np.closest), (ELI.wantRelation, np.relation)):
+        if value:
+            triples.append((node, prop, Literal(value)))
+    for prop, flag in ((ELI.wantPronoun, np.pronoun), (ELI.wantPointing, np.pointing),
+                       (ELI.wantOther, np.other), (ELI.wantSuggestion, np.yes)):
+        if flag:
+            triples.append((node, prop, Literal(True)))
+    for prop, landmark in zip((ELI.landmark, ELI.landmark2), np.landmarks):
+        inner = BNode()
+        triples.append((node, prop, inner))
+        triples += pattern_triples(inner, landmark)
     return triples

@@ -132,6 +132,15 @@ class ELI(DefinedNamespace):
     wantPointing: URIRef
     wantOther: URIRef
     wantSuggestion: URIRef
+    wantShape: URIRef
+    wantHeight: URIRef
+    wantWidth: URIRef
+    wantMost: URIRef
+    wantClosest: URIRef
+    wantRelation: URIRef
+    landmark: URIRef
+    landmark2: URIRef
+    askedRelation: URIRef
     focus: URIRef
     focusOrder: URIRef
     pendingQuestion: URIRef

@@ -17,7 +17,8 @@
 
 #defined object/1. #defined pixels/2. #defined image_x/2. #defined share/3.
 #defined dominant/2. #defined looks_like/2. #defined pointed/1. #defined focus/2.
-#defined suggested/1. #defined asked_about/1. #defined want/1. #defined want/2.
+#defined suggested/1. #defined asked_about/1. #defined want/1. #defined want/2. #defined needs/1.
+#defined shape_ok/1. #defined relation_ok/1. #defined rank/2. #defined measure/3. #defined graded/1. #defined grade/3.
 
 % minor_share: percent of pixels that lets a minor colour select ("the red one"); a #const
 % given by eli_kg/reasoning/facts.py (rule_constants) from perception/config.py MINOR_COLOR_SHARE.
@@ -51,7 +52,8 @@ deixis_ok(O) :- it(O), not someone_pointed.
 % An answer to "Which of the N things do you mean?" picks among the ones asked about.
 in_question(O) :- object(O), not want(within_question).
 in_question(O) :- want(within_question), asked_about(O).
-described(O) :- in_question(O), color_ok(O), name_ok(O).
+% shape nouns (rules/measures.lp) and relations to landmarks (rules/relations.lp) as well
+described(O) :- in_question(O), color_ok(O), name_ok(O), shape_ok(O), relation_ok(O).
 
 base(O) :- described(O), not want(pronoun), not want(pointing), not want(other), not want(yes).
 base(O) :- described(O), want(pronoun), it(O).
@@ -74,13 +76,16 @@ position(O,middle) :- middle_gap(O,G), G = #min{ G2 : middle_gap(_,G2) }.
 position_ok(O) :- base(O), not wants_position.
 position_ok(O) :- base(O), want(position,P), position(O,P).
 
-% --- size as a ranking: "the big white object" is the biggest white one
-wants_size :- want(size,_).
-biggest(N) :- N = #max{ N2 : position_ok(O2), pixels(O2,N2) }, position_ok(_).
-smallest(N) :- N = #min{ N2 : position_ok(O2), pixels(O2,N2) }, position_ok(_).
-size_ok(O) :- position_ok(O), not wants_size.
-size_ok(O) :- position_ok(O), want(size,big), pixels(O,N), biggest(N).
-size_ok(O) :- position_ok(O), want(size,small), pixels(O,N), smallest(N).
+% --- size as a ranking: "the big white object" is the biggest white one; so are height,
+% width, a colour's share and nearness (rank/2, measure/3 in rules/measures.lp). When
+% counting, the graded words (big, tall, wide) mean clearly more than most on the table.
+by_grade(M) :- rank(M,_), graded(M), needs(count).
+top(M,V) :- rank(M,max), not by_grade(M), V = #max{ V2 : position_ok(O2), measure(O2,M,V2) }, position_ok(_).
+top(M,V) :- rank(M,min), not by_grade(M), V = #min{ V2 : position_ok(O2), measure(O2,M,V2) }, position_ok(_).
+at_top(O,M) :- position_ok(O), measure(O,M,V), top(M,V).
+off_rank(O) :- position_ok(O), rank(M,_), not by_grade(M), not at_top(O,M).
+off_rank(O) :- position_ok(O), rank(M,D), by_grade(M), not grade(O,M,D).
+size_ok(O) :- position_ok(O), not off_rank(O).
 
 candidate(O) :- size_ok(O).
 candidates(N) :- N = #count{ O : candidate(O) }.

@@ -1,16 +1,24 @@
 """Slots by the paper's rule (Fig. 10): each capitalized category in the parse tree is a
 slot whose value is the name of the expansion used; dictated and learned words are
 carried as their text. Lowercase categories are fillers and give nothing.
+
+A noun phrase that another is placed against ("next to the blue block") is a landmark:
+the slots inside a LANDMARK or LANDMARK2 node are named with that node's name in front
+(LANDMARK-COLOR), so the two noun phrases of one utterance keep their own colours.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 from eli_kg.language.grammar import is_slot_name
 
 if TYPE_CHECKING:
     from eli_kg.language.parser import ParseTree
+
+LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named after them
+SCOPE_SEPARATOR = "-"
 
 
 def extract_slots(tree: "ParseTree") -> dict[str, str]:
@@ -20,13 +28,24 @@ def extract_slots(tree: "ParseTree") -> dict[str, str]:
     words, so "Excedrin is a kind of aspirin" keeps both names.
     """
     slots: dict[str, str] = {}
-    stack = [tree]
+    stack: list[tuple["ParseTree", str]] = [(tree, "")]
     while stack:
-        node = stack.pop()
-        if is_slot_name(node.label) and node.label not in slots:
-            slots[node.label] = _value(node)
-        stack.extend(reversed(node.children))
+        node, scope = stack.pop()
+        inner = scope
+        if is_slot_name(node.label):
+            name = scope + node.label
+            if name not in slots:
+                slots[name] = _value(node)
+            if node.label in LANDMARK_SLOTS:
+                inner = name + SCOPE_SEPARATOR
+        stack.extend((child, inner) for child in reversed(node.children))
     return slots
+
+
+def scoped(slots: Mapping[str, str], landmark: str) -> dict[str, str]:
+    """The slots of one landmark ('LANDMARK'), named as the main noun phrase's are."""
+    scope = landmark + SCOPE_SEPARATOR
+    return {name[len(scope):]: value for name, value in slots.items() if name.startswith(scope)}
 
 
 def _value(node: "ParseTree") -> str:

@@ -5,13 +5,13 @@ from __future__ import annotations
 import enum
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import clingo
 from rdflib import URIRef
 
 from eli_kg.clingo_runner import solve
-from eli_kg.reasoning.facts import FactBase, rule_constants
+from eli_kg.reasoning.facts import FactBase, Ground, rule_constants
 from eli_kg.reasoning.rulebook import RuleBook
 
 
@@ -34,6 +34,18 @@ class Decision:
     reason: str | None = None  # for REFUSE: too_big | out_of_reach
     candidates: tuple[URIRef, ...] = ()
     solve_seconds: float = 0.0
+    grounds: tuple[tuple[URIRef, ...], ...] = ()  # what each landmark may be ("next to the cup")
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """A yes/no relation or comparison (rules/relations.lp): yes, or no and why
+    (a direction such as behind, between, same, opposite); for "which": the winner."""
+
+    yes: bool
+    reason: str | None = None
+    which: URIRef | None = None
+    same: bool = False
 
 
 class Reasoner:
@@ -45,8 +57,37 @@ class Reasoner:
 
     def decide(self, facts: FactBase) -> Decision:
         started = time.perf_counter()
-        solution = solve(self.rules.texts, "\n".join(facts.atoms), self.constants)
-        return _read(solution.shown, facts.objects, time.perf_counter() - started)
+        grounds = self._grounds(facts.scene, facts.grounds)
+        solution = solve(self.rules.texts, "\n".join(facts.atoms + _ground_atoms(grounds)), self.constants)
+        decision = _read(solution.shown, facts.objects, time.perf_counter() - started)
+        return replace(decision, grounds=tuple(tuple(facts.objects[o] for o in g) for g in grounds))
+
+    def verdict(self, facts: FactBase, extra: Sequence[str]) -> Verdict:
+        """Check a relation or comparison over the landmarks' objects (`extra`: subject/asked/compare)."""
+        grounds = self._grounds(facts.scene, facts.grounds)
+        solution = solve(self.rules.texts, "\n".join(facts.scene + tuple(extra) + _ground_atoms(grounds)),
+                         self.constants)
+        shown = solution.shown
+        which = next((facts.objects[s.arguments[0].name] for s in shown if s.name == "which_one"), None)
+        same = any(s.name == "which_same" for s in shown)
+        if any(s.name == "verdict" and len(s.arguments) == 1 for s in shown):
+            return Verdict(True, which=which, same=same)
+        reasons = sorted(str(s.arguments[1]) for s in shown if s.name == "verdict" and len(s.arguments) == 2)
+        return Verdict(False, reasons[0] if reasons else None, which=which, same=same)
+
+    def _grounds(self, scene: tuple[str, ...], grounds: Sequence[Ground]) -> tuple[tuple[str, ...], ...]:
+        """What each landmark may be: its own pattern resolved over the same scene, its landmarks first."""
+        found: list[tuple[str, ...]] = []
+        for ground in grounds:
+            inner = self._grounds(scene, ground.grounds)
+            atoms = scene + ground.wants + ("needs(ground).",) + _ground_atoms(inner)
+            solution = solve(self.rules.texts, "\n".join(atoms), self.constants)
+            found.append(tuple(sorted(s.arguments[0].name for s in solution.shown if s.name == "candidate")))
+        return tuple(found)
+
+
+def _ground_atoms(grounds: Sequence[tuple[str, ...]]) -> tuple[str, ...]:
+    return tuple(f"ground({k},{o})." for k, objects in enumerate(grounds, start=1) for o in objects)
 
 
 def _read(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], seconds: float) -> Decision:

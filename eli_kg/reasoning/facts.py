@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from rdflib import Literal, URIRef
@@ -18,6 +18,7 @@ from actuation.body import ArmLimits
 from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory
 from eli_kg.memory.query_files import read_query
+from eli_kg.reasoning.spatial import load_spatial
 from eli_kg.vocab import ELI
 from perception.config import MINOR_COLOR_SHARE
 
@@ -25,16 +26,29 @@ _CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
 @dataclass(frozen=True)
+class Ground:
+    """A landmark's query pattern ("next to the blue block"): its want facts and its own landmarks."""
+
+    wants: tuple[str, ...]
+    grounds: tuple["Ground", ...] = ()
+
+
+@dataclass(frozen=True)
 class FactBase:
-    """Clingo facts for one turn, and which scene object each constant stands for."""
+    """Clingo facts for one turn, and which scene object each constant stands for.
+    `scene` is the part about the table and the conversation (what every landmark is
+    resolved against); `grounds` the landmarks, resolved before the request (decide.py)."""
 
     atoms: tuple[str, ...]
     objects: Mapping[str, URIRef]
+    scene: tuple[str, ...] = ()
+    grounds: tuple[Ground, ...] = ()
 
 
 def rule_constants() -> dict[str, int]:
     """The #const values the dialog rules are ground with, from the one config that sets each."""
-    return {"minor_share": round(MINOR_COLOR_SHARE * 100)}  # percent, as share/3 facts are
+    return {"minor_share": round(MINOR_COLOR_SHARE * 100),  # percent, as share/3 facts are
+            **load_spatial().constants()}
 
 
 @dataclass(frozen=True)
@@ -74,8 +88,8 @@ class FactBuilder:
 
     def build(self, utterance: URIRef | None, needs: tuple[str, ...],
               extra_request: tuple[str, ...] = ()) -> FactBase:
-        atoms: list[str] = [f"limit(grip_mm,{self.limits.grip_mm}).", f"limit(reach_mm,{self.limits.reach_mm})."]
-        atoms += [f"needs({need})." for need in needs]
+        atoms: list[str] = [f"limit(grip_mm,{self.limits.grip_mm}).", f"limit(reach_mm,{self.limits.reach_mm}).",
+                            f"robot_at({_mm(self.limits.base_xy[0])},{_mm(self.limits.base_xy[1])})."]
         ids: dict[URIRef, str] = {}
 
         def ident(obj: URIRef) -> str:
@@ -90,7 +104,13 @@ class FactBuilder:
                       f"dominant({o},{term(_local(row['dominant']))})."]
             if row.get("width") is not None:
                 atoms.append(f"width_mm({o},{round(float(row['width']) * 1000)}).")
+            if row.get("height") is not None:
+                atoms.append(f"height_mm({o},{_mm(row['height'])}).")
+            if row.get("solid") is not None:
+                atoms += [f"solid({o},{term(str(row['solid']))}).",
+                          f"footprint_mm({o},{_mm(row['length'])},{_mm(row['breadth'])})."]
             if row.get("tableX") is not None:
+                atoms.append(f"at_mm({o},{_mm(row['tableX'])},{_mm(row['tableY'])}).")
                 distance = math.hypot(float(row["tableX"]) - self.limits.base_xy[0],
                                       float(row["tableY"]) - self.limits.base_xy[1])
                 atoms.append(f"distance_mm({o},{round(distance * 1000)}).")
@@ -114,34 +134,66 @@ class FactBuilder:
                 atoms.append(f"suggested({ids[obj]}).")
             elif role == "asked":
                 atoms.append(f"asked_about({ids[obj]}).")
+        scene = tuple(atoms)
+        atoms += [f"needs({need})." for need in needs]
+        grounds: tuple[Ground, ...] = ()
         if utterance is not None:
             atoms += self.request_atoms(utterance)
+            grounds = self.landmarks(utterance)
         atoms += list(extra_request)
-        return FactBase(tuple(atoms), {v: k for k, v in ids.items()})
+        return FactBase(tuple(atoms), {v: k for k, v in ids.items()}, scene, grounds)
 
     def request_atoms(self, utterance: URIRef) -> list[str]:
         """The utterance's query pattern (its `eli:asks` node) as want/1,2 facts."""
-        atoms: list[str] = []
         rows = self.memory.query(read_query(__file__, "request_pattern"), {"utterance": utterance}).rows
+        return want_atoms((row["property"], row["value"]) for row in rows)
+
+    def landmarks(self, utterance: URIRef) -> tuple[Ground, ...]:
+        """The utterance's landmarks (eli:landmark, eli:landmark2) and theirs, one level down."""
+        rows = self.memory.query(read_query(__file__, "landmark_patterns"), {"utterance": utterance}).rows
+        values: dict[tuple[URIRef, URIRef | None], list[tuple[URIRef, object]]] = {}
         for row in rows:
-            prop, value = row["property"], row["value"]
-            if prop == ELI.wantColor:
-                atoms.append(f"want(color,{term(str(value))}).")
-            elif prop == ELI.wantPosition:
-                atoms.append(f"want(position,{term(str(value))}).")
-            elif prop == ELI.wantSize:
-                atoms.append(f"want(size,{term(str(value))}).")
-            elif prop == ELI.wantName:
-                atoms.append(f"want(name,{name_term(str(value))}).")
-            elif prop == ELI.wantPronoun and _true(value):
-                atoms.append("want(pronoun).")
-            elif prop == ELI.wantPointing and _true(value):
-                atoms.append("want(pointing).")
-            elif prop == ELI.wantOther and _true(value):
-                atoms.append("want(other).")
-            elif prop == ELI.wantSuggestion and _true(value):
-                atoms.append("want(yes).")
-        return atoms
+            values.setdefault((row["first"], row.get("second")), []).append((row["property"], row["value"]))
+
+        def ground(first: URIRef, second: URIRef | None) -> Ground:
+            inner = tuple(ground(first, link) for link in _LINKS if second is None and (first, link) in values)
+            return Ground(tuple(want_atoms(values.get((first, second), []))), inner)
+
+        return tuple(ground(link, None) for link in _LINKS if (link, None) in values)
+
+
+_LINKS = (ELI.landmark, ELI.landmark2)
+_WANTS = {ELI.wantShape: "shape", ELI.wantHeight: "height", ELI.wantWidth: "width", ELI.wantMost: "most",
+          ELI.wantClosest: "closest", ELI.wantRelation: "relation", ELI.askedRelation: "asked_relation"}
+
+
+def _mm(metres: object) -> int:
+    return round(float(str(metres)) * 1000)
+
+
+def want_atoms(pattern: Iterable[tuple[URIRef, object]]) -> list[str]:
+    """A query pattern's (property, value) pairs as want/1,2 facts."""
+    atoms: list[str] = []
+    for prop, value in pattern:
+        if prop in _WANTS:
+            atoms.append(f"want({_WANTS[prop]},{term(str(value))}).")
+        if prop == ELI.wantColor:
+            atoms.append(f"want(color,{term(str(value))}).")
+        elif prop == ELI.wantPosition:
+            atoms.append(f"want(position,{term(str(value))}).")
+        elif prop == ELI.wantSize:
+            atoms.append(f"want(size,{term(str(value))}).")
+        elif prop == ELI.wantName:
+            atoms.append(f"want(name,{name_term(str(value))}).")
+        elif prop == ELI.wantPronoun and _true(value):
+            atoms.append("want(pronoun).")
+        elif prop == ELI.wantPointing and _true(value):
+            atoms.append("want(pointing).")
+        elif prop == ELI.wantOther and _true(value):
+            atoms.append("want(other).")
+        elif prop == ELI.wantSuggestion and _true(value):
+            atoms.append("want(yes).")
+    return atoms
 
 
 def _true(value: object) -> bool:
