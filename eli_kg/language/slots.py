@@ -4,7 +4,9 @@ carried as their text. Lowercase categories are fillers and give nothing.
 
 A noun phrase that another is placed against ("next to the blue block") is a landmark:
 the slots inside a LANDMARK or LANDMARK2 node are named with that node's name in front
-(LANDMARK-COLOR), so the two noun phrases of one utterance keep their own colours.
+(LANDMARK-COLOR), so the two noun phrases of one utterance keep their own colours. A
+landmark's own landmark is a rule named for where it is (LANDMARK-LANDMARK), since a
+grammar for speech cannot nest a rule inside itself except at its end.
 """
 
 from __future__ import annotations
@@ -33,10 +35,11 @@ def extract_slots(tree: "ParseTree") -> dict[str, str]:
         node, scope = stack.pop()
         inner = scope
         if is_slot_name(node.label):
-            name = scope + node.label
+            landmark = node.label.rsplit(SCOPE_SEPARATOR, 1)[-1] in LANDMARK_SLOTS
+            name = node.label if landmark and SCOPE_SEPARATOR in node.label else scope + node.label
             if name not in slots:
                 slots[name] = _value(node)
-            if node.label in LANDMARK_SLOTS:
+            if landmark:
                 inner = name + SCOPE_SEPARATOR
         stack.extend((child, inner) for child in reversed(node.children))
     return slots
