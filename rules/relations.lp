@@ -8,10 +8,10 @@
 %   want(relation,R).  the noun phrase is in relation R to its landmark(s)
 % For yes/no questions and comparisons (eli_kg/dialog/handlers/verify.py, which.py):
 %   subject(O).    the object asked about;  asked(R).  the relation asked about
-%   compare(M,D).  the measure compared (size, height, width) and which way (max: "taller")
+%   asked_compare(W).  the comparative said (bigger, taller ...), compared as comparative/3 says
 % Thresholds (#const, from data/spatial.toml): near_gap_mm, side_cone_pct, between_off_mm, same_pct.
 
-#defined ground/2. #defined subject/1. #defined asked/1. #defined compare/2. #defined at_mm/3.
+#defined ground/2. #defined subject/1. #defined asked/1. #defined asked_compare/1. #defined at_mm/3.
 #defined footprint_mm/3. #defined want/2. #defined object/1.
 
 % --- directions: each object is left of, right of, in front of or behind another, by
@@ -54,6 +54,11 @@ verdict(no,between) :- asked(between), not verdict(yes).
 
 % --- "is it taller than the green thing?" and "which is bigger, the red one or the blue one?";
 % within same_pct percent of each other they are about the same
+comparative(bigger,size,max). comparative(smaller,size,min).
+comparative(taller,height,max). comparative(shorter,height,min).
+comparative(wider,width,max). comparative(narrower,width,min).
+compare(M,D) :- asked_compare(W), comparative(W,M,D).
+compared(M) :- compare(M,_).
 beats(O,L) :- compare(M,max), measure(O,M,V), measure(L,M,W), O != L, V*100 > same_pct*W.
 beats(O,L) :- compare(M,min), measure(O,M,V), measure(L,M,W), O != L, V*same_pct < W*100.
 verdict(yes) :- compare(_,_), subject(O), ground(1,L), beats(O,L).
@@ -67,3 +72,4 @@ which_same :- compare(_,_), ground(1,A), ground(2,B), A != B, not beats(A,B), no
 #show verdict/2.
 #show which_one/1.
 #show which_same/0.
+#show compared/1.

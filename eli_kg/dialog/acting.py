@@ -25,16 +25,20 @@ from eli_kg.supervisor.protocol import Proposal, Verdict
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
 
 
+SHAPE_NOUNS = {"box": "box", "round": "bottle", "ball": "ball"}  # the SHAPE slot's values said back
+
+
 def describe(np: NounPhrase) -> str:
-    """A noun phrase said back: "any white thing", "any Tylenol", "that"."""
+    """A noun phrase said back: "any white thing", "any Tylenol", "a white box", "that"."""
     if np.name or np.dictated:
         return f"any {np.name or np.dictated}"
-    words = [w for w in (np.size, np.color) if w]
+    words = [w for w in (np.size, np.height, np.width, np.color) if w]
+    noun = SHAPE_NOUNS.get(np.shape or "", "thing")
     if np.position:
-        return " ".join(["a"] + words + ["thing on the", np.position]) if np.position != "middle" \
-            else " ".join(["a"] + words + ["thing in the middle"])
-    if words:
-        return " ".join(["a"] + words + ["thing"])
+        return " ".join(["a"] + words + [noun, "on the", np.position]) if np.position != "middle" \
+            else " ".join(["a"] + words + [noun, "in the middle"])
+    if words or np.shape:
+        return " ".join(["a"] + words + [noun])
     return "that"
 
 

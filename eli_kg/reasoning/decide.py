@@ -46,6 +46,7 @@ class Verdict:
     reason: str | None = None
     which: URIRef | None = None
     same: bool = False
+    dimension: str | None = None  # what was compared: size, height, width
 
 
 class Reasoner:
@@ -70,10 +71,11 @@ class Reasoner:
         shown = solution.shown
         which = next((facts.objects[s.arguments[0].name] for s in shown if s.name == "which_one"), None)
         same = any(s.name == "which_same" for s in shown)
+        dimension = next((str(s.arguments[0]) for s in shown if s.name == "compared"), None)
         if any(s.name == "verdict" and len(s.arguments) == 1 for s in shown):
-            return Verdict(True, which=which, same=same)
+            return Verdict(True, which=which, same=same, dimension=dimension)
         reasons = sorted(str(s.arguments[1]) for s in shown if s.name == "verdict" and len(s.arguments) == 2)
-        return Verdict(False, reasons[0] if reasons else None, which=which, same=same)
+        return Verdict(False, reasons[0] if reasons else None, which=which, same=same, dimension=dimension)
 
     def _grounds(self, scene: tuple[str, ...], grounds: Sequence[Ground]) -> tuple[tuple[str, ...], ...]:
         """What each landmark may be: its own pattern resolved over the same scene, its landmarks first."""

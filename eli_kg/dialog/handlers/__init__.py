@@ -9,8 +9,11 @@ from eli_kg.dialog.handlers.kind import Kind
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
 from eli_kg.dialog.handlers.query import Query
+from eli_kg.dialog.handlers.related import Related
 from eli_kg.dialog.handlers.stop import Stop
 from eli_kg.dialog.handlers.teach import Correct, TeachFinish, TeachOpen, UnknownVerb
+from eli_kg.dialog.handlers.verify import Verify
+from eli_kg.dialog.handlers.which import Which
 from eli_kg.interpret import RequestKind
 
 HANDLERS: dict[RequestKind, Handler] = {
@@ -25,6 +28,9 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.CORRECT: Correct(),
     RequestKind.KIND: Kind(),
     RequestKind.STOP: Stop(),
+    RequestKind.RELATED: Related(),
+    RequestKind.VERIFY: Verify(),
+    RequestKind.WHICH: Which(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

@@ -1,0 +1,68 @@
+"""Saying where things are: landmarks as the person hears them, relation words, lists.
+
+Shared by the handlers of "what is next to the Tylenol?" (related), "is the blue block
+next to the cup?" (verify) and "which is bigger, the red one or the blue one?" (which).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+from rdflib import URIRef
+
+from eli_kg.dialog.acting import SHAPE_NOUNS, describe
+from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.describe import object_words
+from eli_kg.interpret import NounPhrase
+from eli_kg.reasoning.decide import Decision
+
+
+def relation_words(services: Services, relation: str) -> str:
+    """'next to', 'left of' ... (reply keys rel_<relation>)."""
+    return services.replies.say(f"rel_{relation}")
+
+
+def landmark_words(ctx: TurnContext, np: NounPhrase, found: Sequence[URIRef]) -> str:
+    """The landmark as the person would say it back: the object's words if it is one, else
+    the noun phrase's ('a white thing'); two for a plural landmark ('the two white things')."""
+    if len(found) == 1:
+        return object_words(ctx.scene.objects.get(found[0]))
+    if len(found) == 2:
+        return " and ".join(object_words(ctx.scene.objects.get(o)) for o in found)
+    return describe(np)
+
+
+def listing(ctx: TurnContext, objects: Sequence[URIRef]) -> str:
+    """'the blue block', 'the blue block and the white box', 'the A, the B and the C'."""
+    words = [object_words(ctx.scene.objects.get(o)) for o in objects]
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
+def sentence(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
+def unclear_landmark(services: Services, ctx: TurnContext, decision: Decision,
+                     plural_ok: bool = False) -> Outcome | None:
+    """Why the landmarks cannot be used, if they cannot: one not seen, or one that may be several
+    objects (two are fine for "between the two white things" when `plural_ok`)."""
+    for np, found in zip(ctx.request.noun_phrase.landmarks, decision.grounds):
+        if not found:
+            return Outcome(say=(services.replies.say("none_seen", description=describe(np)),), decision="none")
+        if len(found) > 1 and not (plural_ok and len(found) == 2 and len(decision.grounds) == 1):
+            return Outcome(say=(services.replies.say("landmark_unclear", what=kind_words(np)),),
+                           decision="confused:landmark")
+    return None
+
+
+def constant_of(objects: Mapping[str, URIRef], target: URIRef) -> str:
+    """The clingo constant a scene object has in this turn's facts."""
+    return next(const for const, iri in objects.items() if iri == target)
+
+
+def kind_words(np: NounPhrase) -> str:
+    """What a noun phrase says an object is, without an article: 'white box', 'Tylenol'."""
+    if np.name or np.dictated:
+        return np.name or np.dictated or ""
+    words = [w for w in (np.size, np.height, np.width, np.color) if w]
+    return " ".join(words + [SHAPE_NOUNS.get(np.shape or "", "thing")])
