@@ -1,0 +1,74 @@
+"""Issue 20 end to end in simulation on a table of seven (data/scenes/spatial7.toml):
+relations, nested landmarks, comparisons, graded and ranked sizes and shape nouns, with
+the physics' truth of what the arm pointed at and the robot's words."""
+
+from __future__ import annotations
+
+import pytest
+
+from conftest import chat_session
+
+
+@pytest.fixture(scope="module")
+def session(tmp_path_factory):
+    with chat_session("spatial7", "memory:", tmp_path_factory.mktemp("lifelog")) as opened:
+        yield opened
+
+
+def pointed_at(record) -> list[str | None]:
+    """What the arm actually pointed at (the physics), for pointing that was carried out;
+    nothing else on the table may have moved."""
+    done = [a for a in record.actions if a.routine in ("TablePoint", "Point") and a.status == "done"]
+    assert all(not a.disturbed for a in record.actions)
+    return [a.truth for a in done]
+
+
+@pytest.mark.parametrize(("line", "meant"), [
+    ("Eli, point at the bottle next to the blue block.", "white_bottle"),
+    ("Eli, point at the can between the two white things.", "yellow_can"),
+    ("Eli, point at the block behind the cup next to the green ball.", "red_block"),
+    ("Eli, point at the thing left of the white bottle.", "blue_block"),
+    ("Eli, point at the tallest bottle.", "white_bottle"),
+    ("Eli, point at the reddest thing.", "red_block"),  # the cup's white lid makes it less red
+    ("Eli, point at the white box.", "white_box"),
+    ("Eli, point at the white bottle.", "white_bottle"),
+    ("Eli, point at the big white object.", "white_box"),  # the paper's ranking in a unique reference
+    ("Eli, point at the bottle closest to me.", "yellow_can"),
+    ("Eli, point at the thing closest to you.", "red_block"),
+    ("Eli, point at the one on the far right.", "red_block"),
+])
+def test_a_referring_expression_picks_the_object_the_person_means(session, line, meant):
+    record = session.say(line)
+    assert record.say == "" and pointed_at(record) == [meant], (record.say, record.decision)
+
+
+@pytest.mark.parametrize(("line", "reply"), [
+    ("Eli, what is next to the white box?", "The yellow bottle and the red bottle are next to the white box."),
+    ("Eli, what is behind the red cup?", "The red box is behind the red bottle."),
+    ("Eli, what is left of the blue block?", "Nothing is left of the blue box."),
+    ("Eli, is the blue block next to the white bottle?", "Yes."),
+    ("Eli, is the red block next to the blue block?", "No, it's right of the blue box."),
+    ("Eli, is the white box between the yellow can and the red cup?", "Yes."),
+    ("Eli, is the blue block between the yellow can and the red cup?", "No, it isn't between them."),
+    ("Eli, is the red block taller than the green thing?", "No, it's shorter than the green ball."),
+    ("Eli, is the blue block next to the bottle?", "I see more than one bottle. Which one do you mean?"),
+    ("Eli, how many big things do you see?", "I see two."),  # graded: the white box and the red cup
+    ("Eli, how many bottles do you see?", "I see three."),
+    ("Eli, how many balls do you see?", "I see one."),
+    ("Eli, what color is the ball?", "It's green."),
+])
+def test_a_question_about_where_things_are_gets_its_answer(session, line, reply):
+    record = session.say(line)
+    assert record.say == reply
+    assert record.actions == ()
+
+
+def test_it_in_a_comparison_is_the_object_talked_about(session):
+    assert pointed_at(session.say("Eli, point at the white bottle.")) == ["white_bottle"]
+    assert session.say("Eli, is it taller than the green thing?").say == "Yes."
+
+
+def test_which_of_two_is_bigger_is_pointed_at_and_named(session):
+    record = session.say("Eli, which is bigger, the yellow one or the blue one?")
+    assert record.say == "The yellow bottle is bigger."
+    assert pointed_at(record) == ["yellow_can"]
