@@ -56,6 +56,8 @@ def test_a_referring_expression_picks_the_object_the_person_means(session, line,
     ("Eli, how many bottles do you see?", "I see three."),
     ("Eli, how many balls do you see?", "I see one."),
     ("Eli, what color is the ball?", "It's green."),
+    ("Eli, what is closest to me?", "The green ball is closest to you."),
+    ("Eli, what is between the two white things?", "The yellow bottle is between the white bottle and the white box."),
 ])
 def test_a_question_about_where_things_are_gets_its_answer(session, line, reply):
     record = session.say(line)
@@ -72,3 +74,10 @@ def test_which_of_two_is_bigger_is_pointed_at_and_named(session):
     record = session.say("Eli, which is bigger, the yellow one or the blue one?")
     assert record.say == "The yellow bottle is bigger."
     assert pointed_at(record) == ["yellow_can"]
+
+
+def test_a_yes_no_question_about_an_unclear_subject_is_answered_once_it_is_clear(session):
+    asked = session.say("Eli, is the white thing next to the yellow can?")
+    assert asked.say == "Do you mean this one?"
+    assert pointed_at(asked)[0] in {"white_bottle", "white_box"}
+    assert session.say("Yes.").say == "Yes."  # both white things stand by the can

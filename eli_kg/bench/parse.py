@@ -29,6 +29,17 @@ TEMPLATES = (
     "Robot, could you point at the small red thing on the right please",
     "Eli, just give me a bottle of {name} for me please.",
 )
+# The scene language of issue 20, timed on its own so the figures' median stays comparable.
+SPATIAL_TEMPLATES = (
+    "Eli, grab the bottle next to the blue block.",
+    "Eli, point at the can between the two white things.",
+    "Eli, grab the block behind the cup next to the {name}.",
+    "Eli, what is next to the {name}?",
+    "Eli, is the blue block next to the cup?",
+    "Eli, which is bigger, the red one or the blue one?",
+    "Eli, is it taller than the green thing on the left?",
+    "Eli, please grab the tallest white bottle closest to me now.",
+)
 _SYLLABLES = ("ka", "zo", "ri", "mu", "te", "lo", "vi", "sa", "ne", "pu", "gra", "dex")
 
 
@@ -68,6 +79,18 @@ def run(args: argparse.Namespace) -> int:
             times.append(time.perf_counter() - start)
         overall.extend(times)
         print(f"  {statistics.median(times) * 1e3:7.3f} ms  {len(tokenize(text)[0]):2d} words  {text}")
+    spatial: list[float] = []
+    for text in (t.format(name=rng.choice(names)) for t in SPATIAL_TEMPLATES):
+        result = parser.parse(text)
+        if not result.ok:
+            print(f"  NOT PARSED: {text!r}: {result.error}")
+            return 1
+        for _ in range(args.repeat):
+            start = time.perf_counter()
+            parser.parse(text)
+            spatial.append(time.perf_counter() - start)
+    print(f"relations and comparisons ({len(SPATIAL_TEMPLATES)} utterances): median "
+          f"{statistics.median(spatial) * 1e3:.3f} ms")
     bare = parser.with_lexicon(Lexicon())
     baseline: list[float] = []
     for text in utterances:

@@ -1,5 +1,6 @@
 """'What is next to the Tylenol?', 'what is left of the red block?': every object in that
-relation to the landmark, named left to right ("The blue block and the white box are ...")."""
+relation to the landmark, named left to right ("The blue block and the white box are ...");
+'what is closest to me?': the one that is."""
 
 from __future__ import annotations
 
@@ -23,10 +24,13 @@ class Related(Handler):
         unclear = spatial.unclear_landmark(services, ctx, decision, plural_ok=np.relation == "between")
         if unclear is not None:
             return unclear
+        found = sorted(decision.candidates, key=lambda o: ctx.scene.objects[o].detected.base_px[0])
+        if np.relation is None and np.closest and found:  # "what is closest to me?"
+            said = spatial.sentence(services.replies.say(f"closest_{np.closest}", what=spatial.listing(ctx, found)))
+            return Outcome(say=(said,), decision=f"answer:{len(found)}", change=StateChange(focus=found[0]))
         landmark = " and ".join(spatial.landmark_words(ctx, lm, found)
                                 for lm, found in zip(np.landmarks, decision.grounds))
         relation = spatial.relation_words(services, np.relation or "next_to")
-        found = sorted(decision.candidates, key=lambda o: ctx.scene.objects[o].detected.base_px[0])
         if not found:
             return Outcome(say=(services.replies.say("related_none", relation=relation, landmark=landmark),),
                            decision="answer:0")
