@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from rdflib import BNode, Literal, URIRef
 from rdflib.namespace import PROV, RDF
@@ -116,21 +116,10 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return _spatial_question(slots)
     if "RELATED" in slots:
         return Request(RequestKind.RELATED, noun_phrase(slots), query=slots["RELATED"])
-    np = NounPhrase(
-        color=slots.get("COLOR"),
-        position=slots.get("POSITION"),
-        size=slots.get("SIZE"),
-        name=slots.get("NAME") if "FACT" not in slots and "CORRECT" not in slots else None,
-        dictated=slots.get("DICT") if "FACT" not in slots and "CORRECT" not in slots else None,
-        pronoun="PRON" in slots,
-        pointing="POINT" in slots,
-        other=slots.get("REF") == "other",
-        yes=_ANSWERS.get(slots.get("ANSWER", ""), "") == "yes" and "REF" not in slots,
-        shape=slots.get("SHAPE"), height=slots.get("HEIGHT"), width=slots.get("WIDTH"),
-        most=(slots.get("MOST") or "").removeprefix("most_") or None, closest=slots.get("CLOSEST"),
-        relation=slots.get("RELATION"),
-        landmarks=tuple(noun_phrase(scoped(slots, name)) for name in LANDMARK_SLOTS if name in slots),
-    )
+    naming = "FACT" in slots or "CORRECT" in slots  # the name is asserted, not looked for
+    np = replace(noun_phrase(slots), name=None if naming else slots.get("NAME"),
+                 dictated=None if naming else slots.get("DICT"),
+                 yes=_ANSWERS.get(slots.get("ANSWER", ""), "") == "yes" and "REF" not in slots)
     if "SUBJECT" in slots:
         subject = NounPhrase(pronoun="PRON" in slots, pointing="POINT" in slots)
         medicine = None if "MEDICINE" not in slots else slots["MEDICINE"] == "is_medicine"

@@ -54,6 +54,7 @@ def test_a_referring_expression_picks_the_object_the_person_means(session, line,
     ("Eli, is the blue block next to the bottle?", "I see more than one bottle. Which one do you mean?"),
     ("Eli, how many big things do you see?", "I see two."),  # graded: the white box and the red cup
     ("Eli, how many bottles do you see?", "I see three."),
+    ("Eli, how many bottles are next to the white box?", "I see two."),
     ("Eli, how many balls do you see?", "I see one."),
     ("Eli, what color is the ball?", "It's green."),
     ("Eli, what is closest to me?", "The green ball is closest to you."),
