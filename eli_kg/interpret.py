@@ -182,10 +182,10 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
     asks = BNode()
     triples.append((utterance, ELI.asks, asks))
     triples += pattern_triples(asks, request.noun_phrase)
-    for prop, value in ((ELI.command, request.command), (ELI.query, request.query),
-                        (ELI.verbText, request.verb)):
-        if value:
-            triples.append((asks, prop, Literal(value)))
+    for prop, said in ((ELI.command, request.command), (ELI.query, request.query),
+                       (ELI.verbText, request.verb)):
+        if said:
+            triples.append((asks, prop, Literal(said)))
     if request.relation:
         triples.append((asks, ELI.askedRelation, Literal(request.relation)))
     if request.asserted_name:

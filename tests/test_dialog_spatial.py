@@ -57,6 +57,8 @@ def test_a_referring_expression_picks_the_object_the_person_means(session, line,
     ("Eli, how many bottles are next to the white box?", "I see two."),
     ("Eli, how many balls do you see?", "I see one."),
     ("Eli, what color is the ball?", "It's green."),
+    ("Eli, point at the bottle next to the purple thing.", "I don't see a purple thing."),
+    ("Eli, point at the ball behind the blue block.", "I don't see a ball behind the blue box."),
     ("Eli, what is closest to me?", "The green ball is closest to you."),
     ("Eli, what is between the two white things?", "The yellow bottle is between the white bottle and the white box."),
 ])

@@ -60,7 +60,14 @@ def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending
                        change=StateChange(focus=decision.target))
     if not ctx.scene.objects:
         return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="none")
-    return TurnOutcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),), decision="none")
+    np = ctx.request.noun_phrase
+    # "the bottle next to the purple thing": say which part was not seen
+    unseen = next((landmark for landmark, found in zip(np.landmarks, decision.grounds) if not found), np)
+    description = describe(unseen)
+    if unseen is np and np.relation and decision.grounds and all(len(found) == 1 for found in decision.grounds):
+        where = " and ".join(object_words(ctx.scene.objects.get(found[0])) for found in decision.grounds)
+        description = f"{description} {replies.say('rel_' + np.relation)} {where}"
+    return TurnOutcome(say=(replies.say("none_seen", description=description),), decision="none")
 
 
 def item_name(ctx: TurnContext, np: NounPhrase) -> str | None:

@@ -151,11 +151,11 @@ class FactBuilder:
     def landmarks(self, utterance: URIRef) -> tuple[Ground, ...]:
         """The utterance's landmarks (eli:landmark, eli:landmark2) and theirs, one level down."""
         rows = self.memory.query(read_query(__file__, "landmark_patterns"), {"utterance": utterance}).rows
-        values: dict[tuple[URIRef, URIRef | None], list[tuple[URIRef, object]]] = {}
+        values: dict[tuple[object, object], list[tuple[object, object]]] = {}
         for row in rows:
             values.setdefault((row["first"], row.get("second")), []).append((row["property"], row["value"]))
 
-        def ground(first: URIRef, second: URIRef | None) -> Ground:
+        def ground(first: object, second: object) -> Ground:
             inner = tuple(ground(first, link) for link in _LINKS if second is None and (first, link) in values)
             return Ground(tuple(want_atoms(values.get((first, second), []))), inner)
 
@@ -171,13 +171,13 @@ def _mm(metres: object) -> int:
     return round(float(str(metres)) * 1000)
 
 
-def want_atoms(pattern: Iterable[tuple[URIRef, object]]) -> list[str]:
+def want_atoms(pattern: Iterable[tuple[object, object]]) -> list[str]:
     """A query pattern's (property, value) pairs as want/1,2 facts."""
     atoms: list[str] = []
     for prop, value in pattern:
-        if prop in _WANTS:
+        if isinstance(prop, URIRef) and prop in _WANTS:
             atoms.append(f"want({_WANTS[prop]},{term(str(value))}).")
-        if prop == ELI.wantColor:
+        elif prop == ELI.wantColor:
             atoms.append(f"want(color,{term(str(value))}).")
         elif prop == ELI.wantPosition:
             atoms.append(f"want(position,{term(str(value))}).")
