@@ -66,4 +66,11 @@ def utterances(draw):
 def test_every_sentence_the_grammar_generates_parses_to_capitalized_slots(text):
     result = PARSER.parse(text, expecting_answer=True)
     assert result.ok, f"{text!r}: {result.error}"
-    assert all(is_slot_name(name) and name in GRAMMAR.rules for name in result.slots)
+    assert all(is_slot_name(name) and rule_of(name) in GRAMMAR.rules for name in result.slots)
+
+
+def rule_of(slot: str) -> str:
+    """The rule a slot comes from: a landmark's slots are named after it (LANDMARK-COLOR)."""
+    while slot not in GRAMMAR.rules and "-" in slot:
+        slot = slot.split("-", 1)[1]
+    return slot
