@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 from rdflib import URIRef
 
 from eli_kg.dialog.acting import SHAPE_NOUNS, describe
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import TurnOutcome, Services, TurnContext
 from eli_kg.dialog.describe import object_words
 from eli_kg.interpret import NounPhrase
 from eli_kg.reasoning.decide import Decision
@@ -43,14 +43,14 @@ def sentence(text: str) -> str:
 
 
 def unclear_landmark(services: Services, ctx: TurnContext, decision: Decision,
-                     plural_ok: bool = False) -> Outcome | None:
+                     plural_ok: bool = False) -> TurnOutcome | None:
     """Why the landmarks cannot be used, if they cannot: one not seen, or one that may be several
     objects (two are fine for "between the two white things" when `plural_ok`)."""
     for np, found in zip(ctx.request.noun_phrase.landmarks, decision.grounds):
         if not found:
-            return Outcome(say=(services.replies.say("none_seen", description=describe(np)),), decision="none")
+            return TurnOutcome(say=(services.replies.say("none_seen", description=describe(np)),), decision="none")
         if len(found) > 1 and not (plural_ok and len(found) == 2 and len(decision.grounds) == 1):
-            return Outcome(say=(services.replies.say("landmark_unclear", what=kind_words(np)),),
+            return TurnOutcome(say=(services.replies.say("landmark_unclear", what=kind_words(np)),),
                            decision="confused:landmark")
     return None
 

@@ -5,7 +5,7 @@ relation to the landmark, named left to right ("The blue block and the white box
 from __future__ import annotations
 
 from eli_kg.dialog import spatial
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
@@ -17,7 +17,7 @@ class Related(Handler):
     def referent_needs(self, request: Request, services: Services) -> tuple[str, ...]:
         return ("count",)  # every object that fits, not one
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         np = ctx.request.noun_phrase
         decision = services.reasoner.decide(services.facts.build(ctx.utterance, ("count",)))
@@ -27,15 +27,15 @@ class Related(Handler):
         found = sorted(decision.candidates, key=lambda o: ctx.scene.objects[o].detected.base_px[0])
         if np.relation is None and np.closest and found:  # "what is closest to me?"
             said = spatial.sentence(services.replies.say(f"closest_{np.closest}", what=spatial.listing(ctx, found)))
-            return Outcome(say=(said,), decision=f"answer:{len(found)}", change=StateChange(focus=found[0]))
+            return TurnOutcome(say=(said,), decision=f"answer:{len(found)}", change=StateChange(focus=found[0]))
         landmark = " and ".join(spatial.landmark_words(ctx, lm, found)
                                 for lm, found in zip(np.landmarks, decision.grounds))
         relation = spatial.relation_words(services, np.relation or "next_to")
         if not found:
-            return Outcome(say=(services.replies.say("related_none", relation=relation, landmark=landmark),),
+            return TurnOutcome(say=(services.replies.say("related_none", relation=relation, landmark=landmark),),
                            decision="answer:0")
         key = "related_one" if len(found) == 1 else "related_many"
         said = spatial.sentence(services.replies.say(key, what=spatial.listing(ctx, found), relation=relation,
                                                      landmark=landmark))
-        return Outcome(say=(said,), decision=f"answer:{len(found)}",
+        return TurnOutcome(say=(said,), decision=f"answer:{len(found)}",
                        change=StateChange(focus=found[0] if len(found) == 1 else None))

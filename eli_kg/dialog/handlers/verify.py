@@ -8,7 +8,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import acting, spatial
-from eli_kg.dialog.context import Outcome
+from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import DecisionKind
@@ -17,14 +17,14 @@ from eli_kg.reasoning.decide import DecisionKind
 class Verify(Handler):
     asks_when_unsure = False  # a wrong answer harms nothing
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         decision = services.reasoner.decide(services.facts.build(ctx.utterance, ("unique",)))
         if decision.kind is DecisionKind.ACT and decision.target is not None:
             return self.act_on(turn, decision.target)
         return acting.unresolved(services, ctx, decision, ctx.utterance)
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         request = ctx.request
         utterance = ctx.state.pending_utterance if ctx.state.pending_utterance is not None else ctx.utterance
@@ -50,5 +50,5 @@ class Verify(Handler):
         else:
             say = replies.say("relation_no", relation=spatial.relation_words(services, verdict.reason),
                               landmark=landmark)
-        return Outcome(say=(say,), decision="answer:yes" if verdict.yes else f"answer:no:{verdict.reason}",
+        return TurnOutcome(say=(say,), decision="answer:yes" if verdict.yes else f"answer:no:{verdict.reason}",
                        change=StateChange(focus=target))

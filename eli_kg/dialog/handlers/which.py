@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 from eli_kg.dialog import spatial
-from eli_kg.dialog.context import Outcome
+from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.state import StateChange
@@ -13,7 +13,7 @@ from eli_kg.dialog.state import StateChange
 class Which(Handler):
     asks_when_unsure = False  # pointing harms nothing
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         facts = services.facts.build(ctx.utterance, ("unique",))
         decision = services.reasoner.decide(facts)
@@ -22,10 +22,10 @@ class Which(Handler):
             return unclear
         verdict = services.reasoner.verdict(facts, (f"asked_compare({ctx.request.compare}).",))
         if verdict.which is None:
-            return Outcome(say=(services.replies.say("which_same", dimension=verdict.dimension or "size"),),
+            return TurnOutcome(say=(services.replies.say("which_same", dimension=verdict.dimension or "size"),),
                            decision="answer:same")
         pointing = run_routine(services, ctx, "Point", verdict.which).action
         said = spatial.sentence(services.replies.say("which_is", what=spatial.listing(ctx, [verdict.which]),
                                                      comparative=ctx.request.compare or ""))
-        return Outcome(say=(said,), actions=(pointing,), decision="answer",
+        return TurnOutcome(say=(said,), actions=(pointing,), decision="answer",
                        change=StateChange(focus=verdict.which))
