@@ -29,7 +29,7 @@ def pointed_at(record) -> list[str | None]:
     ("Eli, point at the block behind the cup next to the green ball.", "red_block"),
     ("Eli, point at the thing left of the white bottle.", "blue_block"),
     ("Eli, point at the tallest bottle.", "white_bottle"),
-    ("Eli, point at the reddest thing.", "red_block"),  # the cup's white lid makes it less red
+    ("Eli, point at the reddest thing.", "red_block"),
     ("Eli, point at the white box.", "white_box"),
     ("Eli, point at the white bottle.", "white_bottle"),
     ("Eli, point at the big white object.", "white_box"),  # the paper's ranking in a unique reference
@@ -43,16 +43,16 @@ def test_a_referring_expression_picks_the_object_the_person_means(session, line,
 
 
 @pytest.mark.parametrize(("line", "reply"), [
-    ("Eli, what is next to the white box?", "The yellow bottle and the red bottle are next to the white box."),
-    ("Eli, what is behind the red cup?", "The red box is behind the red bottle."),
+    ("Eli, what is next to the white box?", "The yellow bottle and the orange bottle are next to the white box."),
+    ("Eli, what is behind the orange cup?", "The red box is behind the orange bottle."),
     ("Eli, what is left of the blue block?", "Nothing is left of the blue box."),
     ("Eli, is the blue block next to the white bottle?", "Yes."),
     ("Eli, is the red block next to the blue block?", "No, it's right of the blue box."),
-    ("Eli, is the white box between the yellow can and the red cup?", "Yes."),
-    ("Eli, is the blue block between the yellow can and the red cup?", "No, it isn't between them."),
+    ("Eli, is the white box between the yellow can and the orange cup?", "Yes."),
+    ("Eli, is the blue block between the yellow can and the orange cup?", "No, it isn't between them."),
     ("Eli, is the red block taller than the green thing?", "No, it's shorter than the green ball."),
     ("Eli, is the blue block next to the bottle?", "I see more than one bottle. Which one do you mean?"),
-    ("Eli, how many big things do you see?", "I see two."),  # graded: the white box and the red cup
+    ("Eli, how many big things do you see?", "I see two."),  # graded: the white box and the orange cup
     ("Eli, how many bottles do you see?", "I see three."),
     ("Eli, how many bottles are next to the white box?", "I see two."),
     ("Eli, how many balls do you see?", "I see one."),
