@@ -34,8 +34,8 @@ def test_a_name_of_several_words_is_dictated_whole(text, name):
 
 
 @pytest.mark.parametrize("text, expected", [
-    ("Eli, please grab the blue bottle now.", {"CMD": "hand_grab", "COLOR": "blue", "SHAPE": "round"}),
-    ("Eli, grab the blue bottle thingamajig.", {"CMD": "hand_grab", "COLOR": "blue", "SHAPE": "round"}),  # still a filler
+    ("Eli, please grab the blue bottle now.", {"CMD": "hand_grab", "COLOR": "blue"}),
+    ("Eli, grab the blue bottle thingamajig.", {"CMD": "hand_grab", "COLOR": "blue"}),  # still a filler
     ("Eli, poke the thing in the middle.", {"VERB": "poke", "POSITION": "middle"}),
 ])
 def test_fillers_still_take_what_no_dictation_can(text, expected):

@@ -20,9 +20,8 @@ TAUGHT = EMPTY.with_lexicon(
 
 # (utterance, slots with nothing learned yet, slots once aspirin/Advil/offering/poke/wave are known)
 COMMANDS = [
-    # Fig. 10 ({CMD=hand_grab, COLOR=blue} in the paper, whose Fig. 9 grammar has "bottle" as
-    # a filler like "object"; issue 20 makes it a shape noun, so the frame also says SHAPE=round)
-    ("Eli, please grab the blue bottle now.", {"CMD": "hand_grab", "COLOR": "blue", "SHAPE": "round"}, None),
+    # Fig. 10
+    ("Eli, please grab the blue bottle now.", {"CMD": "hand_grab", "COLOR": "blue"}, None),
     ("Quickly pick up a dark blue thing, robot", {"CMD": "hand_grab", "COLOR": "blue"}, None),
     # Fig. 14
     ("Eli, grab it.", {"CMD": "hand_grab", "PRON": "it"}, None),

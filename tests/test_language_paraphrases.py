@@ -16,18 +16,10 @@ CLASSES = {
         "Eli, pick up the blue bottle.",
         "Eli, please pick the blue bottle.",
         "Eli, take the blue bottle now.",
-        "Eli, please grab the blue bottle now.",
-        "Robot, grab the light blue bottle please",
-        "Grab the navy blue can, Eli.",
-    ],
-    # The paper (section 2.4) has "Quickly pick up a dark blue thing, robot" mean the same as
-    # "... the blue bottle": its Fig. 9 grammar had "bottle" as a filler. Issue 20 made it a
-    # shape noun, so the neutral nouns are one class and the shape nouns another.
-    "grab a blue thing": [
         "Quickly pick up a dark blue thing, robot",
+        "Eli, please grab the blue bottle now.",
         "Robot, grab the light blue object please",
         "Grab the navy blue thing, Eli.",
-        "Eli, grab the blue item.",
     ],
     "give me": [
         "Eli, give me the Tylenol.",
@@ -54,7 +46,7 @@ CLASSES = {
         "Eli, grab the big white object.",
         "Eli, grab the biggest white thing.",
         "Eli, grab the large white one.",
-        "Eli, grab the largest white item.",
+        "Eli, grab the largest white bottle.",
     ],
     "sizes small": [
         "Eli, grab the small white object.",

@@ -10,7 +10,7 @@ from eli_kg.cli import main
 def test_eli_parse_prints_the_slots_and_the_tree(capsys):
     assert main(["parse", "Eli, please grab the blue bottle now."]) == 0
     out = capsys.readouterr().out
-    assert out.splitlines()[0] == "slots: CMD=hand_grab COLOR=blue SHAPE=round"
+    assert out.splitlines()[0] == "slots: CMD=hand_grab COLOR=blue"
     assert "<hand_grab>" in out and '"grab"' in out
 
 

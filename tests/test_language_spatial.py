@@ -52,11 +52,22 @@ SENTENCES = [
 def test_a_relation_comparison_or_shape_gives_its_slots(text, slots):
     result = EMPTY.parse(text)
     assert result.ok, result.error
-    assert dict(result.slots) == slots
+    assert result.meaning == slots
+
+
+def test_a_shape_noun_is_meant_but_the_papers_frame_leaves_it_out():
+    """Fig. 10: "grab the blue bottle" is {CMD=hand_grab, COLOR=blue}, as "a dark blue thing"
+    is; what interpretation reads also says the bottle is round, so "the white box" and "the
+    white bottle" pick different objects."""
+    bottle = EMPTY.parse("Eli, please grab the blue bottle now.")
+    thing = EMPTY.parse("Quickly pick up a dark blue thing, robot")
+    assert dict(bottle.slots) == dict(thing.slots) == {"CMD": "hand_grab", "COLOR": "blue"}
+    assert bottle.meaning == {"CMD": "hand_grab", "COLOR": "blue", "SHAPE": "round"}
+    assert thing.meaning == {"CMD": "hand_grab", "COLOR": "blue"}
 
 
 def test_a_nested_landmark_becomes_a_noun_phrase_inside_the_landmark():
-    request = request_from_slots(EMPTY.parse("Eli, grab the block behind the cup next to the lettuce.").slots)
+    request = request_from_slots(EMPTY.parse("Eli, grab the block behind the cup next to the lettuce.").meaning)
     lettuce = NounPhrase(dictated="lettuce")
     cup = NounPhrase(shape="round", relation="next_to", landmarks=(lettuce,))
     assert request.kind is RequestKind.COMMAND
@@ -64,7 +75,7 @@ def test_a_nested_landmark_becomes_a_noun_phrase_inside_the_landmark():
 
 
 def test_a_yes_no_question_asks_about_the_relation_not_with_it():
-    request = request_from_slots(EMPTY.parse("Eli, is the blue block next to the cup?").slots)
+    request = request_from_slots(EMPTY.parse("Eli, is the blue block next to the cup?").meaning)
     assert request.kind is RequestKind.VERIFY and request.relation == "next_to"
     assert request.noun_phrase == NounPhrase(color="blue", shape="box", landmarks=(NounPhrase(shape="round"),))
 
@@ -94,7 +105,7 @@ def test_each_noun_phrase_of_a_relation_keeps_its_own_colour_and_shape(color, wo
     assert result.ok, (text, result.error)
     expected = {"CMD": "hand_grab", **frame("", color, word), "RELATION": RELATIONS[relation], "LANDMARK": "np",
                 **frame("LANDMARK-", color2, word2)}
-    assert dict(result.slots) == expected, text
+    assert result.meaning == expected, text
 
 
 NAME_WORDS = st.text(alphabet="bdfgklmnprstvz", min_size=3, max_size=8).map(lambda w: w.capitalize() + "ex")
@@ -106,7 +117,7 @@ FIGURES = [(text, before) for text, before, after in COMMANDS if before is not N
        st.sampled_from(["lower", "upper", "same"]), st.sampled_from(["", "!", "?", "..."]))
 def test_the_grown_grammar_parses_each_figure_sentence_to_the_papers_frame(figure, names, case, ending):
     """Whatever names were learned, however it is cased and punctuated, a figure's sentence
-    keeps the frame the paper gives it (and Fig. 10's bottle its shape)."""
+    keeps the frame the paper gives it."""
     text, slots = figure
     lexicon = Lexicon()
     for name in names:

@@ -83,7 +83,7 @@ class Agent:
             say = services.replies.say(key, word=result.first_bad_word or "")
             return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings)
         # interpret
-        slots = dict(result.slots)
+        slots = result.meaning  # the paper's slots, and the shape noun the frame leaves out
         request = request_from_slots(slots)
         handler = HANDLERS[request.kind]
         parsed = time.perf_counter()
@@ -111,7 +111,7 @@ class Agent:
             self._models_dirty = True
         # reply
         timings = {"parse": parsed - started, "total": time.perf_counter() - started}
-        return TurnRecord(utterance, heard_text, slots, " ".join(outcome.say), outcome.actions,
+        return TurnRecord(utterance, heard_text, dict(result.slots), " ".join(outcome.say), outcome.actions,
                           outcome.decision, timings, warnings)
 
     def _reload_edited_files(self) -> tuple[str, ...]:

@@ -35,7 +35,7 @@ from eli_kg.language.grammar import (
 )
 from eli_kg.language.lexicon import CATEGORIES, Lexicon, fold_word
 from eli_kg.language.messages import message
-from eli_kg.language.slots import extract_slots
+from eli_kg.language.slots import extract_meaning, extract_slots
 
 DICTATION_COST = 1.0  # per dictated word: a known word always wins over dictation
 FREE_WORD_COST = 1.1  # per filler word of `*`: dearer than dictation, so names are kept as said
@@ -81,6 +81,11 @@ class ParseResult:
     error: str | None
     first_bad_word: str | None
     attention: bool
+
+    @property
+    def meaning(self) -> dict[str, str]:
+        """The slots plus the noun features the paper's frame leaves out (SHAPE): what is meant."""
+        return extract_meaning(self.tree) if self.tree is not None else dict(self.slots)
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,9 @@ if TYPE_CHECKING:
 
 LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named after them
 SCOPE_SEPARATOR = "-"
+NOUN_FEATURES = {"shape": "SHAPE"}  # lowercase rule -> the name interpretation reads it under
+
+
 
 
 def extract_slots(tree: "ParseTree") -> dict[str, str]:
@@ -29,12 +32,25 @@ def extract_slots(tree: "ParseTree") -> dict[str, str]:
     A slot whose expansion is just another slot ("=[KIND]" as "<NAME>") carries that slot's
     words, so "Excedrin is a kind of aspirin" keeps both names.
     """
+    return _walk(tree, {})
+
+
+def extract_meaning(tree: "ParseTree") -> dict[str, str]:
+    """The slots plus the noun features (SHAPE, LANDMARK-SHAPE): what interpretation reads."""
+    return _walk(tree, NOUN_FEATURES)
+
+
+def _walk(tree: "ParseTree", features: Mapping[str, str]) -> dict[str, str]:
     slots: dict[str, str] = {}
     stack: list[tuple["ParseTree", str]] = [(tree, "")]
     while stack:
         node, scope = stack.pop()
         inner = scope
-        if is_slot_name(node.label):
+        if node.label in features:
+            name = scope + features[node.label]
+            if name not in slots and node.value is not None:
+                slots[name] = node.value
+        elif is_slot_name(node.label):
             landmark = node.label.rsplit(SCOPE_SEPARATOR, 1)[-1] in LANDMARK_SLOTS
             name = node.label if landmark and SCOPE_SEPARATOR in node.label else scope + node.label
             if name not in slots:
