@@ -1,4 +1,5 @@
-"""Shared fixtures: a fresh in-process memory, a fixed clock, a session on a scene."""
+"""Shared fixtures: a fresh in-process memory, a fixed clock, a session on a scene, a real
+Oxigraph SPARQL server (one `oxigraph serve` process for the test run, emptied for each test)."""
 
 from __future__ import annotations
 
@@ -18,6 +19,30 @@ from eli_kg.memory import Memory
 def memory() -> Iterator[Memory]:
     with Memory.open("memory:") as mem:
         yield mem
+
+
+@pytest.fixture(scope="session")
+def oxigraph_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator:
+    """`oxigraph serve` on a free loopback port with a temporary folder, stopped after the run."""
+    from eli_kg.memory.oxigraph_server import OxigraphServer, oxigraph_command
+
+    if oxigraph_command() is None:
+        pytest.fail("the oxigraph server is not installed: pip install -e '.[test]' (make test does)")
+    with OxigraphServer(tmp_path_factory.mktemp("oxigraph") / "store") as server:
+        yield server
+
+
+@pytest.fixture
+def oxigraph(oxigraph_process) -> Iterator:
+    """The running Oxigraph server, emptied before the test (its `.setting` is a memory setting)."""
+    import urllib.request
+
+    if oxigraph_process.process is None:  # a test stopped it: start it again
+        oxigraph_process.start()
+    request = urllib.request.Request(f"{oxigraph_process.base}/update", data=b"update=DROP%20ALL",
+                                     headers={"Content-Type": "application/x-www-form-urlencoded"})
+    urllib.request.urlopen(request, timeout=10).close()
+    yield oxigraph_process
 
 
 @pytest.fixture

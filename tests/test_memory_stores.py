@@ -1,4 +1,5 @@
-"""The same memory suite on every store: embedded Oxigraph, rdflib in-memory, a SPARQL endpoint.
+"""The same memory suite on every store: embedded Oxigraph, rdflib in-memory, and a real SPARQL
+server (`oxigraph serve`, started by the `oxigraph` fixture in conftest.py).
 
 Each test gets a fresh memory holding the test ontology (tests/data/memory/ontology).
 """
@@ -15,11 +16,10 @@ from rdflib.collection import Collection
 from rdflib.namespace import RDF, RDFS, SKOS, XSD
 
 from eli_kg.memory import GraphName, Memory, MemoryInputError, OntologyError, QuerySyntaxError
-from eli_kg.memory.sparql_server import serve
 from eli_kg.vocab import ELI
 
 DATA = Path(__file__).parent / "data" / "memory"
-STORES = ["embedded", "memory", "sparql"]
+STORES = ["embedded", "memory", "oxigraph"]
 
 
 @pytest.fixture
@@ -32,14 +32,11 @@ def ontology_dir(tmp_path: Path) -> Path:
 
 @pytest.fixture(params=STORES)
 def memory(request: pytest.FixtureRequest, tmp_path: Path, ontology_dir: Path) -> Iterator[Memory]:
-    """A fresh memory on each store: an embedded folder, rdflib in-memory, a SPARQL endpoint."""
-    if request.param == "sparql":
-        with serve() as server:
-            mem = Memory.open("sparql:" + server.url, ontology=ontology_dir)
-            yield mem
-            mem.close()
-        return
-    setting = str(tmp_path / "store") if request.param == "embedded" else "memory:"
+    """A fresh memory on each store: an embedded folder, rdflib in-memory, an Oxigraph server."""
+    if request.param == "oxigraph":
+        setting = request.getfixturevalue("oxigraph").setting
+    else:
+        setting = str(tmp_path / "store") if request.param == "embedded" else "memory:"
     mem = Memory.open(setting, ontology=ontology_dir)
     yield mem
     mem.close()

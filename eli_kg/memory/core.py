@@ -1,5 +1,9 @@
 """Memory: ELI's one RDF dataset, with its named graphs, over whichever store the setting names.
 
+Each robot of a fleet has its own SCENE and DIALOG graphs (`robot_graph`): the methods taking a
+GraphName, and query and update text naming <…/graph/scene> or eligraph:dialog, reach this
+robot's; every other graph is shared by the robots on one store.
+
 Writes inside `transaction()` apply together or not at all: each change records its inverse
 (the triples it really added, removed or replaced), and an escaping exception plays them back.
 The ONTOLOGY graph is the union of every file in ontology/, rebuilt whenever a file is (re)loaded.
@@ -10,7 +14,7 @@ Each file's last good triples are also kept, as one N-Triples literal (prov:valu
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -23,11 +27,12 @@ from rdflib.term import Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Backend, Pattern, Triple
-from eli_kg.memory.errors import MemoryInputError, OntologyError
-from eli_kg.memory.graphs import GraphName, is_ontology_file_graph, ontology_file_graph
+from eli_kg.memory.errors import MemoryInputError, OntologyError, QuerySyntaxError
+from eli_kg.memory.graphs import GraphName, is_ontology_file_graph, ontology_file_graph, robot_graph, robot_graphs
 from eli_kg.memory.ontology import FORMATS, ontology_files, parse_ontology_file
-from eli_kg.memory.settings import StoreSetting, parse_setting
-from eli_kg.memory.sparql_text import graphs_named
+from eli_kg.memory.rdflib_backend import check_query_syntax, check_update_syntax
+from eli_kg.memory.settings import StoreSetting, parse_setting, robot_id
+from eli_kg.memory.sparql_text import graphs_named, rename_graphs
 from eli_kg.memory.terms import from_ox, from_ox_graph, to_ox
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import GRAPH_NS, PREFIXES
@@ -55,9 +60,9 @@ def _open_backend(setting: StoreSetting, read_only: bool = False) -> Backend:
 
         return RdflibMemoryBackend()
     if setting.kind == "sparql":
-        from eli_kg.memory.rdflib_backend import SparqlEndpointBackend
+        from eli_kg.memory.sparql_backend import SparqlEndpointBackend
 
-        return SparqlEndpointBackend(setting.location)
+        return SparqlEndpointBackend.connect(setting.location, setting.update_location or None)
     from eli_kg.memory.oxigraph_backend import OxigraphBackend
 
     return OxigraphBackend.open_folder(Path(setting.location), read_only=read_only)
@@ -66,9 +71,12 @@ def _open_backend(setting: StoreSetting, read_only: bool = False) -> Backend:
 class Memory:
     """Everything the robot knows, as named graphs of one dataset; see DESIGN.md, Memory."""
 
-    def __init__(self, backend: Backend, setting: StoreSetting) -> None:
+    def __init__(self, backend: Backend, setting: StoreSetting, robot: str | None = None) -> None:
         self._backend = backend
         self.setting = setting
+        self.robot = robot_id(robot)
+        self._own_graphs = robot_graphs(self.robot)
+        self._renamed: dict[str, str] = {}  # query text -> the same naming this robot's graphs
         self._depth = 0
         self._undo: list[_Undo] = []
         self.ontology_problems: tuple[OntologyError, ...] = ()
@@ -76,15 +84,17 @@ class Memory:
 
     @classmethod
     def open(cls, setting: str | None = None, *, ontology: Path | None = ONTOLOGY_DIR,
-             read_only: bool = False) -> "Memory":
-        """Open the store the setting names (None: $ELI_MEMORY or the default folder) and load
-        the ontology folder; files that do not parse are kept in `ontology_problems`.
+             read_only: bool = False, robot: str | None = None) -> "Memory":
+        """Open the store the setting names (None: $ELI_MEMORY or the default folder) as robot
+        `robot` (None: $ELI_ROBOT or the host name) and load the ontology folder; files that do
+        not parse are kept in `ontology_problems`.
         A store that cannot be used is a StoreError (in use, read-only, disk full).
         `read_only` (an embedded folder only) opens it for queries, ontology as stored."""
         parsed = parse_setting(setting)
+        robot = robot_id(robot)
         if read_only and parsed.kind != "folder":
             raise MemoryInputError(f"only an embedded store folder opens read-only, not {parsed.kind!r}")
-        memory = cls(_open_backend(parsed, read_only), parsed)
+        memory = cls(_open_backend(parsed, read_only), parsed, robot)
         if ontology is not None and not read_only:
             memory._ontology_watch = FileWatch(Path(ontology), *(f"*{suffix}" for suffix in FORMATS))
             try:
@@ -94,55 +104,98 @@ class Memory:
                 with contextlib.suppress(MemoryInputError):  # the first error is the one to report
                     memory._backend.close()
                 raise
+            if parsed.kind == "sparql":
+                memory._check_union_default_graph()
         return memory
 
+    def _check_union_default_graph(self) -> None:
+        """Queries without GRAPH must see every graph: refuse a server whose default graph is not
+        their union (oxigraph serve without --union-default-graph), before a turn gets it wrong."""
+        if self.query("ASK { GRAPH ?g { ?s ?p ?o } }").boolean and not self.query("ASK { ?s ?p ?o }").boolean:
+            self.close()
+            raise MemoryInputError(f"SPARQL endpoint {self.setting.location}: its default graph is not the union "
+                                   f"of its graphs (start oxigraph serve with --union-default-graph)")
+
     def describe(self) -> str:
-        """Where this memory lives, for messages."""
-        return {"folder": f"embedded store in {self.setting.location}", "memory": "in-process memory",
-                "sparql": f"SPARQL endpoint {self.setting.location}"}[self.setting.kind]
+        """Where this memory lives and which robot's it is, for messages."""
+        where = {"folder": f"embedded store in {self.setting.location}", "memory": "in-process memory",
+                 "sparql": f"SPARQL endpoint {self.setting.location}"}[self.setting.kind]
+        if self.setting.update_location:
+            where += f" (updates to {self.setting.update_location})"
+        return f"{where}, robot {self.robot}"
+
+    def iri(self, name: GraphName) -> URIRef:
+        """The graph IRI `name` stands for here: this robot's own for SCENE and DIALOG."""
+        return robot_graph(self.robot, name)
+
+    def _own(self, sparql: str) -> str:
+        """The text with the names of per-robot graphs turned into this robot's graphs."""
+        renamed = self._renamed.get(sparql)
+        if renamed is None:
+            renamed = rename_graphs(sparql, self._own_graphs, PREFIXES)
+            if len(self._renamed) < 1000:  # the program's own queries; a CLI's are few
+                self._renamed[sparql] = renamed
+        return renamed
 
     # reading
     def graph(self, name: GraphName) -> Graph:
         """A live rdflib view of one named graph (the ONTOLOGY view is rebuilt from the files)."""
-        return Graph(store=self._backend.rdflib_store(), identifier=name.iri)
+        return Graph(store=self._backend.rdflib_store(), identifier=self.iri(name))
 
     def query(self, sparql: str, bindings: Mapping[str, Node] | None = None) -> QueryAnswer:
         """Run SELECT/ASK/CONSTRUCT/DESCRIBE; without GRAPH the default graph is every graph's union.
         Values from people go in `bindings` (name without '?' -> rdflib term), never into the text."""
-        return self._backend.query(sparql, bindings or {})
+        own = self._own(sparql)
+        try:
+            return self._backend.query(own, bindings or {})
+        except QuerySyntaxError:
+            self._raise_at_original_position(sparql, own, check_query_syntax)
+            raise
 
     def count(self, name: GraphName | None = None) -> int:
         """Triples in one graph, or in the whole store (per-file ontology graphs included)."""
-        return self._backend.count_all() if name is None else self._backend.count(name.iri)
+        return self._backend.count_all() if name is None else self._backend.count(self.iri(name))
 
     # writing
     def update(self, sparql: str, bindings: Mapping[str, Node] | None = None) -> None:
         """Run a SPARQL 1.1 Update; bound variables are joined into each WHERE clause."""
+        own = self._own(sparql)
         if self._depth:
-            for graph in self._graphs_written_by(sparql):
+            for graph in self._graphs_written_by(own):
                 self._undo.append(_Undo("replaced", graph, self._backend.snapshot(graph)))
-        self._backend.update(sparql, bindings or {})
+        try:
+            self._backend.update(own, bindings or {})
+        except QuerySyntaxError:
+            self._raise_at_original_position(sparql, own, check_update_syntax)
+            raise
+
+    @staticmethod
+    def _raise_at_original_position(text: str, own: str, check: Callable[[str], None]) -> None:
+        """A syntax error is said at its place in the text as given, not as renamed for this robot."""
+        if own != text:
+            check(text)
 
     def add(self, name: GraphName, triples: Iterable[tuple[Node, Node, Node]]) -> None:
         """Add triples to one graph in one bulk call."""
-        batch = list(dict.fromkeys(triples))
+        graph, batch = self.iri(name), list(dict.fromkeys(triples))
         if self._depth:
-            batch = [t for t in batch if not self._backend.contains(name.iri, t)]
-            self._undo.append(_Undo("added", name.iri, tuple(batch)))
+            batch = [t for t in batch if not self._backend.contains(graph, t)]
+            self._undo.append(_Undo("added", graph, tuple(batch)))
         if batch:
-            self._backend.add(name.iri, batch)
+            self._backend.add(graph, batch)
 
     def remove(self, name: GraphName, pattern: Pattern) -> None:
         """Remove every triple of one graph that matches the pattern (None matches anything)."""
-        found = self._backend.match(name.iri, pattern)
+        graph = self.iri(name)
+        found = self._backend.match(graph, pattern)
         if self._depth:
-            self._undo.append(_Undo("removed", name.iri, tuple(found)))
+            self._undo.append(_Undo("removed", graph, tuple(found)))
         if found:
-            self._backend.discard(name.iri, found)
+            self._backend.discard(graph, found)
 
     def replace_graph(self, name: GraphName, triples: Iterable[tuple[Node, Node, Node]]) -> None:
         """Swap one graph's whole content for these triples (the scene, every perception cycle)."""
-        self._replace(name.iri, list(dict.fromkeys(triples)))
+        self._replace(self.iri(name), list(dict.fromkeys(triples)))
 
     def _replace(self, graph: URIRef, triples: list[Triple]) -> None:
         if self._depth:
@@ -244,8 +297,8 @@ class Memory:
 
     def import_file(self, path: Path, into: GraphName | None = None) -> int:
         """Restore from a backup: each graph in the file replaces that graph, all together.
-        Triples outside any graph go `into` the graph given (needed for Turtle files).
-        Returns the number of triples read."""
+        Triples outside any graph go `into` the graph given (needed for Turtle files); a graph
+        named <…/graph/scene> or <…/graph/dialog> is this robot's. Returns the number of triples read."""
         path = Path(path)
         fmt = IMPORT_FORMATS.get(path.suffix.lower())
         if fmt is None:
@@ -260,11 +313,12 @@ class Memory:
         graphs: dict[URIRef | None, list[Triple]] = {}
         for q in quads:
             graph = from_ox_graph(q.graph_name)
+            graph = URIRef(self._own_graphs[graph]) if graph is not None and graph in self._own_graphs else graph
             graphs.setdefault(graph, []).append((from_ox(q.subject), from_ox(q.predicate), from_ox(q.object)))
         if None in graphs:
             if into is None:
                 raise MemoryInputError(f"{path}: has triples outside any named graph; say which graph they go into")
-            graphs.setdefault(into.iri, []).extend(graphs.pop(None))
+            graphs.setdefault(self.iri(into), []).extend(graphs.pop(None))
         with self.transaction():
             for graph, triples in graphs.items():
                 self._replace(graph, list(dict.fromkeys(triples)))  # type: ignore[arg-type]

@@ -105,3 +105,11 @@ def store_error(folder: Path, reason: str, doing: str) -> StoreError:
         return StoreInUse(f"memory folder {folder} is already open (by another ELI process?): cannot {doing} it "
                           f"until the other eli chat, sparql or memory command ends", folder)
     return StoreError(f"cannot {doing} memory folder {folder}: {reason}", folder)
+
+
+class StoreUnreachable(StoreError):
+    """A memory server that does not answer (down, wrong host or port); nothing was changed."""
+
+    def __init__(self, message: str, url: str) -> None:
+        super().__init__(message)
+        self.url = url

@@ -24,7 +24,14 @@ class GraphName(enum.Enum):
 
     @property
     def iri(self) -> URIRef:
+        """The graph's name in query text; for a robot's own graph, what Memory maps to that
+        robot's graph (`robot_graph`)."""
         return URIRef(GRAPH_NS + self.value)
+
+    @property
+    def per_robot(self) -> bool:
+        """Each robot of a fleet keeps its own: what its camera shows, what was said to it."""
+        return self in (GraphName.SCENE, GraphName.DIALOG)
 
     @classmethod
     def parse(cls, text: str) -> "GraphName":
@@ -36,6 +43,17 @@ class GraphName(enum.Enum):
 
 
 ONTOLOGY_FILE_NS = GRAPH_NS + "ontology/"
+ROBOT_NS = GRAPH_NS + "robot/"
+
+
+def robot_graph(robot: str, name: GraphName) -> URIRef:
+    """One robot's own graph, e.g. <…/graph/robot/eli-2/scene>; shared graphs keep their name."""
+    return URIRef(f"{ROBOT_NS}{quote(robot, safe='')}/{name.value}") if name.per_robot else name.iri
+
+
+def robot_graphs(robot: str) -> dict[str, str]:
+    """The names query text uses for a robot's own graphs, and that robot's graphs they stand for."""
+    return {str(name.iri): str(robot_graph(robot, name)) for name in GraphName if name.per_robot}
 
 
 def ontology_file_graph(file_name: str) -> URIRef:

@@ -139,8 +139,8 @@ def graphs_named(text: str, default_prefixes: Mapping[str, str] | None = None) -
 _QUERY_FORMS = {"SELECT", "ASK", "CONSTRUCT", "DESCRIBE"}
 
 
-def is_query(text: str) -> bool:
-    """True for SELECT/ASK/CONSTRUCT/DESCRIBE, False for an update (after PREFIX/BASE lines)."""
+def query_form(text: str) -> str:
+    """SELECT, ASK, CONSTRUCT or DESCRIBE, the first keyword after PREFIX/BASE lines ('' for none)."""
     tokens = _tokens(text)
     index = 0
     while index < len(tokens):
@@ -150,5 +150,35 @@ def is_query(text: str) -> bool:
         elif word == "BASE":
             index += 2
         else:
-            return word in _QUERY_FORMS
-    return False
+            return word if word in _QUERY_FORMS else ""
+    return ""
+
+
+def is_query(text: str) -> bool:
+    """True for SELECT/ASK/CONSTRUCT/DESCRIBE, False for an update (after PREFIX/BASE lines)."""
+    return bool(query_form(text))
+
+
+def rename_graphs(text: str, renames: Mapping[str, str], default_prefixes: Mapping[str, str] | None = None) -> str:
+    """The text with each IRI of `renames` (written <…> or as a prefixed name) replaced by the
+    IRI it maps to, written <…>; strings, comments and every other token are left as they are."""
+    tokens = _tokens(text)
+    prefixes: dict[str, str] = dict(default_prefixes or {})
+    for index, (kind, word, _start) in enumerate(tokens):
+        if kind == "word" and word.upper() == "PREFIX" and index + 2 < len(tokens) and tokens[index + 2][0] == "iri":
+            prefixes[tokens[index + 1][1].rstrip(":")] = tokens[index + 2][1][1:-1]
+    pieces, last = [], 0
+    for kind, word, start in tokens:
+        iri, length = None, len(word)
+        if kind == "iri":
+            iri = word[1:-1]
+        elif kind == "word" and ":" in word:
+            name = word.rstrip(".")  # a prefixed name cannot end in '.': that is the triple's end
+            prefix, _, local = name.partition(":")
+            if prefix in prefixes:
+                iri, length = prefixes[prefix] + local, len(name)
+        if iri is not None and iri in renames:
+            pieces += [text[last:start], f"<{renames[iri]}>"]
+            last = start + length
+    pieces.append(text[last:])
+    return "".join(pieces)
