@@ -13,14 +13,18 @@ from pathlib import Path
 from eli_kg.memory import GraphName, Memory, MemoryInputError
 
 
-MEMORY_HELP = ("a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
-               "or the folder under your data directory")
+MEMORY_HELP = ("a folder (embedded store), 'memory:' or 'sparql:QUERY_URL[,UPDATE_URL]' (a SPARQL server "
+               "shared by a fleet of robots); default $ELI_MEMORY or the folder under your data directory")
+ROBOT_HELP = ("this robot's id, naming its own scene and dialog graphs on a shared store "
+              "(default $ELI_ROBOT or the host name)")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--memory", metavar="STORE", default=None, help=MEMORY_HELP)
-    store = argparse.ArgumentParser(add_help=False)  # --memory also after the action
+    parser.add_argument("--robot", metavar="NAME", default=None, help=ROBOT_HELP)
+    store = argparse.ArgumentParser(add_help=False)  # --memory and --robot also after the action
     store.add_argument("--memory", metavar="STORE", default=argparse.SUPPRESS, help=MEMORY_HELP)
+    store.add_argument("--robot", metavar="NAME", default=argparse.SUPPRESS, help=ROBOT_HELP)
     sub = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
     export = sub.add_parser("export", parents=[store], help="write every graph to a TriG file")
     export.add_argument("file", type=Path, help="the TriG file to write (FILE.trig)")
@@ -34,7 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     try:
         into = GraphName.parse(args.into) if getattr(args, "into", None) else None
-        with Memory.open(args.memory) as memory:
+        with Memory.open(args.memory, robot=args.robot) as memory:
             if args.action == "export":
                 memory.export_trig(args.file)
                 print(f"exported {memory.count()} triples to {args.file}")

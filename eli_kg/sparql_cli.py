@@ -14,14 +14,15 @@ from eli_kg.memory import Memory, MemoryInputError
 from eli_kg.memory.errors import StoreReadOnly
 from eli_kg.memory.render import FORMATS, RenderError, render
 from eli_kg.memory.sparql_text import is_query
+from eli_kg.memory_cli import MEMORY_HELP, ROBOT_HELP
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("query", nargs="?", help="the SPARQL query or update text")
     parser.add_argument("-f", "--file", type=Path, help="read the query or update from this file")
-    parser.add_argument("--memory", metavar="STORE", default=None,
-                        help="a folder (embedded store), 'memory:' or 'sparql:URL'; default $ELI_MEMORY "
-                             "or the folder under your data directory")
+    parser.add_argument("--memory", metavar="STORE", default=None, help=MEMORY_HELP)
+    parser.add_argument("--robot", metavar="NAME", default=None,
+                        help=ROBOT_HELP + "; eligraph:scene and eligraph:dialog in the query are its graphs")
     parser.add_argument("--format", choices=FORMATS, default="table", help="how to print the answer")
     parser.add_argument("--lifelog", metavar="DIR", type=Path, default=None,
                         help="query the supervisor's dose lifelog folder (read-only, in its own "
@@ -56,14 +57,14 @@ def _run_on_lifelog(text: str, args: argparse.Namespace) -> int:
     return 0
 
 
-def _open(setting: str | None, querying: bool) -> Memory:
+def _open(setting: str | None, robot: str | None, querying: bool) -> Memory:
     """The memory to run on; a read-only store folder still answers queries, as it is stored."""
     try:
-        return Memory.open(setting)
+        return Memory.open(setting, robot=robot)
     except StoreReadOnly as err:
         if not querying:
             raise
-        memory = Memory.open(setting, read_only=True)
+        memory = Memory.open(setting, read_only=True, robot=robot)
         print(f"eli sparql: note: memory folder {err.folder} is read-only: answering from it as stored "
               f"(ontology files not reloaded)", file=sys.stderr)
         return memory
@@ -74,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
         text = _read_request(args)
         if args.lifelog is not None:
             return _run_on_lifelog(text, args)
-        with _open(args.memory, is_query(text)) as memory:
+        with _open(args.memory, args.robot, is_query(text)) as memory:
             for problem in memory.ontology_problems:
                 print(f"eli sparql: warning: {problem} (its previous triples are kept)", file=sys.stderr)
             if is_query(text):

@@ -19,14 +19,15 @@ from eli_kg.language.grammar import GrammarError
 from eli_kg.last_good import last_good_folder, user_data_folder
 from eli_kg.memory import Memory, MemoryInputError
 from eli_kg.memory.errors import StoreError
+from eli_kg.memory_cli import MEMORY_HELP, ROBOT_HELP
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scene", default="fig14", help="scene name under data/scenes/ or a TOML path (default fig14)")
-    parser.add_argument("--memory", default=None, help="STORE: a folder (embedded Oxigraph), 'memory:', or 'sparql:URL' "
-                                                       "(default $ELI_MEMORY or the user data folder)")
+    parser.add_argument("--memory", metavar="STORE", default=None, help=MEMORY_HELP)
+    parser.add_argument("--robot", metavar="NAME", default=None, help=ROBOT_HELP)
     parser.add_argument("--script", type=Path, help="replay a transcript: utterances, @actions, # comments")
     parser.add_argument("--json", action="store_true", help="print one JSON turn record per utterance")
     parser.add_argument("--supervisor", metavar="HOST:PORT", help="use this supervisor (token in $ELI_SUPERVISOR_TOKEN) "
@@ -46,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"eli chat: {err}", file=sys.stderr)
         return 2
     try:
-        memory = Memory.open(args.memory)
+        memory = Memory.open(args.memory, robot=args.robot)
     except MemoryInputError as err:
         print(f"eli chat: {err}", file=sys.stderr)
         return 2

@@ -35,11 +35,13 @@ def free_port(host: str = "127.0.0.1") -> int:
 
 @dataclass
 class OxigraphServer:
-    """`oxigraph serve --location FOLDER --bind HOST:PORT --union-default-graph`, started by `start()`."""
+    """`oxigraph serve --location FOLDER --bind HOST:PORT --union-default-graph`, started by `start()`
+    (ELI's queries without GRAPH mean every graph: `union_default_graph` False only to show that)."""
 
     folder: Path
     host: str = "127.0.0.1"
     port: int = field(default_factory=free_port)
+    union_default_graph: bool = True
     process: subprocess.Popen[bytes] | None = None
 
     @property
@@ -60,7 +62,7 @@ class OxigraphServer:
         log = open(self.folder.parent / f"{self.folder.name}.log", "ab")  # noqa: SIM115 - lives with the process
         self.process = subprocess.Popen(
             [command, "serve", "--location", str(self.folder), "--bind", f"{self.host}:{self.port}",
-             "--union-default-graph"], stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+             *(["--union-default-graph"] if self.union_default_graph else [])], stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         log.close()
         deadline = time.monotonic() + READY_SECONDS
         while not self._answers():

@@ -64,7 +64,7 @@ def parse_setting(setting: str | None) -> StoreSetting:
 def robot_id(name: str | None = None) -> str:
     """This robot's id in a fleet: `name`, else $ELI_ROBOT, else the host name (its first label).
     It names the robot's own scene and dialog graphs; letters, digits, '.', '_' and '-'."""
-    text = (name if name is not None else os.environ.get(ROBOT_VARIABLE, "")).strip()
+    text = (name or os.environ.get(ROBOT_VARIABLE, "")).strip()
     if not text:
         text = socket.gethostname().split(".")[0] or "eli"
     if not _ROBOT_ID.match(text):
