@@ -33,6 +33,7 @@ from eli_kg.vocab import UTTERANCE_NS
 from perception.types import Click, Percept
 
 _SLOTS_OF = read_query(__file__, "utterance_slots")
+_SHARED_LEARNING = read_query(__file__, "shared_learning")
 
 
 def reserved_words(grammar: Grammar) -> frozenset[str]:
@@ -61,6 +62,7 @@ class Agent:
         self.bridge = SceneBridge(services.memory)
         self._percept: Percept | None = None
         self._models_dirty = True
+        self._shared_seen = self._shared_learning()
         self.scene = SceneSnapshot({})
 
     # -- the turn ------------------------------------------------------------------
@@ -72,6 +74,7 @@ class Agent:
         services, memory = self.services, self.services.memory
         heard_text = utterance if heard is None else heard
         warnings = self._reload_edited_files()
+        self._notice_shared_learning()
         # parse
         state = read_state(memory)
         result = self._parser.parse(heard_text, expecting_answer=state.pending is not None) \
@@ -130,6 +133,23 @@ class Agent:
                 self.reserved = reserved_words(self.grammar)
                 self._parser = Parser(self.grammar, self._parser.lexicon)
         return tuple(warnings)
+
+    def _shared_learning(self) -> int:
+        rows = self.services.memory.query(_SHARED_LEARNING).rows
+        return int(rows[0]["n"]) if rows else 0
+
+    def _notice_shared_learning(self) -> None:
+        """Another robot on the same memory may have learned a name, a verb or a look since this
+        robot's last turn: then the parser takes the lexicon as it is now and the scene is
+        matched against the models afresh, so what one robot was taught the others know at once."""
+        seen = self._shared_learning()
+        if seen == self._shared_seen:
+            return
+        self._shared_seen = seen
+        lexicon = self._lexicon()
+        if lexicon != self._parser.lexicon:
+            self._parser = self._parser.with_lexicon(lexicon)
+        self._models_dirty = True
 
     # -- perception ----------------------------------------------------------------
     def refresh_scene(self) -> SceneSnapshot:
