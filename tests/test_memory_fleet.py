@@ -61,3 +61,20 @@ def test_two_robot_processes_teaching_at_once_lose_no_lesson(oxigraph, tmp_path)
         labels = sorted(str(row["label"]) for row in memory.query(LABELS).rows)
         assert labels == sorted(NAMES["room-a"] + NAMES["room-b"])
         assert int(memory.query(MODELS).rows[0]["n"]) == 12  # a look for each name, from both rooms
+
+
+def test_each_robot_reads_its_own_scene_and_any_robots_by_its_full_name(oxigraph):
+    from rdflib import Literal, URIRef
+
+    from eli_kg.memory import GraphName, Memory
+    from eli_kg.vocab import ELI
+
+    with Memory.open(oxigraph.setting, robot="room-a") as room_a, Memory.open(oxigraph.setting, robot="room-b") as room_b:
+        room_a.replace_graph(GraphName.SCENE, [(URIRef("urn:cup"), ELI.colorDescription, Literal("red"))])
+        room_b.replace_graph(GraphName.SCENE, [(URIRef("urn:box"), ELI.colorDescription, Literal("blue"))])
+        own = "SELECT ?o WHERE { GRAPH eligraph:scene { ?o eli:colorDescription ?c } }"
+        assert room_a.query(own).rows == [{"o": URIRef("urn:cup")}]
+        assert room_b.query(own).rows == [{"o": URIRef("urn:box")}]
+        other = "SELECT ?o WHERE { GRAPH <https://w3id.org/eli-kg/graph/robot/room-a/scene> { ?o ?p ?c } }"
+        assert room_b.query(other).rows == [{"o": URIRef("urn:cup")}]
+        assert room_b.count(GraphName.SCENE) == 1 and room_b.count(GraphName.ONTOLOGY) == room_a.count(GraphName.ONTOLOGY)

@@ -67,3 +67,30 @@ def test_the_graphs_an_update_writes_are_found_through_prefixes():
                                          ("PREFIX s: <urn:select> DELETE WHERE { ?s ?p ?o }", False)])
 def test_queries_are_told_from_updates(text, query):
     assert is_query(text) is query
+
+
+SCENE_IRI = "https://w3id.org/eli-kg/graph/scene"
+OWN = {SCENE_IRI: "https://w3id.org/eli-kg/graph/robot/room-a/scene"}
+
+
+@pytest.mark.parametrize("written", ["<https://w3id.org/eli-kg/graph/scene>", "eligraph:scene", "g:scene"])
+def test_a_robot_graph_is_renamed_however_it_is_written(written):
+    from eli_kg.memory.sparql_text import rename_graphs
+    from eli_kg.vocab import PREFIXES
+
+    text = f"PREFIX g: <https://w3id.org/eli-kg/graph/>\nASK {{ GRAPH {written} {{ ?s ?p ?o }} . ?s ?p {written}. }}"
+    renamed = rename_graphs(text, OWN, PREFIXES)
+    assert renamed.count("<https://w3id.org/eli-kg/graph/robot/room-a/scene>") == 2
+    assert renamed.endswith("<https://w3id.org/eli-kg/graph/robot/room-a/scene>. }")  # the triple's dot stays
+    assert "PREFIX g: <https://w3id.org/eli-kg/graph/>" in renamed
+
+
+@settings(max_examples=100, deadline=None)
+@given(texts)
+def test_renaming_leaves_strings_and_comments_alone(text):
+    from eli_kg.memory.sparql_text import rename_graphs
+
+    literal = str(to_ox(Literal(text + " <" + SCENE_IRI + "> eligraph:scene")))
+    query = f"SELECT ?v WHERE {{ GRAPH <{SCENE_IRI}> {{ ?s ?p ?o }} BIND({literal} AS ?v) }} # eligraph:scene\n"
+    renamed = rename_graphs(query, OWN, {"eligraph": "https://w3id.org/eli-kg/graph/"})
+    assert renamed == query.replace(f"GRAPH <{SCENE_IRI}>", f"GRAPH <{OWN[SCENE_IRI]}>", 1)
