@@ -4,6 +4,7 @@ Oxigraph SPARQL server (one `oxigraph serve` process for the test run, emptied f
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+import os
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -43,6 +44,39 @@ def oxigraph(oxigraph_process) -> Iterator:
                                      headers={"Content-Type": "application/x-www-form-urlencoded"})
     urllib.request.urlopen(request, timeout=10).close()
     yield oxigraph_process
+
+
+@pytest.fixture(scope="session")
+def virtuoso_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """Virtuoso 7 (Debian's virtuoso-opensource) started by tools/virtuoso_serve.sh on free loopback
+    ports in a temporary folder, stopped after the run; its memory setting. Skipped where not installed."""
+    import shutil
+    import signal
+    import subprocess
+
+    from eli_kg.memory.oxigraph_server import free_port
+
+    if shutil.which("virtuoso-t") is None:
+        pytest.skip("Virtuoso is not installed (tools/install_debs.sh installs virtuoso-opensource)")
+    folder = tmp_path_factory.mktemp("virtuoso")
+    http_port, sql_port = free_port(), free_port()
+    script = Path(__file__).parent.parent / "tools" / "virtuoso_serve.sh"
+    subprocess.run([str(script), str(folder), str(http_port), str(sql_port)], check=True, capture_output=True, timeout=120)
+    try:
+        yield f"sparql:http://127.0.0.1:{http_port}/sparql"
+    finally:
+        pid = int((folder / "virtuoso.pid").read_text())
+        os.kill(pid, signal.SIGTERM)
+
+
+@pytest.fixture
+def virtuoso(virtuoso_process: str) -> str:
+    """The running Virtuoso, with every ELI graph (and the tests' own) dropped before the test."""
+    with Memory.open(virtuoso_process, ontology=None) as memory:
+        for row in memory.query("SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } "
+                                "FILTER(STRSTARTS(STR(?g), 'https://w3id.org/eli-kg/')) }").rows:
+            memory.update(f"DROP SILENT GRAPH <{row['g']}>")
+    return virtuoso_process
 
 
 @pytest.fixture

@@ -19,7 +19,7 @@ from eli_kg.memory import GraphName, Memory, MemoryInputError, OntologyError, Qu
 from eli_kg.vocab import ELI
 
 DATA = Path(__file__).parent / "data" / "memory"
-STORES = ["embedded", "memory", "oxigraph"]
+STORES = ["embedded", "memory", "oxigraph", "virtuoso"]
 
 
 @pytest.fixture
@@ -35,6 +35,8 @@ def memory(request: pytest.FixtureRequest, tmp_path: Path, ontology_dir: Path) -
     """A fresh memory on each store: an embedded folder, rdflib in-memory, an Oxigraph server."""
     if request.param == "oxigraph":
         setting = request.getfixturevalue("oxigraph").setting
+    elif request.param == "virtuoso":
+        setting = request.getfixturevalue("virtuoso")
     else:
         setting = str(tmp_path / "store") if request.param == "embedded" else "memory:"
     mem = Memory.open(setting, ontology=ontology_dir)

@@ -7,9 +7,11 @@
 #                      allows non-commercial use; the product itself never needs them).
 #                      This script adds both components (same mirror and suite as the main
 #                      sources) if the sources lack them.
+#   virtuoso-opensource - Virtuoso 7, the second real SPARQL server the memory suite runs on
+#                      (tools/virtuoso_serve.sh starts it; 16 s to install, 4-17 s to start here)
 set -euo pipefail
 
-DEBS=(espeak-ng sox libsox-fmt-all mbrola mbrola-us1 mbrola-us2 mbrola-us3)
+DEBS=(espeak-ng sox libsox-fmt-all mbrola mbrola-us1 mbrola-us2 mbrola-us3 virtuoso-opensource)
 MBROLA_SOURCES=/etc/apt/sources.list.d/eli-kg-mbrola.sources
 
 missing=()

@@ -23,7 +23,7 @@ from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import MemoryInputError, StoreError
 from eli_kg.memory.rdflib_backend import check_query_syntax, check_update_syntax
-from eli_kg.memory.sparql_http import Endpoint, Reply
+from eli_kg.memory.sparql_http import GRAPH_TYPES, RESULTS_TYPES, Endpoint, Reply
 from eli_kg.memory.sparql_text import inject_into_query, inject_into_where, query_form
 from eli_kg.memory.terms import from_ox, to_ox
 from eli_kg.vocab import PREFIXES, SKOLEM_NS
@@ -95,7 +95,9 @@ class SparqlEndpointBackend:
     def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
         check_query_syntax(text)
         full = _with_prefixes(inject_into_query(text, {k: skolem(v) for k, v in bindings.items()}))
-        return self._answer(self._query.post("query", full), query_form(text))
+        form = query_form(text)
+        accept = GRAPH_TYPES if form in ("CONSTRUCT", "DESCRIBE") else RESULTS_TYPES
+        return self._answer(self._query.post("query", full, accept), form)
 
     def _answer(self, reply: Reply, form: str) -> QueryAnswer:
         try:
@@ -153,7 +155,9 @@ class SparqlEndpointBackend:
         return sorted(URIRef(str(row["g"])) for row in rows if isinstance(row.get("g"), URIRef))
 
     def snapshot(self, graph: URIRef | None) -> list[Triple]:
-        return self.match(graph, (None, None, None))
+        """A named graph's content; the default graph, which on a server is every graph's union
+        (and which ELI leaves empty), is not taken whole to be put back."""
+        return self.match(graph, (None, None, None)) if graph is not None else []
 
     def quads(self) -> Iterator[Quad]:
         """Named graphs only: an endpoint's default graph is usually the union of them all."""
@@ -189,7 +193,8 @@ class SparqlEndpointBackend:
         self._update.post("update", drop + insert)
 
     def restore(self, graph: URIRef | None, snapshot: list[Triple]) -> None:
-        self.replace(graph, snapshot)
+        if graph is not None:
+            self.replace(graph, snapshot)
 
     def close(self) -> None:
         self._query.close()

@@ -16,7 +16,8 @@ from urllib.parse import urlencode, urlsplit
 from eli_kg.memory.errors import MemoryInputError, StoreUnreachable
 
 TIMEOUT_SECONDS = 30.0  # a server that accepted the request but never answers
-RESULTS_TYPES = "application/sparql-results+json, application/n-triples;q=0.9, text/turtle;q=0.5"
+RESULTS_TYPES = "application/sparql-results+json, application/sparql-results+xml;q=0.8"  # SELECT, ASK
+GRAPH_TYPES = "application/n-triples, text/turtle;q=0.8, application/rdf+xml;q=0.5"  # CONSTRUCT, DESCRIBE
 _STALE = (http.client.RemoteDisconnected, BrokenPipeError, ConnectionResetError, http.client.CannotSendRequest)
 
 
