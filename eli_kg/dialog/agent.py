@@ -113,6 +113,8 @@ class Agent:
         if outcome.models_changed:
             self._models_dirty = True
         # reply
+        if memory.unreachable() is not None:  # the turn went on from this robot's copy of memory
+            warnings += (memory.unreachable(),)
         timings = {"parse": parsed - started, "total": time.perf_counter() - started}
         return TurnRecord(utterance, heard_text, slots, " ".join(outcome.say), outcome.actions,
                           outcome.decision, timings, warnings)

@@ -14,6 +14,7 @@ Each file's last good triples are also kept, as one N-Triples literal (prov:valu
 from __future__ import annotations
 
 import contextlib
+import hashlib
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +35,7 @@ from eli_kg.memory.rdflib_backend import check_query_syntax, check_update_syntax
 from eli_kg.memory.settings import StoreSetting, parse_setting, robot_id
 from eli_kg.memory.sparql_text import graphs_named, rename_graphs
 from eli_kg.memory.terms import from_ox, from_ox_graph, to_ox
+from eli_kg.last_good import user_data_folder
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import GRAPH_NS, PREFIXES
 from eli_kg.watch import FileWatch
@@ -54,7 +56,14 @@ class _Undo:
     triples: Any
 
 
-def _open_backend(setting: StoreSetting, read_only: bool = False) -> Backend:
+def journal_path(setting: StoreSetting, robot: str) -> Path:
+    """Where this robot journals its writes to this server: <user data folder>/journal/ROBOT-HASH.jsonl
+    (one file per robot and update endpoint, so queued lessons go back to the server they were for)."""
+    endpoint = setting.update_location or setting.location
+    return user_data_folder() / "journal" / f"{robot}-{hashlib.sha1(endpoint.encode()).hexdigest()[:10]}.jsonl"
+
+
+def _open_backend(setting: StoreSetting, robot: str, read_only: bool = False) -> Backend:
     if setting.kind == "memory":
         from eli_kg.memory.rdflib_backend import RdflibMemoryBackend
 
@@ -62,7 +71,8 @@ def _open_backend(setting: StoreSetting, read_only: bool = False) -> Backend:
     if setting.kind == "sparql":
         from eli_kg.memory.sparql_backend import SparqlEndpointBackend
 
-        return SparqlEndpointBackend.connect(setting.location, setting.update_location or None)
+        return SparqlEndpointBackend.connect(setting.location, setting.update_location or None,
+                                             journal_path(setting, robot))
     from eli_kg.memory.oxigraph_backend import OxigraphBackend
 
     return OxigraphBackend.open_folder(Path(setting.location), read_only=read_only)
@@ -94,7 +104,7 @@ class Memory:
         robot = robot_id(robot)
         if read_only and parsed.kind != "folder":
             raise MemoryInputError(f"only an embedded store folder opens read-only, not {parsed.kind!r}")
-        memory = cls(_open_backend(parsed, read_only), parsed, robot)
+        memory = cls(_open_backend(parsed, robot, read_only), parsed, robot)
         if ontology is not None and not read_only:
             memory._ontology_watch = FileWatch(Path(ontology), *(f"*{suffix}" for suffix in FORMATS))
             try:
@@ -123,6 +133,11 @@ class Memory:
         if self.setting.update_location:
             where += f" (updates to {self.setting.update_location})"
         return f"{where}, robot {self.robot}"
+
+    def unreachable(self) -> str | None:
+        """While a memory server cannot be reached: what to tell people (writes wait in the journal)."""
+        down = getattr(self._backend, "down", None)
+        return down if isinstance(down, str) else None
 
     def iri(self, name: GraphName) -> URIRef:
         """The graph IRI `name` stands for here: this robot's own for SCENE and DIALOG."""

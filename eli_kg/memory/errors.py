@@ -110,6 +110,7 @@ def store_error(folder: Path, reason: str, doing: str) -> StoreError:
 class StoreUnreachable(StoreError):
     """A memory server that does not answer (down, wrong host or port); nothing was changed."""
 
-    def __init__(self, message: str, url: str) -> None:
+    def __init__(self, message: str, url: str, reason: str = "") -> None:
         super().__init__(message)
         self.url = url
+        self.reason = reason or message

@@ -6,6 +6,11 @@ other, and neither loses the other's triples. Reads are one query each. Blank no
 cross the protocol by label, so they are stored as skolem IRIs <…/.well-known/genid/ID> and
 read back as the same blank nodes. The server's default graph must be the union of its graphs
 (`oxigraph serve --union-default-graph`; Virtuoso's /sparql is so already).
+
+With a journal (eli_kg/memory/journal.py) each write is kept on disk before it is sent, and the
+robot keeps a local copy of what it read at open and wrote since: when the server goes away
+mid-session, queries are answered from that copy, writes wait in the journal (`down` says so),
+and they are sent, in order, as soon as the server answers again.
 """
 
 from __future__ import annotations
@@ -21,7 +26,8 @@ from rdflib.term import BNode, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
-from eli_kg.memory.errors import MemoryInputError, StoreError
+from eli_kg.memory.errors import MemoryInputError, StoreError, StoreUnreachable
+from eli_kg.memory.journal import Journal
 from eli_kg.memory.rdflib_backend import check_query_syntax, check_update_syntax
 from eli_kg.memory.sparql_http import GRAPH_TYPES, RESULTS_TYPES, Endpoint, Reply
 from eli_kg.memory.sparql_text import inject_into_query, inject_into_where, query_form
@@ -69,23 +75,93 @@ class SparqlEndpointBackend:
 
     supports_blank_nodes = True
 
-    def __init__(self, query_url: str, update_url: str | None = None) -> None:
+    def __init__(self, query_url: str, update_url: str | None = None, journal: Path | None = None) -> None:
         self._query = Endpoint(query_url)
         self._update = Endpoint(update_url or query_url)
         self.url = query_url
+        self._journal = Journal(journal) if journal is not None else None
+        self._mirror: ox.Store | None = None
+        self.down: str | None = None  # what to tell people while the server cannot be reached
 
     @classmethod
-    def connect(cls, query_url: str, update_url: str | None = None) -> "SparqlEndpointBackend":
+    def connect(cls, query_url: str, update_url: str | None = None,
+                journal: Path | None = None) -> "SparqlEndpointBackend":
         """Open and check both endpoints with requests that change nothing (ASK {} and an empty
-        update), so a wrong URL or a server that is down is said at once, naming the URL."""
-        backend = cls(query_url, update_url)
+        update), so a wrong URL or a server that is down is said at once, naming the URL; then
+        send what an earlier run left in the journal and copy the server's graphs locally."""
+        backend = cls(query_url, update_url, journal)
         try:
-            backend.query("ASK {}", {})
+            backend._query.post("query", "ASK {}")
             backend._update.post("update", "")
+            if backend._journal is not None:
+                backend._flush()
+                if backend.down is not None:
+                    raise StoreUnreachable(backend.down, query_url)
+                backend._copy_locally()
         except BaseException:
             backend.close()
             raise
         return backend
+
+    # the server going away and coming back
+    def _copy_locally(self) -> None:
+        """Every named graph of the server, as stored (skolem IRIs and all), into the local copy."""
+        reply = self._query.post("query", "SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } }")
+        mirror = ox.Store()
+        mirror.extend(ox.Quad(row["s"], row["p"], row["o"], row["g"])
+                      for row in ox.parse_query_results(reply.body, _RESULT_FORMATS[reply.media_type]))  # type: ignore[union-attr]
+        self._mirror = mirror
+
+    def _went_down(self, err: StoreUnreachable) -> None:
+        self.down = (f"I can't reach my memory at {self.url}; what I learn now is kept on this robot "
+                     f"until it is back ({err.reason}).")
+
+    def _flush(self) -> None:
+        """Send the journal's updates, oldest first, until one cannot reach the server."""
+        assert self._journal is not None
+        was_down, sent = self.down is not None, 0
+        try:
+            for update in self._journal.pending:
+                self._update.post("update", update)
+                sent += 1
+        except StoreUnreachable as err:
+            self._went_down(err)
+            return
+        except MemoryInputError:
+            sent += 1  # the server refuses this one for good: keeping it would block the rest
+            raise
+        finally:
+            if sent:
+                self._journal.taken(sent)
+        self.down = None
+        if was_down and self._mirror is not None:
+            self._copy_locally()  # what the other robots wrote meanwhile
+
+    def _write(self, text: str) -> None:
+        if self._journal is None:
+            self._update.post("update", text)
+            return
+        self._journal.append(text)
+        self._flush()
+        if self._mirror is not None:
+            self._mirror.update(text)
+
+    def _read(self, text: str, accept: str) -> Reply:
+        if self._journal is not None and self._journal.pending:
+            self._flush()  # what this robot wrote while the server was away comes first
+        if self.down is None or self._mirror is None:
+            try:
+                reply = self._query.post("query", text, accept)
+                self.down = None
+                return reply
+            except StoreUnreachable as err:
+                if self._mirror is None:
+                    raise
+                self._went_down(err)
+        result = self._mirror.query(text, use_default_graph_as_union=True)
+        if isinstance(result, (ox.QueryBoolean, ox.QuerySolutions)):
+            return Reply("application/sparql-results+json", result.serialize(format=ox.QueryResultsFormat.JSON) or b"")
+        return Reply("application/n-triples", ox.serialize(result, format=ox.RdfFormat.N_TRIPLES) or b"")
 
     def describe(self) -> str:
         same = self._update.url == self._query.url
@@ -97,7 +173,7 @@ class SparqlEndpointBackend:
         full = _with_prefixes(inject_into_query(text, {k: skolem(v) for k, v in bindings.items()}))
         form = query_form(text)
         accept = GRAPH_TYPES if form in ("CONSTRUCT", "DESCRIBE") else RESULTS_TYPES
-        return self._answer(self._query.post("query", full, accept), form)
+        return self._answer(self._read(full, accept), form)
 
     def _answer(self, reply: Reply, form: str) -> QueryAnswer:
         try:
@@ -176,21 +252,21 @@ class SparqlEndpointBackend:
     def update(self, text: str, bindings: Mapping[str, Node]) -> None:
         check_update_syntax(text)
         full = inject_into_where(_with_prefixes(text), {k: skolem(v) for k, v in bindings.items()})
-        self._update.post("update", full)
+        self._write(full)
 
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         if triples:
-            self._update.post("update", f"INSERT DATA {_data_block(graph, triples)}")
+            self._write(f"INSERT DATA {_data_block(graph, triples)}")
 
     def discard(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         if triples:
-            self._update.post("update", f"DELETE DATA {_data_block(graph, triples)}")
+            self._write(f"DELETE DATA {_data_block(graph, triples)}")
 
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """One request: drop the graph and insert the new triples, so the swap is atomic on the server."""
         drop = "CLEAR SILENT DEFAULT" if graph is None else f"DROP SILENT GRAPH {_graph_ref(graph)}"
         insert = f" ;\nINSERT DATA {_data_block(graph, triples)}" if triples else ""
-        self._update.post("update", drop + insert)
+        self._write(drop + insert)
 
     def restore(self, graph: URIRef | None, snapshot: list[Triple]) -> None:
         if graph is not None:

@@ -74,12 +74,13 @@ class Endpoint:
                 self.close()
                 if reused and attempt == 1:
                     continue  # the server closed the idle connection: open a fresh one, once
-                raise StoreUnreachable(f"cannot reach the SPARQL endpoint {self.url}: {err or type(err).__name__}",
-                                       self.url) from None
+                reason = str(err) or type(err).__name__
+                raise StoreUnreachable(f"cannot reach the SPARQL endpoint {self.url}: {reason}", self.url, reason) from None
             except (OSError, socket.timeout, http.client.HTTPException) as err:
                 self.close()
                 reason = getattr(err, "strerror", None) or str(err) or type(err).__name__
-                raise StoreUnreachable(f"cannot reach the SPARQL endpoint {self.url}: {reason}", self.url) from None
+                raise StoreUnreachable(f"cannot reach the SPARQL endpoint {self.url}: {reason}", self.url,
+                                       reason) from None
             if response.will_close:
                 self.close()
             if response.status >= 300:
