@@ -17,6 +17,7 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "turn": ("eli_kg.bench.turn", "utterance to reply and decision, with the clingo share"),
     "supervisor": ("eli_kg.bench.supervisor", "vetting round trip on loopback"),
     "asr": ("eli_kg.bench.asr", "speech recognition real-time factor and slot accuracy"),
+    "fleet": ("eli_kg.bench.fleet", "N robot processes teaching and asking on one Oxigraph server vs the embedded store"),
     "vetting": ("eli_kg.bench.vetting", "unvetted releases across randomized cases and supervisor faults; approval latency"),
 }
 

@@ -1,0 +1,136 @@
+"""`eli bench fleet`: N robot processes on one Oxigraph server, each teaching names and asking.
+
+Each robot is its own process (`python -m eli_kg.bench.fleet --robot-process ...`): a full
+simulated session on fig19 that replays a teaching-and-asking script, timing each turn from
+utterance to reply (arm motion included: teaching points at the object). The same script on
+the embedded store, one robot, is the baseline of the same run. A lesson is lost when the
+robot said "Okay. This is NAME." but NAME is not in the server's lexicon at the end.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+SCRIPT = (
+    "Eli, the object on the left is called {first}.",
+    "Eli, what is the object on the left?",
+    "Eli, the object on the right is called {second}.",
+    "Eli, what color is the object in the middle?",
+    "Eli, what is the object on the right?",
+    "Eli, how many white things do you see?",
+)
+_SYLLABLES = ("ka", "lo", "mi", "ne", "ru", "so", "ta", "vi", "zo", "be", "du", "fa")
+LABELS = "SELECT ?label WHERE { GRAPH eligraph:lexicon { ?w a eli:Word ; skos:prefLabel ?label } }"
+
+
+def robot_names(index: int) -> tuple[str, str]:
+    """Two names no other robot of the run is taught: made of syllables, so they are sayable."""
+    def name(n: int) -> str:
+        return (_SYLLABLES[n % 12] + _SYLLABLES[(n // 12) % 12] + _SYLLABLES[(n // 144) % 12]).capitalize()
+
+    return name(2 * index + 13), name(2 * index + 14)
+
+
+@dataclass(frozen=True)
+class RobotRun:
+    """What one robot process reported: its turns' seconds and the names it acknowledged."""
+
+    seconds: tuple[float, ...]
+    acknowledged: tuple[str, ...]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--robots", default="1,4,16", help="robot counts to run, comma-separated (default 1,4,16)")
+
+
+def _robot_process(setting: str, robot: str, index: int, data: Path) -> subprocess.Popen[bytes]:
+    env = {**os.environ, "ELI_DATA_DIR": str(data / robot), "PYTHONPATH": os.pathsep.join(sys.path)}
+    return subprocess.Popen([sys.executable, "-m", "eli_kg.bench.fleet", "--robot-process", setting, robot, str(index),
+                             str(data / robot / "lifelog")], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+
+
+def _collect(process: subprocess.Popen[bytes], robot: str) -> RobotRun:
+    out, err = process.communicate(timeout=1800)
+    if process.returncode != 0:
+        raise RuntimeError(f"robot {robot} failed: {err.decode().strip().splitlines()[-1:]}")
+    report = json.loads(out.decode().strip().splitlines()[-1])
+    return RobotRun(tuple(report["seconds"]), tuple(report["acknowledged"]))
+
+
+def _percentile(values: list[float], share: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(share * (len(ordered) - 1))))]
+
+
+def _line(label: str, runs: list[RobotRun], lost: int | None) -> str:
+    seconds = [s for run in runs for s in run.seconds]
+    tail = "" if lost is None else f"   lessons lost {lost}"
+    return (f"{label:<22} turns {len(seconds):>4}   median {statistics.median(seconds) * 1000:7.0f} ms"
+            f"   p99 {_percentile(seconds, 0.99) * 1000:7.0f} ms{tail}")
+
+
+def run(args: argparse.Namespace) -> int:
+    from eli_kg.memory import Memory
+    from eli_kg.memory.oxigraph_server import OxigraphServer
+
+    counts = [int(n) for n in str(args.robots).split(",") if n.strip()]
+    with tempfile.TemporaryDirectory(prefix="eli-bench-fleet-") as scratch:
+        data = Path(scratch)
+        baseline = _collect(_robot_process(str(data / "embedded"), "embedded", 0, data), "embedded")
+        print(_line("embedded, 1 robot", [baseline], None))
+        for count in counts:
+            server = OxigraphServer(data / f"server-{count}")
+            started = time.perf_counter()
+            server.start()
+            ready = time.perf_counter() - started
+            try:
+                robots = [f"robot-{i}" for i in range(count)]
+                processes = [_robot_process(server.setting, robot, i, data / f"n{count}") for i, robot in enumerate(robots)]
+                runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
+                with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
+                    kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+            finally:
+                server.stop()
+            lost = sum(1 for r in runs for name in r.acknowledged if name not in kept)
+            print(_line(f"oxigraph, {count} robot{'s' if count > 1 else ''}", runs, lost)
+                  + f"   (server ready in {ready:.2f} s)")
+    return 0
+
+
+def _robot_main(setting: str, robot: str, index: int, lifelog: Path) -> None:
+    """One robot: the script on fig19; prints one JSON line, its turn seconds and acknowledged names."""
+    from eli_kg.clock import FixedClock
+    from eli_kg.dialog.session import Session
+    from eli_kg.memory import Memory
+    from eli_kg.supervisor.local import open_supervisor
+
+    first, second = robot_names(index)
+    lifelog.mkdir(parents=True, exist_ok=True)
+    seconds, acknowledged = [], []
+    with Memory.open(setting, robot=robot) as memory:
+        session = Session.open("fig19", memory, FixedClock(), open_supervisor(None, lifelog))
+        try:
+            for line in SCRIPT:
+                text = line.format(first=first, second=second)
+                began = time.perf_counter()
+                record = session.say(text)
+                seconds.append(time.perf_counter() - began)
+                for name in (first, second):
+                    if record.say == f"Okay. This is {name}.":
+                        acknowledged.append(name)
+        finally:
+            session.close()
+    print(json.dumps({"seconds": seconds, "acknowledged": acknowledged}))
+
+
+if __name__ == "__main__" and len(sys.argv) == 6 and sys.argv[1] == "--robot-process":
+    _robot_main(sys.argv[2], sys.argv[3], int(sys.argv[4]), Path(sys.argv[5]))
