@@ -1,7 +1,8 @@
 """ELI's memory: one RDF dataset of named graphs over an interchangeable store.
 
 `Memory.open(setting)` picks the store: a folder (embedded Oxigraph, the default), `memory:`
-(rdflib in-process), or `sparql:URL` (a SPARQL 1.1 endpoint).
+(rdflib in-process), or `sparql:QUERY_URL[,UPDATE_URL]` (a SPARQL 1.1 server shared by a fleet
+of robots, each with its own scene and dialog graphs: `Memory.open(..., robot=NAME)`).
 """
 
 from eli_kg.memory.answer import QueryAnswer
