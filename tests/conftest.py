@@ -34,10 +34,12 @@ def oxigraph_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator:
 
 
 @pytest.fixture
-def oxigraph(oxigraph_process) -> Iterator:
-    """The running Oxigraph server, emptied before the test (its `.setting` is a memory setting)."""
+def oxigraph(oxigraph_process, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator:
+    """The running Oxigraph server, emptied before the test (its `.setting` is a memory setting);
+    robots' journals go to the test's own user data folder."""
     import urllib.request
 
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "eli-data"))
     if oxigraph_process.process is None:  # a test stopped it: start it again
         oxigraph_process.start()
     request = urllib.request.Request(f"{oxigraph_process.base}/update", data=b"update=DROP%20ALL",
@@ -70,9 +72,9 @@ def virtuoso_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
 
 
 @pytest.fixture
-def virtuoso(virtuoso_process: str) -> str:
+def virtuoso(virtuoso_process: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
     """The running Virtuoso, with every ELI graph (and the tests' own) dropped before the test."""
-    with Memory.open(virtuoso_process, ontology=None) as memory:
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "eli-data"))    with Memory.open(virtuoso_process, ontology=None) as memory:
         for row in memory.query("SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } "
                                 "FILTER(STRSTARTS(STR(?g), 'https://w3id.org/eli-kg/')) }").rows:
             memory.update(f"DROP SILENT GRAPH <{row['g']}>")
