@@ -74,7 +74,8 @@ def virtuoso_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
 @pytest.fixture
 def virtuoso(virtuoso_process: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
     """The running Virtuoso, with every ELI graph (and the tests' own) dropped before the test."""
-    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "eli-data"))    with Memory.open(virtuoso_process, ontology=None) as memory:
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "eli-data"))
+    with Memory.open(virtuoso_process, ontology=None) as memory:
         for row in memory.query("SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } "
                                 "FILTER(STRSTARTS(STR(?g), 'https://w3id.org/eli-kg/')) }").rows:
             memory.update(f"DROP SILENT GRAPH <{row['g']}>")

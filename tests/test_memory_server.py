@@ -66,9 +66,10 @@ def test_a_server_that_is_down_is_said_plainly(capsys):
         assert len(err.strip().splitlines()) == 1
 
 
-def test_a_server_whose_default_graph_is_not_the_union_is_refused(tmp_path):
+def test_a_server_whose_default_graph_is_not_the_union_is_refused(tmp_path, monkeypatch):
     from eli_kg.memory.oxigraph_server import OxigraphServer
 
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "data"))
     with OxigraphServer(tmp_path / "plain", union_default_graph=False) as server:
         with pytest.raises(MemoryInputError, match="start oxigraph serve with --union-default-graph"):
             Memory.open(server.setting)

@@ -2,8 +2,9 @@
 
 Each robot is its own process (`python -m eli_kg.bench.fleet --robot-process ...`): a full
 simulated session on fig19 that replays a teaching-and-asking script, timing each turn from
-utterance to reply (arm motion included: teaching points at the object). The same script on
-the embedded store, one robot, is the baseline of the same run. A lesson is lost when the
+utterance to reply (arm motion included: teaching points at the object), and the share of
+each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The same
+script on the embedded store, one robot, is the baseline of the same run. A lesson is lost when the
 robot said "Okay. This is NAME." but NAME is not in the server's lexicon at the end.
 """
 
@@ -19,6 +20,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 SCRIPT = (
     "Eli, the object on the left is called {first}.",
@@ -45,6 +47,7 @@ class RobotRun:
     """What one robot process reported: its turns' seconds and the names it acknowledged."""
 
     seconds: tuple[float, ...]
+    memory_seconds: tuple[float, ...]
     acknowledged: tuple[str, ...]
 
 
@@ -63,7 +66,7 @@ def _collect(process: subprocess.Popen[bytes], robot: str) -> RobotRun:
     if process.returncode != 0:
         raise RuntimeError(f"robot {robot} failed: {err.decode().strip().splitlines()[-1:]}")
     report = json.loads(out.decode().strip().splitlines()[-1])
-    return RobotRun(tuple(report["seconds"]), tuple(report["acknowledged"]))
+    return RobotRun(tuple(report["seconds"]), tuple(report["memory_seconds"]), tuple(report["acknowledged"]))
 
 
 def _percentile(values: list[float], share: float) -> float:
@@ -73,9 +76,11 @@ def _percentile(values: list[float], share: float) -> float:
 
 def _line(label: str, runs: list[RobotRun], lost: int | None) -> str:
     seconds = [s for run in runs for s in run.seconds]
+    in_memory = [s for run in runs for s in run.memory_seconds]
     tail = "" if lost is None else f"   lessons lost {lost}"
-    return (f"{label:<22} turns {len(seconds):>4}   median {statistics.median(seconds) * 1000:7.0f} ms"
-            f"   p99 {_percentile(seconds, 0.99) * 1000:7.0f} ms{tail}")
+    return (f"{label:<22} turns {len(seconds):>4}   median {statistics.median(seconds) * 1000:6.0f} ms"
+            f"   p99 {_percentile(seconds, 0.99) * 1000:6.0f} ms   in memory: median "
+            f"{statistics.median(in_memory) * 1000:5.0f} ms, p99 {_percentile(in_memory, 0.99) * 1000:5.0f} ms{tail}")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -115,21 +120,41 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path) -> None:
 
     first, second = robot_names(index)
     lifelog.mkdir(parents=True, exist_ok=True)
-    seconds, acknowledged = [], []
+    seconds, memory_seconds, acknowledged = [], [], []
     with Memory.open(setting, robot=robot) as memory:
+        spent = _time_memory_calls(memory)
         session = Session.open("fig19", memory, FixedClock(), open_supervisor(None, lifelog))
         try:
             for line in SCRIPT:
                 text = line.format(first=first, second=second)
+                spent[0] = 0.0
                 began = time.perf_counter()
                 record = session.say(text)
                 seconds.append(time.perf_counter() - began)
+                memory_seconds.append(spent[0])
                 for name in (first, second):
                     if record.say == f"Okay. This is {name}.":
                         acknowledged.append(name)
         finally:
             session.close()
-    print(json.dumps({"seconds": seconds, "acknowledged": acknowledged}))
+    print(json.dumps({"seconds": seconds, "memory_seconds": memory_seconds, "acknowledged": acknowledged}))
+
+
+def _time_memory_calls(memory: Any) -> list[float]:
+    """Wrap this Memory's calls so their seconds add up in the returned one-item list."""
+    spent = [0.0]
+    for name in ("query", "add", "remove", "replace_graph", "count", "update"):
+        call = getattr(memory, name)
+
+        def timed(*args: Any, _call: Any = call, **kwargs: Any) -> Any:
+            began = time.perf_counter()
+            try:
+                return _call(*args, **kwargs)
+            finally:
+                spent[0] += time.perf_counter() - began
+
+        setattr(memory, name, timed)
+    return spent
 
 
 if __name__ == "__main__" and len(sys.argv) == 6 and sys.argv[1] == "--robot-process":

@@ -147,25 +147,26 @@ class SparqlEndpointBackend:
             self._mirror.update(text)
 
     def _read(self, text: str, accept: str) -> Reply:
-        if self._journal is not None and self._journal.pending:
+        queued = self._journal is not None and bool(self._journal.pending)
+        if queued:
             self._flush()  # what this robot wrote while the server was away comes first
-        if self.down is None or self._mirror is None:
+        if self._mirror is None or not (queued and self.down is not None):
             try:
                 reply = self._query.post("query", text, accept)
-                self.down = None
-                return reply
             except StoreUnreachable as err:
                 if self._mirror is None:
                     raise
                 self._went_down(err)
+            else:
+                if self.down is not None:  # back, with nothing of ours waiting
+                    self.down = None
+                    self._copy_locally()
+                return reply
+        assert self._mirror is not None
         result = self._mirror.query(text, use_default_graph_as_union=True)
         if isinstance(result, (ox.QueryBoolean, ox.QuerySolutions)):
             return Reply("application/sparql-results+json", result.serialize(format=ox.QueryResultsFormat.JSON) or b"")
         return Reply("application/n-triples", ox.serialize(result, format=ox.RdfFormat.N_TRIPLES) or b"")
-
-    def describe(self) -> str:
-        same = self._update.url == self._query.url
-        return f"SPARQL endpoint {self.url}" + ("" if same else f" (updates to {self._update.url})")
 
     # reading
     def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
