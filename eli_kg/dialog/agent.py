@@ -112,6 +112,8 @@ class Agent:
             self._parser = self._parser.with_lexicon(self._lexicon())
         if outcome.models_changed:
             self._models_dirty = True
+        if outcome.lexicon_changed or outcome.models_changed:
+            self._shared_seen = self._shared_learning()  # this robot's own lesson is not news to it
         # reply
         if memory.unreachable() is not None:  # the turn went on from this robot's copy of memory
             warnings += (memory.unreachable(),)
@@ -147,10 +149,12 @@ class Agent:
         seen = self._shared_learning()
         if seen == self._shared_seen:
             return
-        self._shared_seen = seen
         lexicon = self._lexicon()
         if lexicon != self._parser.lexicon:
             self._parser = self._parser.with_lexicon(lexicon)
+        if self.scene.pointed is not None:
+            return  # a fresh look now would drop the pending gesture: match the scene next turn
+        self._shared_seen = seen
         self._models_dirty = True
 
     # -- perception ----------------------------------------------------------------
