@@ -1,8 +1,10 @@
-"""Shared fixtures: a fresh in-process memory, a fixed clock, a session on a scene."""
+"""Shared fixtures: a fresh in-process memory, a fixed clock, a session on a scene, a real
+Oxigraph SPARQL server (one `oxigraph serve` process for the test run, emptied for each test)."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+import os
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -18,6 +20,66 @@ from eli_kg.memory import Memory
 def memory() -> Iterator[Memory]:
     with Memory.open("memory:") as mem:
         yield mem
+
+
+@pytest.fixture(scope="session")
+def oxigraph_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator:
+    """`oxigraph serve` on a free loopback port with a temporary folder, stopped after the run."""
+    from eli_kg.memory.oxigraph_server import OxigraphServer, oxigraph_command
+
+    if oxigraph_command() is None:
+        pytest.fail("the oxigraph server is not installed: pip install -e '.[test]' (make test does)")
+    with OxigraphServer(tmp_path_factory.mktemp("oxigraph") / "store") as server:
+        yield server
+
+
+@pytest.fixture
+def oxigraph(oxigraph_process, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator:
+    """The running Oxigraph server, emptied before the test (its `.setting` is a memory setting);
+    robots' journals go to the test's own user data folder."""
+    import urllib.request
+
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "eli-data"))
+    if oxigraph_process.process is None:  # a test stopped it: start it again
+        oxigraph_process.start()
+    request = urllib.request.Request(f"{oxigraph_process.base}/update", data=b"update=DROP%20ALL",
+                                     headers={"Content-Type": "application/x-www-form-urlencoded"})
+    urllib.request.urlopen(request, timeout=10).close()
+    yield oxigraph_process
+
+
+@pytest.fixture(scope="session")
+def virtuoso_process(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """Virtuoso 7 (Debian's virtuoso-opensource) started by tools/virtuoso_serve.sh on free loopback
+    ports in a temporary folder, stopped after the run; its memory setting. Skipped where not installed."""
+    import shutil
+    import signal
+    import subprocess
+
+    from eli_kg.memory.oxigraph_server import free_port
+
+    if shutil.which("virtuoso-t") is None:
+        pytest.skip("Virtuoso is not installed (tools/install_debs.sh installs virtuoso-opensource)")
+    folder = tmp_path_factory.mktemp("virtuoso")
+    http_port, sql_port = free_port(), free_port()
+    script = Path(__file__).parent.parent / "tools" / "virtuoso_serve.sh"
+    subprocess.run([str(script), str(folder), str(http_port), str(sql_port)], check=True, capture_output=True, timeout=120)
+    try:
+        yield f"sparql:http://127.0.0.1:{http_port}/sparql"
+    finally:
+        pid = int((folder / "virtuoso.pid").read_text())
+        os.kill(pid, signal.SIGTERM)
+
+
+@pytest.fixture
+def virtuoso(virtuoso_process: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
+    """The running Virtuoso, with every ELI graph (and the tests' own) dropped before the test."""
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "eli-data"))
+    with Memory.open(virtuoso_process, ontology=None) as memory:
+        for row in memory.query("SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } "
+                                "FILTER(STRSTARTS(STR(?g), 'https://w3id.org/eli-kg/')) }").rows:
+            memory.update(f"DROP SILENT GRAPH <{row['g']}>")
+    return virtuoso_process
 
 
 @pytest.fixture
