@@ -31,6 +31,8 @@ class RequestKind(enum.Enum):
     TEACH_FINISH = "teach_finish"  # "that is how you poke something"
     CORRECT = "correct"  # "offering means aspirin"
     KIND = "kind"  # what a named item is: "Excedrin is a kind of aspirin", "it is a medicine"
+    QUESTION = "question"  # yes/no, "what do you see", "which ...", plural questions (issue 20)
+    HELP = "help"  # "what can you do?", "help"
     STOP = "stop"
 
 
@@ -68,6 +70,16 @@ class Request:
     misheard: str | None = None  # CORRECT: the word that was heard instead
     kind_word: str | None = None  # KIND: the kind said, "a kind of aspirin"
     medicine: bool | None = None  # KIND: "it is a medicine" (True) / "it is not a medicine" (False)
+    number: int | None = None  # QUESTION: the number asked about, "are there two white things?"
+    check: str | None = None  # QUESTION: the property a yes/no asks about one object ("big", "red")
+
+
+_NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+            "ten": 10}
+# Slots that make an utterance a question beyond the paper's (grammar/questions.grammar), and
+# the query each is; plural QUERY values are questions about every object that fits.
+_QUESTIONS = {"EXISTS": "exists", "CHECK": "check", "SCENE": "scene", "WHICH": "which"}
+PLURAL_QUERIES = ("what_colors", "what_are")
 
 
 _ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
@@ -106,6 +118,14 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return Request(RequestKind.STOP, np, command="stop")
     if "CMD" in slots:
         return Request(RequestKind.COMMAND, np, command=slots["CMD"])
+    if "HELP" in slots:
+        return Request(RequestKind.HELP, np)
+    question = next((query for slot, query in _QUESTIONS.items() if slot in slots), None)
+    if question == "check" and slots.get("PROPERTY") == "on_table":
+        question = "exists"  # "is the Tylenol on the table?" is whether it is seen at all
+    if question is not None or slots.get("QUERY") in PLURAL_QUERIES:
+        return Request(RequestKind.QUESTION, np, query=question or slots["QUERY"], number=_NUMBERS.get(slots.get("NUMBER", "")),
+                       check=slots.get("PROPERTY") if question == "check" else None)
     if "QUERY" in slots:
         return Request(RequestKind.QUERY, np, query=slots["QUERY"])
     if "ACT-1" in slots or "ACT-0" in slots:
@@ -147,9 +167,11 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
         if flag:
             triples.append((asks, prop, Literal(True)))
     for prop, value in ((ELI.command, request.command), (ELI.query, request.query),
-                        (ELI.verbText, request.verb)):
+                        (ELI.verbText, request.verb), (ELI.wantCheck, request.check)):
         if value:
             triples.append((asks, prop, Literal(value)))
+    if request.number is not None:
+        triples.append((asks, ELI.wantNumber, Literal(request.number)))
     if request.asserted_name:
         asserts = BNode()
         triples += [(utterance, ELI.asserts, asserts), (asserts, ELI.assertsName, Literal(request.asserted_name))]

@@ -132,6 +132,8 @@ class ELI(DefinedNamespace):
     wantPointing: URIRef
     wantOther: URIRef
     wantSuggestion: URIRef
+    wantNumber: URIRef
+    wantCheck: URIRef
     focus: URIRef
     focusOrder: URIRef
     pendingQuestion: URIRef

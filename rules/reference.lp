@@ -74,13 +74,15 @@ position(O,middle) :- middle_gap(O,G), G = #min{ G2 : middle_gap(_,G2) }.
 position_ok(O) :- base(O), not wants_position.
 position_ok(O) :- base(O), want(position,P), position(O,P).
 
-% --- size as a ranking: "the big white object" is the biggest white one
+% --- size as a ranking: "the big white object" is the biggest white one (questions about
+% every object that fits grade size words instead: graded_size, rules/questions.lp)
+#defined graded_size/0.
 wants_size :- want(size,_).
 biggest(N) :- N = #max{ N2 : position_ok(O2), pixels(O2,N2) }, position_ok(_).
 smallest(N) :- N = #min{ N2 : position_ok(O2), pixels(O2,N2) }, position_ok(_).
 size_ok(O) :- position_ok(O), not wants_size.
-size_ok(O) :- position_ok(O), want(size,big), pixels(O,N), biggest(N).
-size_ok(O) :- position_ok(O), want(size,small), pixels(O,N), smallest(N).
+size_ok(O) :- position_ok(O), want(size,big), pixels(O,N), biggest(N), not graded_size.
+size_ok(O) :- position_ok(O), want(size,small), pixels(O,N), smallest(N), not graded_size.
 
 candidate(O) :- size_ok(O).
 candidates(N) :- N = #count{ O : candidate(O) }.

@@ -93,7 +93,7 @@ class Agent:
         at = Literal(services.clock.now(), datatype=XSD.dateTime)
         iri = URIRef(UTTERANCE_NS + uuid.uuid4().hex)
         turn = Turn(services, TurnContext(iri, request, state, self.scene, at), self.reserved, HANDLERS, self,
-                    self.refresh_scene)
+                    self.refresh_scene, self._parser)
         # A pointing gesture counts for this utterance only, so it cannot wait for a "yes".
         confirm = unsure and handler.asks_when_unsure and self.scene.pointed is None
         with memory.transaction():  # a turn that fails leaves no trace, not even its utterance

@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import clingo
 from rdflib import URIRef
@@ -24,6 +24,8 @@ class DecisionKind(enum.Enum):
     NONE = "none"  # nothing fits what was said
     REFUSE = "refuse"  # one referent the arm cannot handle (too big, out of reach)
     COUNT = "count"  # how many fit
+    YES = "yes"  # a yes/no question (rules/questions.lp): it is so
+    NO = "no"  # ... it is not: `count` is how many fit, or `reason` what the object is instead
 
 
 @dataclass(frozen=True)
@@ -34,6 +36,7 @@ class Decision:
     reason: str | None = None  # for REFUSE: too_big | out_of_reach
     candidates: tuple[URIRef, ...] = ()
     solve_seconds: float = 0.0
+    sizes: Mapping[URIRef, str] = field(default_factory=dict)  # graded size of each object: big | medium | small
 
 
 class Reasoner:
@@ -51,6 +54,13 @@ class Reasoner:
 
 def _read(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], seconds: float) -> Decision:
     candidates = tuple(sorted((objects[s.arguments[0].name] for s in symbols if s.name == "candidate"), key=str))
+    sizes = {objects[s.arguments[0].name]: s.arguments[1].name for s in symbols if s.name == "size_grade"}
+    decision = _decision(symbols, objects, candidates, seconds)
+    return replace(decision, sizes=sizes) if sizes else decision
+
+
+def _decision(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], candidates: tuple[URIRef, ...],
+              seconds: float) -> Decision:
     for symbol in symbols:
         if symbol.name != "decision":
             continue
@@ -63,6 +73,10 @@ def _read(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], secon
                             candidates=candidates, solve_seconds=seconds)
         if kind is DecisionKind.CONFUSED or kind is DecisionKind.COUNT:
             return Decision(kind, count=args[1].number, candidates=candidates, solve_seconds=seconds)
+        if kind is DecisionKind.NO and len(args) > 1:
+            if args[1].type is clingo.SymbolType.Number:
+                return Decision(kind, count=args[1].number, candidates=candidates, solve_seconds=seconds)
+            return Decision(kind, reason=args[1].name, candidates=candidates, solve_seconds=seconds)
         return Decision(kind, candidates=candidates, solve_seconds=seconds)
     # Every request the agent sends has needs(unique) or needs(count); a rules edit that
     # decides nothing is reported as "nothing fits" rather than guessed at.

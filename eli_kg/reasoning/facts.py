@@ -141,6 +141,10 @@ class FactBuilder:
                 atoms.append("want(other).")
             elif prop == ELI.wantSuggestion and _true(value):
                 atoms.append("want(yes).")
+            elif prop == ELI.wantNumber:
+                atoms.append(f"want(number,{int(value)}).")
+            elif prop == ELI.wantCheck:
+                atoms.append(f"want(check,{term(str(value))}).")
         return atoms
 
 

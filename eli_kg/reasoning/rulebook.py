@@ -16,7 +16,7 @@ from eli_kg.clingo_runner import RulesError, RuleText, check, read_rules, solve
 from eli_kg.last_good import LastGoodCopies
 from eli_kg.paths import RULES_DIR
 
-DIALOG_RULES = ("reference.lp", "decide.lp")
+DIALOG_RULES = ("reference.lp", "questions.lp", "decide.lp")
 CHECK_SCENE = RULES_DIR / "check" / "dialog_scene.lp"
 
 
@@ -97,7 +97,7 @@ class RuleBook:
 
     @property
     def texts(self) -> tuple[RuleText, ...]:
-        """The good text of each file, in load order (reference.lp before decide.lp)."""
+        """The good text of each file, in load order (reference.lp first, decide.lp last)."""
         return tuple(self._texts[name] for name in self.names if name in self._texts)
 
     @property

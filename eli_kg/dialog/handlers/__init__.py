@@ -5,9 +5,11 @@ from __future__ import annotations
 from eli_kg.dialog.handlers.answer import Answer
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.handlers.command import Command
+from eli_kg.dialog.handlers.help import Help
 from eli_kg.dialog.handlers.kind import Kind
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
+from eli_kg.dialog.handlers.question import Question
 from eli_kg.dialog.handlers.query import Query
 from eli_kg.dialog.handlers.stop import Stop
 from eli_kg.dialog.handlers.teach import Correct, TeachFinish, TeachOpen, UnknownVerb
@@ -25,6 +27,8 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.CORRECT: Correct(),
     RequestKind.KIND: Kind(),
     RequestKind.STOP: Stop(),
+    RequestKind.QUESTION: Question(),
+    RequestKind.HELP: Help(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

@@ -18,6 +18,7 @@ from rdflib import URIRef
 
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.interpret import Request, RequestKind
+from eli_kg.language import Parser
 from eli_kg.scene_bridge import SceneSnapshot
 
 
@@ -37,6 +38,7 @@ class Turn:
     handlers: Mapping[RequestKind, "Handler"]
     history: DialogHistory
     look: Callable[[], SceneSnapshot]  # look at the table again (after the arm moved things)
+    parser: Parser | None = None  # the live grammar and learned words (help draws its examples from them)
 
     def about(self, ctx: TurnContext) -> Turn:
         """The same turn about another request (the one a pending question is about)."""
