@@ -21,9 +21,10 @@ from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.handlers import HANDLERS, Turn
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.watch import FileWatch
-from eli_kg.dialog.state import StateChange, apply_change, forget_conversation, read_state
+from eli_kg.dialog.state import DialogState, StateChange, apply_change, forget_conversation, read_state
 from eli_kg.interpret import Request, request_from_slots, utterance_triples
-from eli_kg.language import Grammar, Lexicon, Parser, lexicon_from_graph
+from eli_kg.language import Grammar, Lexicon, ParseResult, Parser, lexicon_from_graph
+from eli_kg.language.closest import closest_sentence, with_attention
 from eli_kg.language.grammar import Word
 from eli_kg.memory import GraphName
 from eli_kg.memory.query_files import read_query
@@ -79,9 +80,7 @@ class Agent:
         if result is None or result.ignored:
             return TurnRecord(utterance, heard_text, {}, "", (), "ignored", warnings=warnings)
         if not result.ok:
-            key = "not_understood" if result.first_bad_word else "not_understood_end"
-            say = services.replies.say(key, word=result.first_bad_word or "")
-            return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings)
+            return self._not_understood(utterance, heard_text, result, state, warnings)
         # interpret
         slots = dict(result.slots)
         request = request_from_slots(slots)
@@ -165,6 +164,30 @@ class Agent:
 
     def _lexicon(self) -> Lexicon:
         return lexicon_from_graph(self.services.memory.graph(GraphName.LEXICON))
+
+    def _not_understood(self, utterance: str, heard_text: str, result: ParseResult, state: DialogState,
+                        warnings: tuple[str, ...]) -> TurnRecord:
+        """Outside the grammar: offer the nearest sentence it has ("Did you mean ...?"), which "yes"
+        carries out as if it had been said; with none near enough, name the first word that did not
+        fit. The parser's own word-level error is kept in the turn record either way."""
+        services = self.services
+        closest = closest_sentence(self._parser, heard_text)
+        meant = self._parser.parse(with_attention(self._parser, closest.sentence)) if closest else None
+        if closest is None or meant is None or not meant.ok:
+            key = "not_understood" if result.first_bad_word else "not_understood_end"
+            say = services.replies.say(key, word=result.first_bad_word or "")
+            return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings,
+                              parse_error=result.error)
+        slots = dict(meant.slots)
+        at = Literal(services.clock.now(), datatype=XSD.dateTime)
+        iri = URIRef(UTTERANCE_NS + uuid.uuid4().hex)
+        with services.memory.transaction():  # kept as if heard so, to be done on "yes"
+            services.memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, closest.sentence, slots,
+                                                                    request_from_slots(slots), at))
+            apply_change(services.memory, state, StateChange(ask="heard", ask_utterance=iri))
+        say = services.replies.say("did_you_mean", sentence=closest.sentence)
+        return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings,
+                          parse_error=result.error)
 
     def _confirm_heard(self, turn: Turn, heard_text: str) -> TurnOutcome:
         """Speech made out only on a second hearing: ask before acting on it."""

@@ -21,6 +21,7 @@ class TurnRecord:
     decision: str = "none"
     timings: Mapping[str, float] = field(default_factory=dict)
     warnings: tuple[str, ...] = ()  # e.g. an edited rules file that does not parse
+    parse_error: str | None = None  # outside the grammar: the parser's word-level error
 
     def to_json(self) -> str:
         data = {
@@ -37,6 +38,8 @@ class TurnRecord:
         }
         if self.warnings:
             data["warnings"] = list(self.warnings)
+        if self.parse_error is not None:
+            data["parse_error"] = self.parse_error
         return json.dumps(data, ensure_ascii=False)
 
     def as_dict(self) -> dict:

@@ -1,7 +1,8 @@
 """Speech into the same turn as typed text: recognition constrained by the live grammar.
 
 The recognizer's JSGF is exported from the agent's grammar and lexicon, so a name learned
-in one turn can be heard in the next; it is rebuilt only when the lexicon changes.
+in one turn can be heard in the next; it is rebuilt only when the lexicon or the grammar
+(an edited grammar file the agent reloaded) changes.
 Misheard forms the user corrected ("offering" for aspirin) are mapped before parsing.
 What only the recognizer's second hearing made out is passed on as unsure: the robot
 asks "Did you say ...?" before it acts on it.
@@ -15,7 +16,7 @@ from pathlib import Path
 
 from eli_kg.dialog.agent import Agent
 from eli_kg.dialog.record import TurnRecord
-from eli_kg.language import Lexicon, export_jsgf, load_dictation_words
+from eli_kg.language import Grammar, Lexicon, export_jsgf, load_dictation_words
 from eli_kg.speech.asr import Heard, Recognizer, apply_misheard
 
 
@@ -26,14 +27,15 @@ class VoiceInput:
         self.agent = agent
         self._dictation = load_dictation_words()
         self._lexicon: Lexicon | None = None
+        self._grammar: Grammar | None = None
         self._recognizer: Recognizer | None = None
 
     def recognizer(self) -> Recognizer:
-        lexicon = self.agent.lexicon
-        if self._recognizer is None or lexicon != self._lexicon:
-            jsgf = export_jsgf(self.agent.grammar, lexicon, self._dictation)
+        lexicon, grammar = self.agent.lexicon, self.agent.grammar
+        if self._recognizer is None or lexicon != self._lexicon or grammar is not self._grammar:
+            jsgf = export_jsgf(grammar, lexicon, self._dictation)
             self._recognizer = Recognizer(jsgf) if self._recognizer is None else self._recognizer.with_grammar(jsgf)
-            self._lexicon = lexicon
+            self._lexicon, self._grammar = lexicon, grammar
         return self._recognizer
 
     def hear_file(self, path: Path) -> Heard:
