@@ -39,7 +39,7 @@ def answer_count(services: Services, ctx: TurnContext, decision: Decision) -> Tu
         return TurnOutcome(say=(replies.say("no_model", name=name),), decision="answer:unknown")
     count = decision.count or 0
     if count == 0:
-        what = name or " ".join(w for w in (np.color, "things") if w)
+        what = name or " ".join(w for w in (np.size, np.color, "things") if w)
         return TurnOutcome(say=(replies.say("count_none", what=what),), decision="count:0")
     focus = decision.candidates[0] if count == 1 else None
     return TurnOutcome(say=(replies.say("count_is", count=replies.number(count)),), decision=f"count:{count}",

@@ -62,7 +62,10 @@ def examples(templates: HelpTemplates, parser: Parser, scene: SceneSnapshot) -> 
     chosen = [s for s in (_fill(t, fields, parser) for t in templates.examples) if s][:templates.count]
     by_category = lexicon.by_category()
     for example in templates.learned:
-        recent = sorted(by_category.get(example.category, ()), key=_recency, reverse=True)[:example.most]
+        words = by_category.get(example.category, ())
+        # most recent first; words learned at the same moment: the later in the lexicon first
+        recent = [w for _, w in sorted(enumerate(words), key=lambda e: (_recency(e[1]), e[0]), reverse=True)]
+        recent = recent[:example.most]
         chosen += [s for s in (_fill(example.text, fields | {"word": w.label}, parser) for w in recent) if s]
     return list(dict.fromkeys(chosen))
 
