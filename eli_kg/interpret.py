@@ -74,8 +74,7 @@ class Request:
     check: str | None = None  # QUESTION: the property a yes/no asks about one object ("big", "red")
 
 
-_NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
-            "ten": 10}
+_NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
 # Slots that make an utterance a question beyond the paper's (grammar/questions.grammar), and
 # the query each is; plural QUERY values are questions about every object that fits.
 _QUESTIONS = {"EXISTS": "exists", "CHECK": "check", "SCENE": "scene", "WHICH": "which"}

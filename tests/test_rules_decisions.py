@@ -7,6 +7,7 @@ from rdflib import URIRef
 
 from eli_kg.reasoning import DecisionKind, Reasoner, RuleBook, RulesError
 from eli_kg.reasoning.facts import FactBase
+from eli_kg.reasoning.rulebook import DIALOG_RULES
 
 # The Fig. 14 table: a blue block on the left, two white objects, a big green lettuce.
 TABLE = """
@@ -127,7 +128,7 @@ def test_an_answer_to_which_picks_among_the_ones_asked_about(reasoner):
 
 
 def test_a_broken_rules_file_is_reported_with_file_and_line_and_the_old_rules_stay(tmp_path: Path):
-    for name in ("reference.lp", "decide.lp"):
+    for name in DIALOG_RULES:
         (tmp_path / name).write_text((Path("rules") / name).read_text())
     book = RuleBook(tmp_path)
     good = book.program
