@@ -90,7 +90,7 @@ class _EditChart:
     def __init__(self, parser: Parser, words: tuple[str, ...], typed: tuple[str, ...], limit: int) -> None:
         self.rules = parser.grammar.rules
         self.vocabulary = parser.grammar.vocabulary
-        self.index = parser._index  # learned words: category -> first folded word -> entries
+        self.index = parser.learned_index  # learned words: category -> first folded word -> entries
         self.words = words
         self.typed = typed
         self.n = len(words)

@@ -132,6 +132,11 @@ class Parser:
         self._starts = _first_sets(grammar)
         self._index = _lexicon_index(self.lexicon)
 
+    @property
+    def learned_index(self) -> Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]]:
+        """Learned words by category and first folded word (for searches over the same words)."""
+        return self._index
+
     def with_lexicon(self, lexicon: Lexicon) -> "Parser":
         """The same grammar with another lexicon, reusing the compiled grammar."""
         clone = object.__new__(Parser)
