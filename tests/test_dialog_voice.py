@@ -100,3 +100,29 @@ def test_an_unsure_request_with_a_pointing_gesture_is_done_at_once(session):
     assert session.point_at("white_box") is not None
     done = session.agent.turn("(spoken)", heard="eli grab that object", unsure=True)
     assert done.decision != "ask:heard" and grasped(done) == ["white_box"]
+
+
+def test_a_spoken_question_of_the_grown_grammar_is_answered(session, tmp_path):
+    wav = tmp_path / "see.wav"
+    speak_to_file("Eli, what do you see?", wav)
+    record = VoiceInput(session.agent).turn_from_file(wav)
+    assert record.slots == {"SCENE": "what_do_you_see"}
+    assert record.say.startswith("I see four things: ")
+
+
+def test_the_recognizer_follows_an_edited_grammar(session, tmp_path):
+    import shutil
+
+    from eli_kg.language import Grammar
+    from eli_kg.paths import GRAMMAR_DIR
+
+    voice = VoiceInput(session.agent)
+    before = voice.recognizer()
+    assert "snatch" not in before.grammar.words()
+    edited = tmp_path / "grammar"
+    shutil.copytree(GRAMMAR_DIR, edited)
+    commands = edited / "commands.grammar"
+    commands.write_text(commands.read_text().replace("=[hand_grab]\ngrab\n", "=[hand_grab]\ngrab\nsnatch\n"))
+    session.agent.grammar = Grammar.load(edited)  # as the agent does when a grammar file is edited
+    after = voice.recognizer()
+    assert after is not before and "snatch" in after.grammar.words()
