@@ -12,7 +12,7 @@ from dataclasses import replace
 from rdflib import URIRef
 
 from eli_kg.dialog.acting import describe
-from eli_kg.dialog.context import Outcome, Services, TurnContext
+from eli_kg.dialog.context import TurnOutcome, Services, TurnContext
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.listing import colors_of, list_objects
@@ -22,11 +22,11 @@ from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.reasoning.facts import FactBase, term
 
 
-def unknown_name(services: Services, np: NounPhrase) -> Outcome | None:
+def unknown_name(services: Services, np: NounPhrase) -> TurnOutcome | None:
     """'Is there any Rolaids?' before Rolaids was shown: the robot cannot know."""
     name = np.name or np.dictated
     if name and not any(m.name.lower() == name.lower() for m in services.nouns.models()):
-        return Outcome(say=(services.replies.say("no_model", name=name),), decision="answer:unknown")
+        return TurnOutcome(say=(services.replies.say("no_model", name=name),), decision="answer:unknown")
     return None
 
 
@@ -37,33 +37,33 @@ def plural_words(np: NounPhrase, count: int = 2) -> str:
     return " ".join(w for w in (np.size, np.color, "things" if count != 1 else "thing") if w)
 
 
-def answer_exists(services: Services, ctx: TurnContext, decision: Decision) -> Outcome:
+def answer_exists(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
     """'Is there a red thing?' -> 'Yes.'; 'Are there two white things?' -> 'No, I see three white things.'"""
     replies, np = services.replies, ctx.request.noun_phrase
     focus = decision.candidates[0] if len(decision.candidates) == 1 else None
     if decision.kind is DecisionKind.YES:
-        return Outcome(say=(replies.say("yes"),), decision="answer:yes", change=StateChange(focus=focus))
+        return TurnOutcome(say=(replies.say("yes"),), decision="answer:yes", change=StateChange(focus=focus))
     seen = decision.count or 0
     if seen == 0:
-        return Outcome(say=(replies.say("no_none_seen", description=describe(np)),), decision="answer:no")
-    return Outcome(say=(replies.say("no_count", count=replies.number(seen), what=plural_words(np, seen)),),
+        return TurnOutcome(say=(replies.say("no_none_seen", description=describe(np)),), decision="answer:no")
+    return TurnOutcome(say=(replies.say("no_count", count=replies.number(seen), what=plural_words(np, seen)),),
                    decision="answer:no", change=StateChange(focus=focus))
 
 
-def answer_list(services: Services, ctx: TurnContext, decision: Decision) -> Outcome:
+def answer_list(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
     """'What do you see?', 'what color are the big ones?', 'what are the white things?'."""
     replies, request = services.replies, ctx.request
     views = [ctx.scene.objects[iri] for iri in decision.candidates if iri in ctx.scene.objects]
     focus = views[0].iri if len(views) == 1 else None
     if not views:
         if not ctx.scene.objects:
-            return Outcome(say=(replies.say("nothing_on_table"),), decision="answer:none")
-        return Outcome(say=(replies.say("count_none", what=plural_words(request.noun_phrase)),), decision="answer:none")
+            return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="answer:none")
+        return TurnOutcome(say=(replies.say("count_none", what=plural_words(request.noun_phrase)),), decision="answer:none")
     if request.query == "what_colors":
         colors = colors_of(views)
         say = replies.say("color_is", color=colors[0]) if len(views) == 1 else \
             replies.say("they_are", words=replies.listing(colors))
-        return Outcome(say=(say,), decision="answer", change=StateChange(focus=focus))
+        return TurnOutcome(say=(say,), decision="answer", change=StateChange(focus=focus))
     objects = list_objects(replies, views, decision.sizes)
     if request.query == "what_are":
         say = replies.say("name_is", name=objects) if len(views) == 1 else replies.say("they_are", words=objects)
@@ -73,24 +73,24 @@ def answer_list(services: Services, ctx: TurnContext, decision: Decision) -> Out
     else:
         say = replies.say("see_what", count=replies.number(len(views)), what=plural_words(request.noun_phrase, len(views)),
                           objects=objects)
-    return Outcome(say=(say,), decision="answer", change=StateChange(focus=focus))
+    return TurnOutcome(say=(say,), decision="answer", change=StateChange(focus=focus))
 
 
-def answer_which(services: Services, ctx: TurnContext, decision: Decision) -> Outcome:
+def answer_which(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
     """'Which object is the biggest?' -> points: 'This one: the green thing.'; several are named."""
     replies = services.replies
     views = [ctx.scene.objects[iri] for iri in decision.candidates if iri in ctx.scene.objects]
     if not views:
         if not ctx.scene.objects:
-            return Outcome(say=(replies.say("nothing_on_table"),), decision="answer:none")
-        return Outcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),),
+            return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="answer:none")
+        return TurnOutcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),),
                        decision="answer:none")
     if len(views) == 1:
         target = views[0].iri
         pointing = run_routine(services, ctx, "Point", target).action
-        return Outcome(say=(replies.say("which_this", what=object_words(views[0])),), actions=(pointing,),
+        return TurnOutcome(say=(replies.say("which_this", what=object_words(views[0])),), actions=(pointing,),
                        decision="answer", change=StateChange(focus=target))
-    return Outcome(say=(replies.say("which_several", count=replies.number(len(views)),
+    return TurnOutcome(say=(replies.say("which_several", count=replies.number(len(views)),
                                     objects=list_objects(replies, views, decision.sizes)),), decision="answer")
 
 
@@ -102,16 +102,16 @@ def check_facts(services: Services, ctx: TurnContext, target: URIRef) -> FactBas
     return replace(facts, atoms=facts.atoms + asked)
 
 
-def answer_check(services: Services, ctx: TurnContext, target: URIRef) -> Outcome:
+def answer_check(services: Services, ctx: TurnContext, target: URIRef) -> TurnOutcome:
     """'Is it big?' -> 'Yes.' / 'No, it's small.'; 'is it red?' -> 'No, it's white with a little red.'"""
     replies = services.replies
     decision = services.reasoner.decide(check_facts(services, ctx, target))
     focus = StateChange(focus=target)
     if decision.kind is DecisionKind.YES:
-        return Outcome(say=(replies.say("yes"),), decision="answer:yes", change=focus)
+        return TurnOutcome(say=(replies.say("yes"),), decision="answer:yes", change=focus)
     if decision.reason == "color":
         color = ctx.scene.objects[target].detected.colors.description
-        return Outcome(say=(replies.say("no_color", color=color),), decision="answer:no", change=focus)
+        return TurnOutcome(say=(replies.say("no_color", color=color),), decision="answer:no", change=focus)
     if decision.reason in ("big", "small", "medium"):
-        return Outcome(say=(replies.say(f"no_size_{decision.reason}"),), decision="answer:no", change=focus)
-    return Outcome(say=(replies.say("dont_know"),), decision="answer:unknown", change=focus)
+        return TurnOutcome(say=(replies.say(f"no_size_{decision.reason}"),), decision="answer:no", change=focus)
+    return TurnOutcome(say=(replies.say("dont_know"),), decision="answer:unknown", change=focus)

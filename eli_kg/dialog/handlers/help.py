@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from eli_kg.dialog import help as help_examples
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
@@ -15,10 +15,10 @@ class Help(Handler):
     def looks_at_table(self, request: Request, services: Services) -> bool:
         return False  # the table as last seen is enough for a colour in an example
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         replies = turn.services.replies
         if turn.parser is None:
-            return Outcome(say=(replies.say("cant_do"),), decision="unsupported")
+            return TurnOutcome(say=(replies.say("cant_do"),), decision="unsupported")
         said = help_examples.examples(help_examples.HelpTemplates.load(), turn.parser, turn.ctx.scene)
-        return Outcome(say=(replies.say("help", examples="; ".join(said)),), decision="help",
+        return TurnOutcome(say=(replies.say("help", examples="; ".join(said)),), decision="help",
                        change=StateChange(keep_pending=True))

@@ -6,7 +6,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import scene_questions
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import Request
@@ -19,7 +19,7 @@ class Question(Handler):
     def referent_needs(self, request: Request, services: Services) -> tuple[str, ...]:
         return services.commands.query_needs.get(request.query or "", ("plural",))
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         request = ctx.request
         if request.query == "check":  # about one object: resolved (and asked about) first
@@ -34,5 +34,5 @@ class Question(Handler):
             return scene_questions.answer_which(services, ctx, decision)
         return scene_questions.answer_list(services, ctx, decision)
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         return scene_questions.answer_check(turn.services, turn.ctx, target)
