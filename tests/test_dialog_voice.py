@@ -103,11 +103,12 @@ def test_an_unsure_request_with_a_pointing_gesture_is_done_at_once(session):
 
 
 def test_a_spoken_question_of_the_grown_grammar_is_answered(session, tmp_path):
-    wav = tmp_path / "see.wav"
-    speak_to_file("Eli, what do you see?", wav)
+    wav = tmp_path / "biggest.wav"
+    speak_to_file("Eli, which object is the biggest?", wav)
     record = VoiceInput(session.agent).turn_from_file(wav)
-    assert record.slots == {"SCENE": "what_do_you_see"}
-    assert record.say.startswith("I see four things: ")
+    assert record.slots == {"WHICH": "which", "SIZE": "big"}
+    assert record.say.startswith("This one: ")
+    assert [a.truth for a in record.actions if a.routine == "Point"] == ["lettuce"]
 
 
 def test_the_recognizer_follows_an_edited_grammar(session, tmp_path):
