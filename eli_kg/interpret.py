@@ -35,6 +35,8 @@ class RequestKind(enum.Enum):
     RELATED = "related"  # what stands in a relation: "what is next to the Tylenol?"
     VERIFY = "verify"  # a yes/no relation or comparison: "is the blue block next to the cup?"
     WHICH = "which"  # which of two compares: "which is bigger, the red one or the blue one?"
+    QUESTION = "question"  # yes/no, "what do you see", "which ...", plural questions (issue 20)
+    HELP = "help"  # "what can you do?", "help"
     STOP = "stop"
 
 
@@ -81,6 +83,15 @@ class Request:
     medicine: bool | None = None  # KIND: "it is a medicine" (True) / "it is not a medicine" (False)
     compare: str | None = None  # VERIFY/WHICH: bigger, smaller, taller, shorter, wider, narrower
     relation: str | None = None  # VERIFY: the relation asked about (its landmarks: the noun phrase's)
+    number: int | None = None  # QUESTION: the number asked about, "are there two white things?"
+    check: str | None = None  # QUESTION: the property a yes/no asks about one object ("big", "red")
+
+
+_NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
+# Slots that make an utterance a question beyond the paper's (grammar/questions.grammar), and
+# the query each is; plural QUERY values are questions about every object that fits.
+_QUESTIONS = {"EXISTS": "exists", "CHECK": "check", "SCENE": "scene", "WHICH": "which"}
+PLURAL_QUERIES = ("what_colors", "what_are")
 
 
 _ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
@@ -140,6 +151,14 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return Request(RequestKind.STOP, np, command="stop")
     if "CMD" in slots:
         return Request(RequestKind.COMMAND, np, command=slots["CMD"])
+    if "HELP" in slots:
+        return Request(RequestKind.HELP, np)
+    question = next((query for slot, query in _QUESTIONS.items() if slot in slots), None)
+    if question == "check" and slots.get("PROPERTY") == "on_table":
+        question = "exists"  # "is the Tylenol on the table?" is whether it is seen at all
+    if question is not None or slots.get("QUERY") in PLURAL_QUERIES:
+        return Request(RequestKind.QUESTION, np, query=question or slots["QUERY"], number=_NUMBERS.get(slots.get("NUMBER", "")),
+                       check=slots.get("PROPERTY") if question == "check" else None)
     if "QUERY" in slots:
         return Request(RequestKind.QUERY, np, query=slots["QUERY"])
     if "ACT-1" in slots or "ACT-0" in slots:
@@ -183,9 +202,11 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
     triples.append((utterance, ELI.asks, asks))
     triples += pattern_triples(asks, request.noun_phrase)
     for prop, said in ((ELI.command, request.command), (ELI.query, request.query),
-                       (ELI.verbText, request.verb)):
+                       (ELI.verbText, request.verb), (ELI.wantCheck, request.check)):
         if said:
             triples.append((asks, prop, Literal(said)))
+    if request.number is not None:
+        triples.append((asks, ELI.wantNumber, Literal(request.number)))
     if request.relation:
         triples.append((asks, ELI.askedRelation, Literal(request.relation)))
     if request.asserted_name:

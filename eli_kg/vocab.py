@@ -141,6 +141,8 @@ class ELI(DefinedNamespace):
     landmark: URIRef
     landmark2: URIRef
     askedRelation: URIRef
+    wantNumber: URIRef
+    wantCheck: URIRef
     focus: URIRef
     focusOrder: URIRef
     pendingQuestion: URIRef

@@ -27,7 +27,10 @@ shape_ok(O) :- object(O), want(shape,S), shape(O,S).
 % object has no depth), height, width (the footprint's long side), a colour's share,
 % nearness to the person (y) and to the arm (squared distance).
 volume(O,V) :- solid(O,box), footprint_mm(O,L,W), height_mm(O,H), V = (L*W/100)*H/10.
-volume(O,V) :- solid(O,cylinder), footprint_mm(O,L,W), height_mm(O,H), V = (L*W/100)*H/10*785/1000.
+volume(O,V) :- solid(O,cylinder), not shape(O,ball), footprint_mm(O,L,W), height_mm(O,H),
+               V = (L*W/100)*H/10*785/1000.
+% a ball fills about half its bounding box (pi/6), not a cylinder's pi/4
+volume(O,V) :- shape(O,ball), footprint_mm(O,L,W), height_mm(O,H), V = (L*W/100)*H/10*524/1000.
 unsized :- object(O), not volume(O,_).
 measure(O,size,V) :- volume(O,V), not unsized.
 measure(O,size,N) :- pixels(O,N), unsized.

@@ -14,7 +14,7 @@ from eli_kg.reasoning.facts import FactBase, Ground, rule_constants
 from eli_kg.reasoning.spatial import SpatialConfigError, read_spatial
 
 # A row of five along the table, left to right (x mm), all at y = 0 but o5 behind o3:
-# o1 blue box, o2 white cylinder tall, o3 yellow cylinder short and wide (a ball's shape),
+# o1 blue box, o2 white cylinder tall, o3 yellow cylinder short and wide (a ball's shape, half its box),
 # o4 white box big, o5 red box small behind o3.
 SCENE = """
 object(o1). object(o2). object(o3). object(o4). object(o5).
@@ -25,7 +25,7 @@ share(o5,red,100).
 pixels(o1,900). pixels(o2,800). pixels(o3,1500). pixels(o4,3000). pixels(o5,400).
 at_mm(o1,-200,0). at_mm(o2,-100,0). at_mm(o3,0,0). at_mm(o4,110,0). at_mm(o5,0,150).
 solid(o1,box). solid(o2,cylinder). solid(o3,cylinder). solid(o4,box). solid(o5,box).
-footprint_mm(o1,45,45). footprint_mm(o2,45,45). footprint_mm(o3,80,80). footprint_mm(o4,80,70). footprint_mm(o5,40,40).
+footprint_mm(o1,45,45). footprint_mm(o2,40,40). footprint_mm(o3,80,80). footprint_mm(o4,80,70). footprint_mm(o5,40,40).
 height_mm(o1,45). height_mm(o2,140). height_mm(o3,80). height_mm(o4,90). height_mm(o5,40).
 robot_at(0,600). limit(grip_mm,80). limit(reach_mm,900).
 """.strip().split("\n")

@@ -193,6 +193,10 @@ def want_atoms(pattern: Iterable[tuple[object, object]]) -> list[str]:
             atoms.append("want(other).")
         elif prop == ELI.wantSuggestion and _true(value):
             atoms.append("want(yes).")
+        elif prop == ELI.wantNumber:
+            atoms.append(f"want(number,{int(str(value))}).")
+        elif prop == ELI.wantCheck:
+            atoms.append(f"want(check,{term(str(value))}).")
     return atoms
 
 

@@ -5,9 +5,11 @@ from __future__ import annotations
 from eli_kg.dialog.handlers.answer import Answer
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.handlers.command import Command
+from eli_kg.dialog.handlers.help import Help
 from eli_kg.dialog.handlers.kind import Kind
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
+from eli_kg.dialog.handlers.question import Question
 from eli_kg.dialog.handlers.query import Query
 from eli_kg.dialog.handlers.related import Related
 from eli_kg.dialog.handlers.stop import Stop
@@ -31,6 +33,8 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.RELATED: Related(),
     RequestKind.VERIFY: Verify(),
     RequestKind.WHICH: Which(),
+    RequestKind.QUESTION: Question(),
+    RequestKind.HELP: Help(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]
