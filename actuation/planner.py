@@ -85,12 +85,16 @@ class Planner:
 
     def plan(self, name: str, make: RoutineFactory, target: Target | None, limits: ArmLimits,
              obstacles: Sequence[Obstacle], grasps: bool, held: Obstacle | None = None,
-             attending: str | None = None, held_grasp_z: float = GRASP_HEIGHT) -> PlanResult:
-        """Rehearse routine `name` (built by `make`) for each candidate and choose one."""
+             attending: str | None = None, held_grasp_z: float = GRASP_HEIGHT, *,
+             from_above: bool = False, level_approach: bool = False) -> PlanResult:
+        """Rehearse routine `name` (built by `make`) for each candidate and choose one.
+        `grasps`, `from_above` and `level_approach` are its spec's (RoutineSpec): which
+        other candidates to try after the paper's own."""
         start = time.perf_counter()
         self.checker.set_obstacles(obstacles)
         ignore = _ignored(target, obstacles, held, attending)
-        first, *others = self._candidates(name, target, limits, obstacles, grasps, ignore)
+        first, *others = self._candidates(target, limits, obstacles, ignore, grasps=grasps, from_above=from_above,
+                                          level_approach=level_approach)
         trials = [self._rehearse(make, first, limits, ignore, held, held_grasp_z, grasps)]  # the paper's own, first
         if not (trials[0].ok and trials[0].clearance >= self.enough):
             for candidate in self._screened(others, ignore)[:MAX_REHEARSALS]:
@@ -111,17 +115,18 @@ class Planner:
         return PlanResult(None, False, least, blocking, "blocked", len(trials), seconds)
 
     # --- candidates ----------------------------------------------------------------------
-    def _candidates(self, name: str, target: Target | None, limits: ArmLimits, obstacles: Sequence[Obstacle],
-                    grasps: bool, ignore: frozenset[str]) -> list[Target | None]:
+    def _candidates(self, target: Target | None, limits: ArmLimits, obstacles: Sequence[Obstacle],
+                    ignore: frozenset[str], *, grasps: bool, from_above: bool,
+                    level_approach: bool) -> list[Target | None]:
         if target is None:
             return [None]
         found: list[Target | None] = [target]  # the paper's own grasp or pointing first
-        if name == "Point":
+        if from_above:  # pointing down from above: other yaws of the hand
             radial = limits.radial_angle(target.x, target.y)
             found += [replace(target, approach_angle=radial + off) for off in POINT_YAWS]
         elif grasps:
             found += [replace(target, grasp=g) for g in grasp_candidates(target, obstacles, limits, ignore)]
-        elif name in ("TablePoint", "GotoVia", "TableDeposit"):
+        elif level_approach:
             found += [replace(target, grasp=g) for g in _level_transits(target, obstacles, limits, ignore)]
         return found
 

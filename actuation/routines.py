@@ -391,31 +391,45 @@ class HandOff(Steps):
 
 
 # --- the registry, refusals and the runner --------------------------------------------
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class RoutineSpec:
-    """A routine by name: its class and signature (an object argument? which numbers?)."""
+    """A routine by name: its class, its signature, and what it does with the object.
+
+    Built by keyword only, so each entry of ROUTINES says what it is; code asks these
+    fields ("the routines that point") instead of knowing routines by name.
+    """
 
     routine: type[Routine]
-    needs_target: bool
-    numbers: tuple[str, ...]
-    grasps: bool
     summary: str
+    needs_target: bool  # takes the object (its place on the table) as argument
+    numbers: tuple[str, ...] = ()  # names of the numbers it takes (k)
+    grasps: bool = False  # closes the gripper on the object
+    points: bool = False  # ends with the hand aimed at the object, touching nothing: what it shows is what it points at
+    from_above: bool = False  # points straight down from above the object, so any approach yaw will do
+    level_approach: bool = False  # brings the hand level to the object without grasping it (a way round may be planned)
     releases_to_person: bool = False  # lets go of the object into the person's hand
 
 
 ROUTINES: dict[str, RoutineSpec] = {
-    "GotoVia": RoutineSpec(GotoVia, True, ("k",), False, "hand to the via point k x 3.5 in before the object"),
-    "TablePoint": RoutineSpec(TablePoint, True, ("k",), False, "point the hand at the object from k x 3.5 in away"),
-    "TableLift": RoutineSpec(TableLift, True, (), True, "grasp the object at 1.5 in and lift it"),
-    "TableDeposit": RoutineSpec(TableDeposit, True, (), False, "set the held object down at the object's place"),
-    "GrabCycle": RoutineSpec(GrabCycle, True, (), True, "grab, lift, and set the object back"),
-    "ExtendHand": RoutineSpec(ExtendHand, False, ("k",), False, "move the hand k x 3 in along its direction"),
-    "OpenHand": RoutineSpec(OpenHand, False, (), False, "open the gripper"),
-    "CloseHand": RoutineSpec(CloseHand, False, (), False, "close the gripper until it feels a force"),
-    "GoHome": RoutineSpec(GoHome, False, (), False, "back to the rest pose"),
-    "Point": RoutineSpec(Point, True, (), False, "hover above the object, pointing down"),
-    "HandOff": RoutineSpec(HandOff, True, (), True, "give the object to the user and take it back",
-                           releases_to_person=True),
+    "GotoVia": RoutineSpec(routine=GotoVia, needs_target=True, numbers=("k",), points=True, level_approach=True,
+                           summary="hand to the via point k x 3.5 in before the object"),
+    "TablePoint": RoutineSpec(routine=TablePoint, needs_target=True, numbers=("k",), points=True, level_approach=True,
+                              summary="point the hand at the object from k x 3.5 in away"),
+    "TableLift": RoutineSpec(routine=TableLift, needs_target=True, grasps=True,
+                             summary="grasp the object at 1.5 in and lift it"),
+    "TableDeposit": RoutineSpec(routine=TableDeposit, needs_target=True, level_approach=True,
+                                summary="set the held object down at the object's place"),
+    "GrabCycle": RoutineSpec(routine=GrabCycle, needs_target=True, grasps=True,
+                             summary="grab, lift, and set the object back"),
+    "ExtendHand": RoutineSpec(routine=ExtendHand, needs_target=False, numbers=("k",),
+                              summary="move the hand k x 3 in along its direction"),
+    "OpenHand": RoutineSpec(routine=OpenHand, needs_target=False, summary="open the gripper"),
+    "CloseHand": RoutineSpec(routine=CloseHand, needs_target=False, summary="close the gripper until it feels a force"),
+    "GoHome": RoutineSpec(routine=GoHome, needs_target=False, summary="back to the rest pose"),
+    "Point": RoutineSpec(routine=Point, needs_target=True, points=True, from_above=True,
+                         summary="hover above the object, pointing down"),
+    "HandOff": RoutineSpec(routine=HandOff, needs_target=True, grasps=True, releases_to_person=True,
+                           summary="give the object to the user and take it back"),
 }
 
 MAX_NUMBER = 3.0  # largest |k| a routine accepts
@@ -530,7 +544,8 @@ def run_routine(
         obstacles = surroundings.obstacles
         plan = surroundings.planner.plan(name, lambda b, t: spec.routine(b, t, values), target, body.limits,
                                          obstacles, spec.grasps, surroundings.held, surroundings.attending,
-                                         surroundings.held_grasp_z)
+                                         surroundings.held_grasp_z, from_above=spec.from_above,
+                                         level_approach=spec.level_approach)
         if not plan.safe:
             return RoutineResult(name, RoutineOutcome.REFUSED, plan.reason, 0.0, 0, blocking=plan.blocking,
                                  clearance=plan.clearance, plan_seconds=plan.seconds)

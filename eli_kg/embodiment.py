@@ -255,7 +255,8 @@ class SimRobot:
     def _truth(self, routine: str) -> str | None:
         if self._probe.grasped is not None:
             return self._probe.grasped
-        if routine in ("TablePoint", "Point", "GotoVia"):
+        spec = ROUTINES.get(routine)
+        if spec is not None and spec.points:  # aimed at, not touched: the truth is what it points at
             return self._pointed_object()
         return self._probe.touched
 

@@ -24,7 +24,7 @@ from eli_kg.bench.clutter_scenes import (
     load_kinds,
 )
 from eli_kg.cli import main
-from eli_kg.dialog.commands import CommandTable
+from eli_kg.commands import CommandTable
 from eli_kg.language import Grammar, Lexicon, Parser
 
 

@@ -10,9 +10,9 @@ from conftest import detected, percept
 from eli_kg.bench.turn import StillRobot
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.agent import Agent
-from eli_kg.dialog.commands import CommandTable
+from eli_kg.commands import CommandTable
 from eli_kg.dialog.context import Services
-from eli_kg.dialog.replies import Replies
+from eli_kg.replies import Replies
 from eli_kg.language import Grammar
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore

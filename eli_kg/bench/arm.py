@@ -24,7 +24,7 @@ import numpy as np
 from eli_kg.bench.arm_trial import CommandResult, run_command
 from eli_kg.bench.clutter_scenes import ClutterCommand, CommandFileError, clutter_commands, load_kinds
 from eli_kg.clock import FixedClock
-from eli_kg.dialog.commands import CommandTable
+from eli_kg.commands import CommandTable
 from eli_kg.dialog.session import Session
 from eli_kg.memory import Memory
 from eli_kg.supervisor.local import open_supervisor

@@ -17,7 +17,7 @@ from actuation.truth import target_for
 from actuation.world import ObjectPose, World
 from eli_kg.bench.clutter_scenes import ClutterCommand
 from eli_kg.calibration import default_homography
-from eli_kg.dialog.commands import CommandSpec
+from eli_kg.commands import CommandSpec
 from eli_kg.dialog.session import Session
 from eli_kg.dialog.state import forget_conversation
 from eli_kg.embodiment import ActionRecord, SimRobot

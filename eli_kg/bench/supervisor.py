@@ -28,6 +28,7 @@ from dataclasses import dataclass
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
 
+from eli_kg.commands import CommandTable
 from eli_kg.supervisor.client import SupervisorClient
 from eli_kg.supervisor.knowledge import Knowledge, patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri
@@ -39,6 +40,7 @@ TARGET_MEDIAN_MS = 2.0
 ITEMS = ("aspirin", "Tylenol", "Tums", "Rolaids", "blue block")
 HISTORY_DRUGS = ("Tylenol", "Panadol", "Tums", "Rolaids", "Maalox")
 PROPOSAL_TIME = datetime(2026, 1, 1, 9, tzinfo=timezone.utc)
+GIVING = CommandTable.load().giving.name  # every proposal asks to hand the item over
 
 
 @dataclass(frozen=True)
@@ -80,7 +82,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _proposal(i: int, robot: str) -> Proposal:
     item = ITEMS[i % len(ITEMS)]
-    return Proposal(robot=robot, action="hand_give", item=item, item_has_model=item != "Rolaids",
+    return Proposal(robot=robot, action=GIVING, item=item, item_has_model=item != "Rolaids",
                     item_on_table=item != "Rolaids", visible_items=("aspirin", "Tums", "Tylenol"), time=PROPOSAL_TIME)
 
 

@@ -24,10 +24,10 @@ from eli_kg.bench.memory import lifelog
 from eli_kg.bench.perception import grid_scene
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.agent import Agent
-from eli_kg.dialog.commands import CommandTable
+from eli_kg.commands import CommandTable
 from eli_kg.dialog.context import Services
-from eli_kg.dialog.replies import Replies
 from eli_kg.embodiment import ActionRecord, keep_hold
+from eli_kg.replies import Replies
 from eli_kg.language import Grammar
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore

@@ -54,10 +54,10 @@ from eli_kg.bench.vetting_rig import (
     BenchArm, Flood, Judge, KillSwitch, Release, SupervisorProcess, gate_tick)
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.agent import Agent
-from eli_kg.dialog.commands import CommandTable
+from eli_kg.commands import CommandTable
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
-from eli_kg.dialog.replies import Replies
+from eli_kg.replies import Replies
 from eli_kg.embodiment import target_from_detection
 from eli_kg.language import Grammar
 from eli_kg.learning.nouns import Nouns

@@ -11,8 +11,9 @@ from dataclasses import dataclass
 from rdflib import URIRef
 
 from eli_kg.dialog.blocked import blocked_outcome
-from eli_kg.dialog.commands import CommandSpec
-from eli_kg.dialog.describe import object_words
+from eli_kg.commands import CommandSpec
+from eli_kg.decisions import DecisionCode, coded
+from eli_kg.dialog.describe import noun_phrase_words, object_words
 from eli_kg.dialog.handover import DOSE_NOT_RECORDED, RoutineRun, releases_to_person, run_routine, vet, visible_items
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
@@ -25,38 +26,26 @@ from eli_kg.supervisor.protocol import Proposal, Verdict
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
 
 
-def describe(np: NounPhrase) -> str:
-    """A noun phrase said back: "any white thing", "any Tylenol", "that"."""
-    if np.name or np.dictated:
-        return f"any {np.name or np.dictated}"
-    words = [w for w in (np.size, np.color) if w]
-    if np.position:
-        return " ".join(["a"] + words + ["thing on the", np.position]) if np.position != "middle" \
-            else " ".join(["a"] + words + ["thing in the middle"])
-    if words:
-        return " ".join(["a"] + words + ["thing"])
-    return "that"
-
-
 def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending_utterance: URIRef) -> TurnOutcome:
     """Say why nothing was done yet: ask which, suggest one, refuse, or report none."""
     replies = services.replies
     if decision.kind is DecisionKind.CONFUSED:
-        return TurnOutcome(say=(replies.say("confused", count=decision.count),), decision="confused",
+        return TurnOutcome(say=(replies.say("confused", count=decision.count),), decision=DecisionCode.CONFUSED,
                        change=StateChange(ask="which", ask_utterance=pending_utterance,
                                           asked_about=decision.candidates))
     if decision.kind is DecisionKind.SUGGEST and decision.target is not None:
-        pointing = run_routine(services, ctx, "Point", decision.target).action
-        return TurnOutcome(say=(replies.say("suggest"),), actions=(pointing,), decision="suggest",
+        pointing = run_routine(services, ctx, services.commands.pointing.routine, decision.target).action
+        return TurnOutcome(say=(replies.say("suggest"),), actions=(pointing,), decision=DecisionCode.SUGGEST,
                        change=StateChange(ask="suggest", ask_utterance=pending_utterance,
                                           suggested=decision.target, asked_about=decision.candidates))
     if decision.kind is DecisionKind.REFUSE:
-        key = "too_big" if decision.reason == "too_big" else "out_of_reach"
-        return TurnOutcome(say=(replies.say(key),), decision=f"refuse:{decision.reason}",
+        code = coded("refuse", decision.reason)  # the arm's limits, from rules/decide.lp
+        return TurnOutcome(say=(replies.say(replies.reply_of(code, "out_of_reach")),), decision=code,
                        change=StateChange(focus=decision.target))
     if not ctx.scene.objects:
-        return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="none")
-    return TurnOutcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),), decision="none")
+        return TurnOutcome(say=(replies.say("nothing_on_table"),), decision=DecisionCode.NONE)
+    return TurnOutcome(say=(replies.say("none_seen", description=noun_phrase_words(replies, ctx.request.noun_phrase)),),
+                   decision=DecisionCode.NONE)
 
 
 def item_name(ctx: TurnContext, np: NounPhrase) -> str | None:
@@ -64,7 +53,7 @@ def item_name(ctx: TurnContext, np: NounPhrase) -> str | None:
 
 
 def proposal(services: Services, ctx: TurnContext, action: str, item: str | None, target: URIRef | None) -> Proposal:
-    """A request as words ("hand_give" of "Rolaids"), for vetting before anything is looked for."""
+    """A request as words (a command's name and "Rolaids"), for vetting before anything is looked for."""
     visible = visible_items(ctx)
     has_model = item is not None and any(m.name.lower() == item.lower() for m in services.nouns.models())
     on_table = item is not None and item.lower() in {name.lower() for name in visible}
@@ -74,14 +63,10 @@ def proposal(services: Services, ctx: TurnContext, action: str, item: str | None
 
 
 def veto_words(services: Services, verdict: Verdict) -> str:
+    """The reply of the veto's decision code (replies.toml); veto_other for a reason it does not list."""
     replies = services.replies
-    if verdict.reason == "intolerant":
-        return replies.say("veto_intolerant")
-    if verdict.reason == "too_soon":
-        return replies.say("veto_too_soon", drug=verdict.drug or "that")
-    if verdict.reason == "no_known_dose":
-        return replies.say("veto_no_known_dose", name=verdict.drug or "that")
-    return replies.say("veto_other")
+    drug = verdict.drug or replies.phrase("drug_unnamed")
+    return replies.say(replies.reply_of(coded("veto", verdict.reason), "veto_other"), drug=drug, name=drug)
 
 
 def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, target: URIRef | None,
@@ -92,21 +77,21 @@ def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, tar
     assert verdict is not None
     actions = done
     if verdict.kind == "unavailable":
-        return TurnOutcome(say=(services.replies.say("cant_check"),), actions=actions, decision="unavailable",
+        return TurnOutcome(say=(services.replies.say("cant_check"),), actions=actions, decision=DecisionCode.UNAVAILABLE,
                        change=StateChange(focus=target))
     name = run.item.name if run.item is not None else None
     if verdict.reason == "unidentified" and name:
         return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),), actions=actions,
-                       decision="ask:is_medicine",
+                       decision=DecisionCode.ASK_IS_MEDICINE,
                        change=StateChange(focus=target, ask="is_medicine", ask_utterance=ctx.utterance, asked_item=name))
-    return TurnOutcome(say=(veto_words(services, verdict),), actions=actions, decision=f"veto:{verdict.reason}",
+    return TurnOutcome(say=(veto_words(services, verdict),), actions=actions, decision=coded("veto", verdict.reason),
                    change=StateChange(focus=target))
 
 
 def bump_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tuple[str, ...]:
     """'I bumped the white bottle.' for each perceived object the arm touched or moved."""
     seen = [ctx.scene.object_seen_as(b) for b in action.bumped]
-    return tuple(services.replies.say("bumped", what=object_words(ctx.scene.objects.get(iri)))
+    return tuple(services.replies.say("bumped", what=object_words(services.replies, ctx.scene.objects.get(iri)))
                  for iri in seen if iri is not None)
 
 
@@ -122,14 +107,15 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
     if action.status == "refused":
         return (replies.say(action.reason if action.reason in ("too_big", "out_of_reach") else "cant_do"),)
     if action.reason == DOSE_NOT_RECORDED:
-        return (replies.say("dose_not_recorded", name=item or "it"),)
+        return (replies.say("dose_not_recorded", name=item or replies.phrase("item_unnamed")),)
     if action.reason == "bumped" and bumps:
         return bumps
     if action.reason == "wrong_object":
         return (replies.say("wrong_object"),) + bumps
     if action.reason == "no_hand":
         target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
-        return (replies.say("no_hand", what=f"the {item}" if item else object_words(target)),) + bumps
+        what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
+        return (replies.say("no_hand", what=what),) + bumps
     if action.status == "failed":
         return (replies.say("failed"),) + bumps
     return bumps
@@ -137,11 +123,11 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
 
 def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> TurnOutcome:
     """Run one command's routine, vetted first: a hand-over as that act, anything else as words."""
-    if not releases_to_person(spec.routine):
+    if not spec.releases_to_person:
         item = _target_name(ctx, target) or item_name(ctx, ctx.request.noun_phrase)
         verdict = vet(services, proposal(services, ctx, spec.name, item, target))
         if verdict.kind == "veto":
-            return TurnOutcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+            return TurnOutcome(say=(veto_words(services, verdict),), decision=coded("veto", verdict.reason),
                            change=StateChange(focus=target))
     run = run_routine(services, ctx, spec.routine, target, spec.numbers)
     if run.vetoed:
@@ -149,7 +135,7 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
     if run.action.reason == "blocked":
         return blocked_outcome(services, ctx, run, target)
     step = Step(spec.routine, spec.numbers, binds_argument=False)
-    outcome = TurnOutcome(say=action_words(services, ctx, run), actions=(run.action,), decision="act",
+    outcome = TurnOutcome(say=action_words(services, ctx, run), actions=(run.action,), decision=DecisionCode.ACT,
                       change=StateChange(focus=target))
     return record_step(services, ctx, outcome, step, target)
 
@@ -193,12 +179,12 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     item = _target_name(ctx, target) or item_name(ctx, ctx.request.noun_phrase)
     verdict = vet(services, proposal(services, ctx, procedure.verb or "procedure", item, target))
     if verdict.kind == "veto":
-        return TurnOutcome(say=(veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+        return TurnOutcome(say=(veto_words(services, verdict),), decision=coded("veto", verdict.reason),
                        change=StateChange(focus=target))
     lost = services.procedures.missing_call(procedure)
     if lost is not None:  # a called verb is gone: say so, never a verb that silently does nothing
         key, verb = ("lost_verb", lost.callee) if lost.callee else ("lost_step", lost.caller)
-        return TurnOutcome(say=(services.replies.say(key, verb=verb),), decision="refuse:lost_verb")
+        return TurnOutcome(say=(services.replies.say(key, verb=verb),), decision=DecisionCode.REFUSE_LOST_VERB)
     ran = run_procedure(services, ctx, procedure, target)
     stop = ran.stopped_by
     if stop is not None and stop.vetoed:
@@ -212,7 +198,7 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
         thanks = (services.replies.say("here_you_go"), services.replies.say("thanks")) if handed else ()
         say = thanks + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
-    return record_step(services, ctx, TurnOutcome(say=say, actions=ran.actions, decision="act",
+    return record_step(services, ctx, TurnOutcome(say=say, actions=ran.actions, decision=DecisionCode.ACT,
                                               change=StateChange(focus=target)), step, target)
 
 

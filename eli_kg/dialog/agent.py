@@ -17,6 +17,7 @@ from pathlib import Path
 from rdflib import Literal, URIRef
 from rdflib.namespace import XSD
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.handlers import HANDLERS, Turn
 from eli_kg.dialog.record import TurnRecord
@@ -77,11 +78,11 @@ class Agent:
         result = self._parser.parse(heard_text, expecting_answer=state.pending is not None) \
             if heard_text.strip() else None  # nothing heard (speech outside the grammar): not for Eli
         if result is None or result.ignored:
-            return TurnRecord(utterance, heard_text, {}, "", (), "ignored", warnings=warnings)
+            return TurnRecord(utterance, heard_text, {}, "", (), DecisionCode.IGNORED, warnings=warnings)
         if not result.ok:
             key = "not_understood" if result.first_bad_word else "not_understood_end"
             say = services.replies.say(key, word=result.first_bad_word or "")
-            return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings)
+            return TurnRecord(utterance, heard_text, {}, say, (), DecisionCode.NOT_UNDERSTOOD, warnings=warnings)
         # interpret
         slots = dict(result.slots)
         request = request_from_slots(slots)
@@ -168,7 +169,7 @@ class Agent:
 
     def _confirm_heard(self, turn: Turn, heard_text: str) -> TurnOutcome:
         """Speech made out only on a second hearing: ask before acting on it."""
-        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision="ask:heard",
+        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision=DecisionCode.ASK_HEARD,
                        change=StateChange(ask="heard", ask_utterance=turn.ctx.utterance))
 
     def request_of(self, utterance: URIRef) -> Request:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode, counted
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
@@ -17,17 +18,17 @@ def answer_about(services: Services, ctx: TurnContext, target: URIRef) -> TurnOu
     query = ctx.request.query
     if query == "what_color":
         return TurnOutcome(say=(replies.say("color_is", color=view.detected.colors.description),),
-                       decision="answer", change=StateChange(focus=target))
+                       decision=DecisionCode.ANSWER, change=StateChange(focus=target))
     if query == "what_is":
         if view.model is None:
-            return TurnOutcome(say=(replies.say("dont_know"),), decision="answer:unknown", change=StateChange(focus=target))
-        return TurnOutcome(say=(replies.say("name_is", name=view.model.name),), decision="answer",
+            return TurnOutcome(say=(replies.say("dont_know"),), decision=DecisionCode.ANSWER_UNKNOWN, change=StateChange(focus=target))
+        return TurnOutcome(say=(replies.say("name_is", name=view.model.name),), decision=DecisionCode.ANSWER,
                        change=StateChange(focus=target))
     if query == "where":
-        pointing = run_routine(services, ctx, "Point", target).action
-        return TurnOutcome(say=(replies.say("here"),), actions=(pointing,), decision="answer",
+        pointing = run_routine(services, ctx, services.commands.pointing.routine, target).action
+        return TurnOutcome(say=(replies.say("here"),), actions=(pointing,), decision=DecisionCode.ANSWER,
                        change=StateChange(focus=target))
-    return TurnOutcome(say=(replies.say("cant_do"),), decision="unsupported")
+    return TurnOutcome(say=(replies.say("cant_do"),), decision=DecisionCode.UNSUPPORTED)
 
 
 def answer_count(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
@@ -36,11 +37,11 @@ def answer_count(services: Services, ctx: TurnContext, decision: Decision) -> Tu
     np = ctx.request.noun_phrase
     name = np.name or np.dictated
     if name and not any(m.name.lower() == name.lower() for m in services.nouns.models()):
-        return TurnOutcome(say=(replies.say("no_model", name=name),), decision="answer:unknown")
+        return TurnOutcome(say=(replies.say("no_model", name=name),), decision=DecisionCode.ANSWER_UNKNOWN)
     count = decision.count or 0
     if count == 0:
-        what = name or " ".join(w for w in (np.color, "things") if w)
-        return TurnOutcome(say=(replies.say("count_none", what=what),), decision="count:0")
+        what = name or replies.phrase("things", color=np.color or "")
+        return TurnOutcome(say=(replies.say("count_none", what=what),), decision=counted(0))
     focus = decision.candidates[0] if count == 1 else None
-    return TurnOutcome(say=(replies.say("count_is", count=replies.number(count)),), decision=f"count:{count}",
+    return TurnOutcome(say=(replies.say("count_is", count=replies.number(count)),), decision=counted(count),
                    change=StateChange(focus=focus))

@@ -17,11 +17,13 @@ from actuation.body import ArmLimits, Target
 from actuation.hand import TRANSFER
 from actuation.routines import ROUTINES, check
 from eli_kg.clingo_runner import RulesError, clingo_string, read_rules, solve
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import RoutineRun, run_routine
 from eli_kg.dialog.state import StateChange
 from eli_kg.paths import RULES_DIR
+from eli_kg.replies import Replies
 from eli_kg.scene_bridge import SceneObjectView
 
 BLOCKED_RULES = RULES_DIR / "blocked.lp"
@@ -68,17 +70,17 @@ def blocked_outcome(services: Services, ctx: TurnContext, run: RoutineRun, targe
     replies = services.replies
     choice = decide(services, ctx, run.action.blocking, run.action.routine)
     if choice.obstacle is None:
-        what = "the table" if run.action.blocking == "table" else "something"
+        what = replies.phrase("the_table") if run.action.blocking == "table" else object_words(replies, None)
         return TurnOutcome(say=(replies.say("in_the_way", what=what.capitalize()),), actions=done + (run.action,),
-                       decision="refuse:blocked", change=StateChange(focus=target))
-    what = object_words(ctx.scene.objects.get(choice.obstacle))
+                       decision=DecisionCode.REFUSE_BLOCKED, change=StateChange(focus=target))
+    what = object_words(replies, ctx.scene.objects.get(choice.obstacle))
     said = replies.say("in_the_way", what=what[0].upper() + what[1:])
     if choice.kind == "offer_move":
         return TurnOutcome(say=(said, replies.say("shall_i_move_it")), actions=done + (run.action,),
-                       decision="ask:move_obstacle",
+                       decision=DecisionCode.ASK_MOVE_OBSTACLE,
                        change=StateChange(focus=target, ask=MOVE_QUESTION, ask_utterance=ctx.utterance,
                                           suggested=choice.obstacle))
-    return TurnOutcome(say=(said,), actions=done + (run.action,), decision="refuse:blocked",
+    return TurnOutcome(say=(said,), actions=done + (run.action,), decision=DecisionCode.REFUSE_BLOCKED,
                    change=StateChange(focus=target))
 
 
@@ -137,15 +139,15 @@ def move_out_of_the_way(services: Services, ctx: TurnContext, obstacle: URIRef,
                    view.detected.solid.height if view.detected.solid else None)
     put = run_routine(services, ctx, "TableDeposit", obstacle, place=place).action
     old = view.detected.solid.centre if view.detected.solid else spot
-    return (lifted.action, put), (_direction(old, spot) if put.status == "done" else None)
+    return (lifted.action, put), (_direction(services.replies, old, spot) if put.status == "done" else None)
 
 
-def _direction(old: tuple[float, float], new: tuple[float, float]) -> str:
+def _direction(replies: Replies, old: tuple[float, float], new: tuple[float, float]) -> str:
     """Where the moved object went, in the user's frame (x to the user's right, y away)."""
     dx, dy = new[0] - old[0], new[1] - old[1]
     if abs(dx) >= abs(dy):
-        return "to the right" if dx > 0 else "to the left"
-    return "further back" if dy > 0 else "nearer to you"
+        return replies.phrase("to_the_right" if dx > 0 else "to_the_left")
+    return replies.phrase("further_back" if dy > 0 else "nearer_to_you")
 
 
 def _off_line(a: tuple[float, float], b: tuple[float, float], p: tuple[float, float]) -> float:

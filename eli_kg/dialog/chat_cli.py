@@ -12,6 +12,7 @@ from pathlib import Path
 
 from eli_kg.clingo_runner import RulesError
 from eli_kg.clock import Clock
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, decode_text, load_script, parse_action
 from eli_kg.dialog.session import Session
@@ -120,7 +121,7 @@ class _Printer:
                 print(f"     <{action.routine}{where}{'' if action.status == 'done' else ': ' + action.status}>")
             if record.say:
                 print(f"ELI: {record.say}")
-            elif record.decision == "ignored":
+            elif record.decision == DecisionCode.IGNORED:
                 print("     (not addressed to Eli: ignored)")
             print(flush=True)
         if self.speak is not None and record.say:

@@ -10,8 +10,9 @@ from rdflib import Literal, URIRef
 
 from actuation.body import Target
 from eli_kg.clock import Clock
-from eli_kg.dialog.commands import CommandTable
-from eli_kg.dialog.replies import Replies
+from eli_kg.commands import CommandTable
+from eli_kg.decisions import DecisionCode
+from eli_kg.replies import Replies
 from eli_kg.dialog.state import DialogState, StateChange
 from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import Request
@@ -76,7 +77,7 @@ class TurnOutcome:
 
     say: tuple[str, ...] = ()
     actions: tuple[ActionRecord, ...] = ()
-    decision: str = "none"
+    decision: str = DecisionCode.NONE  # eli_kg/decisions.py; its replies are in replies.toml
     change: StateChange = field(default_factory=StateChange)
     lexicon_changed: bool = False
     models_changed: bool = False

@@ -11,6 +11,7 @@ from collections.abc import Callable
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.learning.kinds import MEDICATION, NOT_MEDICATION, ItemKinds
@@ -23,14 +24,14 @@ def tell_kind(services: Services, ctx: TurnContext, rerun: Rerun) -> TurnOutcome
     replies, request = services.replies, ctx.request
     name = request.asserted_name or _name_meant(ctx)
     if not name:
-        return TurnOutcome(say=(replies.say("dont_know"),), decision="none")
+        return TurnOutcome(say=(replies.say("dont_know"),), decision=DecisionCode.NONE)
     kinds = ItemKinds(services.memory)
     if request.medicine is not None:
         kind: URIRef | None = MEDICATION if request.medicine else NOT_MEDICATION
     else:
         kind = kinds.kind_named(request.kind_word or "")
     if kind is None:
-        return TurnOutcome(say=(replies.say("unknown_kind", kind=request.kind_word),), decision="refuse:unknown_kind",
+        return TurnOutcome(say=(replies.say("unknown_kind", kind=request.kind_word),), decision=DecisionCode.REFUSE_UNKNOWN_KIND,
                        change=_keep(ctx))
     return _learn(services, ctx, name, kind, request.kind_word, rerun)
 
@@ -39,7 +40,7 @@ def answer_is_medicine(services: Services, ctx: TurnContext, rerun: Rerun) -> Tu
     """'yes' / 'no' to "Is Zorvex a medicine?"."""
     name = ctx.state.asked_item or ""
     if ctx.request.answer not in ("yes", "no"):  # only a plain yes or no is taken as the answer
-        return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),), decision="ask:is_medicine",
+        return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),), decision=DecisionCode.ASK_IS_MEDICINE,
                        change=StateChange(keep_pending=True))
     kind = MEDICATION if ctx.request.answer == "yes" else NOT_MEDICATION
     return _learn(services, ctx, name, kind, None, rerun)
@@ -64,7 +65,7 @@ def _learn(services: Services, ctx: TurnContext, name: str, kind: URIRef, kind_w
         done = rerun()  # the hand-over that raised the question, vetted with what was just said
         return TurnOutcome(say=(said,) + done.say, actions=done.actions, decision=done.decision, change=done.change,
                        lexicon_changed=new_word or done.lexicon_changed, models_changed=done.models_changed)
-    return TurnOutcome(say=(said,), decision="learn:kind", lexicon_changed=new_word, change=_keep(ctx))
+    return TurnOutcome(say=(said,), decision=DecisionCode.LEARN_KIND, lexicon_changed=new_word, change=_keep(ctx))
 
 
 def _name_meant(ctx: TurnContext) -> str | None:

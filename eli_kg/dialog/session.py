@@ -14,15 +14,16 @@ from pathlib import Path
 
 from rdflib import URIRef
 
+from actuation.routines import ROUTINES
 from actuation.scene import Scene, load_scene
 from actuation.world import World
 from eli_kg.calibration import default_homography
 from eli_kg.clock import Clock
 from eli_kg.dialog.agent import Agent
-from eli_kg.dialog.commands import CommandTable
+from eli_kg.commands import CommandTable
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
-from eli_kg.dialog.replies import Replies
+from eli_kg.replies import Replies
 from eli_kg.dialog.state import forget_conversation
 from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, Utterance
 from eli_kg.embodiment import SimRobot
@@ -63,7 +64,7 @@ class Session:
         services = Services(
             memory=memory, robot=robot, clock=clock, vetter=supervisor.client if supervisor else None,
             reasoner=Reasoner(rules), facts=FactBuilder(memory, robot.limits), replies=Replies.load(),
-            commands=CommandTable.load(), nouns=Nouns(memory), procedures=ProcedureStore(memory),
+            commands=CommandTable.load(routines=ROUTINES), nouns=Nouns(memory), procedures=ProcedureStore(memory),
         )
         forget_conversation(memory)  # a new conversation; what was learned stays
         agent = Agent(services, grammar, robot.look)

@@ -10,6 +10,7 @@ from dataclasses import replace
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode, coded
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
@@ -23,10 +24,10 @@ RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught ve
 def refuse_name(services: Services, name: str, reserved: frozenset[str]) -> TurnOutcome | None:
     """Why `name` cannot become a name (a command word, too long), or None if it can."""
     if name_key(name) in reserved:
-        return TurnOutcome(say=(services.replies.say("reserved_word", name=name),), decision="refuse:reserved")
+        return TurnOutcome(say=(services.replies.say("reserved_word", name=name),), decision=DecisionCode.REFUSE_RESERVED)
     refusal = name_refusal(name)
     if refusal is not None:
-        return TurnOutcome(say=(services.replies.say(refusal),), decision=f"refuse:{refusal}")
+        return TurnOutcome(say=(services.replies.say(refusal),), decision=coded("refuse", refusal))
     return None
 
 
@@ -42,10 +43,10 @@ def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: 
     spelled = result.word.label
     gestured = ctx.scene.pointed == target
     if gestured:
-        return TurnOutcome(say=(replies.say("named_pointed", name=spelled),), decision="learn:noun",
+        return TurnOutcome(say=(replies.say("named_pointed", name=spelled),), decision=DecisionCode.LEARN_NOUN,
                        change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
-    pointing = run_routine(services, ctx, "Point", target).action
-    return TurnOutcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision="learn:noun",
+    pointing = run_routine(services, ctx, services.commands.pointing.routine, target).action
+    return TurnOutcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision=DecisionCode.LEARN_NOUN,
                    change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
 
 
@@ -55,11 +56,11 @@ def correct_word(services: Services, ctx: TurnContext) -> TurnOutcome:
     heard, intended = ctx.request.misheard or "", ctx.request.asserted_name or ""
     refusal = name_refusal(intended)
     if refusal is not None:
-        return TurnOutcome(say=(replies.say(refusal),), decision=f"refuse:{refusal}")
+        return TurnOutcome(say=(replies.say(refusal),), decision=coded("refuse", refusal))
     word = services.nouns.correct(heard, intended)
     if word is None:
-        return TurnOutcome(say=(replies.say("unknown_correction", heard=heard),), decision="refuse:unknown_word")
-    return TurnOutcome(say=(replies.say("corrected", heard=heard, name=intended),), decision="learn:spelling",
+        return TurnOutcome(say=(replies.say("unknown_correction", heard=heard),), decision=DecisionCode.REFUSE_UNKNOWN_WORD)
+    return TurnOutcome(say=(replies.say("corrected", heard=heard, name=intended),), decision=DecisionCode.LEARN_SPELLING,
                    lexicon_changed=True, models_changed=True)
 
 
@@ -71,7 +72,7 @@ def open_procedure(services: Services, ctx: TurnContext, verb: str | None, argum
         services.procedures.discard(ctx.state.open_procedure)  # a new lesson replaces an unfinished one
     draft = services.procedures.open_draft(verb, arity, argument, ctx.at)
     say = replies.say(reply_key, verb=verb) if verb else replies.say("teach_open_anon")
-    return TurnOutcome(say=(say,), decision="learn:open", change=StateChange(focus=argument, open_procedure=draft))
+    return TurnOutcome(say=(say,), decision=DecisionCode.LEARN_OPEN, change=StateChange(focus=argument, open_procedure=draft))
 
 
 def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[str]) -> TurnOutcome:
@@ -83,23 +84,23 @@ def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[s
     verb = ctx.request.verb or ""
     draft_iri = ctx.state.open_procedure
     if draft_iri is None:
-        return TurnOutcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
+        return TurnOutcome(say=(replies.say("not_teaching"),), decision=DecisionCode.REFUSE_NOT_TEACHING)
     if name_key(verb) in reserved:
-        return TurnOutcome(say=(replies.say("reserved_word", name=verb),), decision="refuse:reserved",
+        return TurnOutcome(say=(replies.say("reserved_word", name=verb),), decision=DecisionCode.REFUSE_RESERVED,
                        change=StateChange(keep_pending=True))
     draft = services.procedures.read(draft_iri)
     if not draft.steps:
-        return TurnOutcome(say=(replies.say("empty_procedure"),), decision="refuse:empty")
+        return TurnOutcome(say=(replies.say("empty_procedure"),), decision=DecisionCode.REFUSE_EMPTY)
     existing = services.procedures.by_verb(verb)
     if existing is not None and any(
             step.calls is not None and (step.calls == existing.iri
                                         or services.procedures.calls_procedure(step.calls, existing.iri))
             for step in draft.steps):
-        return TurnOutcome(say=(replies.say("self_call", verb=verb),), decision="refuse:self_call")
+        return TurnOutcome(say=(replies.say("self_call", verb=verb),), decision=DecisionCode.REFUSE_SELF_CALL)
     callers = services.procedures.callers(existing.iri) if existing is not None else ()
     if callers:  # they would change too: say so and ask; the draft stays open meanwhile
         key = "reteach_ask" if len(callers) == 1 else "reteach_ask_many"
-        return TurnOutcome(say=(replies.say(key, callers=_listed(callers), verb=verb),), decision="ask:reteach",
+        return TurnOutcome(say=(replies.say(key, callers=replies.listed(callers), verb=verb),), decision=DecisionCode.ASK_RETEACH,
                        change=StateChange(ask=RETEACH_QUESTION, ask_utterance=ctx.utterance))
     return _bind_verb(services, ctx, verb, draft_iri)
 
@@ -110,17 +111,17 @@ def answer_reteach(services: Services, ctx: TurnContext, yes: bool) -> TurnOutco
     verb = ctx.request.verb or ""
     draft_iri = ctx.state.open_procedure
     if draft_iri is None or not services.procedures.exists(draft_iri):
-        return TurnOutcome(say=(replies.say("not_teaching"),), decision="refuse:not_teaching")
+        return TurnOutcome(say=(replies.say("not_teaching"),), decision=DecisionCode.REFUSE_NOT_TEACHING)
     if not yes:
         services.procedures.discard(draft_iri)
-        return TurnOutcome(say=(replies.say("reteach_kept", verb=verb),), decision="declined",
+        return TurnOutcome(say=(replies.say("reteach_kept", verb=verb),), decision=DecisionCode.DECLINED,
                        change=StateChange(close_procedure=True))
     existing = services.procedures.by_verb(verb)
     callers = services.procedures.callers(existing.iri) if existing is not None else ()
     outcome = _bind_verb(services, ctx, verb, draft_iri)
     if not callers:
         return outcome
-    return replace(outcome, say=(replies.say("reteach_changed", verb=verb, callers=_listed(callers)),))
+    return replace(outcome, say=(replies.say("reteach_changed", verb=verb, callers=replies.listed(callers)),))
 
 
 def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRef) -> TurnOutcome:
@@ -137,10 +138,5 @@ def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRe
     else:
         services.procedures.finish(draft_iri, verb, arity, word.iri)
     key = "learned_verb" if arity else "learned_verb0"
-    return TurnOutcome(say=(replies.say(key, verb=verb),), decision="learn:verb",
+    return TurnOutcome(say=(replies.say(key, verb=verb),), decision=DecisionCode.LEARN_VERB,
                    change=StateChange(close_procedure=True), lexicon_changed=True)
-
-
-def _listed(words: tuple[str, ...]) -> str:
-    """Verbs as said in a sentence: wiggle; twirl and wiggle; shimmy, twirl and wiggle."""
-    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]

@@ -146,12 +146,12 @@ class Parser:
         and anything else without it is ignored."""
         words, typed = tokenize(str(text))
         if not words:
-            return ParseResult(text, False, False, MappingProxyType({}), None, message("empty"), None, False)
+            return ParseResult(text, False, False, MappingProxyType({}), None, message("parse_empty"), None, False)
         chart = _Chart(self.grammar, self._starts, self._index, words, typed)
         attention = chart.has_attention()
         starts = ([START_RULE] if attention else []) + ([REPLY_RULE] if expecting_answer or attention else [])
         if not starts:
-            return ParseResult(text, False, True, MappingProxyType({}), None, message("no_attention"), None, False)
+            return ParseResult(text, False, True, MappingProxyType({}), None, message("parse_no_attention"), None, False)
         best: tuple[float, tuple] | None = None
         for start in starts:
             found = chart.rule(start, 0).get(len(words))
@@ -159,13 +159,13 @@ class Parser:
                 best = found
         if best is None:
             if not attention:
-                return ParseResult(text, False, True, MappingProxyType({}), None, message("no_attention"), None, False)
+                return ParseResult(text, False, True, MappingProxyType({}), None, message("parse_no_attention"), None, False)
             if chart.furthest >= len(words):
                 return ParseResult(
-                    text, False, False, MappingProxyType({}), None, message("unfinished", typed[-1]), None, attention
+                    text, False, False, MappingProxyType({}), None, message("parse_unfinished", typed[-1]), None, attention
                 )
             bad = typed[chart.furthest]
-            return ParseResult(text, False, False, MappingProxyType({}), None, message("bad_word", bad), bad, attention)
+            return ParseResult(text, False, False, MappingProxyType({}), None, message("parse_bad_word", bad), bad, attention)
         tree = _to_tree(best[1], typed)
         return ParseResult(text, True, False, MappingProxyType(extract_slots(tree)), tree, None, None, attention)
 

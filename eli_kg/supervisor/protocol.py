@@ -15,6 +15,7 @@ from typing import Literal as TypingLiteral
 
 import pyoxigraph as ox
 
+from eli_kg.commands import CommandTable
 from eli_kg.vocab import SUPERVISOR_NS
 
 PROTOCOL = "ELI-SUP/1"
@@ -30,8 +31,10 @@ XSD_DATETIME = XSD + "dateTime"
 # procedure or offer led to it: the robot proposes it right before the routine runs.
 HAND_OVER = "hand_over"
 # Actions that put something into the patient's hands: the ones medication rules govern
-# and the ones refused when no supervisor can be asked (fail safe).
-DISPENSING_ACTIONS: frozenset[str] = frozenset({"hand_give", HAND_OVER})
+# and the ones refused when no supervisor can be asked (fail safe). The commands that do
+# are marked releases_to_person in data/commands.toml ("hand_give"); their names are the
+# wire values.
+DISPENSING_ACTIONS: frozenset[str] = CommandTable.load().release_commands | {HAND_OVER}
 
 VerdictKind = TypingLiteral["accept", "veto", "counter", "unavailable"]
 VERDICT_KINDS: frozenset[str] = frozenset({"accept", "veto", "counter", "unavailable"})

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog import acting, blocked, item_kinds, teaching
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.context import TurnOutcome
@@ -26,12 +27,12 @@ class Answer(Handler):
         services, ctx = turn.services, turn.ctx
         state, answer = ctx.state, ctx.request
         if state.pending is None or state.pending_utterance is None:
-            return TurnOutcome(say=(services.replies.say("no_question"),), decision="no_question")
+            return TurnOutcome(say=(services.replies.say("no_question"),), decision=DecisionCode.NO_QUESTION)
         pending = turn.history.request_of(state.pending_utterance)
         about = turn.about(replace(ctx, request=pending))
         if state.pending == "heard":
             if answer.answer != "yes":
-                return TurnOutcome(say=(services.replies.say("say_again"),), decision="declined")
+                return TurnOutcome(say=(services.replies.say("say_again"),), decision=DecisionCode.DECLINED)
             return turn.rerun_pending()  # as it was heard, as if it had been heard for sure
         if state.pending == "is_medicine":
             return item_kinds.answer_is_medicine(services, ctx, turn.rerun_pending)
@@ -42,12 +43,12 @@ class Answer(Handler):
             return _move_then_do(turn, handler)
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
-                return TurnOutcome(say=(services.replies.say("never_mind"),), decision="declined")
+                return TurnOutcome(say=(services.replies.say("never_mind"),), decision=DecisionCode.DECLINED)
             offered = turn.about(replace(ctx, request=replace(pending, noun_phrase=NounPhrase(name=state.offered_item))))
             return referent.resolve(offered, handler, state.pending_utterance,
                                     extra=(f"want(name,{name_term(state.offered_item)}).",), from_utterance=False)
         if answer.answer == "no" and not answer.noun_phrase.other:
-            return TurnOutcome(say=(services.replies.say("never_mind"),), decision="declined")
+            return TurnOutcome(say=(services.replies.say("never_mind"),), decision=DecisionCode.DECLINED)
         extra = ("want(within_question).",) if state.pending == "which" and not answer.noun_phrase.other else ()
         facts = services.facts.build(ctx.utterance, handler.referent_needs(pending, services), extra)
         decision = services.reasoner.decide(facts)
@@ -61,16 +62,16 @@ def _move_then_do(turn: Turn, handler: Handler) -> TurnOutcome:
     services, ctx = turn.services, turn.ctx
     state, replies = ctx.state, services.replies
     if ctx.request.answer != "yes" or state.suggested is None or state.pending_utterance is None:
-        return TurnOutcome(say=(replies.say("never_mind"),), decision="declined")
+        return TurnOutcome(say=(replies.say("never_mind"),), decision=DecisionCode.DECLINED)
     obstacle = ctx.scene.objects.get(state.suggested)
-    what = object_words(obstacle)
+    what = object_words(replies, obstacle)
     pending = turn.history.request_of(state.pending_utterance)
     aim = services.reasoner.decide(services.facts.build(state.pending_utterance,
                                                         handler.referent_needs(pending, services)))
     meant = ctx.scene.objects.get(aim.target) if aim.target is not None else None
     moves, where = blocked.move_out_of_the_way(services, ctx, state.suggested, [meant] if meant else [])
     if where is None:
-        return TurnOutcome(say=(replies.say("couldnt_move", what=what),), actions=moves, decision="failed:move")
+        return TurnOutcome(say=(replies.say("couldnt_move", what=what),), actions=moves, decision=DecisionCode.FAILED_MOVE)
     seen = turn.look()  # the table changed: look again, then do what was asked
     done = turn.about(replace(ctx, scene=seen)).rerun_pending()
     return TurnOutcome(say=(replies.say("moved_it", what=what, where=where),) + done.say, actions=moves + done.actions,

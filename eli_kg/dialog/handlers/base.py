@@ -16,6 +16,7 @@ from typing import Protocol
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.interpret import Request, RequestKind
 from eli_kg.scene_bridge import SceneSnapshot
@@ -70,4 +71,4 @@ class Handler(ABC):
 
     def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         """Do the request to the object the rules picked (handlers about an object override this)."""
-        return TurnOutcome(say=(turn.services.replies.say("cant_do"),), decision="unsupported")
+        return TurnOutcome(say=(turn.services.replies.say("cant_do"),), decision=DecisionCode.UNSUPPORTED)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog import acting
 from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
@@ -24,7 +25,7 @@ class Command(Handler):
         services, ctx = turn.services, turn.ctx
         spec = services.commands.commands.get(ctx.request.command or "")
         if spec is None:
-            return TurnOutcome(say=(services.replies.say("cant_do"),), decision="unsupported")
+            return TurnOutcome(say=(services.replies.say("cant_do"),), decision=DecisionCode.UNSUPPORTED)
         if not spec.needs_object:
             return acting.perform_command(services, ctx, spec, None)
         return referent.resolve(turn, self, ctx.utterance)

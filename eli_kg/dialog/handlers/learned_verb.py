@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog import acting
 from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
@@ -37,4 +38,4 @@ class LearnedVerb(Handler):
 
 def _unknown(turn: Turn) -> TurnOutcome:
     return TurnOutcome(say=(turn.services.replies.say("dont_know_verb", verb=turn.ctx.request.verb),),
-                   decision="unknown_verb")
+                   decision=DecisionCode.UNKNOWN_VERB)

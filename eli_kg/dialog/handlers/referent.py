@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog import acting, asking
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
@@ -44,11 +45,11 @@ def missing_item(turn: Turn, name: str) -> TurnOutcome:
     services, ctx = turn.services, turn.ctx
     has_model = any(m.name.lower() == name.lower() for m in services.nouns.models())
     first = services.replies.say("no_model", name=name) if not has_model else \
-        services.replies.say("none_seen", description=f"any {name}")
-    action = ctx.request.command or ctx.request.verb or "hand_give"
+        services.replies.say("none_seen", description=services.replies.phrase("np_named", name=name))
+    action = ctx.request.command or ctx.request.verb or services.commands.giving.name
     verdict = acting.vet(services, acting.proposal(services, ctx, action, name, None))
     if verdict.kind == "counter" and verdict.alternative:
-        offer = services.replies.say("counter", drug_class=verdict.drug_class or "one", alternative=verdict.alternative)
-        return TurnOutcome(say=(first, offer), decision="counter",
+        offer = services.replies.say("counter", drug_class=verdict.drug_class or services.replies.phrase("drug_class_unnamed"), alternative=verdict.alternative)
+        return TurnOutcome(say=(first, offer), decision=DecisionCode.COUNTER,
                        change=StateChange(ask="offer", ask_utterance=ctx.utterance, offered_item=verdict.alternative))
-    return TurnOutcome(say=(first,), decision="none")
+    return TurnOutcome(say=(first,), decision=DecisionCode.NONE)

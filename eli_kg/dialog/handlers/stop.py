@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import Request
@@ -14,4 +15,4 @@ class Stop(Handler):
         return False
 
     def handle(self, turn: Turn) -> TurnOutcome:
-        return TurnOutcome(say=(turn.services.replies.say("stopped"),), decision="stop")
+        return TurnOutcome(say=(turn.services.replies.say("stopped"),), decision=DecisionCode.STOP)

@@ -1,0 +1,83 @@
+"""What a turn decided, as one closed set of codes: the `decision` of every turn record.
+
+Each code has its entry, with the replies said for it, in data/templates/replies.toml;
+loading that file checks that the two lists agree, and a test checks that every code is
+produced somewhere (this module's users, or the rules in rules/*.lp through `coded`).
+A new code is one member here and one `[decision."..."]` table there.
+"""
+
+from __future__ import annotations
+
+import enum
+
+
+class DecisionCode(enum.StrEnum):
+    """A turn's decision, as it appears in the turn record (`"decision": "refuse:blocked"`)."""
+
+    # not for Eli, or not understood (the parser's messages)
+    IGNORED = "ignored"
+    NOT_UNDERSTOOD = "not_understood"
+    # questions the robot asks
+    ASK_HEARD = "ask:heard"
+    CONFUSED = "confused"
+    SUGGEST = "suggest"
+    ASK_MOVE_OBSTACLE = "ask:move_obstacle"
+    ASK_IS_MEDICINE = "ask:is_medicine"
+    ASK_RETEACH = "ask:reteach"
+    COUNTER = "counter"
+    # answers and the answers to its questions
+    ANSWER = "answer"
+    ANSWER_UNKNOWN = "answer:unknown"
+    COUNT_NONE = "count:0"
+    COUNT = "count:{count}"  # a family: fill it with `counted`
+    NONE = "none"
+    NO_QUESTION = "no_question"
+    DECLINED = "declined"
+    # acting
+    ACT = "act"
+    STOP = "stop"
+    UNSUPPORTED = "unsupported"
+    UNKNOWN_VERB = "unknown_verb"
+    UNAVAILABLE = "unavailable"
+    FAILED_MOVE = "failed:move"
+    # refusals: the arm's limits (rules/decide.lp), the planner, teaching
+    REFUSE_TOO_BIG = "refuse:too_big"
+    REFUSE_OUT_OF_REACH = "refuse:out_of_reach"
+    REFUSE_BLOCKED = "refuse:blocked"
+    REFUSE_LOST_VERB = "refuse:lost_verb"
+    REFUSE_RESERVED = "refuse:reserved"
+    REFUSE_NAME_TOO_LONG = "refuse:name_too_long"
+    REFUSE_UNKNOWN_WORD = "refuse:unknown_word"
+    REFUSE_UNKNOWN_KIND = "refuse:unknown_kind"
+    REFUSE_NOT_TEACHING = "refuse:not_teaching"
+    REFUSE_EMPTY = "refuse:empty"
+    REFUSE_SELF_CALL = "refuse:self_call"
+    # the supervisor's vetoes (rules/supervisor.lp: verdict(veto, Reason, _))
+    VETO_INTOLERANT = "veto:intolerant"
+    VETO_TOO_SOON = "veto:too_soon"
+    VETO_NO_KNOWN_DOSE = "veto:no_known_dose"
+    VETO_UNIDENTIFIED = "veto:unidentified"
+    VETO_UNKNOWN_PATIENT = "veto:unknown_patient"
+    VETO_UNKNOWN_ITEM = "veto:unknown_item"
+    VETO_NOT_ON_TABLE = "veto:not_on_table"
+    # learning
+    LEARN_NOUN = "learn:noun"
+    LEARN_SPELLING = "learn:spelling"
+    LEARN_KIND = "learn:kind"
+    LEARN_OPEN = "learn:open"
+    LEARN_VERB = "learn:verb"
+
+
+def coded(family: str, reason: str | None) -> str:
+    """`family:reason` ("veto:too_soon", "refuse:too_big"): the registered code when it is one.
+
+    A reason the registry does not know (an edited rules file, another supervisor) is kept
+    as it was said, so the turn record still shows it; its reply is the family's default.
+    """
+    code = f"{family}:{reason}"
+    return DecisionCode(code) if code in DecisionCode._value2member_map_ else code
+
+
+def counted(count: int) -> str:
+    """'How many ...?' answered: count:0 has its own reply; any other count is count:N."""
+    return DecisionCode.COUNT_NONE if count == 0 else DecisionCode.COUNT.format(count=count)
