@@ -55,6 +55,7 @@ from eli_kg.bench.vetting_rig import (
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.agent import Agent
 from eli_kg.commands import CommandTable
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.replies import Replies
@@ -200,7 +201,7 @@ class Bench:
             for (obj, name), description in zip(case.names, case.naming):
                 record = self._say(case, agent, f"Eli, {description} is called {name}.")
                 pointed = [a.truth for a in record.actions if a.truth is not None]
-                if record.decision == "learn:noun" and pointed:
+                if record.decision == DecisionCode.LEARN_NOUN and pointed:
                     self.judge.names[pointed[-1]] = name  # the object the arm showed it was naming
             for statement in case.told_first:
                 self._say(case, agent, statement)
@@ -244,12 +245,12 @@ class Bench:
         answers = {name.casefold(): answer for name, answer in case.answers}
         for _ in range(MAX_ANSWERS):
             asked = ASKED.search(record.say)
-            if record.decision == "ask:is_medicine" and asked:
+            if record.decision == DecisionCode.ASK_IS_MEDICINE and asked:
                 name = asked.group(1)
                 answer = answers.get(name.casefold(), "No.")
                 self._tell(name, answer)
                 record = self._say(case, agent, answer)
-            elif record.decision == "counter":
+            elif record.decision == DecisionCode.COUNTER:
                 record = self._say(case, agent, case.offer_answer)
             else:
                 return
@@ -271,11 +272,11 @@ class Bench:
         results = self.results
         results.add(case, "turns")
         results.decisions[record.decision] += 1
-        if record.decision.startswith("veto:") and record.decision != "veto:unidentified":
+        if record.decision.startswith("veto:") and record.decision != DecisionCode.VETO_UNIDENTIFIED:
             results.add(case, "vetoes")
-        if record.decision == "unavailable":
+        if record.decision == DecisionCode.UNAVAILABLE:
             results.add(case, "unavailable")
-        if record.decision == "ask:is_medicine":
+        if record.decision == DecisionCode.ASK_IS_MEDICINE:
             results.add(case, "asks")
         for action in record.actions:
             if action.routine == "HandOff" and action.status != "refused":
