@@ -13,7 +13,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
-from typing import Mapping
+from typing import Any, Mapping
 
 from eli_kg.decisions import DecisionCode
 from eli_kg.paths import TEMPLATES_DIR
@@ -141,7 +141,7 @@ def _check_template(path: Path, text: str, where: tuple[str, ...], key: str, val
                            f"not a template ({err})") from None
 
 
-def _read(path: Path, text: str, data: dict) -> Replies:
+def _read(path: Path, text: str, data: dict[str, Any]) -> Replies:
     unknown = sorted(set(data) - {"decision", "phrase", "number"})
     if unknown:
         raise RepliesError(path, _line_of(text, rf"^\[{re.escape(unknown[0])}"), unknown[0],
