@@ -77,7 +77,8 @@ def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, tar
     assert verdict is not None
     actions = done
     if verdict.kind == "unavailable":
-        return TurnOutcome(say=(services.replies.say("cant_check"),), actions=actions, decision=DecisionCode.UNAVAILABLE,
+        return TurnOutcome(say=(services.replies.say("cant_check"),), actions=actions,
+                           decision=DecisionCode.UNAVAILABLE,
                        change=StateChange(focus=target))
     name = run.item.name if run.item is not None else None
     if verdict.reason == "unidentified" and name:

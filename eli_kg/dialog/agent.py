@@ -169,7 +169,8 @@ class Agent:
 
     def _confirm_heard(self, turn: Turn, heard_text: str) -> TurnOutcome:
         """Speech made out only on a second hearing: ask before acting on it."""
-        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision=DecisionCode.ASK_HEARD,
+        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),),
+                           decision=DecisionCode.ASK_HEARD,
                        change=StateChange(ask="heard", ask_utterance=turn.ctx.utterance))
 
     def request_of(self, utterance: URIRef) -> Request:

@@ -21,7 +21,8 @@ def answer_about(services: Services, ctx: TurnContext, target: URIRef) -> TurnOu
                        decision=DecisionCode.ANSWER, change=StateChange(focus=target))
     if query == "what_is":
         if view.model is None:
-            return TurnOutcome(say=(replies.say("dont_know"),), decision=DecisionCode.ANSWER_UNKNOWN, change=StateChange(focus=target))
+            return TurnOutcome(say=(replies.say("dont_know"),),
+                               decision=DecisionCode.ANSWER_UNKNOWN, change=StateChange(focus=target))
         return TurnOutcome(say=(replies.say("name_is", name=view.model.name),), decision=DecisionCode.ANSWER,
                        change=StateChange(focus=target))
     if query == "where":

@@ -31,7 +31,8 @@ def tell_kind(services: Services, ctx: TurnContext, rerun: Rerun) -> TurnOutcome
     else:
         kind = kinds.kind_named(request.kind_word or "")
     if kind is None:
-        return TurnOutcome(say=(replies.say("unknown_kind", kind=request.kind_word),), decision=DecisionCode.REFUSE_UNKNOWN_KIND,
+        return TurnOutcome(say=(replies.say("unknown_kind", kind=request.kind_word),),
+                           decision=DecisionCode.REFUSE_UNKNOWN_KIND,
                        change=_keep(ctx))
     return _learn(services, ctx, name, kind, request.kind_word, rerun)
 
@@ -40,7 +41,8 @@ def answer_is_medicine(services: Services, ctx: TurnContext, rerun: Rerun) -> Tu
     """'yes' / 'no' to "Is Zorvex a medicine?"."""
     name = ctx.state.asked_item or ""
     if ctx.request.answer not in ("yes", "no"):  # only a plain yes or no is taken as the answer
-        return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),), decision=DecisionCode.ASK_IS_MEDICINE,
+        return TurnOutcome(say=(services.replies.say("ask_is_medicine", name=name),),
+                           decision=DecisionCode.ASK_IS_MEDICINE,
                        change=StateChange(keep_pending=True))
     kind = MEDICATION if ctx.request.answer == "yes" else NOT_MEDICATION
     return _learn(services, ctx, name, kind, None, rerun)

@@ -24,7 +24,8 @@ RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught ve
 def refuse_name(services: Services, name: str, reserved: frozenset[str]) -> TurnOutcome | None:
     """Why `name` cannot become a name (a command word, too long), or None if it can."""
     if name_key(name) in reserved:
-        return TurnOutcome(say=(services.replies.say("reserved_word", name=name),), decision=DecisionCode.REFUSE_RESERVED)
+        return TurnOutcome(say=(services.replies.say("reserved_word", name=name),),
+                           decision=DecisionCode.REFUSE_RESERVED)
     refusal = name_refusal(name)
     if refusal is not None:
         return TurnOutcome(say=(services.replies.say(refusal),), decision=coded("refuse", refusal))
@@ -46,7 +47,8 @@ def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: 
         return TurnOutcome(say=(replies.say("named_pointed", name=spelled),), decision=DecisionCode.LEARN_NOUN,
                        change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
     pointing = run_routine(services, ctx, services.commands.pointing.routine, target).action
-    return TurnOutcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,), decision=DecisionCode.LEARN_NOUN,
+    return TurnOutcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,),
+                       decision=DecisionCode.LEARN_NOUN,
                    change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
 
 
@@ -59,8 +61,10 @@ def correct_word(services: Services, ctx: TurnContext) -> TurnOutcome:
         return TurnOutcome(say=(replies.say(refusal),), decision=coded("refuse", refusal))
     word = services.nouns.correct(heard, intended)
     if word is None:
-        return TurnOutcome(say=(replies.say("unknown_correction", heard=heard),), decision=DecisionCode.REFUSE_UNKNOWN_WORD)
-    return TurnOutcome(say=(replies.say("corrected", heard=heard, name=intended),), decision=DecisionCode.LEARN_SPELLING,
+        return TurnOutcome(say=(replies.say("unknown_correction", heard=heard),),
+                           decision=DecisionCode.REFUSE_UNKNOWN_WORD)
+    return TurnOutcome(say=(replies.say("corrected", heard=heard, name=intended),),
+                       decision=DecisionCode.LEARN_SPELLING,
                    lexicon_changed=True, models_changed=True)
 
 
@@ -72,7 +76,8 @@ def open_procedure(services: Services, ctx: TurnContext, verb: str | None, argum
         services.procedures.discard(ctx.state.open_procedure)  # a new lesson replaces an unfinished one
     draft = services.procedures.open_draft(verb, arity, argument, ctx.at)
     say = replies.say(reply_key, verb=verb) if verb else replies.say("teach_open_anon")
-    return TurnOutcome(say=(say,), decision=DecisionCode.LEARN_OPEN, change=StateChange(focus=argument, open_procedure=draft))
+    return TurnOutcome(say=(say,),
+                       decision=DecisionCode.LEARN_OPEN, change=StateChange(focus=argument, open_procedure=draft))
 
 
 def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[str]) -> TurnOutcome:
@@ -100,7 +105,8 @@ def finish_procedure(services: Services, ctx: TurnContext, reserved: frozenset[s
     callers = services.procedures.callers(existing.iri) if existing is not None else ()
     if callers:  # they would change too: say so and ask; the draft stays open meanwhile
         key = "reteach_ask" if len(callers) == 1 else "reteach_ask_many"
-        return TurnOutcome(say=(replies.say(key, callers=replies.listed(callers), verb=verb),), decision=DecisionCode.ASK_RETEACH,
+        return TurnOutcome(say=(replies.say(key, callers=replies.listed(callers), verb=verb),),
+                           decision=DecisionCode.ASK_RETEACH,
                        change=StateChange(ask=RETEACH_QUESTION, ask_utterance=ctx.utterance))
     return _bind_verb(services, ctx, verb, draft_iri)
 

@@ -71,7 +71,8 @@ def _move_then_do(turn: Turn, handler: Handler) -> TurnOutcome:
     meant = ctx.scene.objects.get(aim.target) if aim.target is not None else None
     moves, where = blocked.move_out_of_the_way(services, ctx, state.suggested, [meant] if meant else [])
     if where is None:
-        return TurnOutcome(say=(replies.say("couldnt_move", what=what),), actions=moves, decision=DecisionCode.FAILED_MOVE)
+        return TurnOutcome(say=(replies.say("couldnt_move", what=what),), actions=moves,
+                           decision=DecisionCode.FAILED_MOVE)
     seen = turn.look()  # the table changed: look again, then do what was asked
     done = turn.about(replace(ctx, scene=seen)).rerun_pending()
     return TurnOutcome(say=(replies.say("moved_it", what=what, where=where),) + done.say, actions=moves + done.actions,

@@ -49,7 +49,8 @@ def missing_item(turn: Turn, name: str) -> TurnOutcome:
     action = ctx.request.command or ctx.request.verb or services.commands.giving.name
     verdict = acting.vet(services, acting.proposal(services, ctx, action, name, None))
     if verdict.kind == "counter" and verdict.alternative:
-        offer = services.replies.say("counter", drug_class=verdict.drug_class or services.replies.phrase("drug_class_unnamed"), alternative=verdict.alternative)
+        drug_class = verdict.drug_class or services.replies.phrase("drug_class_unnamed")
+        offer = services.replies.say("counter", drug_class=drug_class, alternative=verdict.alternative)
         return TurnOutcome(say=(first, offer), decision=DecisionCode.COUNTER,
                        change=StateChange(ask="offer", ask_utterance=ctx.utterance, offered_item=verdict.alternative))
     return TurnOutcome(say=(first,), decision=DecisionCode.NONE)
