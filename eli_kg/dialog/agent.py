@@ -17,6 +17,7 @@ from pathlib import Path
 from rdflib import Literal, URIRef
 from rdflib.namespace import XSD
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.handlers import HANDLERS, Turn
 from eli_kg.dialog.record import TurnRecord
@@ -81,7 +82,7 @@ class Agent:
         result = self._parser.parse(heard_text, expecting_answer=state.pending is not None) \
             if heard_text.strip() else None  # nothing heard (speech outside the grammar): not for Eli
         if result is None or result.ignored:
-            return TurnRecord(utterance, heard_text, {}, "", (), "ignored", warnings=warnings)
+            return TurnRecord(utterance, heard_text, {}, "", (), DecisionCode.IGNORED, warnings=warnings)
         if not result.ok:
             return self._not_understood(utterance, heard_text, result, state, warnings)
         # interpret
@@ -202,9 +203,9 @@ class Agent:
         if closest is None or meant is None or not meant.ok:
             key = "not_understood" if result.first_bad_word else "not_understood_end"
             say = services.replies.say(key, word=result.first_bad_word or "")
-            return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings,
+            return TurnRecord(utterance, heard_text, {}, say, (), DecisionCode.NOT_UNDERSTOOD, warnings=warnings,
                               parse_error=result.error)
-        slots = dict(meant.slots)
+        slots = meant.meaning
         at = Literal(services.clock.now(), datatype=XSD.dateTime)
         iri = URIRef(UTTERANCE_NS + uuid.uuid4().hex)
         with services.memory.transaction():  # kept as if heard so, to be done on "yes"
@@ -212,12 +213,13 @@ class Agent:
                                                                     request_from_slots(slots), at))
             apply_change(services.memory, state, StateChange(ask="heard", ask_utterance=iri))
         say = services.replies.say("did_you_mean", sentence=closest.sentence)
-        return TurnRecord(utterance, heard_text, {}, say, (), "not_understood", warnings=warnings,
+        return TurnRecord(utterance, heard_text, {}, say, (), DecisionCode.NOT_UNDERSTOOD, warnings=warnings,
                           parse_error=result.error)
 
     def _confirm_heard(self, turn: Turn, heard_text: str) -> TurnOutcome:
         """Speech made out only on a second hearing: ask before acting on it."""
-        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),), decision="ask:heard",
+        return TurnOutcome(say=(self.services.replies.say("heard_unsure", heard=heard_text),),
+                           decision=DecisionCode.ASK_HEARD,
                        change=StateChange(ask="heard", ask_utterance=turn.ctx.utterance))
 
     def request_of(self, utterance: URIRef) -> Request:

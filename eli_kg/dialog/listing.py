@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from rdflib import URIRef
 
 from eli_kg.dialog.describe import shape_noun
-from eli_kg.dialog.replies import Replies
+from eli_kg.replies import Replies
 from eli_kg.scene_bridge import SceneObjectView
 
 SIZE_WORDS = {"big": "big", "small": "small"}  # graded sizes said in a description (medium is not)
@@ -33,7 +33,7 @@ class Description:
     def said(self, replies: Replies, count: int) -> str:
         """'the Tylenol', 'a white bottle', 'two white bottles', 'three Advil'."""
         if self.name is not None:
-            return f"the {self.name}" if count == 1 else f"{replies.number(count)} {self.name}"
+            return replies.phrase("object_named", name=self.name) if count == 1 else f"{replies.number(count)} {self.name}"
         words = [w for w in (self.size, self.color) if w]
         if count == 1:
             words.append(self.noun)
@@ -42,12 +42,12 @@ class Description:
         return " ".join([replies.number(count)] + words + [replies.plural(self.noun)])
 
 
-def description(view: SceneObjectView, size: str | None) -> Description:
+def description(replies: Replies, view: SceneObjectView, size: str | None) -> Description:
     """An object's best description; `size` is its graded size from the rules (big | medium | small)."""
     if view.model is not None:
         return Description(view.model.name, None, "", "")
     colors = view.detected.colors.description
-    return Description(None, SIZE_WORDS.get(size or ""), colors.split()[0] if colors else "", shape_noun(view))
+    return Description(None, SIZE_WORDS.get(size or ""), colors.split()[0] if colors else "", shape_noun(replies, view))
 
 
 def list_objects(replies: Replies, views: Sequence[SceneObjectView], sizes: Mapping[URIRef, str]) -> str:
@@ -55,9 +55,9 @@ def list_objects(replies: Replies, views: Sequence[SceneObjectView], sizes: Mapp
     ordered = sorted(views, key=lambda v: (v.model is None, v.detected.base_px[0]))
     counts: dict[Description, int] = {}
     for view in ordered:
-        said = description(view, sizes.get(view.iri))
+        said = description(replies, view, sizes.get(view.iri))
         counts[said] = counts.get(said, 0) + 1
-    return replies.listing([said.said(replies, count) for said, count in counts.items()])
+    return replies.listed(tuple(said.said(replies, count) for said, count in counts.items()))
 
 
 def colors_of(views: Sequence[SceneObjectView]) -> list[str]:

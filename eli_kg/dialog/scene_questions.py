@@ -11,9 +11,9 @@ from dataclasses import replace
 
 from rdflib import URIRef
 
-from eli_kg.dialog.acting import describe
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome, Services, TurnContext
-from eli_kg.dialog.describe import object_words
+from eli_kg.dialog.describe import noun_phrase_words, object_words
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.listing import colors_of, list_objects
 from eli_kg.dialog.state import StateChange
@@ -22,11 +22,13 @@ from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.reasoning.facts import FactBase, term
 
 
+NO_SIZE_REPLIES = {"big": "no_size_big", "small": "no_size_small", "medium": "no_size_medium"}  # "is it big?" - "No, ..."
+
 def unknown_name(services: Services, np: NounPhrase) -> TurnOutcome | None:
     """'Is there any Rolaids?' before Rolaids was shown: the robot cannot know."""
     name = np.name or np.dictated
     if name and not any(m.name.lower() == name.lower() for m in services.nouns.models()):
-        return TurnOutcome(say=(services.replies.say("no_model", name=name),), decision="answer:unknown")
+        return TurnOutcome(say=(services.replies.say("no_model", name=name),), decision=DecisionCode.ANSWER_UNKNOWN)
     return None
 
 
@@ -42,12 +44,12 @@ def answer_exists(services: Services, ctx: TurnContext, decision: Decision) -> T
     replies, np = services.replies, ctx.request.noun_phrase
     focus = decision.candidates[0] if len(decision.candidates) == 1 else None
     if decision.kind is DecisionKind.YES:
-        return TurnOutcome(say=(replies.say("yes"),), decision="answer:yes", change=StateChange(focus=focus))
+        return TurnOutcome(say=(replies.say("yes"),), decision=DecisionCode.ANSWER_YES, change=StateChange(focus=focus))
     seen = decision.count or 0
     if seen == 0:
-        return TurnOutcome(say=(replies.say("no_none_seen", description=describe(np)),), decision="answer:no")
+        return TurnOutcome(say=(replies.say("no_none_seen", description=noun_phrase_words(replies, np)),), decision=DecisionCode.ANSWER_NO)
     return TurnOutcome(say=(replies.say("no_count", count=replies.number(seen), what=plural_words(np, seen)),),
-                   decision="answer:no", change=StateChange(focus=focus))
+                   decision=DecisionCode.ANSWER_NO, change=StateChange(focus=focus))
 
 
 def answer_list(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
@@ -57,13 +59,13 @@ def answer_list(services: Services, ctx: TurnContext, decision: Decision) -> Tur
     focus = views[0].iri if len(views) == 1 else None
     if not views:
         if not ctx.scene.objects:
-            return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="answer:none")
-        return TurnOutcome(say=(replies.say("count_none", what=plural_words(request.noun_phrase)),), decision="answer:none")
+            return TurnOutcome(say=(replies.say("nothing_on_table"),), decision=DecisionCode.ANSWER_NONE)
+        return TurnOutcome(say=(replies.say("count_none", what=plural_words(request.noun_phrase)),), decision=DecisionCode.ANSWER_NONE)
     if request.query == "what_colors":
         colors = colors_of(views)
         say = replies.say("color_is", color=colors[0]) if len(views) == 1 else \
-            replies.say("they_are", words=replies.listing(colors))
-        return TurnOutcome(say=(say,), decision="answer", change=StateChange(focus=focus))
+            replies.say("they_are", words=replies.listed(tuple(colors)))
+        return TurnOutcome(say=(say,), decision=DecisionCode.ANSWER, change=StateChange(focus=focus))
     objects = list_objects(replies, views, decision.sizes)
     if request.query == "what_are":
         say = replies.say("name_is", name=objects) if len(views) == 1 else replies.say("they_are", words=objects)
@@ -73,7 +75,7 @@ def answer_list(services: Services, ctx: TurnContext, decision: Decision) -> Tur
     else:
         say = replies.say("see_what", count=replies.number(len(views)), what=plural_words(request.noun_phrase, len(views)),
                           objects=objects)
-    return TurnOutcome(say=(say,), decision="answer", change=StateChange(focus=focus))
+    return TurnOutcome(say=(say,), decision=DecisionCode.ANSWER, change=StateChange(focus=focus))
 
 
 def answer_which(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
@@ -82,16 +84,16 @@ def answer_which(services: Services, ctx: TurnContext, decision: Decision) -> Tu
     views = [ctx.scene.objects[iri] for iri in decision.candidates if iri in ctx.scene.objects]
     if not views:
         if not ctx.scene.objects:
-            return TurnOutcome(say=(replies.say("nothing_on_table"),), decision="answer:none")
-        return TurnOutcome(say=(replies.say("none_seen", description=describe(ctx.request.noun_phrase)),),
-                       decision="answer:none")
+            return TurnOutcome(say=(replies.say("nothing_on_table"),), decision=DecisionCode.ANSWER_NONE)
+        return TurnOutcome(say=(replies.say("none_seen", description=noun_phrase_words(replies, ctx.request.noun_phrase)),),
+                       decision=DecisionCode.ANSWER_NONE)
     if len(views) == 1:
         target = views[0].iri
         pointing = run_routine(services, ctx, "Point", target).action
-        return TurnOutcome(say=(replies.say("which_this", what=object_words(views[0])),), actions=(pointing,),
-                       decision="answer", change=StateChange(focus=target))
+        return TurnOutcome(say=(replies.say("which_this", what=object_words(replies, views[0])),), actions=(pointing,),
+                       decision=DecisionCode.ANSWER, change=StateChange(focus=target))
     return TurnOutcome(say=(replies.say("which_several", count=replies.number(len(views)),
-                                    objects=list_objects(replies, views, decision.sizes)),), decision="answer")
+                                    objects=list_objects(replies, views, decision.sizes)),), decision=DecisionCode.ANSWER)
 
 
 def check_facts(services: Services, ctx: TurnContext, target: URIRef) -> FactBase:
@@ -108,10 +110,10 @@ def answer_check(services: Services, ctx: TurnContext, target: URIRef) -> TurnOu
     decision = services.reasoner.decide(check_facts(services, ctx, target))
     focus = StateChange(focus=target)
     if decision.kind is DecisionKind.YES:
-        return TurnOutcome(say=(replies.say("yes"),), decision="answer:yes", change=focus)
+        return TurnOutcome(say=(replies.say("yes"),), decision=DecisionCode.ANSWER_YES, change=focus)
     if decision.reason == "color":
         color = ctx.scene.objects[target].detected.colors.description
-        return TurnOutcome(say=(replies.say("no_color", color=color),), decision="answer:no", change=focus)
+        return TurnOutcome(say=(replies.say("no_color", color=color),), decision=DecisionCode.ANSWER_NO, change=focus)
     if decision.reason in ("big", "small", "medium"):
-        return TurnOutcome(say=(replies.say(f"no_size_{decision.reason}"),), decision="answer:no", change=focus)
-    return TurnOutcome(say=(replies.say("dont_know"),), decision="answer:unknown", change=focus)
+        return TurnOutcome(say=(replies.say(NO_SIZE_REPLIES.get(decision.reason or "", "no_size_medium")),), decision=DecisionCode.ANSWER_NO, change=focus)
+    return TurnOutcome(say=(replies.say("dont_know"),), decision=DecisionCode.ANSWER_UNKNOWN, change=focus)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from eli_kg.dialog import help as help_examples
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
@@ -18,7 +19,7 @@ class Help(Handler):
     def handle(self, turn: Turn) -> TurnOutcome:
         replies = turn.services.replies
         if turn.parser is None:
-            return TurnOutcome(say=(replies.say("cant_do"),), decision="unsupported")
+            return TurnOutcome(say=(replies.say("cant_do"),), decision=DecisionCode.UNSUPPORTED)
         said = help_examples.examples(help_examples.HelpTemplates.load(), turn.parser, turn.ctx.scene)
-        return TurnOutcome(say=(replies.say("help", examples="; ".join(said)),), decision="help",
+        return TurnOutcome(say=(replies.say("help", examples="; ".join(said)),), decision=DecisionCode.HELP,
                        change=StateChange(keep_pending=True))

@@ -5,11 +5,14 @@ relation to the landmark, named left to right ("The blue block and the white box
 from __future__ import annotations
 
 from eli_kg.dialog import spatial
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
 
+
+CLOSEST_REPLIES = {"me": "closest_me", "you": "closest_you"}  # "what is closest to me / to you?"
 
 class Related(Handler):
     asks_when_unsure = False  # a wrong answer harms nothing
@@ -26,16 +29,16 @@ class Related(Handler):
             return unclear
         found = sorted(decision.candidates, key=lambda o: ctx.scene.objects[o].detected.base_px[0])
         if np.relation is None and np.closest and found:  # "what is closest to me?"
-            said = spatial.sentence(services.replies.say(f"closest_{np.closest}", what=spatial.listing(ctx, found)))
-            return TurnOutcome(say=(said,), decision=f"answer:{len(found)}", change=StateChange(focus=found[0]))
-        landmark = " and ".join(spatial.landmark_words(ctx, lm, found)
+            said = spatial.sentence(services.replies.say(CLOSEST_REPLIES[np.closest or "me"], what=spatial.listing(services, ctx, found)))
+            return TurnOutcome(say=(said,), decision=DecisionCode.ANSWER, change=StateChange(focus=found[0]))
+        landmark = " and ".join(spatial.landmark_words(services, ctx, lm, found)
                                 for lm, found in zip(np.landmarks, decision.grounds))
         relation = spatial.relation_words(services, np.relation or "next_to")
         if not found:
             return TurnOutcome(say=(services.replies.say("related_none", relation=relation, landmark=landmark),),
-                           decision="answer:0")
+                           decision=DecisionCode.ANSWER_NONE)
         key = "related_one" if len(found) == 1 else "related_many"
-        said = spatial.sentence(services.replies.say(key, what=spatial.listing(ctx, found), relation=relation,
+        said = spatial.sentence(services.replies.say(key, what=spatial.listing(services, ctx, found), relation=relation,
                                                      landmark=landmark))
-        return TurnOutcome(say=(said,), decision=f"answer:{len(found)}",
+        return TurnOutcome(say=(said,), decision=DecisionCode.ANSWER,
                        change=StateChange(focus=found[0] if len(found) == 1 else None))

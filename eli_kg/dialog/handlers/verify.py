@@ -8,6 +8,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import acting, spatial
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
@@ -36,19 +37,19 @@ class Verify(Handler):
             return unclear
         asked = f"asked_compare({request.compare})." if request.compare else f"asked({request.relation})."
         verdict = services.reasoner.verdict(facts, (f"subject({spatial.constant_of(facts.objects, target)}).", asked))
-        landmark = " and ".join(spatial.landmark_words(ctx, lm, found)
+        landmark = " and ".join(spatial.landmark_words(services, ctx, lm, found)
                                 for lm, found in zip(request.noun_phrase.landmarks, decision.grounds))
         replies = services.replies
         if verdict.yes:
-            say = replies.say("verify_yes")
+            say = replies.say("yes")
         elif request.compare and verdict.reason == "same":
             say = replies.say("compare_same", dimension=verdict.dimension or "size")
         elif request.compare:
-            say = replies.say("compare_no", comparative=replies.say(f"less_{request.compare}"), landmark=landmark)
+            say = replies.say("compare_no", comparative=replies.phrase(spatial.OPPOSITE_PHRASES[request.compare or "bigger"]), landmark=landmark)
         elif between or verdict.reason in (None, "between"):
             say = replies.say("not_between")
         else:
             say = replies.say("relation_no", relation=spatial.relation_words(services, verdict.reason),
                               landmark=landmark)
-        return TurnOutcome(say=(say,), decision="answer:yes" if verdict.yes else f"answer:no:{verdict.reason}",
+        return TurnOutcome(say=(say,), decision=DecisionCode.ANSWER_YES if verdict.yes else DecisionCode.ANSWER_NO,
                        change=StateChange(focus=target))

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from eli_kg.dialog import spatial
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.handover import run_routine
@@ -23,9 +24,9 @@ class Which(Handler):
         verdict = services.reasoner.verdict(facts, (f"asked_compare({ctx.request.compare}).",))
         if verdict.which is None:
             return TurnOutcome(say=(services.replies.say("which_same", dimension=verdict.dimension or "size"),),
-                           decision="answer:same")
+                           decision=DecisionCode.ANSWER_SAME)
         pointing = run_routine(services, ctx, "Point", verdict.which).action
-        said = spatial.sentence(services.replies.say("which_is", what=spatial.listing(ctx, [verdict.which]),
+        said = spatial.sentence(services.replies.say("which_is", what=spatial.listing(services, ctx, [verdict.which]),
                                                      comparative=ctx.request.compare or ""))
-        return TurnOutcome(say=(said,), actions=(pointing,), decision="answer",
+        return TurnOutcome(say=(said,), actions=(pointing,), decision=DecisionCode.ANSWER,
                        change=StateChange(focus=verdict.which))
