@@ -6,8 +6,12 @@ commands ("Eli, grab / give me / point at the <colour> object.", the kinds in tu
 each on a fresh randomized table (`clutter_scenes.py`). Per level and kind it prints
 success (judged by the physics), refusals and how many of them the oracle could do
 (they count as failures), commands with collateral, wrong-object actions, failures by
-what the robot said, and planning time (utterance to the arm's first control tick:
-parse, look, resolve, vet, plan), median and 90th percentile. Seeded and reproducible.
+what the robot said, silent failures (a failure or a disturbed object the reply does not
+tell), how many "blocked" refusals name the object in the way, success on the commands
+whose target has a clear approach corridor, and planning time (utterance to the arm's
+first control tick: parse, look, resolve, vet, plan), median and 90th percentile. With
+`--list-failures` every command that failed or disturbed something is listed (level,
+index, target, outcome, reason, collateral, reply). Seeded and reproducible.
 """
 
 from __future__ import annotations
@@ -51,6 +55,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--kinds", default="grab,give,point",
                         help="command kinds from data/bench/arm_commands.toml (default grab,give,point)")
     parser.add_argument("--seed", type=int, default=1, help="random seed of the tables and targets (default 1)")
+    parser.add_argument("--list-failures", action="store_true",
+                        help="list every command that failed or disturbed another object")
 
 
 def run_level(count: int, commands: list[ClutterCommand], table: CommandTable) -> list[CommandResult]:
@@ -58,7 +64,7 @@ def run_level(count: int, commands: list[ClutterCommand], table: CommandTable) -
     with tempfile.TemporaryDirectory(prefix="eli-bench-arm-") as lifelog, Memory.open("memory:") as memory:
         session = Session.open(commands[0].scene, memory, FixedClock(), open_supervisor(None, Path(lifelog)))
         try:
-            return [run_command(session, c, table.commands[c.kind.command]) for c in commands]
+            return [run_command(session, c, table.commands[c.kind.command], i) for i, c in enumerate(commands)]
         finally:
             session.close()
 
@@ -81,6 +87,11 @@ def report_kind(kind: str, results: list[CommandResult]) -> list[str]:
         f"failed {counts['failed']}, no action {counts['no_action']}",
         f"         planning time median {statistics.median(times):.3f} s, p90 {float(np.percentile(times, 90)):.3f} s",
     ]
+    blocked = [r for r in results if r.names_obstacle is not None]
+    clear = [r for r in results if r.clear_approach]
+    lines.append(f"         silent failures {sum(1 for r in results if r.silent)}, blocked refusals naming the "
+                 f"obstacle {sum(1 for r in blocked if r.names_obstacle)}/{len(blocked)}, clear-approach success "
+                 f"{_share(sum(1 for r in clear if r.outcome == 'success'), len(clear))}")
     said = Counter(r.said or "(nothing)" for r in results if r.outcome != "success")
     if said:
         lines.append("         said on failure: " + "; ".join(f"{text!r} x{k}" for text, k in said.most_common()))
@@ -88,6 +99,14 @@ def report_kind(kind: str, results: list[CommandResult]) -> list[str]:
     if reasons:
         lines.append("         reasons: " + ", ".join(f"{reason} x{k}" for reason, k in sorted(reasons.items())))
     return lines
+
+
+def failure_lines(count: int, results: list[CommandResult]) -> list[str]:
+    """One line per command that failed or disturbed something (`--list-failures`)."""
+    return [f"  #{r.index} {r.kind} {r.target_id}: {r.outcome}" + (f":{r.reason}" if r.reason else "")
+            + (f" (oracle could: {r.oracle_could})" if r.oracle_could is not None else "")
+            + (f" collateral {','.join(r.collateral)}" if r.collateral else "") + (" SILENT" if r.silent else "")
+            + f" said {r.said!r}" for r in results if r.outcome != "success" or r.collateral or r.silent]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -119,5 +138,7 @@ def run(args: argparse.Namespace) -> int:
             mine = [r for r in results if r.kind == kind]
             if mine:
                 print("\n".join(report_kind(kind, mine)))
+        if args.list_failures:
+            print("\n".join(failure_lines(count, results)) or "  (no failures)")
     print(f"wall time {time.perf_counter() - wall:.1f} s")
     return 0

@@ -3,7 +3,9 @@
 The utterance goes the full way (parse, look, resolve, vet, plan, routine), exactly as
 in `eli chat`; what happened is read from the simulator: the turn record's `truth`,
 object poses before and after (collateral: another object moved over 1 cm or toppled),
-and for a hand-off the simulated user's count of objects received.
+and for a hand-off the simulated user's count of objects received. What was said is
+judged too: a failure or a disturbed object the reply does not tell is a silent failure,
+and a refusal for an obstacle must name it.
 """
 
 from __future__ import annotations
@@ -12,10 +14,13 @@ import math
 import time
 from dataclasses import dataclass
 
-from actuation.routines import run_routine
+from dataclasses import replace
+
+from actuation.obstacles import Obstacle
+from actuation.routines import Surroundings, run_routine
 from actuation.truth import target_for
 from actuation.world import ObjectPose, World
-from eli_kg.bench.clutter_scenes import ClutterCommand
+from eli_kg.bench.clutter_scenes import ClutterCommand, clear_approach, color_word
 from eli_kg.calibration import default_homography
 from eli_kg.dialog.commands import CommandSpec
 from eli_kg.dialog.session import Session
@@ -39,7 +44,12 @@ class CommandResult:
     collateral: tuple[str, ...]  # scene ids of other objects moved over 1 cm or toppled
     planning_seconds: float  # wall time from the utterance to the arm's first control tick (or the reply)
     reason: str | None = None  # the routine's or decision's reason, if any
-    oracle_could: bool | None = None  # for refusals: did the same routine on the true target succeed?
+    oracle_could: bool | None = None  # for refusals: could the planner on the true geometry do it?
+    target_id: str = ""
+    index: int = 0  # the command's place in its level (to find it again with the same seed)
+    silent: bool = False  # a failure, or a disturbed object, that the reply does not tell
+    names_obstacle: bool | None = None  # for "blocked" refusals: does the reply name an object in the way?
+    clear_approach: bool = False  # nothing stands in the paper's approach corridor
 
 
 def _poses(world: World) -> dict[str, ObjectPose]:
@@ -68,6 +78,8 @@ def judge(actions: tuple[ActionRecord, ...], decision: str, spec: CommandSpec, t
     """The outcome of one command from its actions and the physics, with a reason."""
     main = next((a for a in actions if a.routine == spec.routine), None)
     if main is not None and main.truth == target_id and main.status == "done":
+        if spec.routine == "GrabCycle":  # set back where it stood, upright (a slip is no success)
+            return ("success", None) if _back_in_place(world, start, target_id) else ("failed", "not_set_back")
         if spec.routine != "HandOff":
             return "success", None
         if world.hand.handoffs_done > handoffs_before and _back_in_place(world, start, target_id):
@@ -84,6 +96,25 @@ def judge(actions: tuple[ActionRecord, ...], decision: str, spec: CommandSpec, t
     return "no_action", decision
 
 
+def silent_failure(command: ClutterCommand, outcome: str, actions: tuple[ActionRecord, ...], spec: CommandSpec,
+                   said: str, collateral: tuple[str, ...]) -> bool:
+    """The physics shows something the reply does not tell: a failure said as nothing, or
+    as done, or another object moved or toppled without its colour being said."""
+    main = next((a for a in actions if a.routine == spec.routine), None)
+    if outcome != "success" and (not said.strip() or (main is not None and main.status == "done")):
+        return True
+    words = said.lower()
+    by_id = {o.id: o for o in command.scene.objects}
+    return any(color_word(by_id[c]) not in words for c in collateral)
+
+
+def names_an_obstacle(command: ClutterCommand, said: str) -> bool:
+    """The reply says what is in the way: an object on the table other than the target."""
+    words = said.lower()
+    return "in the way" in words and any(color_word(o) in words for o in command.scene.objects
+                                         if o.id != command.target_id)
+
+
 def set_table(session: Session, command: ClutterCommand) -> None:
     """Clear the table for the next command: arm home first, then the new objects."""
     run_routine("GoHome", session.robot.world.arm.body())
@@ -91,7 +122,7 @@ def set_table(session: Session, command: ClutterCommand) -> None:
     forget_conversation(session.memory)  # each command stands alone: no focus, no pending question
 
 
-def run_command(session: Session, command: ClutterCommand, spec: CommandSpec) -> CommandResult:
+def run_command(session: Session, command: ClutterCommand, spec: CommandSpec, index: int = 0) -> CommandResult:
     """Say one command on its table and judge what the robot did."""
     set_table(session, command)
     world = session.robot.world
@@ -106,21 +137,53 @@ def run_command(session: Session, command: ClutterCommand, spec: CommandSpec) ->
     outcome, reason = judge(record.actions, record.decision, spec, command.target_id, world,
                             before[command.target_id], handoffs)
     oracle = oracle_attempt(command, spec) if outcome == "refused" else None
-    return CommandResult(kind=command.kind.name, outcome=outcome, said=record.say,
-                         collateral=_disturbed(world, before, command.target_id),
+    collateral = _disturbed(world, before, command.target_id)
+    blocked = outcome == "refused" and reason == "blocked"
+    return CommandResult(kind=command.kind.name, outcome=outcome, said=record.say, collateral=collateral,
                          planning_seconds=(first_tick[0] if first_tick else ended) - started,
-                         reason=reason, oracle_could=oracle)
+                         reason=reason, oracle_could=oracle, target_id=command.target_id, index=index,
+                         silent=silent_failure(command, outcome, record.actions, spec, record.say, collateral),
+                         names_obstacle=names_an_obstacle(command, record.say) if blocked else None,
+                         clear_approach=clear_approach(command.scene, command.target_id))
+
+
+def true_obstacles(world: World) -> tuple[Obstacle, ...]:
+    """Every object as the obstacle a perfect perception would make of it."""
+    found = []
+    for object_id in world.object_ids:
+        spec, pose = world.spec(object_id), world.pose(object_id)
+        length, width = max(spec.size[:2]), min(spec.size[:2])
+        angle = pose.yaw if spec.size[0] >= spec.size[1] else pose.yaw + math.pi / 2
+        found.append(Obstacle(object_id, spec.shape, pose.x, pose.y, length, width, angle, spec.height))
+    return tuple(found)
+
+
+class OracleRobot(SimRobot):
+    """The same robot with perfect senses: its planner sees the true geometry, and the
+    user's hand at the zone is known from the simulator (benchmarks only)."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self.world.arm.set_click_source(self.world.hand.consume_zone_arrival)
+        self._body = replace(self._body, wait_user_click_in_zone=self.world.hand.consume_zone_arrival)
+
+    def _surroundings(self) -> Surroundings:
+        return Surroundings(self._planner, true_obstacles(self.world))
 
 
 def oracle_attempt(command: ClutterCommand, spec: CommandSpec) -> bool:
-    """Could it have been done? The same robot and routine on a fresh copy of the table,
-    fed the true target (perfect perception: `actuation.truth.target_for`), succeeding by
-    the same judge and disturbing nothing. (When a collision-checking planner exists, the
-    oracle is that planner fed the true geometry, through the same `SimRobot.run`.)"""
-    with World(command.scene) as world:
-        robot = SimRobot(world, default_homography())
+    """Could it have been done? The same planner and routine on a fresh copy of the table,
+    fed the true geometry (every object's true solid, the target's too: `OracleRobot`),
+    succeeding by the same judge and disturbing nothing."""
+    robot = OracleRobot(World(command.scene), default_homography())
+    try:
+        world = robot.world
         before = _poses(world)
         handoffs = world.hand.handoffs_done
-        action = robot.run(spec.routine, target_for(world, command.target_id), spec.numbers)
+        solid = next(o for o in true_obstacles(world) if o.id == command.target_id)
+        target = replace(target_for(world, command.target_id), shape=solid)
+        action = robot.run(spec.routine, target, spec.numbers, may_release=lambda: True)
         outcome, _reason = judge((action,), "act", spec, command.target_id, world, before[command.target_id], handoffs)
         return outcome == "success" and not _disturbed(world, before, command.target_id)
+    finally:
+        robot.close()

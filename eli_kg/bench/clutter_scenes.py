@@ -16,8 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
+from actuation.body import ArmLimits
 from actuation.constants import GRASPABLE_MAX_HEIGHT, REACH_RADIUS
 from actuation.hand import TRANSFER
+from actuation.pose import angle_difference
 from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
 from eli_kg.paths import DATA_DIR
 
@@ -29,6 +31,9 @@ TALL_BOTTLE_RANGE = (0.15, GRASPABLE_MAX_HEIGHT - 0.01)  # tall, still graspable
 TALL_BOTTLE_SHARE = 0.4
 MASS_RANGE = (0.05, 0.15)  # kilograms
 PLACEMENT_TRIES = 200  # places tried per object before the whole table is drawn again
+# The corridor the paper's level grasp sweeps (the first `eli bench arm`'s scenes kept it clear):
+HAND_HALF_WIDTH = 0.11  # metres: the Panda hand's half width across its approach, plus margin
+ARM_SWEEP_SPREAD = 0.5  # the corridor widens by this many metres per metre back towards the base
 
 
 @dataclass(frozen=True)
@@ -145,3 +150,32 @@ def clutter_commands(rng: np.random.Generator, count: int, kinds: list[CommandKi
         target = scene.objects[int(rng.integers(len(scene.objects)))]
         commands.append(ClutterCommand(scene, kinds[index % len(kinds)], target.id, color_word(target)))
     return commands
+
+
+def _approach_angle(spec: SceneObjectSpec, limits: ArmLimits) -> float:
+    """The paper's approach: the robot's ray, or the box face nearest to it."""
+    radial = limits.radial_angle(*spec.at)
+    if spec.shape != "box":
+        return radial
+    k = min(range(4), key=lambda i: abs(angle_difference(spec.yaw + i * math.pi / 2, radial)))
+    return spec.yaw + k * math.pi / 2
+
+
+def in_the_way(target: SceneObjectSpec, other: SceneObjectSpec, limits: ArmLimits = ArmLimits()) -> bool:
+    """Would the hand and arm, approaching `target` the paper's way, sweep through `other`?
+    The corridor runs from just past the target back to the robot's base: as wide as the
+    hand at the target, widening towards the base where the forearm and elbow swing low."""
+    angle = _approach_angle(target, limits)
+    dx, dy = other.at[0] - target.at[0], other.at[1] - target.at[1]
+    behind = -(dx * math.cos(angle) + dy * math.sin(angle))  # towards the robot
+    lateral = abs(-dx * math.sin(angle) + dy * math.cos(angle))
+    radius = footprint_radius(other)
+    reach_back = limits.distance_from_base(*target.at)
+    half_width = HAND_HALF_WIDTH + radius + ARM_SWEEP_SPREAD * max(0.0, behind)
+    return lateral < half_width and -0.05 - radius < behind < reach_back + radius
+
+
+def clear_approach(scene: Scene, target_id: str) -> bool:
+    """Nothing else stands in the target's approach corridor (the issue's "clear-approach grasps")."""
+    target = next(o for o in scene.objects if o.id == target_id)
+    return not any(in_the_way(target, o) for o in scene.objects if o.id != target_id)
