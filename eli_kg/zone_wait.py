@@ -28,6 +28,10 @@ ZONE_STILL_FRAMES = 5
 # Only motion near the zone counts: the user's hand resting elsewhere in view when the
 # background was snapped (holding what it took, before bringing it back) must not be tracked.
 WINDOW_MARGIN_PX = 60
+# The hand resting at the offered object is partly hidden under the arm and the object, so
+# its visible corner can stop just short of the zone's box (measured: 1 px below it, the
+# hand never moving again): a resting corner this close to the box is in the zone.
+ZONE_CLICK_TOLERANCE_PX = 20
 
 
 @dataclass
@@ -73,7 +77,7 @@ class ZoneWait:
         click = self._tracker.update(self._near_zone(frame))
         if click is None:
             return False
-        if click.in_transfer_zone:
+        if click.in_transfer_zone or self._near_zone_box(click.x, click.y):
             self.reset()
             return True
         # Something came to rest outside the zone (the arm settling on its joints, a hand
@@ -81,6 +85,11 @@ class ZoneWait:
         self._background = frame
         self._tracker.snapshot(frame)
         return False
+
+    def _near_zone_box(self, x: float, y: float) -> bool:
+        zone, tolerance = self.config.transfer_zone, ZONE_CLICK_TOLERANCE_PX
+        return zone is not None and zone.x0 - tolerance <= x < zone.x1 + tolerance \
+            and zone.y0 - tolerance <= y < zone.y1 + tolerance
 
     def _near_zone(self, frame: np.ndarray) -> np.ndarray:
         """The frame around the zone; elsewhere the background, so nothing there moves."""

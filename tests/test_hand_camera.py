@@ -90,3 +90,43 @@ def test_a_small_change_in_the_zone_does_not_pin_the_click_before_the_hand_arriv
     assert clicks["whole"][0][0] < 5  # the sliver alone pins the corner in the zone: a click with no hand there
     (at, click), = clicks["largest"]
     assert at >= 7 and click.in_transfer_zone and (click.x, click.y) == (110.0, 50.0)
+
+
+def _zone_wait_on(tips: list[tuple[int, int] | None]):
+    """A ZoneWait fed synthetic frames: a still table, then the hand from the lower left."""
+    import numpy as np
+
+    from eli_kg.zone_wait import ZoneWait
+    from perception.config import PerceptionConfig
+    from perception.types import BBox
+
+    height, width = 240, 320
+    background = np.full((height, width, 3), (190, 140, 90), np.uint8)
+    frames = iter(tips)
+    clock = {"t": 0.0}
+
+    def render() -> np.ndarray:
+        image = background.copy()
+        tip = next(frames, tips[-1])
+        if tip is not None:
+            x, y = tip
+            image[y:min(height, y + 20), max(0, x - 60):x + 1] = (235, 185, 150)
+        return image
+
+    def now() -> float:
+        clock["t"] += 0.1
+        return clock["t"]
+
+    return ZoneWait(render, now, PerceptionConfig(transfer_zone=BBox(150, 60, 230, 130)))
+
+
+def test_a_hand_resting_just_short_of_the_zone_under_the_arm_is_a_click() -> None:
+    """Partly hidden by the arm, the resting hand's corner can stop a pixel or two outside
+    the zone's box, and it never moves again: that is the hand at the zone."""
+    wait = _zone_wait_on([None] * 4 + [(100, 180), (125, 160), (145, 140), (147, 134)])
+    assert any(wait() for _ in range(40))
+
+
+def test_a_hand_resting_well_away_from_the_zone_is_no_click() -> None:
+    wait = _zone_wait_on([None] * 4 + [(80, 200), (100, 190), (110, 185)])
+    assert not any(wait() for _ in range(40))
