@@ -64,6 +64,7 @@ HOME_CLEARANCE = 0.30  # metres: a hand lower than this goes home before a new a
 DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down without carrying
 WRONG_WIDTH = 0.012  # metres: a grip this far from the intended object's width holds something else
 WRONG_WIDTH_SHARE = 0.25  # ... or this share of that width, for large objects
+GRIP_LOST_FORCE = 2.0  # newtons: fingers squeezing less than this hold nothing any more (held: about 12 N)
 
 
 def via_pose(target: Target, k: float = 1.0) -> HandPose:
@@ -190,6 +191,16 @@ class CheckHolding(Routine):
         return Status.SUCCESS
 
 
+class CheckGrip(Routine):
+    """Succeed only if the fingers still squeeze something: an object that slipped out
+    while carried leaves them at rest ("dropped"; the width alone barely changes)."""
+
+    def update(self) -> Status:
+        if self.body.gripper_width() <= GRASP_CHECK_WIDTH or self.body.finger_force() < GRIP_LOST_FORCE:
+            return self.fail("dropped")
+        return Status.SUCCESS
+
+
 class GoHome(Routine):
     """Back to the rest pose above the robot's base, out of the camera's view of the table."""
 
@@ -270,6 +281,7 @@ class TableLift(Steps):
             lambda: CloseHand(self.body),
             lambda: CheckHolding(self.body, expected_grip(self.target)),
             lambda: MoveHand(self.body, lifted, APPROACH_SPEED),
+            lambda: CheckGrip(self.body),
         ]
 
 
@@ -308,6 +320,7 @@ class GrabCycle(Steps):
         return [
             lambda: TableLift(self.body, self.target),
             lambda: Wait(self.body, GRAB_HOLD_TIME),
+            lambda: CheckGrip(self.body),
             lambda: TableDeposit(self.body, self.target),
         ]
 
@@ -327,7 +340,7 @@ class Point(Steps):
         ]
 
 
-HANDOFF_HOLDING = (1, 4)  # HandOff's steps from the carry to the release gate: the object is held
+HANDOFF_HOLDING = (1, 6)  # HandOff's steps from the carry to the release gate: the object is held
 
 
 class Carry(Steps):
@@ -350,7 +363,9 @@ class HandOff(Steps):
 
     The release itself is gated (`Body.may_release`, asked once the user's hand is
     there). If the gate says no, or anything fails while the object is still held, the
-    object is put back where it was and the routine fails with the first reason.
+    object is put back where it was and the routine fails with the first reason. The
+    grip is felt after the carry and at the offer: an object that slipped out on the
+    way fails the routine as "dropped" (there is nothing to put back).
     """
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
@@ -362,7 +377,9 @@ class HandOff(Steps):
         return [
             lambda: TableLift(self.body, self.target),
             lambda: Carry(self.body, zone),
+            lambda: CheckGrip(self.body),
             lambda: MoveHand(self.body, offer, APPROACH_SPEED),
+            lambda: CheckGrip(self.body),
             lambda: WaitForUser(self.body, OFFER_WAIT),
             lambda: ReleaseGate(self.body),
             lambda: OpenHand(self.body),
@@ -383,6 +400,8 @@ class HandOff(Steps):
             return status
         if not HANDOFF_HOLDING[0] <= self.started - 1 <= HANDOFF_HOLDING[1]:
             return status  # nothing lifted yet, or already let go: nothing to put back
+        if self.reason == "dropped" or CheckGrip(self.body).update() is Status.FAILURE:
+            return self.fail("dropped")  # it slipped out (while waiting, too): nothing to put back
         self._failure = self.reason or "failed"
         self.reason = None
         self._factories = [lambda: TableDeposit(self.body, self.target)]

@@ -138,9 +138,9 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
         return bumps
     if action.reason == "wrong_object":
         return (replies.say("wrong_object"),) + bumps
-    if action.reason == "no_hand":
+    if action.reason in ("no_hand", "dropped"):
         target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
-        return (replies.say("no_hand", what=f"the {item}" if item else object_words(target)),) + bumps
+        return (replies.say(action.reason, what=f"the {item}" if item else object_words(target)),) + bumps
     if action.status == "failed":
         return (replies.say("failed"),) + bumps
     return bumps

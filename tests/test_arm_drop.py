@@ -1,0 +1,43 @@
+"""An object that slips out of the fingers on the way is noticed by the grip (the
+fingers stop squeezing), and the routine fails as "dropped" instead of going on to
+offer an empty hand or to set nothing down; the physics is the judge."""
+
+from __future__ import annotations
+
+import pytest
+
+from actuation.routines import Outcome, run_routine
+from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
+from actuation.truth import target_for
+from actuation.world import World
+
+SCENE = Scene("drop", (SceneObjectSpec("red_box", "box", (0.04, 0.05, 0.08), COLOR_WORDS["red"], (0.05, 0.05)),))
+FELL_TO = (0.15, -0.05)  # where the slipped object lands on the table
+
+
+@pytest.mark.parametrize("routine", ["GrabCycle", "HandOff"])
+def test_an_object_that_slips_out_while_carried_fails_as_dropped(routine: str) -> None:
+    with World(SCENE) as world:
+        body = world.arm.body()
+        if routine == "HandOff":
+            world.hand.start_fetch()
+        slipped = {"done": False}
+
+        def slip() -> bool:  # once lifted high, the object falls out of the hand onto the table
+            if not slipped["done"] and world.object_in_gripper() == "red_box" and world.lifted("red_box", 0.06):
+                world.move_object("red_box", *FELL_TO)
+                slipped["done"] = True
+            return False
+
+        result = run_routine(routine, body, target_for(world, "red_box"), should_stop=slip)
+        assert slipped["done"]
+        assert (result.outcome, result.reason) == (Outcome.FAILED, "dropped")
+        assert world.hand.handoffs_done == 0 and world.object_in_gripper() is None
+        pose = world.pose("red_box")
+        assert abs(pose.x - FELL_TO[0]) < 0.01 and abs(pose.y - FELL_TO[1]) < 0.01  # not pushed about afterwards
+
+
+def test_an_object_held_all_the_way_is_not_taken_for_dropped() -> None:
+    with World(SCENE) as world:
+        result = run_routine("GrabCycle", world.arm.body(), target_for(world, "red_box"))
+        assert result.ok and world.upright("red_box")
