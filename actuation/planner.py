@@ -26,7 +26,7 @@ from .body import ArmLimits, Grasp, Target
 from typing import TYPE_CHECKING
 
 from .collision import CollisionChecker
-from .constants import GRASP_HEIGHT, GRIPPER_MAX_OPENING
+from .constants import GRASP_HEIGHT, GRIPPER_MAX_OPENING, POINT_CLEARANCE, POINT_PITCH, VIA_DISTANCE
 from .grasps import across, expected_grip, grasp_candidates, tallest
 from .kinematics import IK_REST_JOINTS
 from .obstacles import TABLE_ID, Obstacle
@@ -41,6 +41,12 @@ SCREEN_ERROR = 0.02  # metres: an end pose the quick IK misses by more is not re
 MAX_REHEARSAL_TICKS = 6000
 MAX_REHEARSALS = 4  # screened candidates rehearsed after the paper's own, clearest first (bounds planning time)
 POINT_YAWS = (0.6, -0.6, 1.2, -1.2)  # radians off the arm's ray for pointing from another side
+# Higher hovers over the target (metres above the paper's hover, and the hand's pitch): above
+# tall neighbours the hand and wrist keep clear where the paper's pose would touch them.
+POINT_HOVERS = ((0.0, math.pi / 2), (0.06, math.pi / 2), (0.06, POINT_PITCH), (0.12, math.pi / 2),
+                (0.12, POINT_PITCH), (0.18, math.pi / 2))
+POINTING = ("Point", "TablePoint")
+MAX_POINT_REHEARSALS = 9  # pointing rehearsals are quick (no gripper): most sides and hovers are tried
 
 if TYPE_CHECKING:
     from .arm import Arm
@@ -93,7 +99,7 @@ class Planner:
         first, *others = self._candidates(name, target, limits, obstacles, grasps, ignore)
         trials = [self._rehearse(make, first, limits, ignore, held, held_grasp_z, grasps)]  # the paper's own, first
         if not (trials[0].ok and trials[0].clearance >= self.enough):
-            for candidate in self._screened(others, ignore)[:MAX_REHEARSALS]:
+            for candidate in self._screened(others, ignore)[:MAX_POINT_REHEARSALS if name in POINTING else MAX_REHEARSALS]:
                 trial = self._rehearse(make, candidate, limits, ignore, held, held_grasp_z, grasps)
                 trials.append(trial)
                 if trial.ok and trial.clearance >= self.enough:
@@ -118,11 +124,17 @@ class Planner:
         found: list[Target | None] = [target]  # the paper's own grasp or pointing first
         if name == "Point":
             radial = limits.radial_angle(target.x, target.y)
-            found += [replace(target, approach_angle=radial + off) for off in POINT_YAWS]
+            hovers = [replace(target, grasp=g) for g in _hovers(target, radial, 0.0) if g.z > target_top(target)
+                      + POINT_CLEARANCE or g.pitch != POINT_PITCH]
+            sides = [replace(target, approach_angle=radial + off) for off in POINT_YAWS]
+            found += hovers[:2] + sides[:2] + hovers[2:] + sides[2:]
         elif grasps:
             found += [replace(target, grasp=g) for g in grasp_candidates(target, obstacles, limits, ignore)]
         elif name in ("TablePoint", "GotoVia", "TableDeposit"):
             found += [replace(target, grasp=g) for g in _level_transits(target, obstacles, limits, ignore)]
+            if name == "TablePoint":  # pointing at it from above when the level pointing is blocked
+                radial = limits.radial_angle(target.x, target.y)
+                found += [replace(target, grasp=g) for g in _hovers(target, radial, VIA_DISTANCE)]
         return found
 
     def _screened(self, candidates: list[Target | None], ignore: frozenset[str]) -> list[Target | None]:
@@ -210,3 +222,18 @@ def _level_transits(target: Target, obstacles: Sequence[Obstacle], limits: ArmLi
         result.append(Grasp("level", yaw, 0.0, GRASP_HEIGHT, GRIPPER_MAX_OPENING, width,
                             transit_z=min(0.34, max(top + 0.10, GRASP_HEIGHT + 0.06)), carry_z=max(0.17, top + 0.075)))
     return result
+
+
+def target_top(target: Target) -> float:
+    return target.height if target.height is not None else 0.12
+
+
+def _hovers(target: Target, radial: float, back: float) -> list[Grasp]:
+    """Pointing at the target from above along the arm's ray (`POINT_HOVERS`); the hand at
+    each hover height, its grasp point `back` metres further along its pointing (a
+    TablePoint's via point lies that far back from the grasp point)."""
+    found = []
+    for extra, pitch in POINT_HOVERS:
+        hover = target_top(target) + POINT_CLEARANCE + extra
+        found.append(Grasp("hover", radial, pitch, hover - back * math.sin(pitch), 0.0, 0.0, hover, hover))
+    return found

@@ -333,6 +333,8 @@ class Point(Steps):
         height = self.target.height if self.target.height is not None else DEFAULT_OBJECT_HEIGHT
         yaw = self.target.approach_angle
         pose = HandPose(self.target.x, self.target.y, height + POINT_CLEARANCE, yaw, POINT_PITCH)
+        if self.target.grasp is not None and self.target.grasp.kind == "hover":
+            pose = self.target.grasp.pose(self.target.x, self.target.y)  # the planner's higher hover
         return [
             lambda: rise_to(self.body, GRASP_HEIGHT + TRANSIT_RISE),
             lambda: SwingHand(self.body, pose),

@@ -77,10 +77,24 @@ def test_yes_moves_the_obstacle_to_a_free_spot_then_does_the_task(bottle_in_fron
     assert after[f"{colour}_bottle"][2]  # set down standing
 
 
-def test_pointing_that_cannot_be_done_safely_is_refused_without_an_offer(hemmed_in):
+def test_pointing_at_a_box_hemmed_in_by_tall_bottles_is_done_from_above_them(hemmed_in):
     before = places(hemmed_in)
-    refused = hemmed_in.say("Eli, point at the red thing.")
+    pointed = hemmed_in.say("Eli, point at the red thing.")
+    assert pointed.decision == "act"
+    assert [(a.routine, a.status, a.truth) for a in pointed.actions] == [("TablePoint", "done", "red_box")]
+    assert moved(before, places(hemmed_in)) == []
+
+
+@pytest.fixture
+def far_point():
+    """Seven objects; the violet bottle near the far edge of reach, the green bottle on the way."""
+    yield from session_on("clutter_far_point")
+
+
+def test_pointing_that_cannot_be_done_safely_is_refused_without_an_offer(far_point):
+    before = places(far_point)
+    refused = far_point.say("Eli, point at the violet object.")
     assert refused.decision == "refuse:blocked"
     assert [(a.routine, a.status, a.reason) for a in refused.actions] == [("TablePoint", "refused", "blocked")]
-    assert re.fullmatch(r"The (white|green|blue|yellow) bottle is in the way\.", refused.say), refused.say
-    assert moved(before, places(hemmed_in)) == []
+    assert refused.say == "The green bottle is in the way."  # named, and no offer to move it for a gesture
+    assert moved(before, places(far_point)) == []
