@@ -84,16 +84,28 @@ def test_the_oracle_can_grab_a_lone_box_and_cannot_grab_one_too_tall() -> None:
     assert not oracle_attempt(ClutterCommand(tall, kinds["grab"], "red_box", "red"), grab)
 
 
-def test_a_tiny_run_reports_every_field_per_level_and_kind(capsys) -> None:
-    assert main(["bench", "arm", "--objects", "3", "--commands", "3", "--seed", "2"]) == 0
+def test_a_tiny_run_reports_every_field_per_level_and_kind_and_its_saved_results_again(capsys, tmp_path) -> None:
+    saved = tmp_path / "results.jsonl"
+    assert main(["bench", "arm", "--objects", "3", "--commands", "3", "--seed", "2", "--save", str(saved)]) == 0
     out = capsys.readouterr().out
     assert "objects 3" in out
     for kind in ("grab", "give", "point"):
         line = next(line for line in out.splitlines() if line.strip().startswith(kind))
         assert "1 commands: success" in line and "collateral" in line
     for field in ("refused", "the oracle could do", "wrong object", "failed", "no action",
-                  "planning time median", "p90"):
+                  "planning time median", "p90", "silent failures", "naming the obstacle", "clear-approach success"):
         assert out.count(field) == 3, field
+    assert len(saved.read_text().splitlines()) == 3  # one line per command, written as it was judged
+    assert main(["bench", "arm", "--report", str(saved)]) == 0
+    again = capsys.readouterr().out
+    assert again.split("objects 3", 1)[1] == out.split("objects 3", 1)[1].split("wall time")[0]
+
+
+def test_a_malformed_saved_result_is_named_by_file_and_line(capsys, tmp_path) -> None:
+    saved = tmp_path / "results.jsonl"
+    saved.write_text('{"objects": 3, "kind": "grab"}\n')
+    assert main(["bench", "arm", "--report", str(saved)]) == 2
+    assert f"{saved}:1: not a saved" in capsys.readouterr().out
 
 
 def test_bad_options_get_a_clear_message(capsys) -> None:
@@ -102,3 +114,23 @@ def test_bad_options_get_a_clear_message(capsys) -> None:
     with pytest.raises(SystemExit):
         main(["bench", "arm", "--objects", "3,10"])
     assert "one object per colour word" in capsys.readouterr().err
+
+
+def test_what_the_reply_leaves_untold_is_a_silent_failure() -> None:
+    from eli_kg.bench.arm_trial import names_an_obstacle, silent_failure
+    from eli_kg.dialog.record import ActionRecord
+
+    kinds = load_kinds()
+    grab = CommandTable.load().commands[kinds["grab"].command]
+    scene = Scene("two", (SceneObjectSpec("red_box", "box", (0.04, 0.04, 0.08), COLOR_WORDS["red"], (0.05, 0.05)),
+                          SceneObjectSpec("white_box", "box", (0.04, 0.04, 0.08), COLOR_WORDS["white"], (0.12, 0.05))))
+    command = ClutterCommand(scene, kinds["grab"], "red_box", "red")
+    done = (ActionRecord(grab.routine, None, "red_box", "done"),)
+    failed = (ActionRecord(grab.routine, None, None, "failed", reason="missed"),)
+    assert not silent_failure(command, "success", done, grab, "", ())
+    assert silent_failure(command, "failed", done, grab, "", ())  # it slipped, and the robot thinks it is done
+    assert not silent_failure(command, "failed", failed, grab, "Sorry, I couldn't do that.", ())
+    assert silent_failure(command, "success", done, grab, "", ("white_box",))  # the white box moved, unsaid
+    assert not silent_failure(command, "success", done, grab, "I bumped the white box.", ("white_box",))
+    assert names_an_obstacle(command, "The white box is in the way.")
+    assert not names_an_obstacle(command, "Sorry, I couldn't do that.")

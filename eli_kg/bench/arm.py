@@ -11,16 +11,22 @@ tell), how many "blocked" refusals name the object in the way, success on the co
 whose target has a clear approach corridor, and planning time (utterance to the arm's
 first control tick: parse, look, resolve, vet, plan), median and 90th percentile. With
 `--list-failures` every command that failed or disturbed something is listed (level,
-index, target, outcome, reason, collateral, reply). Seeded and reproducible.
+index, target, outcome, reason, collateral, reply). `--save FILE` appends each command's
+result to FILE as one JSON line the moment it is judged (long runs can be cut short, or
+split over processes and seeds); `--report FILE...` prints the report of saved results,
+merged, without running anything. Seeded and reproducible.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import json
 import statistics
 import tempfile
 import time
 from collections import Counter
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -57,16 +63,55 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=1, help="random seed of the tables and targets (default 1)")
     parser.add_argument("--list-failures", action="store_true",
                         help="list every command that failed or disturbed another object")
+    parser.add_argument("--save", type=Path, help="append each command's result to this file as a JSON line")
+    parser.add_argument("--report", type=Path, nargs="+",
+                        help="print the report of results saved with --save (merged), running nothing")
 
 
-def run_level(count: int, commands: list[ClutterCommand], table: CommandTable) -> list[CommandResult]:
-    """All commands of one level in one session, the way `eli chat` builds it."""
+def run_level(count: int, commands: list[ClutterCommand], table: CommandTable,
+              judged: Callable[[CommandResult], None] = lambda _r: None) -> list[CommandResult]:
+    """All commands of one level in one session, the way `eli chat` builds it; `judged`
+    is told each result as soon as it is known."""
+    results = []
     with tempfile.TemporaryDirectory(prefix="eli-bench-arm-") as lifelog, Memory.open("memory:") as memory:
         session = Session.open(commands[0].scene, memory, FixedClock(), open_supervisor(None, Path(lifelog)))
         try:
-            return [run_command(session, c, table.commands[c.kind.command], i) for i, c in enumerate(commands)]
+            for index, command in enumerate(commands):
+                results.append(run_command(session, command, table.commands[command.kind.command], index))
+                judged(results[-1])
+            return results
         finally:
             session.close()
+
+
+def save_line(path: Path, count: int, seed: int, result: CommandResult) -> None:
+    with path.open("a", encoding="utf-8") as out:
+        out.write(json.dumps({"objects": count, "seed": seed, **dataclasses.asdict(result)}) + "\n")
+
+
+def load_saved(paths: list[Path]) -> dict[int, list[CommandResult]]:
+    """Saved results by level; a malformed line is named by file and line."""
+    levels: dict[int, list[CommandResult]] = {}
+    names = {f.name for f in dataclasses.fields(CommandResult)}
+    for path in paths:
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            try:
+                entry = json.loads(line)
+                fields = {k: tuple(v) if k == "collateral" else v for k, v in entry.items() if k in names}
+                levels.setdefault(int(entry["objects"]), []).append(CommandResult(**fields))
+            except (ValueError, KeyError, TypeError) as err:
+                raise ValueError(f"{path}:{number}: not a saved `eli bench arm` result ({err})") from err
+    return levels
+
+
+def print_level(count: int, names: list[str], results: list[CommandResult], list_failures: bool) -> None:
+    print(f"objects {count}")
+    for kind in names:
+        mine = [r for r in results if r.kind == kind]
+        if mine:
+            print("\n".join(report_kind(kind, mine)))
+    if list_failures:
+        print("\n".join(failure_lines(count, results)) or "  (no failures)")
 
 
 def _share(part: int, whole: int) -> str:
@@ -110,6 +155,17 @@ def failure_lines(count: int, results: list[CommandResult]) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.report:
+        try:
+            levels = load_saved(args.report)
+        except (OSError, ValueError) as err:
+            print(f"eli bench arm: {err}")
+            return 2
+        print(f"eli bench arm: saved results from {', '.join(str(p) for p in args.report)}")
+        for count in sorted(levels):
+            kinds = list(dict.fromkeys(r.kind for r in levels[count]))
+            print_level(count, kinds, levels[count], args.list_failures)
+        return 0
     if args.commands <= 0:
         print("eli bench arm: --commands must be a positive number")
         return 2
@@ -132,13 +188,8 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter()
     for count in args.objects:
         rng = np.random.default_rng([args.seed, count])  # each level reproducible on its own
-        results = run_level(count, clutter_commands(rng, count, kinds, args.commands), table)
-        print(f"objects {count}")
-        for kind in names:
-            mine = [r for r in results if r.kind == kind]
-            if mine:
-                print("\n".join(report_kind(kind, mine)))
-        if args.list_failures:
-            print("\n".join(failure_lines(count, results)) or "  (no failures)")
+        save = (lambda r, c=count: save_line(args.save, c, args.seed, r)) if args.save else (lambda _r: None)
+        results = run_level(count, clutter_commands(rng, count, kinds, args.commands), table, save)
+        print_level(count, names, results, args.list_failures)
     print(f"wall time {time.perf_counter() - wall:.1f} s")
     return 0
