@@ -9,7 +9,8 @@ success (judged by the physics), refusals and how many of them the oracle could 
 what the robot said, silent failures (a failure or a disturbed object the reply does not
 tell), how many "blocked" refusals name the object in the way, success on the commands
 whose target has a clear approach corridor, and planning time (utterance to the arm's
-first control tick: parse, look, resolve, vet, plan), median and 90th percentile. With
+first control tick: parse, look, resolve, vet, plan), median and 90th percentile, in wall
+time and in the process's CPU time (which other loads on the machine do not inflate). With
 `--list-failures` every command that failed or disturbed something is listed (level,
 index, target, outcome, reason, collateral, reply). `--save FILE` appends each command's
 result to FILE as one JSON line the moment it is judged (long runs can be cut short, or
@@ -126,11 +127,13 @@ def report_kind(kind: str, results: list[CommandResult]) -> list[str]:
     oracle = sum(1 for r in refused if r.oracle_could)
     collateral = sum(1 for r in results if r.collateral)
     times = [r.planning_seconds for r in results]
+    cpu = [r.planning_cpu_seconds for r in results]
     lines = [
         f"  {kind:<6} {n} commands: success {_share(counts['success'], n)}, collateral {_share(collateral, n)}",
         f"         refused {counts['refused']} (the oracle could do {oracle}), wrong object {counts['wrong_object']}, "
         f"failed {counts['failed']}, no action {counts['no_action']}",
-        f"         planning time median {statistics.median(times):.3f} s, p90 {float(np.percentile(times, 90)):.3f} s",
+        f"         planning time median {statistics.median(times):.3f} s, p90 {float(np.percentile(times, 90)):.3f} s "
+        f"(CPU time median {statistics.median(cpu):.3f} s, p90 {float(np.percentile(cpu, 90)):.3f} s)",
     ]
     blocked = [r for r in results if r.names_obstacle is not None]
     clear = [r for r in results if r.clear_approach]

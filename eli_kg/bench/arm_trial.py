@@ -50,6 +50,7 @@ class CommandResult:
     silent: bool = False  # a failure, or a disturbed object, that the reply does not tell
     names_obstacle: bool | None = None  # for "blocked" refusals: does the reply name an object in the way?
     clear_approach: bool = False  # nothing stands in the paper's approach corridor
+    planning_cpu_seconds: float = 0.0  # the same span in this process's CPU time (fair on a loaded machine)
 
 
 def _poses(world: World) -> dict[str, ObjectPose]:
@@ -128,11 +129,12 @@ def run_command(session: Session, command: ClutterCommand, spec: CommandSpec, in
     world = session.robot.world
     before = _poses(world)
     handoffs = world.hand.handoffs_done
-    first_tick: list[float] = []
-    session.robot.on_tick = lambda: first_tick.append(time.perf_counter()) if not first_tick else None
-    started = time.perf_counter()
+    first_tick: list[tuple[float, float]] = []
+    session.robot.on_tick = lambda: first_tick.append((time.perf_counter(), time.process_time())) \
+        if not first_tick else None
+    started, started_cpu = time.perf_counter(), time.process_time()
     record = session.say(command.utterance)
-    ended = time.perf_counter()
+    ended = (time.perf_counter(), time.process_time())
     session.robot.on_tick = None
     outcome, reason = judge(record.actions, record.decision, spec, command.target_id, world,
                             before[command.target_id], handoffs)
@@ -140,7 +142,8 @@ def run_command(session: Session, command: ClutterCommand, spec: CommandSpec, in
     collateral = _disturbed(world, before, command.target_id)
     blocked = outcome == "refused" and reason == "blocked"
     return CommandResult(kind=command.kind.name, outcome=outcome, said=record.say, collateral=collateral,
-                         planning_seconds=(first_tick[0] if first_tick else ended) - started,
+                         planning_seconds=(first_tick[0] if first_tick else ended)[0] - started,
+                         planning_cpu_seconds=(first_tick[0] if first_tick else ended)[1] - started_cpu,
                          reason=reason, oracle_could=oracle, target_id=command.target_id, index=index,
                          silent=silent_failure(command, outcome, record.actions, spec, record.say, collateral),
                          names_obstacle=names_an_obstacle(command, record.say) if blocked else None,
