@@ -93,8 +93,10 @@ def test_a_tiny_run_reports_every_field_per_level_and_kind_and_its_saved_results
         line = next(line for line in out.splitlines() if line.strip().startswith(kind))
         assert "1 commands: success" in line and "collateral" in line
     for field in ("refused", "the oracle could do", "wrong object", "failed", "no action",
-                  "planning time median", "p90", "silent failures", "naming the obstacle", "clear-approach success"):
+                  "planning time median", "CPU time median", "silent failures", "naming the obstacle",
+                  "clear-approach success", "of what the oracle can do"):
         assert out.count(field) == 3, field
+    assert out.count("p90") == 6  # wall and CPU time
     assert len(saved.read_text().splitlines()) == 3  # one line per command, written as it was judged
     assert main(["bench", "arm", "--report", str(saved)]) == 0
     again = capsys.readouterr().out

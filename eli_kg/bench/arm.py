@@ -128,8 +128,10 @@ def report_kind(kind: str, results: list[CommandResult]) -> list[str]:
     collateral = sum(1 for r in results if r.collateral)
     times = [r.planning_seconds for r in results]
     cpu = [r.planning_cpu_seconds for r in results]
+    impossible = sum(1 for r in refused if r.oracle_could is False)  # nor could the planner on true geometry
     lines = [
-        f"  {kind:<6} {n} commands: success {_share(counts['success'], n)}, collateral {_share(collateral, n)}",
+        f"  {kind:<6} {n} commands: success {_share(counts['success'], n)} (of what the oracle can do: "
+        f"{_share(counts['success'], n - impossible)}), collateral {_share(collateral, n)}",
         f"         refused {counts['refused']} (the oracle could do {oracle}), wrong object {counts['wrong_object']}, "
         f"failed {counts['failed']}, no action {counts['no_action']}",
         f"         planning time median {statistics.median(times):.3f} s, p90 {float(np.percentile(times, 90)):.3f} s "
