@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from actuation.routines import Outcome, run_routine
+from actuation.routines import RoutineOutcome, run_routine
 from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
 from actuation.truth import target_for
 from actuation.world import World
@@ -31,7 +31,7 @@ def test_an_object_that_slips_out_while_carried_fails_as_dropped(routine: str) -
 
         result = run_routine(routine, body, target_for(world, "red_box"), should_stop=slip)
         assert slipped["done"]
-        assert (result.outcome, result.reason) == (Outcome.FAILED, "dropped")
+        assert (result.outcome, result.reason) == (RoutineOutcome.FAILED, "dropped")
         assert world.hand.handoffs_done == 0 and world.object_in_gripper() is None
         pose = world.pose("red_box")
         assert abs(pose.x - FELL_TO[0]) < 0.01 and abs(pose.y - FELL_TO[1]) < 0.01  # not pushed about afterwards

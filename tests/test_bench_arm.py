@@ -120,7 +120,7 @@ def test_bad_options_get_a_clear_message(capsys) -> None:
 
 def test_what_the_reply_leaves_untold_is_a_silent_failure() -> None:
     from eli_kg.bench.arm_trial import names_an_obstacle, silent_failure
-    from eli_kg.dialog.record import ActionRecord
+    from eli_kg.embodiment import ActionRecord
 
     kinds = load_kinds()
     grab = CommandTable.load().commands[kinds["grab"].command]
