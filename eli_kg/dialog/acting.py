@@ -119,10 +119,10 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
         return bumps
     if action.reason == "wrong_object":
         return (replies.say("wrong_object"),) + bumps
-    if action.reason == "no_hand":
+    if action.reason in ("no_hand", "dropped"):
         target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
         what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
-        return (replies.say("no_hand", what=what),) + bumps
+        return (replies.say("no_hand" if action.reason == "no_hand" else "dropped", what=what),) + bumps
     if action.status == "failed":
         return (replies.say("failed"),) + bumps
     return bumps
