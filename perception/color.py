@@ -31,9 +31,9 @@ def classify_pixels(pixels: np.ndarray, config: PerceptionConfig) -> np.ndarray:
     hue = np.arctan2(np.float32(math.sqrt(3.0)) * (g - b), 2.0 * r - g - b)  # -pi..pi
     hue[hue < 0] += np.float32(2.0 * math.pi)
     ends = np.radians(np.array([band.end for band in config.hue_bands], np.float64)).astype(np.float32)
-    names = [COLOR_CLASSES.index(band.name) for band in config.hue_bands]
-    names = np.array(names + names[-1:], np.int64)  # a hue rounded up to 360 stays in the last band
-    classes = names[np.searchsorted(ends, hue, side="right")]
+    band_classes = [COLOR_CLASSES.index(band.name) for band in config.hue_bands]
+    names = np.array(band_classes + band_classes[-1:], np.int64)  # a hue rounded up to 360 stays in the last band
+    classes: np.ndarray = names[np.searchsorted(ends, hue, side="right")]
     classes[unsaturated] = _GRAY
     classes[intensity >= config.white_intensity] = _WHITE
     classes[intensity < config.black_intensity] = _BLACK

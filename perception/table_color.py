@@ -27,8 +27,9 @@ class OpponentImages:
 
 def boost(rgb: np.ndarray, max_boost: float = 5.0) -> np.ndarray:
     """Colourfulness boost of Fig. 2: scale each pixel so its largest channel is 255."""
-    factor = _boost_factor(*cv2.split(rgb), max_boost)
-    out = rgb.astype(np.float32) * factor[:, :, None]
+    r, g, b = cv2.split(rgb)
+    factor = _boost_factor(r, g, b, max_boost)
+    out: np.ndarray = rgb.astype(np.float32) * factor[:, :, None]
     return np.clip(out + 0.5, 0, 255).astype(np.uint8)
 
 
