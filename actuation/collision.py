@@ -78,7 +78,7 @@ class CollisionChecker:
             half = [max(o.length / 2 - shrink, 0.002), max(o.width / 2 - shrink, 0.002), height / 2]
             shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
         orientation = p.getQuaternionFromEuler((0.0, 0.0, o.angle))
-        return p.createMultiBody(0, shape, -1, [o.x, o.y, o.height / 2], orientation, physicsClientId=c)
+        return int(p.createMultiBody(0, shape, -1, [o.x, o.y, o.height / 2], orientation, physicsClientId=c))
 
     def hold(self, solid: Obstacle | None, joints: tuple[float, ...] | None = None, bottom: float = 0.0) -> None:
         """The arm, at `joints`, now holds `solid` rigidly, as it stands with its bottom
@@ -136,7 +136,8 @@ class CollisionChecker:
             camera.width, camera.height, viewMatrix=camera.view_matrix, projectionMatrix=camera.projection_matrix,
             renderer=p.ER_TINY_RENDERER, physicsClientId=self.client_id)
         ids = np.asarray(seg, dtype=np.int64).reshape(camera.height, camera.width)
-        return (ids >= 0) & ((ids & ((1 << 24) - 1)) == self.panda.body_id)
+        mask: np.ndarray = (ids >= 0) & ((ids & ((1 << 24) - 1)) == self.panda.body_id)
+        return mask
 
     def close(self) -> None:
         if not self._closed:

@@ -28,8 +28,8 @@ def load_panda(client_id: int, self_collision: bool = False) -> int:
     """The Panda at its place at the table's far edge, in one client."""
     p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=client_id)
     flags = p.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT if self_collision else 0
-    return p.loadURDF(PANDA_URDF, ROBOT_BASE, p.getQuaternionFromEuler((0.0, 0.0, PANDA_YAW)),
-                      useFixedBase=True, flags=flags, physicsClientId=client_id)
+    return int(p.loadURDF(PANDA_URDF, ROBOT_BASE, p.getQuaternionFromEuler((0.0, 0.0, PANDA_YAW)),
+                          useFixedBase=True, flags=flags, physicsClientId=client_id))
 
 
 class PandaModel:

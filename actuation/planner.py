@@ -22,7 +22,7 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
-from .body import ArmLimits, Grasp, Target
+from .body import ArmLimits, Body, Grasp, Target
 from typing import TYPE_CHECKING
 
 from .collision import CollisionChecker
@@ -45,7 +45,7 @@ POINT_YAWS = (0.6, -0.6, 1.2, -1.2)  # radians off the arm's ray for pointing fr
 if TYPE_CHECKING:
     from .arm import Arm
 
-RoutineFactory = Callable[[object, Target | None], Routine]
+RoutineFactory = Callable[[Body, Target | None], Routine]
 
 
 @dataclass(frozen=True)

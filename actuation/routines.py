@@ -260,6 +260,7 @@ class TableLift(Steps):
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
+        target = self.target  # the narrowed type, for the steps built later
         grasp = grasp_pose(self.target)
         lifted = grasp_pose(self.target, LIFT_HEIGHT)
         opening = self.target.grasp.opening if self.target.grasp is not None else GRIPPER_MAX_OPENING
@@ -268,7 +269,7 @@ class TableLift(Steps):
             lambda: OpenHand(self.body, width=opening),
             lambda: MoveHand(self.body, grasp, APPROACH_SPEED),
             lambda: CloseHand(self.body),
-            lambda: CheckHolding(self.body, expected_grip(self.target)),
+            lambda: CheckHolding(self.body, expected_grip(target)),
             lambda: MoveHand(self.body, lifted, APPROACH_SPEED),
         ]
 
@@ -278,6 +279,7 @@ class TableDeposit(Steps):
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
+        target = self.target  # the narrowed type, for the steps built later
         # Back over the place on a falling line from carry height: near the arm's base the
         # Panda cannot hold a level hand at carry height, but it can at lift height.
         above = grasp_pose(self.target, LIFT_HEIGHT)
@@ -297,7 +299,7 @@ class TableDeposit(Steps):
             *carrying,
             lambda: MoveHand(self.body, down, APPROACH_SPEED),
             lambda: OpenHand(self.body, width=opening),
-            lambda: MoveHand(self.body, via_pose(self.target), APPROACH_SPEED),
+            lambda: MoveHand(self.body, via_pose(target), APPROACH_SPEED),
         ]
 
 
@@ -337,11 +339,12 @@ class Carry(Steps):
 
     def steps(self) -> Sequence[Callable[[], Routine]]:
         assert self.target is not None
+        target = self.target  # the narrowed type, for the steps built later
         grasp = self.target.grasp
         if grasp is None:
-            return [lambda: MoveHand(self.body, grasp_pose(self.target, CARRY_HEIGHT - GRASP_HEIGHT))]
+            return [lambda: MoveHand(self.body, grasp_pose(target, CARRY_HEIGHT - GRASP_HEIGHT))]
         return [lambda: rise_to(self.body, grasp.carry_z),
-                lambda: MoveHand(self.body, grasp_pose(self.target, grasp.carry_z - grasp.z))]
+                lambda: MoveHand(self.body, grasp_pose(target, grasp.carry_z - grasp.z))]
 
 
 class HandOff(Steps):

@@ -80,7 +80,7 @@ def create_object_body(client: int, spec: SceneObjectSpec) -> int:
     col, vis = _shape_geometry(client, spec, body_height)
     orientation = p.getQuaternionFromEuler((0.0, 0.0, spec.yaw))
     base_z = body_height / 2 if spec.shape != "sphere" else spec.size[2] / 2
-    link_args: dict[str, list] = {}
+    link_args: dict[str, list[object]] = {}
     if spec.cap is not None and spec.shape != "sphere":
         cap_height = spec.size[2] * CAP_HEIGHT_FRACTION
         cap_radius = CAP_DIAMETER_FRACTION * min(spec.size[0], spec.size[1]) / 2
@@ -98,7 +98,7 @@ def create_object_body(client: int, spec: SceneObjectSpec) -> int:
             linkJointTypes=[p.JOINT_FIXED],
             linkJointAxis=[[0.0, 0.0, 1.0]],
         )
-    body = p.createMultiBody(
+    body: int = p.createMultiBody(
         baseMass=spec.mass,
         baseCollisionShapeIndex=col,
         baseVisualShapeIndex=vis,
@@ -304,7 +304,7 @@ class World:
         """True when the object stands within `tolerance` radians of upright."""
         _pos, quat = p.getBasePositionAndOrientation(self.body_id(object_id), physicsClientId=self.client_id)
         roll, pitch, _yaw = p.getEulerFromQuaternion(quat)
-        return abs(roll) <= tolerance and abs(pitch) <= tolerance
+        return bool(abs(roll) <= tolerance and abs(pitch) <= tolerance)
 
     def close(self) -> None:
         """Disconnect the physics client (safe to call twice)."""
