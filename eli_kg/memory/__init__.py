@@ -5,7 +5,7 @@
 of robots, each with its own scene and dialog graphs: `Memory.open(..., robot=NAME)`).
 """
 
-from eli_kg.memory.answer import QueryAnswer
+from eli_kg.memory.answer import QueryAnswer, as_iri
 from eli_kg.memory.core import Memory
 from eli_kg.memory.errors import MemoryInputError, OntologyError, QuerySyntaxError
 from eli_kg.memory.graphs import GraphName
@@ -13,5 +13,5 @@ from eli_kg.memory.settings import StoreSetting, default_folder, parse_setting
 
 __all__ = [
     "GraphName", "Memory", "MemoryInputError", "OntologyError", "QueryAnswer", "QuerySyntaxError",
-    "StoreSetting", "default_folder", "parse_setting",
+    "StoreSetting", "as_iri", "default_folder", "parse_setting",
 ]

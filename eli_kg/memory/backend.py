@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from rdflib.store import Store
-from rdflib.term import Node, URIRef
+from rdflib.term import Identifier, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 
@@ -25,10 +25,10 @@ class Backend(Protocol):
 
     supports_blank_nodes: bool
 
-    def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
+    def query(self, text: str, bindings: Mapping[str, Identifier]) -> QueryAnswer:
         """Run a query; the default graph is the union of all graphs; QuerySyntaxError if malformed."""
 
-    def update(self, text: str, bindings: Mapping[str, Node]) -> None:
+    def update(self, text: str, bindings: Mapping[str, Identifier]) -> None:
         """Run an update with bound variables joined into its WHERE clauses."""
 
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:

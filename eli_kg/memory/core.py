@@ -24,7 +24,7 @@ from typing import Literal as Kind
 import pyoxigraph as ox
 from rdflib import Graph
 from rdflib.namespace import PROV
-from rdflib.term import Literal, Node, URIRef
+from rdflib.term import Identifier, Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Backend, Pattern, Triple
@@ -34,7 +34,7 @@ from eli_kg.memory.ontology import FORMATS, ontology_files, parse_ontology_file
 from eli_kg.memory.rdflib_backend import check_query_syntax, check_update_syntax
 from eli_kg.memory.settings import StoreSetting, parse_setting, robot_id
 from eli_kg.memory.sparql_text import graphs_named, rename_graphs
-from eli_kg.memory.terms import from_ox, from_ox_graph, to_ox
+from eli_kg.memory.terms import from_ox, from_ox_graph, to_ox, to_ox_predicate, to_ox_subject
 from eli_kg.last_good import user_data_folder
 from eli_kg.paths import ONTOLOGY_DIR
 from eli_kg.vocab import GRAPH_NS, PREFIXES
@@ -157,7 +157,7 @@ class Memory:
         """A live rdflib view of one named graph (the ONTOLOGY view is rebuilt from the files)."""
         return Graph(store=self._backend.rdflib_store(), identifier=self.iri(name))
 
-    def query(self, sparql: str, bindings: Mapping[str, Node] | None = None) -> QueryAnswer:
+    def query(self, sparql: str, bindings: Mapping[str, Identifier] | None = None) -> QueryAnswer:
         """Run SELECT/ASK/CONSTRUCT/DESCRIBE; without GRAPH the default graph is every graph's union.
         Values from people go in `bindings` (name without '?' -> rdflib term), never into the text."""
         own = self._own(sparql)
@@ -172,7 +172,7 @@ class Memory:
         return self._backend.count_all() if name is None else self._backend.count(self.iri(name))
 
     # writing
-    def update(self, sparql: str, bindings: Mapping[str, Node] | None = None) -> None:
+    def update(self, sparql: str, bindings: Mapping[str, Identifier] | None = None) -> None:
         """Run a SPARQL 1.1 Update; bound variables are joined into each WHERE clause."""
         own = self._own(sparql)
         if self._depth:
@@ -288,7 +288,7 @@ class Memory:
     def _record_ontology_file(self, path: Path, triples: list[Triple]) -> None:
         """Keep the file's last good triples as one N-Triples literal in its own small graph."""
         graph = ontology_file_graph(path.name)
-        data = ox.serialize([ox.Triple(to_ox(s), to_ox(p), to_ox(o)) for s, p, o in triples],
+        data = ox.serialize([ox.Triple(to_ox_subject(s), to_ox_predicate(p), to_ox(o)) for s, p, o in triples],
                             format=ox.RdfFormat.N_TRIPLES)
         self._replace(graph, [(graph, PROV.value, Literal((data or b"").decode("utf-8")))])
 

@@ -14,20 +14,21 @@ from typing import Any
 import pyoxigraph as ox
 from rdflib import Graph
 from rdflib.store import Store
-from rdflib.term import Literal, Node, URIRef
+from rdflib.term import Identifier, Literal, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import MemoryInputError, QuerySyntaxError, StoreError, store_error
 from eli_kg.memory.sparql_text import check_variable_names, inject_into_query, inject_into_where
 from eli_kg.vocab import PREFIXES
-from eli_kg.memory.terms import XSD_STRING, from_ox, from_ox_graph, to_ox, to_ox_graph
+from eli_kg.memory.terms import (XSD_STRING, OxTerm, from_ox, from_ox_graph, to_ox, to_ox_graph, to_ox_predicate,
+                                 to_ox_subject)
 
 
 BULK_THRESHOLD = 10_000  # triples; above this a write skips the transaction for speed
 
 
-def _pattern(term: Node | None) -> ox.NamedNode | ox.BlankNode | ox.Literal | None:
+def _pattern(term: Node | None) -> OxTerm | None:
     return None if term is None else to_ox(term)
 
 
@@ -91,9 +92,9 @@ class OxigraphBackend:
     def in_ram(cls) -> "OxigraphBackend":
         return cls(ox.Store())
 
-    def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
+    def query(self, text: str, bindings: Mapping[str, Identifier]) -> QueryAnswer:
         check_variable_names(bindings)
-        substitutions = {ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
+        substitutions: dict[ox.Variable, OxTerm | ox.Triple] = {ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
         try:
             if substitutions and text not in self._joined:
                 try:
@@ -125,7 +126,7 @@ class OxigraphBackend:
         except OSError as err:
             raise MemoryInputError(f"query failed: {err}") from None
 
-    def update(self, text: str, bindings: Mapping[str, Node]) -> None:
+    def update(self, text: str, bindings: Mapping[str, Identifier]) -> None:
         full = inject_into_where(text, bindings)
         try:
             self._store.update(full, prefixes=PREFIXES)
@@ -139,7 +140,7 @@ class OxigraphBackend:
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """One transactional write; very large batches use Oxigraph's bulk loader, then compact."""
         name = to_ox_graph(graph)
-        quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples]
+        quads = [ox.Quad(to_ox_subject(s), to_ox_predicate(p), to_ox(o), name) for s, p, o in triples]
         with self._writing("write to"):
             if len(quads) > BULK_THRESHOLD:
                 self._store.bulk_extend(quads)
@@ -151,21 +152,22 @@ class OxigraphBackend:
         name = to_ox_graph(graph)
         with self._writing("write to"):
             for s, p, o in triples:
-                self._store.remove(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name))
+                self._store.remove(ox.Quad(to_ox_subject(s), to_ox_predicate(p), to_ox(o), name))
 
     def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
         s, p, o = pattern
-        found = self._store.quads_for_pattern(_pattern(s), _pattern(p), _pattern(o), to_ox_graph(graph))
+        found = self._store.quads_for_pattern(None if s is None else to_ox_subject(s),
+                                              None if p is None else to_ox_predicate(p), _pattern(o), to_ox_graph(graph))
         return [(from_ox(q.subject), from_ox(q.predicate), from_ox(q.object)) for q in found]
 
     def contains(self, graph: URIRef | None, triple: Triple) -> bool:
         s, p, o = triple
-        return ox.Quad(to_ox(s), to_ox(p), to_ox(o), to_ox_graph(graph)) in self._store
+        return ox.Quad(to_ox_subject(s), to_ox_predicate(p), to_ox(o), to_ox_graph(graph)) in self._store
 
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """Write only the difference when most triples stay (a still scene); else clear and refill."""
         name = to_ox_graph(graph)
-        new = dict.fromkeys(ox.Quad(to_ox(s), to_ox(p), to_ox(o), name) for s, p, o in triples)
+        new = dict.fromkeys(ox.Quad(to_ox_subject(s), to_ox_predicate(p), to_ox(o), name) for s, p, o in triples)
         with self._writing("write to"):
             self._swap(name, list(new))
 
@@ -195,6 +197,7 @@ class OxigraphBackend:
         else:
             result = self._store.query("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }",
                                        default_graph=ox.NamedNode(str(graph)))
+        assert isinstance(result, ox.QuerySolutions)  # a SELECT answers with solutions
         return int(next(iter(result))[0].value)
 
     def count_all(self) -> int:

@@ -14,13 +14,13 @@ from typing import Any
 import pyoxigraph as ox
 from rdflib import Dataset, Graph
 from rdflib.store import Store
-from rdflib.term import Node, URIRef, Variable
+from rdflib.term import Identifier, Node, URIRef, Variable
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
 from eli_kg.memory.errors import QuerySyntaxError
 from eli_kg.memory.sparql_text import check_variable_names
-from eli_kg.memory.terms import to_ox, to_ox_graph
+from eli_kg.memory.terms import to_ox, to_ox_graph, to_ox_predicate, to_ox_subject
 from eli_kg.vocab import PREFIXES
 
 DEFAULT_GRAPH = URIRef("urn:x-rdflib:default")
@@ -129,7 +129,7 @@ class DatasetBackend:
                 yield s, p, o, graph
 
     def dump_trig(self, path: Path) -> None:
-        quads = [ox.Quad(to_ox(s), to_ox(p), to_ox(o), to_ox_graph(g)) for s, p, o, g in self.quads()]
+        quads = [ox.Quad(to_ox_subject(s), to_ox_predicate(p), to_ox(o), to_ox_graph(g)) for s, p, o, g in self.quads()]
         ox.serialize(quads, str(path), format=ox.RdfFormat.TRIG)
 
     def rdflib_store(self) -> Store:
@@ -146,7 +146,7 @@ class RdflibMemoryBackend(DatasetBackend):
         super().__init__(Dataset(store="Memory", default_union=True))
         self._prepared: dict[str, Any] = {}
 
-    def query(self, text: str, bindings: Mapping[str, Node]) -> QueryAnswer:
+    def query(self, text: str, bindings: Mapping[str, Identifier]) -> QueryAnswer:
         check_variable_names(bindings)
         prepared = self._prepared.get(text)
         if prepared is None:
@@ -158,11 +158,11 @@ class RdflibMemoryBackend(DatasetBackend):
             except Exception as err:  # rdflib reports unknown prefixes etc. as plain Exceptions
                 raise QuerySyntaxError(str(err), 1, 1, 0) from None
             self._prepared[text] = prepared
-        init = {Variable(name.lstrip("?$")): node for name, node in bindings.items()}
+        init: dict[str, Identifier] = {Variable(name.lstrip("?$")): node for name, node in bindings.items()}
         return _answer(self.dataset.query(prepared, initBindings=init))
 
-    def update(self, text: str, bindings: Mapping[str, Node]) -> None:
+    def update(self, text: str, bindings: Mapping[str, Identifier]) -> None:
         check_variable_names(bindings)
         check_update_syntax(text)
-        init = {Variable(name.lstrip("?$")): node for name, node in bindings.items()}
+        init: dict[str, Identifier] = {Variable(name.lstrip("?$")): node for name, node in bindings.items()}
         self.dataset.update(text, initNs=PREFIXES, initBindings=init)

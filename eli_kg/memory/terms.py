@@ -7,7 +7,7 @@ from the same value (Oxigraph keeps typed values in canonical form, e.g. "0.50" 
 from __future__ import annotations
 
 import pyoxigraph as ox
-from rdflib.term import BNode, Literal, Node, URIRef
+from rdflib.term import BNode, Identifier, Literal, Node, URIRef
 
 XSD_STRING = "http://www.w3.org/2001/XMLSchema#string"
 RDF_LANG_STRING = "http://www.w3.org/1999/02/22-rdf-syntax-ns#langString"
@@ -30,13 +30,28 @@ def to_ox(node: Node) -> OxTerm:
     raise TypeError(f"not an RDF term memory can hold: {node!r}")
 
 
+def to_ox_subject(node: Node) -> ox.NamedNode | ox.BlankNode:
+    """A triple's subject as the equal Oxigraph term (a literal cannot be one)."""
+    term = to_ox(node)
+    if isinstance(term, ox.Literal):
+        raise TypeError(f"a literal cannot be a triple's subject: {node!r}")
+    return term
+
+
+def to_ox_predicate(node: Node) -> ox.NamedNode:
+    """A triple's predicate as the equal Oxigraph IRI (only an IRI can be one)."""
+    if not isinstance(node, URIRef):
+        raise TypeError(f"only an IRI can be a triple's predicate: {node!r}")
+    return ox.NamedNode(str(node))
+
+
 def to_ox_graph(graph: URIRef | None) -> ox.NamedNode | ox.DefaultGraph:
     """A graph IRI as an Oxigraph graph name; None is the default graph."""
     return ox.DefaultGraph() if graph is None else ox.NamedNode(str(graph))
 
 
-def from_ox(term: OxTerm) -> Node:
-    """An Oxigraph term as the equal rdflib term, lexical form untouched."""
+def from_ox(term: OxTerm | ox.Triple) -> Identifier:
+    """An Oxigraph term as the equal rdflib term, lexical form untouched (a quoted triple is refused)."""
     if isinstance(term, ox.NamedNode):
         return URIRef(term.value)
     if isinstance(term, ox.BlankNode):
