@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
-from eli_kg.memory import GraphName, Memory
+from eli_kg.memory import GraphName, Memory, as_iri
+from eli_kg.memory.backend import Triple
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI, GESTURE_IRI, PERCEPT_IRI, SCENE_OBJECT_NS
 from perception.config import MAX_NAME_DIFFERENCE
@@ -97,11 +98,11 @@ class SceneBridge:
 
     def publish(self, percept: Percept, models: Sequence[ModelEntry], at: Literal) -> SceneSnapshot:
         previous = [
-            (row["object"], float(row["x"]), float(row["y"]), str(row["dominant"]))
+            (as_iri(row["object"]), float(row["x"]), float(row["y"]), str(row["dominant"]))
             for row in self.memory.query(_PREVIOUS).rows
         ]
         claimed: set[URIRef] = set()
-        triples: list[tuple] = [(PERCEPT_IRI, RDF.type, ELI.Percept), (PERCEPT_IRI, PROV.generatedAtTime, at)]
+        triples: list[Triple] = [(PERCEPT_IRI, RDF.type, ELI.Percept), (PERCEPT_IRI, PROV.generatedAtTime, at)]
         views: dict[URIRef, SceneObjectView] = {}
         for detected in percept.objects:
             iri = self._track(detected, previous, claimed)
@@ -139,9 +140,9 @@ class SceneBridge:
         ])
 
 
-def object_triples(iri: URIRef, d: DetectedObject, model: ModelEntry | None, distance: float | None) -> list[tuple]:
+def object_triples(iri: URIRef, d: DetectedObject, model: ModelEntry | None, distance: float | None) -> list[Triple]:
     """One detected object as scene-graph triples (vocabulary in ontology/eli.ttl)."""
-    triples: list[tuple] = [
+    triples: list[Triple] = [
         (iri, RDF.type, ELI.SceneObject),
         (iri, ELI.observedIn, PERCEPT_IRI),
         (iri, ELI.pixelCount, Literal(int(d.pixels))),

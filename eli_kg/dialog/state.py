@@ -9,9 +9,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from rdflib import Literal, URIRef
+from rdflib.term import Identifier
 from rdflib.namespace import RDF
 
-from eli_kg.memory import GraphName, Memory
+from eli_kg.memory import GraphName, Memory, as_iri
+from eli_kg.memory.backend import Triple
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import DIALOG_STATE_IRI, ELI
 
@@ -50,20 +52,24 @@ class StateChange:
     keep_pending: bool = False  # leave the pending question as it is
     open_procedure: URIRef | None = None
     close_procedure: bool = False
-    extra: tuple[tuple, ...] = field(default_factory=tuple)
+    extra: tuple[Triple, ...] = field(default_factory=tuple)
 
 
 def read_state(memory: Memory) -> DialogState:
-    values: dict[str, list] = {}
+    values: dict[str, list[Identifier]] = {}
     for row in memory.query(_READ, {"state": DIALOG_STATE_IRI}).rows:
         values.setdefault(str(row["p"]), []).append(row["o"])
 
-    def one(prop: URIRef) -> object | None:
+    def one(prop: URIRef) -> Identifier | None:
         found = values.get(str(prop))
         return found[0] if found else None
 
+    def one_iri(prop: URIRef) -> URIRef | None:
+        found = one(prop)
+        return as_iri(found) if found is not None else None
+
     focus_rows = memory.query(_FOCUS).rows
-    focus = tuple(row["object"] for row in focus_rows)
+    focus = tuple(as_iri(row["object"]) for row in focus_rows)
     next_order = (int(focus_rows[0]["order"]) + 1) if focus_rows else 1
     pending = one(ELI.pendingQuestion)
     offered = one(ELI.offeredItem)
@@ -72,12 +78,12 @@ def read_state(memory: Memory) -> DialogState:
         focus=focus,
         next_focus_order=next_order,
         pending=str(pending) if pending is not None else None,
-        pending_utterance=one(ELI.pendingUtterance),  # type: ignore[arg-type]
-        suggested=one(ELI.suggested),  # type: ignore[arg-type]
-        asked_about=tuple(values.get(str(ELI.askedAbout), ())),
+        pending_utterance=one_iri(ELI.pendingUtterance),
+        suggested=one_iri(ELI.suggested),
+        asked_about=tuple(as_iri(v) for v in values.get(str(ELI.askedAbout), ())),
         offered_item=str(offered) if offered is not None else None,
         asked_item=str(asked_item) if asked_item is not None else None,
-        open_procedure=one(ELI.openProcedure),  # type: ignore[arg-type]
+        open_procedure=one_iri(ELI.openProcedure),
     )
 
 

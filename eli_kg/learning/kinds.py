@@ -9,7 +9,7 @@ from __future__ import annotations
 
 
 from rdflib import Literal, URIRef
-from eli_kg.memory import GraphName, Memory
+from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import DRUG_NS, ELI
 
@@ -28,12 +28,12 @@ class ItemKinds:
     def kind_of(self, word: URIRef) -> URIRef | None:
         """What the person said this learned word's item is, or None if never said."""
         rows = self.memory.query(_ITEM_KIND, {"word": word}).rows
-        return rows[0]["kind"] if rows else None
+        return as_iri(rows[0]["kind"]) if rows else None
 
     def kind_named(self, text: str) -> URIRef | None:
         """The taxonomy class a kind word or brand name stands for ("aspirin", "Tylenol")."""
         rows = self.memory.query(_KIND_BY_WORD, {"wanted": Literal(" ".join(text.split()))}).rows
-        kinds = [row["kind"] for row in rows]
+        kinds: list[URIRef | None] = [as_iri(row["kind"]) for row in rows]
         specific = [k for k in kinds if k != MEDICATION]  # a brand's class, not just "drug"
         return (specific or kinds or [None])[0]
 

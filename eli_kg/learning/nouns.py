@@ -17,7 +17,7 @@ from rdflib.namespace import PROV, RDF, SKOS
 
 from eli_kg.language.lexicon import name_key, normalize_name
 from eli_kg.learning.words import WordEntry, add_word, find_word
-from eli_kg.memory import GraphName, Memory
+from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.scene_bridge import ModelEntry
 from eli_kg.vocab import ELI, MODEL_NS
@@ -56,7 +56,7 @@ class Nouns:
         entries = []
         for row in self.memory.query(_MODELS).rows:
             vector = [float(v) for v in str(row["vector"]).split()]
-            entries.append(ModelEntry(row["model"], str(row["name"]), VisualFeatures.from_vector(vector)))
+            entries.append(ModelEntry(as_iri(row["model"]), str(row["name"]), VisualFeatures.from_vector(vector)))
         return entries
 
     def find_word(self, text: str) -> WordEntry | None:

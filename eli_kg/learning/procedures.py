@@ -16,7 +16,7 @@ from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.collection import Collection
 from rdflib.namespace import PROV, RDF, XSD
 
-from eli_kg.memory import GraphName, Memory
+from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI, PROCEDURE_NS
 
@@ -167,7 +167,7 @@ class ProcedureStore:
 
     def by_verb(self, verb: str) -> Procedure | None:
         rows = self.memory.query(_BY_VERB, {"wanted": Literal(verb)}).rows
-        return self.read(rows[0]["procedure"]) if rows else None
+        return self.read(as_iri(rows[0]["procedure"])) if rows else None
 
     def calls_procedure(self, iri: URIRef, wanted: URIRef, seen: frozenset[URIRef] = frozenset()) -> bool:
         """Whether running `iri` would, through its steps, run `wanted`."""

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from rdflib import Literal, URIRef
 
 from eli_kg.language.lexicon import LearnedWord, name_key, normalize_name, word_triples
-from eli_kg.memory import GraphName, Memory
+from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import WORD_NS
 
@@ -33,7 +33,7 @@ def find_word(memory: Memory, text: str) -> WordEntry | None:
     for row in memory.query(_WORDS).rows:
         hidden = row.get("hidden")
         if name_key(str(row["label"])) == wanted or (hidden is not None and name_key(str(hidden)) == wanted):
-            return WordEntry(row["word"], str(row["label"]), str(row["category"]))
+            return WordEntry(as_iri(row["word"]), str(row["label"]), str(row["category"]))
     return None
 
 

@@ -13,10 +13,11 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from rdflib import Literal, URIRef
+from rdflib.term import Identifier
 
 from actuation.body import ArmLimits
 from eli_kg.clingo_runner import clingo_string
-from eli_kg.memory import Memory
+from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.spatial import load_spatial
 from eli_kg.vocab import ELI
@@ -75,7 +76,7 @@ def name_term(value: str) -> str:
     return clingo_string(value.lower())
 
 
-def _local(iri: URIRef) -> str:
+def _local(iri: Identifier) -> str:
     return str(iri).rsplit("#", 1)[-1].rsplit("/", 1)[-1]
 
 
@@ -90,9 +91,9 @@ class FactBuilder:
               extra_request: tuple[str, ...] = ()) -> FactBase:
         atoms: list[str] = [f"limit(grip_mm,{self.limits.grip_mm}).", f"limit(reach_mm,{self.limits.reach_mm}).",
                             f"robot_at({_mm(self.limits.base_xy[0])},{_mm(self.limits.base_xy[1])})."]
-        ids: dict[URIRef, str] = {}
+        ids: dict[Identifier, str] = {}  # keyed by the answer's terms: scene objects, all IRIs
 
-        def ident(obj: URIRef) -> str:
+        def ident(obj: Identifier) -> str:
             if obj not in ids:
                 ids[obj] = f"o{len(ids) + 1}"
             return ids[obj]
@@ -141,7 +142,7 @@ class FactBuilder:
             atoms += self.request_atoms(utterance)
             grounds = self.landmarks(utterance)
         atoms += list(extra_request)
-        return FactBase(tuple(atoms), {v: k for k, v in ids.items()}, scene, grounds)
+        return FactBase(tuple(atoms), {v: as_iri(k) for k, v in ids.items()}, scene, grounds)
 
     def request_atoms(self, utterance: URIRef) -> list[str]:
         """The utterance's query pattern (its `eli:asks` node) as want/1,2 facts."""
