@@ -15,8 +15,10 @@ from dataclasses import dataclass, replace
 from rdflib import BNode, Graph, Literal, URIRef
 from rdflib.collection import Collection
 from rdflib.namespace import PROV, RDF, XSD
+from rdflib.term import Node
 
 from eli_kg.memory import GraphName, Memory, as_iri
+from eli_kg.memory.backend import Triple
 from eli_kg.memory.query_files import read_query
 from eli_kg.vocab import ELI, PROCEDURE_NS
 
@@ -79,20 +81,22 @@ class ProcedureStore:
         if head is not None and head != RDF.nil:
             for node in Collection(graph, head):
                 numbers_head = graph.value(node, ELI.numbers)
-                numbers = tuple(float(n) for n in Collection(graph, numbers_head)) if numbers_head not in (None, RDF.nil) else ()
+                numbers = tuple(float(_literal(n)) for n in Collection(graph, numbers_head)) if numbers_head not in (None, RDF.nil) else ()
                 routine = graph.value(node, ELI.routine)
                 binds = graph.value(node, ELI.bindsArgument)
                 called = graph.value(node, ELI.verbText)
+                calls = graph.value(node, ELI.callsProcedure)
                 steps.append(Step(str(routine) if routine is not None else None, numbers,
-                                  bool(binds.toPython()) if binds is not None else False,
-                                  graph.value(node, ELI.callsProcedure),  # type: ignore[arg-type]
+                                  bool(_literal(binds).toPython()) if binds is not None else False,
+                                  as_iri(calls) if calls is not None else None,
                                   str(called) if called is not None else None))
         verb = graph.value(iri, ELI.verbText)
         draft = graph.value(iri, ELI.draft)
         arity = graph.value(iri, ELI.arity)
-        return Procedure(iri, str(verb) if verb is not None else None, int(arity) if arity is not None else 0,
-                         tuple(steps), draft is not None and bool(draft.toPython()),
-                         graph.value(iri, ELI.argumentObject))  # type: ignore[arg-type]
+        argument = graph.value(iri, ELI.argumentObject)
+        return Procedure(iri, str(verb) if verb is not None else None, int(_literal(arity)) if arity is not None else 0,
+                         tuple(steps), draft is not None and bool(_literal(draft).toPython()),
+                         as_iri(argument) if argument is not None else None)
 
     def add_step(self, iri: URIRef, step: Step) -> None:
         """Append one step to a draft: the whole list is rewritten (drafts are short)."""
@@ -179,9 +183,9 @@ class ProcedureStore:
         return False
 
 
-def steps_triples(steps: list[Step]) -> tuple[list[tuple], URIRef | BNode]:
+def steps_triples(steps: list[Step]) -> tuple[list[Triple], URIRef | BNode]:
     """Steps as an rdf:List of eli:Step nodes; returns the triples and the list head."""
-    triples: list[tuple] = []
+    triples: list[Triple] = []
     head: URIRef | BNode = RDF.nil
     for step in reversed(steps):
         node = BNode()
@@ -204,9 +208,9 @@ def steps_triples(steps: list[Step]) -> tuple[list[tuple], URIRef | BNode]:
     return triples, head
 
 
-def _list_triples(graph: Graph, head: object) -> list[tuple]:
+def _list_triples(graph: Graph, head: Node | None) -> list[Triple]:
     """Every triple of an rdf:List of steps (cells, step nodes, number lists)."""
-    triples: list[tuple] = []
+    triples: list[Triple] = []
     while head is not None and head != RDF.nil:
         step = graph.value(head, RDF.first)
         if step is not None:
@@ -218,3 +222,10 @@ def _list_triples(graph: Graph, head: object) -> list[tuple]:
         triples += list(graph.triples((head, None, None)))
         head = graph.value(head, RDF.rest)
     return triples
+
+
+def _literal(node: Node) -> Literal:
+    """A node where a procedure's description holds a literal (a number, a flag, the arity)."""
+    if not isinstance(node, Literal):
+        raise TypeError(f"the procedures graph holds {node!r} where a literal belongs")
+    return node
