@@ -40,6 +40,11 @@ from eli_kg.language.slots import extract_meaning, extract_slots
 DICTATION_COST = 1.0  # per dictated word: a known word always wins over dictation
 FREE_WORD_COST = 1.1  # per filler word of `*`: dearer than dictation, so names are kept as said
 
+# A chart node: (rule or "~"/"+"/"*", the slot value, first token, end token, child nodes).
+_ChartNode = tuple[str, str | None, int, int, tuple["_ChartNode", ...]]
+_Cells = dict[int, tuple[float, _ChartNode]]  # end token -> the cheapest (cost, node) of one rule
+_Spans = dict[int, tuple[float, tuple[_ChartNode, ...]]]  # end token -> the cheapest (cost, child nodes)
+
 _JOINERS = "'\u2019-"  # inside a word: "O'Brien", "WD-40"
 
 
@@ -157,7 +162,7 @@ class Parser:
         starts = ([START_RULE] if attention else []) + ([REPLY_RULE] if expecting_answer or attention else [])
         if not starts:
             return ParseResult(text, False, True, MappingProxyType({}), None, message("no_attention"), None, False)
-        best: tuple[float, tuple] | None = None
+        best: tuple[float, _ChartNode] | None = None
         for start in starts:
             found = chart.rule(start, 0).get(len(words))
             if found is not None and (best is None or found[0] < best[0]):
@@ -193,7 +198,7 @@ class _Chart:
         self.words = words
         self.typed = typed
         self.n = len(words)
-        self.memo: dict[tuple[str, int], dict[int, tuple[float, tuple]]] = {}
+        self.memo: dict[tuple[str, int], _Cells] = {}
         self.furthest = 0
         self.unknown = tuple(w not in self.vocabulary for w in words)
         self.folded = tuple(fold_word(w) for w in typed)  # learned words match casefolded
@@ -215,12 +220,12 @@ class _Chart:
             return True
         return any(self.folded[pos] in self.index.get(cat, {}) for cat in start.categories)
 
-    def rule(self, name: str, pos: int) -> dict[int, tuple[float, tuple]]:
+    def rule(self, name: str, pos: int) -> _Cells:
         key = (name, pos)
         cached = self.memo.get(key)
         if cached is not None:
             return cached
-        results: dict[int, tuple[float, tuple]] = {}
+        results: _Cells = {}
         self.memo[key] = results
         if not self._may_start(name, pos):
             return results
@@ -237,10 +242,10 @@ class _Chart:
                         results[end] = (0.0, (name, canonical, pos, end, ()))
         return results
 
-    def sequence(self, items: tuple[Element, ...], pos: int) -> dict[int, tuple[float, tuple]]:
-        states: dict[int, tuple[float, tuple]] = {pos: (0.0, ())}
+    def sequence(self, items: tuple[Element, ...], pos: int) -> _Spans:
+        states: _Spans = {pos: (0.0, ())}
         for item in items:
-            following: dict[int, tuple[float, tuple]] = {}
+            following: _Spans = {}
             for start, (cost, kids) in states.items():
                 for end, (more, node) in self.element(item, start).items():
                     total = cost + more
@@ -251,7 +256,7 @@ class _Chart:
             states = following
         return states
 
-    def element(self, item: Element, pos: int) -> dict[int, tuple[float, tuple]]:
+    def element(self, item: Element, pos: int) -> _Spans:
         """Ends reachable by one element from `pos`, each with its cost and child nodes."""
         if isinstance(item, Word):
             if pos < self.n and self.words[pos] == item.text:
@@ -272,7 +277,7 @@ class _Chart:
                 return {pos + 1: (DICTATION_COST, (("~", None, pos, pos + 1, ()),))}
             return {}
         if isinstance(item, Dictation):
-            found: dict[int, tuple[float, tuple]] = {}
+            found = {}
             end = pos
             while end < self.n and self.unknown[end]:
                 end += 1
@@ -289,7 +294,7 @@ class _Chart:
         return {}
 
 
-def _to_tree(node: tuple, typed: tuple[str, ...]) -> ParseTree:
+def _to_tree(node: _ChartNode, typed: tuple[str, ...]) -> ParseTree:
     label, value, start, end, kids = node
     return ParseTree(label, value, typed[start:end], tuple(_to_tree(kid, typed) for kid in kids))
 
