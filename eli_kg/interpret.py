@@ -13,6 +13,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from rdflib import BNode, Literal, URIRef
+from rdflib.term import Node
 from rdflib.namespace import PROV, RDF
 
 from eli_kg.language.slots import LANDMARK_SLOTS, scoped
@@ -166,15 +167,16 @@ def _verb(slots: Mapping[str, str]) -> str | None:
 
 
 def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[str, str],
-                      request: Request, at: Literal) -> list[tuple]:
+                      request: Request, at: Literal) -> list[tuple[Node, Node, Node]]:
     """The utterance as RDF: its words, slots, query pattern (asks) and assertion."""
-    triples: list[tuple] = [
+    triples: list[tuple[Node, Node, Node]] = [
         (utterance, RDF.type, ELI.Utterance),
         (utterance, ELI.text, Literal(text)),
         (utterance, ELI.heard, Literal(heard)),
         (utterance, PROV.generatedAtTime, at),
         (utterance, ELI.requestKind, Literal(request.kind.value)),
     ]
+    value: str | None  # a slot's value, then each asked property's (None: not asked)
     for name, value in slots.items():
         slot = BNode()
         triples += [(utterance, ELI.slot, slot), (slot, ELI.slotName, Literal(name)),

@@ -39,5 +39,5 @@ class TurnRecord:
             data["warnings"] = list(self.warnings)
         return json.dumps(data, ensure_ascii=False)
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, object]:
         return asdict(self)
