@@ -11,9 +11,13 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from eli_kg.speech.asr import GrammarError, Recognizer, apply_misheard
 from eli_kg.speech.audio import AudioError
+
+if TYPE_CHECKING:  # imported when run, like the rest of the language package
+    from eli_kg.language import Lexicon, Parser
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -23,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--memory", help="robot memory (folder, memory:, or sparql:URL) whose learned names to use")
 
 
-def _language(memory_setting: str | None):  # noqa: ANN202 - types come from eli_kg.language
+def _language(memory_setting: str | None) -> tuple[Parser, Lexicon, str]:
     """Grammar, lexicon, parser and the JSGF for them, from the language package."""
     from eli_kg.language import Grammar, Lexicon, Parser, export_jsgf, load_dictation_words
     from eli_kg.paths import GRAMMAR_DIR
@@ -31,7 +35,8 @@ def _language(memory_setting: str | None):  # noqa: ANN202 - types come from eli
     grammar = Grammar.load(GRAMMAR_DIR)
     lexicon = Lexicon()
     if memory_setting:
-        from eli_kg.memory import GraphName, Memory, lexicon_from_graph
+        from eli_kg.language import lexicon_from_graph
+        from eli_kg.memory import GraphName, Memory
 
         lexicon = lexicon_from_graph(Memory.open(memory_setting).graph(GraphName.LEXICON))
     jsgf = export_jsgf(grammar, lexicon, load_dictation_words())
