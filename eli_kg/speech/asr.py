@@ -51,7 +51,7 @@ LM_ORDER = 4
 FSG_MAX_WORDS = 120
 SEARCHES = ("auto", "ngram", "fsg")
 # pocketsphinx settings that differ from its defaults, and why:
-DECODER_OPTIONS: dict[str, float | int | bool | str] = {
+DECODER_OPTIONS: dict[str, float | int | bool | str | None] = {
     "dither": False,     # dithered here instead (`dither`): pocketsphinx seeds its own from the clock
     "lm": None,          # no general English model: the JSGF search is added below
 }
@@ -92,7 +92,7 @@ def _number(path: Path, key: str, value: object, most: float | None) -> float:
     number = float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
     if most is not None and (number is None or not 0.0 <= number <= most):
         raise GrammarError(f"{path}: {key} must be a number from 0 to {most:g}, not {value!r}")
-    if most is None and (number is None or number <= 0.0):
+    if number is None or (most is None and number <= 0.0):  # None here only when `most` is None
         raise GrammarError(f"{path}: {key} must be a number above 0, not {value!r}")
     return number
 
@@ -127,7 +127,8 @@ def dither(pcm: np.ndarray) -> np.ndarray:
     is seeded from the clock, so the same recording could be heard differently twice.
     """
     steps = np.random.default_rng(DITHER_SEED).integers(-1, 2, pcm.size)
-    return np.clip(pcm.astype(np.int32) + steps, -32768, 32767).astype("<i2")
+    dithered: np.ndarray = np.clip(pcm.astype(np.int32) + steps, -32768, 32767).astype("<i2")
+    return dithered
 
 
 def hypothesis_words(hypstr: str) -> tuple[str, ...]:

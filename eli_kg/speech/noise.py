@@ -64,4 +64,5 @@ def add_noise(pcm: np.ndarray, snr_db: float, seed: int, colour: str = "white") 
     frame_power = np.mean(usable**2, axis=1)
     speech_power = float(np.mean(np.sort(frame_power)[frame_power.size // 2:]))
     noise_power = speech_power / 10.0 ** (snr_db / 10.0)
-    return np.clip(np.round(signal + noise * np.sqrt(noise_power)), -32768, INT16_MAX).astype(np.int16)
+    noisy: np.ndarray = np.clip(np.round(signal + noise * np.sqrt(noise_power)), -32768, INT16_MAX).astype(np.int16)
+    return noisy
