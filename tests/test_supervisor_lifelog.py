@@ -75,3 +75,16 @@ def test_the_lifelog_answers_sparql_for_the_last_dose(tmp_path):
 
 def test_an_empty_folder_is_an_empty_lifelog(tmp_path):
     assert len(load_lifelog(tmp_path / "none")) == 0
+
+
+def test_a_dose_line_holding_a_quoted_triple_is_skipped_not_a_crash(tmp_path):
+    log = Lifelog(tmp_path)
+    log.append(dose())
+    log.close()
+    lines = (tmp_path / LIFELOG_FILE).read_text().splitlines()
+    patient = next(i for i, line in enumerate(lines) if "#patient>" in line)
+    subject, predicate = lines[patient].split()[:2]
+    lines[patient] = f"{subject} {predicate} <<( <urn:a> <urn:b> <urn:c> )>> ."
+    (tmp_path / LIFELOG_FILE).write_text("\n".join(lines) + "\n")
+    reading = read_lifelog(tmp_path)
+    assert reading.events == () and len(reading.skipped) == len(lines)

@@ -84,7 +84,7 @@ def read_lifelog(directory: Path) -> LifelogReading:
     """Read every complete dose event in a folder; torn or incomplete lines are reported."""
     good: list[str] = []
     skipped: list[SkippedLine] = []
-    fields: dict[str, dict[str, ox.Term]] = {}
+    fields: dict[str, dict[str, ox.NamedNode | ox.BlankNode | ox.Literal]] = {}
     lines_of: dict[str, list[tuple[int, str]]] = {}
     path = Path(directory) / LIFELOG_FILE
     if not path.exists():
@@ -96,6 +96,8 @@ def read_lifelog(directory: Path) -> LifelogReading:
         try:
             text = chunk.decode("utf-8")
             (quad,) = list(ox.parse(chunk + b"\n", format=ox.RdfFormat.N_TRIPLES))
+            if isinstance(quad.object, ox.Triple):
+                raise ValueError("a quoted triple is no field of a dose event")
         except (SyntaxError, ValueError, UnicodeError):
             skipped.append(SkippedLine(path, number, chunk.decode("utf-8", "replace")[:200]))
             continue
@@ -191,13 +193,13 @@ class Lifelog:
     def append(self, event: DoseEvent) -> None:
         """Write one event as a single block and fsync it; returns only once it is on disk."""
         body = ox.serialize(_event_triples(event), format=ox.RdfFormat.N_TRIPLES)
-        self._write(body)
+        self._write(body or b"")
         self._remember(event)
 
     def append_all(self, events: Sequence[DoseEvent]) -> None:
         """Write many events as one block with one fsync (an imported history, a benchmark's)."""
         body = ox.serialize([t for event in events for t in _event_triples(event)], format=ox.RdfFormat.N_TRIPLES)
-        self._write(body)
+        self._write(body or b"")
         for event in events:
             self._remember(event)
 
