@@ -132,7 +132,7 @@ def _load(host: str, port: int, token: str, robots: int, proposals: int, warmup:
 
 
 def _flood(host: str, port: int, size: int, ready: multiprocessing.synchronize.Event,
-           stop: multiprocessing.synchronize.Event, report: multiprocessing.Queue) -> None:
+           stop: multiprocessing.synchronize.Event, report: multiprocessing.Queue[FloodReport]) -> None:
     """In its own process: hold `size` idle connections without a token, reopening each one closed."""
     soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
     if soft != resource.RLIM_INFINITY and soft < size + 64:
@@ -156,11 +156,13 @@ def _flood(host: str, port: int, size: int, ready: multiprocessing.synchronize.E
     while not stop.is_set():
         for key, _events in selector.select(0.01):  # readable: the service closed it
             selector.unregister(key.fileobj)
+            assert isinstance(key.fileobj, socket.socket)  # only sockets are registered
             key.fileobj.close()
             closed += 1
             open_one()
     report.put(FloodReport(opened, closed, len(selector.get_map()), time.perf_counter() - t0))
     for key in list(selector.get_map().values()):
+        assert isinstance(key.fileobj, socket.socket)
         key.fileobj.close()
 
 

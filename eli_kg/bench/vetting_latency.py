@@ -18,9 +18,10 @@ from pathlib import Path
 from eli_kg.bench.vetting_rig import SupervisorProcess
 from eli_kg.supervisor.client import SupervisorClient
 from eli_kg.supervisor.items import NOT_MEDICATION
-from eli_kg.supervisor.knowledge import DRUG_NS, patient_iri
+from eli_kg.supervisor.knowledge import patient_iri
 from eli_kg.supervisor.lifelog import DoseEvent, Lifelog, new_event_iri, read_lifelog
 from eli_kg.supervisor.protocol import HAND_OVER, Proposal
+from eli_kg.vocab import DRUG_NS
 
 WARM_UP = 10  # vets not timed: the connection and clingo's first runs
 

@@ -108,14 +108,16 @@ class DrugTaxonomy:
         labels: dict[str, str] = {}
         entries: dict[str, DrugEntry] = {}
 
-        def classes_of(kinds: list[object]) -> frozenset[str]:
+        # owlready2 ships no types: its classes and individuals are Any to mypy
+        def classes_of(kinds: list[owlready2.ThingClass]) -> frozenset[str]:
             names: set[str] = set()
             for kind in kinds:
                 if isinstance(kind, owlready2.ThingClass):
                     names.update(a.name for a in kind.ancestors() if a is not owlready2.Thing)
             return frozenset(names)
 
-        def add(entity: object, kinds: list[object], most_specific: str) -> None:
+        def add(entity: owlready2.ThingClass | owlready2.Thing, kinds: list[owlready2.ThingClass],
+                most_specific: str) -> None:
             classes = classes_of(kinds)
             if ROOT_CLASS not in classes:
                 return

@@ -240,7 +240,7 @@ def encode(message: Message, request_id: str, token: str | None = None) -> bytes
         body = ox.serialize(triples, format=ox.RdfFormat.N_TRIPLES)
     except (ValueError, UnicodeError) as err:
         raise ProtocolError("bad_message", f"cannot encode: {err}") from err
-    return frame(body)
+    return frame(body or b"")
 
 
 def _literal(obj: object, predicate: str) -> ox.Literal:
@@ -297,7 +297,8 @@ def decode(body: bytes) -> Envelope:
         return _literal(found[0], local)
 
     request_lit = single("requestId", True)
-    request_id = str(_convert("str", request_lit, "requestId"))  # type: ignore[arg-type]
+    assert request_lit is not None  # required: single() refused a message without one
+    request_id = str(_convert("str", request_lit, "requestId"))
     token_lit = single("token", False)
     token = None if token_lit is None else str(_convert("str", token_lit, "token"))
     kwargs: dict[str, object] = {}

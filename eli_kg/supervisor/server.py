@@ -206,7 +206,8 @@ class _Connection(asyncio.Protocol):
     def is_idle(self) -> bool:
         """True when the kernel holds no unread bytes from the peer (so no frame of theirs is waiting)."""
         try:
-            return struct.unpack("i", fcntl.ioctl(self._fd, termios.FIONREAD, b"\0\0\0\0"))[0] == 0
+            unread: int = struct.unpack("i", fcntl.ioctl(self._fd, termios.FIONREAD, b"\0\0\0\0"))[0]
+            return unread == 0
         except (OSError, ValueError):
             return True
 
@@ -313,6 +314,7 @@ class _Connection(asyncio.Protocol):
             return False
         if not self.authenticated:
             self.authenticated = True
+            assert self._server._admission is not None  # connections come only once the server started
             self._server._admission.authenticate(self)
         self._restart_timer(self._config.idle_timeout_s)
         return True
