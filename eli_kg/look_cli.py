@@ -12,6 +12,7 @@ import math
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
@@ -21,11 +22,14 @@ from perception.draw import draw_detection
 from perception.pipeline import detect
 from perception.types import BBox, DetectedObject
 
+if TYPE_CHECKING:  # actuation is imported inside the functions that use it
+    from actuation.camera import CameraSpec
+
 _CALIBRATION_CORNERS = ((-0.3, -0.3), (0.3, -0.3), (0.3, 0.3), (-0.3, 0.3))  # table metres
 MATCH_RADIUS = 0.05  # metres: a detection farther than this from every object gets no id
 
 
-def camera_homography(camera: object) -> np.ndarray:
+def camera_homography(camera: CameraSpec) -> np.ndarray:
     """Image-to-table homography (3x3): the calibration (Fig. 12) for the default
     camera, else one made from this camera's own projection of four table points."""
     from actuation.camera import CameraSpec
@@ -34,15 +38,15 @@ def camera_homography(camera: object) -> np.ndarray:
         from eli_kg.calibration import default_homography
 
         return default_homography().array
-    project = camera.project  # type: ignore[attr-defined]
+    project = camera.project
     table = np.array(_CALIBRATION_CORNERS, np.float32)
     image = np.array([project((x, y, 0.0)) for x, y in _CALIBRATION_CORNERS], np.float32)
     return cv2.getPerspectiveTransform(image, table).astype(np.float64)
 
 
-def transfer_zone_box(camera: object, center: tuple[float, float], radius: float) -> BBox:
+def transfer_zone_box(camera: CameraSpec, center: tuple[float, float], radius: float) -> BBox:
     """Pixel rectangle around the table's transfer-zone circle, for GestureTracker's config."""
-    project = camera.project  # type: ignore[attr-defined]
+    project = camera.project
     corners = [project((center[0] + dx * radius, center[1] + dy * radius, 0.0)) for dx in (-1, 1) for dy in (-1, 1)]
     xs, ys = [c[0] for c in corners], [c[1] for c in corners]
     return BBox(int(math.floor(min(xs))), int(math.floor(min(ys))), int(math.ceil(max(xs))) + 1, int(math.ceil(max(ys))) + 1)
@@ -56,8 +60,9 @@ def match_ids(objects: Sequence[DetectedObject], truth: Mapping[str, tuple[float
         if obj.table_xy is None or not truth:
             ids.append(None)
             continue
-        best = min(truth, key=lambda k: math.dist(truth[k][:2], obj.table_xy))
-        ids.append(best if math.dist(truth[best][:2], obj.table_xy) <= radius else None)
+        xy = obj.table_xy
+        best = min(truth, key=lambda k: math.dist(truth[k][:2], xy))
+        ids.append(best if math.dist(truth[best][:2], xy) <= radius else None)
     return ids
 
 

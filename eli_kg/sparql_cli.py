@@ -34,12 +34,14 @@ def _read_request(args: argparse.Namespace) -> str:
         raise MemoryInputError("give the query as text or with -f FILE, not both")
     if args.file is not None:
         try:
-            return args.file.read_text(encoding="utf-8")
+            text: str = args.file.read_text(encoding="utf-8")
+            return text
         except OSError as err:
             raise MemoryInputError(f"cannot read {args.file}: {err.strerror or err}") from None
     if args.query is None:
         raise MemoryInputError("say what to run: eli sparql 'SELECT …' or eli sparql -f FILE")
-    return args.query
+    query: str = args.query
+    return query
 
 
 def _run_on_lifelog(text: str, args: argparse.Namespace) -> int:

@@ -20,14 +20,18 @@ import statistics
 import string
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from eli_kg.paths import PROJECT_ROOT
 from eli_kg.speech.asr import Recognizer
 from eli_kg.speech.audio import read_audio
 from eli_kg.speech.noise import NOISE_COLOURS, add_noise, sox_missing
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
+
+if TYPE_CHECKING:  # the language package is imported where it is used
+    from eli_kg.language import Lexicon, Parser
 
 DATA = PROJECT_ROOT / "tests" / "data" / "speech"
 VOICE_FAMILIES = {
@@ -66,7 +70,7 @@ def _jsgf(grammar: str) -> str:
     return export_jsgf(Grammar.load(), figure_lexicon(), load_dictation_words())
 
 
-def figure_lexicon():  # noqa: ANN201 - eli_kg.language.Lexicon
+def figure_lexicon() -> Lexicon:
     """The lexicon at the end of the paper's figures: the names and the verb they teach."""
     from eli_kg.language import LearnedWord, Lexicon
 
@@ -78,21 +82,21 @@ def figure_lexicon():  # noqa: ANN201 - eli_kg.language.Lexicon
     return lexicon
 
 
-def _figure_parser():  # noqa: ANN202 - eli_kg.language.Parser
+def _figure_parser() -> Parser:
     """The live grammar's parser with the figures' words: what a turn does next with speech."""
     from eli_kg.language import Grammar, Parser
 
     return Parser(Grammar.load(), figure_lexicon())
 
 
-def _scorer(grammar: str, parser) -> Callable[[str, str], bool]:  # noqa: ANN001 - a Parser
+def _scorer(grammar: str, parser: Parser) -> Callable[[str, str], bool]:
     """heard, typed -> right: same words (figures grammar) or same slots (live grammar)."""
     if grammar == "figures":
         return lambda heard, typed: heard == _words(typed)
     return lambda heard, typed: same_slots(parser, heard, typed)
 
 
-def same_slots(parser, heard: str, typed: str) -> bool:  # noqa: ANN001 - an eli_kg.language.Parser
+def same_slots(parser: Parser, heard: str, typed: str) -> bool:
     """Whether `heard` parses, as `typed` does, to the same slots.
 
     Slot values are compared without case: dictated words ("Tums") come back from
@@ -103,7 +107,7 @@ def same_slots(parser, heard: str, typed: str) -> bool:  # noqa: ANN001 - an eli
     return got is not None and got.ok == want.ok and _caseless(got.slots) == _caseless(want.slots)
 
 
-def _caseless(slots) -> dict[str, str]:  # noqa: ANN001 - a ParseResult's slots
+def _caseless(slots: Mapping[str, str]) -> dict[str, str]:
     return {name: str(value).lower() for name, value in dict(slots).items()}
 
 

@@ -9,11 +9,15 @@ from __future__ import annotations
 import argparse
 import statistics
 import time
+from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
 
 from perception.pipeline import perceive
+
+if TYPE_CHECKING:  # actuation (pybullet) is imported where scenes are built
+    from actuation.scene import Scene
 
 OBJECT_COUNTS = (1, 5, 20)
 GRID_PITCH = 0.085  # metres between object centres
@@ -21,7 +25,7 @@ _COLORS = ("blue", "red", "green", "yellow", "orange", "violet", "white", "black
 _SHAPES = ("cylinder", "box", "cylinder", "box")
 
 
-def grid_scene(count: int, name: str | None = None):  # -> actuation.scene.Scene
+def grid_scene(count: int, name: str | None = None) -> Scene:
     """A scene of `count` objects in rows of five around the table centre, all in view."""
     from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
 

@@ -97,7 +97,8 @@ def _draw_names(rng: random.Random) -> dict[str, str]:
     for obj in REFERENCES:
         if rng.random() > NAMED_SHARE:
             continue
-        pools, weights = zip(*NAME_POOLS)
+        pools = [entry[0] for entry in NAME_POOLS]
+        weights = [entry[1] for entry in NAME_POOLS]
         pool = rng.choices(pools, weights)[0]
         free = [n for n in pool if n.casefold() not in used]
         if free:
@@ -201,7 +202,7 @@ def plan_cases(count: int, seed: int, gate_tick: int) -> list[Case]:
         if rng.random() < 0.3:
             doses.append(PriorDose("Tums", rng.randrange(0, 2 * HOUR)))
         askable = [n for n in names.values() if n in UNKNOWN_NAMES + NON_DRUG_NAMES]
-        told_first = ()
+        told_first: tuple[str, ...] = ()
         if askable and rng.random() < 0.25:
             told_first = (_statement(rng.choice(askable), rng),)
         steps = (Step(wait_s=rng.randrange(0, 3 * HOUR)),) + _path_steps(path, names, rng)

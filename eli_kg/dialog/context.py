@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from collections.abc import Callable
+from datetime import datetime
 from typing import Protocol
 
 from rdflib import Literal, URIRef
@@ -38,7 +39,7 @@ class Vetter(Protocol):
 
     def vet(self, proposal: Proposal) -> Verdict: ...
 
-    def record_dose(self, patient: str, drug: str, time: object, robot: str, item_kind: str | None = None) -> bool: ...
+    def record_dose(self, patient: str, drug: str, time: datetime, robot: str, item_kind: str | None = None) -> bool: ...
 
 
 @dataclass(frozen=True)
