@@ -234,7 +234,7 @@ def record_step(services: Services, ctx: TurnContext, outcome: TurnOutcome, step
         return outcome
     draft = services.procedures.read(draft_iri)
     binds = target is not None and (draft.argument is None or draft.argument == target)
-    if binds and draft.argument is None:
+    if binds and target is not None and draft.argument is None:
         services.procedures.set_argument(draft_iri, target)
     services.procedures.add_step(draft_iri, Step(step.routine, step.numbers, binds, step.calls))
     return outcome

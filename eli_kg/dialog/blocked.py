@@ -21,6 +21,7 @@ from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handover import RoutineRun, run_routine
 from eli_kg.dialog.state import StateChange
+from eli_kg.embodiment import ActionRecord
 from eli_kg.paths import RULES_DIR
 from eli_kg.scene_bridge import SceneObjectView
 
@@ -63,7 +64,7 @@ def decide(services: Services, ctx: TurnContext, blocking: str | None, routine: 
 
 
 def blocked_outcome(services: Services, ctx: TurnContext, run: RoutineRun, target: URIRef | None,
-                    done: tuple = ()) -> TurnOutcome:
+                    done: tuple[ActionRecord, ...] = ()) -> TurnOutcome:
     """The planner found no safe way: name the obstacle, and offer to move it when the rules say so."""
     replies = services.replies
     choice = decide(services, ctx, run.action.blocking, run.action.routine)
@@ -122,7 +123,7 @@ def free_spot(ctx: TurnContext, moved: SceneObjectView, keep_clear: list[SceneOb
 
 
 def move_out_of_the_way(services: Services, ctx: TurnContext, obstacle: URIRef,
-                        keep_clear: list[SceneObjectView]) -> tuple[tuple, str | None]:
+                        keep_clear: list[SceneObjectView]) -> tuple[tuple[ActionRecord, ...], str | None]:
     """Carry the obstacle to a free spot: the routines run, and where it went ('to the left'),
     or None when it could not be moved."""
     view = ctx.scene.objects.get(obstacle)

@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING, BinaryIO
 
 from eli_kg.clingo_runner import RulesError
 from eli_kg.clock import Clock
@@ -22,6 +24,9 @@ from eli_kg.memory.errors import StoreError
 from eli_kg.memory_cli import MEMORY_HELP, ROBOT_HELP
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
+
+if TYPE_CHECKING:  # speech (pocketsphinx) is imported only when speech is used
+    from eli_kg.dialog.voice import VoiceInput
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -105,7 +110,7 @@ def _close(session: Session | None, memory: Memory, status: int) -> int:
 class _Printer:
     """Prints turns for people (or as JSON lines) and speaks replies when asked."""
 
-    def __init__(self, as_json: bool, speak):
+    def __init__(self, as_json: bool, speak: Callable[[str], bool] | None) -> None:
         self.as_json = as_json
         self.speak = speak
 
@@ -135,9 +140,9 @@ class _Printer:
 class _LazyVoice:
     """The recognizer is built (seconds of grammar compiling) only when speech is used."""
 
-    def __init__(self, session: Session):
+    def __init__(self, session: Session) -> None:
         self.session = session
-        self._voice = None
+        self._voice: VoiceInput | None = None
 
     def turn_from_file(self, path: Path) -> TurnRecord:
         if self._voice is None:
@@ -147,7 +152,7 @@ class _LazyVoice:
         return self._voice.turn_from_file(path)
 
 
-def _speaker(enabled: bool):
+def _speaker(enabled: bool) -> Callable[[str], bool] | None:
     if not enabled:
         return None
     from eli_kg.speech.tts import Speaker
@@ -192,7 +197,7 @@ def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: 
 class _PipedLines:
     """Lines from a pipe, decoded one at a time: a line that is not UTF-8 is named and skipped."""
 
-    def __init__(self, stream):
+    def __init__(self, stream: BinaryIO) -> None:
         self.stream = stream
         self.number = 0
 
@@ -208,7 +213,7 @@ class _PipedLines:
                 print(f"eli chat: {err}; line skipped", file=sys.stderr, flush=True)
 
 
-def _prompt():
+def _prompt() -> Callable[[], str]:
     """prompt_toolkit with history on a terminal; plain lines from a pipe."""
     if not sys.stdin.isatty():
         return _PipedLines(sys.stdin.buffer).read
@@ -217,5 +222,5 @@ def _prompt():
 
     folder = user_data_folder()
     folder.mkdir(parents=True, exist_ok=True)
-    session = PromptSession(history=FileHistory(str(folder / "chat_history")))
+    session: PromptSession[str] = PromptSession(history=FileHistory(str(folder / "chat_history")))
     return lambda: session.prompt("You: ")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
-from eli_kg.dialog import acting, asking
+from eli_kg.dialog import acting, asking, handover
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
@@ -46,7 +46,7 @@ def missing_item(turn: Turn, name: str) -> TurnOutcome:
     first = services.replies.say("no_model", name=name) if not has_model else \
         services.replies.say("none_seen", description=f"any {name}")
     action = ctx.request.command or ctx.request.verb or "hand_give"
-    verdict = acting.vet(services, acting.proposal(services, ctx, action, name, None))
+    verdict = handover.vet(services, acting.proposal(services, ctx, action, name, None))
     if verdict.kind == "counter" and verdict.alternative:
         offer = services.replies.say("counter", drug_class=verdict.drug_class or "one", alternative=verdict.alternative)
         return TurnOutcome(say=(first, offer), decision="counter",
