@@ -187,7 +187,8 @@ class UserHand:
             self._tip = self._goal
             self._place()
             return True
-        self._tip = tuple(t + d / distance * step for t, d in zip(self._tip, delta))  # type: ignore[assignment]
+        x, y, z = (t + d / distance * step for t, d in zip(self._tip, delta))
+        self._tip = (x, y, z)
         self._place()
         return False
 

@@ -167,7 +167,8 @@ class Rehearsal:
             else:
                 self._hold_here(self._held)  # taken back from the user's hand
             self._first_grasp = False
-        elif not holding and self._held is not None and self.width > self._object_width + 0.004:  # type: ignore[operator]
+        elif (not holding and self._held is not None and self._object_width is not None
+              and self.width > self._object_width + 0.004):
             self._held = None
             self.checker.hold(None)
 

@@ -336,7 +336,8 @@ class Memory:
             graphs.setdefault(self.iri(into), []).extend(graphs.pop(None))
         with self.transaction():
             for graph, triples in graphs.items():
-                self._replace(graph, list(dict.fromkeys(triples)))  # type: ignore[arg-type]
+                assert graph is not None  # the default graph's triples went into `into` above
+                self._replace(graph, list(dict.fromkeys(triples)))
         return len(quads)
 
     # lifetime

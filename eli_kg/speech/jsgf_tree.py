@@ -134,10 +134,12 @@ class JsgfGrammar:
         usage = usage or UsagePrior()
         # A prior for rules this grammar does not have does not apply to it.
         weighted = {rule: weights for rule, weights in usage.alternative_weights.items() if rule in self.rules}
+        choices: dict[str, Choice] = {}
         for rule, weights in weighted.items():
             body = self.rules[rule]
             if not isinstance(body, Choice):
                 raise JsgfSyntaxError(f"<{rule}> has no alternatives to weigh")
+            choices[rule] = body
             unknown = set(weights) - {_leading_ref(a) for a in body.alternatives}
             if unknown:
                 raise JsgfSyntaxError(f"<{rule}> has no alternative starting with "
@@ -145,7 +147,7 @@ class JsgfGrammar:
         drawing = _Drawing(
             random.Random(seed), usage.option_chances,
             {rule: tuple(itertools.accumulate(weights.get(_leading_ref(a) or "", 1.0)
-                                              for a in self.rules[rule].alternatives))  # type: ignore[union-attr]
+                                              for a in choices[rule].alternatives))
              for rule, weights in weighted.items()})
         made = 0
         while made < count:
