@@ -10,7 +10,9 @@ STAMP  := $(VENV)/.installed
 
 .PHONY: test demo debs venv clean
 
+# The type check first: it takes seconds (its cache is .mypy_cache/), the suite minutes.
 test: $(STAMP) debs
+	$(BIN)/mypy
 	$(BIN)/python -m pytest -q
 
 demo: $(STAMP)
@@ -29,4 +31,4 @@ debs:
 	tools/install_debs.sh
 
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) build *.egg-info .mypy_cache
