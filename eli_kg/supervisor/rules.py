@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal, cast
 
 import clingo
 
@@ -18,6 +19,7 @@ from eli_kg.paths import RULES_DIR
 
 RULES_PATH = RULES_DIR / "supervisor.lp"
 CHECK_PROPOSAL = RULES_DIR / "check" / "supervisor_proposal.lp"
+RulesVerdictKind = Literal["accept", "veto", "counter"]  # what the rules may decide
 CLINGO_INT_MAX = 2**31 - 1  # clingo integers are 32-bit: longer ages are clamped
 
 
@@ -61,7 +63,7 @@ class ProposalFacts:
 class Verdict:
     """The rules' verdict: kind, reason code, the class it concerns, an alternative."""
 
-    kind: str
+    kind: RulesVerdictKind
     reason: str | None
     drug_class: str | None
     alternative: str | None
@@ -120,4 +122,5 @@ class SupervisorRules:
         alternative = _text(alternatives[0].arguments[0]) if alternatives else None
         if kind not in ("accept", "veto", "counter") or (kind == "counter" and alternative is None):
             raise RulesError(self.path, None, f"unusable verdict {verdicts[0]}")
-        return Verdict(kind=kind, reason=reason, drug_class=klass, alternative=alternative if kind == "counter" else None)
+        return Verdict(kind=cast(RulesVerdictKind, kind),  # one of the three: checked just above
+                       reason=reason, drug_class=klass, alternative=alternative if kind == "counter" else None)

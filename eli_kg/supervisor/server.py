@@ -137,7 +137,7 @@ class Supervisor:
         if decision.reason == "too_soon" and decision.drug_class in latest:
             drug = latest[decision.drug_class].drug
         return Verdict(
-            kind=decision.kind,  # type: ignore[arg-type]
+            kind=decision.kind,
             reason=decision.reason,
             drug=drug,
             drug_class=taxonomy.label(decision.drug_class) if decision.drug_class else None,
