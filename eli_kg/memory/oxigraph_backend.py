@@ -94,7 +94,8 @@ class OxigraphBackend:
 
     def query(self, text: str, bindings: Mapping[str, Identifier]) -> QueryAnswer:
         check_variable_names(bindings)
-        substitutions: dict[ox.Variable, OxTerm | ox.Triple] = {ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
+        substitutions: dict[ox.Variable, OxTerm | ox.Triple] = {
+            ox.Variable(name.lstrip("?$")): to_ox(node) for name, node in bindings.items()}
         try:
             if substitutions and text not in self._joined:
                 try:
