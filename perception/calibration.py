@@ -59,7 +59,7 @@ class Homography:
             raise CalibrationError(f"{path}: not a saved homography ({err})") from None
         if matrix.shape != (3, 3) or not np.all(np.isfinite(matrix)) or abs(np.linalg.det(matrix)) < 1e-12:
             raise CalibrationError(f"{path}: not an invertible 3x3 homography")
-        return Homography(tuple(tuple(float(v) for v in row) for row in matrix))
+        return Homography(tuple((float(a), float(b), float(c)) for a, b, c in matrix))
 
 
 def sheet_corners_image(rgb: np.ndarray) -> np.ndarray:
@@ -119,7 +119,7 @@ def homography_from_sheet(rgb: np.ndarray, table_corners: np.ndarray, expected_i
     matrix, _ = cv2.findHomography(image.astype(np.float64), np.asarray(table_corners, dtype=np.float64), 0)
     if matrix is None:
         raise CalibrationError("OpenCV could not compute a homography from the sheet's corners")
-    return Homography(tuple(tuple(float(v) for v in row) for row in matrix))
+    return Homography(tuple((float(a), float(b), float(c)) for a, b, c in matrix))
 
 
 def mean_error(homography: Homography, project: Callable[[tuple[float, float, float]], tuple[float, float]],
