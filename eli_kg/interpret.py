@@ -176,7 +176,6 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
         (utterance, PROV.generatedAtTime, at),
         (utterance, ELI.requestKind, Literal(request.kind.value)),
     ]
-    value: str | None  # a slot's value, then each asked property's (None: not asked)
     for name, value in slots.items():
         slot = BNode()
         triples += [(utterance, ELI.slot, slot), (slot, ELI.slotName, Literal(name)),
@@ -196,9 +195,9 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
     return triples
 
 
-def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple]:
+def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple[Node, Node, Node]]:
     """A noun phrase as a query pattern: its want* values, and each landmark as a pattern of its own."""
-    triples: list[tuple] = []
+    triples: list[tuple[Node, Node, Node]] = []
     for prop, value in ((ELI.wantColor, np.color), (ELI.wantPosition, np.position),
                         (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated),
                         (ELI.wantShape, np.shape), (ELI.wantHeight, np.height), (ELI.wantWidth, np.width),
