@@ -115,8 +115,9 @@ class Agent:
         if outcome.lexicon_changed or outcome.models_changed:
             self._shared_seen = self._shared_learning()  # this robot's own lesson is not news to it
         # reply
-        if memory.unreachable() is not None:  # the turn went on from this robot's copy of memory
-            warnings += (memory.unreachable(),)
+        unreachable = memory.unreachable()
+        if unreachable is not None:  # the turn went on from this robot's copy of memory
+            warnings += (unreachable,)
         timings = {"parse": parsed - started, "total": time.perf_counter() - started}
         return TurnRecord(utterance, heard_text, dict(result.slots), " ".join(outcome.say), outcome.actions,
                           outcome.decision, timings, warnings)

@@ -22,7 +22,7 @@ from typing import Any
 import pyoxigraph as ox
 from rdflib import Graph
 from rdflib.store import Store
-from rdflib.term import BNode, Node, URIRef
+from rdflib.term import BNode, Identifier, Node, URIRef
 
 from eli_kg.memory.answer import QueryAnswer
 from eli_kg.memory.backend import Pattern, Quad, Triple
@@ -45,7 +45,7 @@ def skolem(term: Node) -> Node:
     return URIRef(SKOLEM_NS + str(term)) if isinstance(term, BNode) else term
 
 
-def unskolem(term: Node) -> Node:
+def unskolem(term: Identifier) -> Identifier:
     if isinstance(term, URIRef) and term.startswith(SKOLEM_NS):
         return BNode(term[len(SKOLEM_NS):])
     return term
@@ -198,7 +198,7 @@ class SparqlEndpointBackend:
             raise StoreError(f"{self.url} answered with malformed {reply.media_type}: {err}") from None
         raise StoreError(f"{self.url} answered in a format memory cannot read ({reply.media_type or 'none given'})")
 
-    def _select(self, text: str) -> list[dict[str, Node]]:
+    def _select(self, text: str) -> list[dict[str, Identifier]]:
         return self.query(text, {}).rows
 
     def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
