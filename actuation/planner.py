@@ -22,7 +22,7 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
-from .body import ArmLimits, Grasp, Target
+from .body import ArmLimits, Body, Grasp, Target
 from typing import TYPE_CHECKING
 
 from .collision import CollisionChecker
@@ -51,7 +51,7 @@ MAX_POINT_REHEARSALS = 9  # pointing rehearsals are quick (no gripper): most sid
 if TYPE_CHECKING:
     from .arm import Arm
 
-RoutineFactory = Callable[[object, Target | None], Routine]
+RoutineFactory = Callable[[Body, Target | None], Routine]
 
 
 @dataclass(frozen=True)

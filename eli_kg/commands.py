@@ -33,8 +33,11 @@ class CommandsError(ValueError):
 class RoutineFacts(Protocol):
     """What the table is checked against on a routine's spec (actuation.routines.RoutineSpec)."""
 
-    releases_to_person: bool
-    points: bool
+    @property
+    def releases_to_person(self) -> bool: ...
+
+    @property
+    def points(self) -> bool: ...  # read-only, as on a frozen RoutineSpec
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from rdflib import BNode, Literal, URIRef
+from rdflib.term import Node
 from rdflib.namespace import PROV, RDF
 
 from eli_kg.language.slots import LANDMARK_SLOTS, scoped
@@ -185,9 +186,9 @@ def _verb(slots: Mapping[str, str]) -> str | None:
 
 
 def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[str, str],
-                      request: Request, at: Literal) -> list[tuple]:
+                      request: Request, at: Literal) -> list[tuple[Node, Node, Node]]:
     """The utterance as RDF: its words, slots, query pattern (asks) and assertion."""
-    triples: list[tuple] = [
+    triples: list[tuple[Node, Node, Node]] = [
         (utterance, RDF.type, ELI.Utterance),
         (utterance, ELI.text, Literal(text)),
         (utterance, ELI.heard, Literal(heard)),
@@ -215,9 +216,9 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
     return triples
 
 
-def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple]:
+def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple[Node, Node, Node]]:
     """A noun phrase as a query pattern: its want* values, and each landmark as a pattern of its own."""
-    triples: list[tuple] = []
+    triples: list[tuple[Node, Node, Node]] = []
     for prop, value in ((ELI.wantColor, np.color), (ELI.wantPosition, np.position),
                         (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated),
                         (ELI.wantShape, np.shape), (ELI.wantHeight, np.height), (ELI.wantWidth, np.width),

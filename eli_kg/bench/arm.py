@@ -29,6 +29,7 @@ import time
 from collections import Counter
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -85,6 +86,14 @@ def run_level(count: int, commands: list[ClutterCommand], table: CommandTable,
             session.close()
 
 
+def _saver(path: Path | None, count: int, seed: int) -> Callable[[CommandResult], None]:
+    """What to do with each judged result: append it to `path` (--save), or nothing."""
+    def save(result: CommandResult) -> None:
+        if path is not None:
+            save_line(path, count, seed, result)
+    return save
+
+
 def save_line(path: Path, count: int, seed: int, result: CommandResult) -> None:
     with path.open("a", encoding="utf-8") as out:
         out.write(json.dumps({"objects": count, "seed": seed, **dataclasses.asdict(result)}) + "\n")
@@ -98,7 +107,7 @@ def load_saved(paths: list[Path]) -> dict[int, list[CommandResult]]:
         for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             try:
                 entry = json.loads(line)
-                fields = {k: tuple(v) if k == "collateral" else v for k, v in entry.items() if k in names}
+                fields: dict[str, Any] = {k: tuple(v) if k == "collateral" else v for k, v in entry.items() if k in names}
                 levels.setdefault(int(entry["objects"]), []).append(CommandResult(**fields))
             except (ValueError, KeyError, TypeError) as err:
                 raise ValueError(f"{path}:{number}: not a saved `eli bench arm` result ({err})") from err
@@ -168,8 +177,8 @@ def run(args: argparse.Namespace) -> int:
             return 2
         print(f"eli bench arm: saved results from {', '.join(str(p) for p in args.report)}")
         for count in sorted(levels):
-            kinds = list(dict.fromkeys(r.kind for r in levels[count]))
-            print_level(count, kinds, levels[count], args.list_failures)
+            seen_kinds = list(dict.fromkeys(r.kind for r in levels[count]))
+            print_level(count, seen_kinds, levels[count], args.list_failures)
         return 0
     if args.commands <= 0:
         print("eli bench arm: --commands must be a positive number")
@@ -193,7 +202,7 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter()
     for count in args.objects:
         rng = np.random.default_rng([args.seed, count])  # each level reproducible on its own
-        save = (lambda r, c=count: save_line(args.save, c, args.seed, r)) if args.save else (lambda _r: None)
+        save = _saver(args.save, count, args.seed)
         results = run_level(count, clutter_commands(rng, count, kinds, args.commands), table, save)
         print_level(count, names, results, args.list_failures)
     print(f"wall time {time.perf_counter() - wall:.1f} s")

@@ -42,5 +42,5 @@ class TurnRecord:
             data["parse_error"] = self.parse_error
         return json.dumps(data, ensure_ascii=False)
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, object]:
         return asdict(self)

@@ -64,12 +64,12 @@ def closest_sentence(parser: Parser, text: str, budget: int | None = None) -> Cl
         return None
     attention = {w.text for exp in parser.grammar.rules[ATTENTION_RULE].expansions
                  for w in exp.items if isinstance(w, Word)}
-    said = list(best[1])
-    while said and said[0].lower() in attention:
-        said.pop(0)
-    while said and said[-1].lower() in attention:
-        said.pop()
-    sentence = " ".join(said)
+    kept = list(best[1])
+    while kept and kept[0].lower() in attention:
+        kept.pop(0)
+    while kept and kept[-1].lower() in attention:
+        kept.pop()
+    sentence = " ".join(kept)
     if not sentence or not parser.parse(with_attention(parser, sentence)).ok:
         return None
     return Closest(sentence, int(best[0] + 0.5))
@@ -140,10 +140,10 @@ class _EditChart:
         if isinstance(item, Ref):
             return self.rule(item.name, pos)
         if isinstance(item, Opt):
-            found = dict(self.sequence(item.items, pos))
-            if pos not in found or found[pos][0] > 0.0:
-                found[pos] = (0.0, ())
-            return found
+            optional: Cell = dict(self.sequence(item.items, pos))
+            if pos not in optional or optional[pos][0] > 0.0:
+                optional[pos] = (0.0, ())
+            return optional
         if isinstance(item, (Dictation, OneWord)):
             found: Cell = {}
             end = pos

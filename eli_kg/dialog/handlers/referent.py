@@ -9,7 +9,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.decisions import DecisionCode
-from eli_kg.dialog import acting, asking
+from eli_kg.dialog import acting, asking, handover
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
@@ -47,7 +47,7 @@ def missing_item(turn: Turn, name: str) -> TurnOutcome:
     first = services.replies.say("no_model", name=name) if not has_model else \
         services.replies.say("none_seen", description=services.replies.phrase("np_named", name=name))
     action = ctx.request.command or ctx.request.verb or services.commands.giving.name
-    verdict = acting.vet(services, acting.proposal(services, ctx, action, name, None))
+    verdict = handover.vet(services, acting.proposal(services, ctx, action, name, None))
     if verdict.kind == "counter" and verdict.alternative:
         drug_class = verdict.drug_class or services.replies.phrase("drug_class_unnamed")
         offer = services.replies.say("counter", drug_class=drug_class, alternative=verdict.alternative)

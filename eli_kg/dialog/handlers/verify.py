@@ -8,6 +8,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.dialog import acting, spatial
+from eli_kg.dialog.describe import OPPOSITE_PHRASES
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
@@ -45,7 +46,7 @@ class Verify(Handler):
         elif request.compare and verdict.reason == "same":
             say = replies.say("compare_same", dimension=verdict.dimension or "size")
         elif request.compare:
-            say = replies.say("compare_no", comparative=replies.phrase(spatial.OPPOSITE_PHRASES[request.compare or "bigger"]), landmark=landmark)
+            say = replies.say("compare_no", comparative=replies.phrase(OPPOSITE_PHRASES[request.compare or "bigger"]), landmark=landmark)
         elif between or verdict.reason in (None, "between"):
             say = replies.say("not_between")
         else:
