@@ -94,6 +94,7 @@ class Target:
     height: float | None = None
     shape: Obstacle | None = None
     grasp: Grasp | None = None  # chosen by the planner; None: the paper's level grasp
+    place: tuple[float, float] | None = None  # TableMove: where on the table to set it down (metres)
 
 
 @dataclass(frozen=True)

@@ -312,6 +312,31 @@ class GrabCycle(Steps):
         ]
 
 
+def place_target(target: Target, limits: ArmLimits) -> Target:
+    """The target as it is to be set down at its `place`: the hand turned as the arm's base
+    turns between the two places (as `zone_target` does), so it is set down as it was held."""
+    assert target.place is not None
+    x, y = target.place
+    turn = limits.radial_angle(x, y) - limits.radial_angle(target.x, target.y)
+    grasp = replace(target.grasp, yaw=target.grasp.yaw + turn) if target.grasp is not None else None
+    shape = replace(target.shape, x=x, y=y, angle=target.shape.angle + turn) if target.shape is not None else None
+    return replace(target, x=x, y=y, approach_angle=target.approach_angle + turn, grasp=grasp, shape=shape,
+                   place=None)
+
+
+class TableMove(Steps):
+    """Grab the target, carry it and set it down at its `place` (placing: "put the red
+    block next to the blue one"): GrabCycle, with TableDeposit elsewhere."""
+
+    def steps(self) -> Sequence[Callable[[], Routine]]:
+        assert self.target is not None and self.target.place is not None
+        there = place_target(self.target, self.body.limits)
+        return [
+            lambda: TableLift(self.body, self.target),
+            lambda: TableDeposit(self.body, there),
+        ]
+
+
 class Point(Steps):
     """Hover clearly above the target pointing straight down ("Do you mean this one?")."""
 
@@ -409,6 +434,7 @@ ROUTINES: dict[str, RoutineSpec] = {
     "TableLift": RoutineSpec(TableLift, True, (), True, "grasp the object at 1.5 in and lift it"),
     "TableDeposit": RoutineSpec(TableDeposit, True, (), False, "set the held object down at the object's place"),
     "GrabCycle": RoutineSpec(GrabCycle, True, (), True, "grab, lift, and set the object back"),
+    "TableMove": RoutineSpec(TableMove, True, (), True, "grab the object and set it down at its place"),
     "ExtendHand": RoutineSpec(ExtendHand, False, ("k",), False, "move the hand k x 3 in along its direction"),
     "OpenHand": RoutineSpec(OpenHand, False, (), False, "open the gripper"),
     "CloseHand": RoutineSpec(CloseHand, False, (), False, "close the gripper until it feels a force"),
@@ -479,7 +505,8 @@ def check(name: str, target: Target | None, numbers: Sequence[float], limits: Ar
     if not all(math.isfinite(v) for v in (target.x, target.y, target.approach_angle, target.width)):
         return Refusal("bad_arguments", f"{name} got a target with a non-finite value")
     k = numbers[0] if numbers and spec.numbers else 1.0
-    for x, y in ((target.x, target.y), (via_pose(target, k).x, via_pose(target, k).y)):
+    ends = [target] if target.place is None else [target, place_target(target, limits)]
+    for x, y in [p for end in ends for p in ((end.x, end.y), (via_pose(end, k).x, via_pose(end, k).y))]:
         distance = limits.distance_from_base(x, y)
         if math.hypot(target.x, target.y) > limits.table_radius + 0.05 or not limits.min_reach <= distance <= limits.max_reach:
             return Refusal("out_of_reach", "that is out of my reach")
@@ -536,7 +563,9 @@ def run_routine(
                                  clearance=plan.clearance, plan_seconds=plan.seconds)
         target, clearance, plan_seconds = plan.target, plan.clearance, plan.seconds
     routine = spec.routine(body, target, values)
-    places = target_places(target, (TRANSFER.x, TRANSFER.y) if name == "HandOff" else None)
+    # touching the target is expected where it stands and where it is taken to (a hand-off's zone, a move's place)
+    places = target_places(target, (TRANSFER.x, TRANSFER.y) if name == "HandOff" else
+                           target.place if target is not None and name == "TableMove" else None)
     if target is None and surroundings is not None:
         # a step without an object (ExtendHand) may touch what the hand was sent to, or holds
         places = tuple(o for o in obstacles if o.id in (surroundings.attending, surroundings.held and surroundings.held.id))

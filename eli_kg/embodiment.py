@@ -203,6 +203,11 @@ class SimRobot:
                             reason=result.reason, disturbed=self._disturbed(before, truth),
                             blocking=result.blocking, bumped=tuple(bumped))
 
+    @property
+    def holding(self) -> Obstacle | None:
+        """What the hand holds now, as it was perceived before it was taken (None: nothing)."""
+        return self._held
+
     def _seen_disturbed(self, target: Target | None) -> list[str]:
         """A glance after the action, the arm where it is: the perceived objects (obstacle
         ids) that moved, fell or vanished since the last look and were not reported yet.
@@ -238,7 +243,7 @@ class SimRobot:
             self._held = planned.shape
             self._held_grasp_z = planned.grasp.z if planned.grasp is not None else GRASP_HEIGHT
             self._held_grasp = planned.grasp
-        elif routine in ("GrabCycle", "HandOff", "TableDeposit", "OpenHand"):
+        elif routine in ("GrabCycle", "HandOff", "TableDeposit", "TableMove", "OpenHand"):
             self._held = None
         if self._arm_body.gripper_width() <= GRASP_CHECK_WIDTH:
             self._held = None  # closed on nothing

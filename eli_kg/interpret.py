@@ -19,6 +19,9 @@ from eli_kg.language.slots import LANDMARK_SLOTS, scoped
 from eli_kg.vocab import ELI
 
 
+PLACE_COMMAND = "hand_place"  # what a PLACE request needs of its object (data/commands.toml)
+
+
 class RequestKind(enum.Enum):
     """What the user wants done with this utterance."""
 
@@ -35,6 +38,7 @@ class RequestKind(enum.Enum):
     RELATED = "related"  # what stands in a relation: "what is next to the Tylenol?"
     VERIFY = "verify"  # a yes/no relation or comparison: "is the blue block next to the cup?"
     WHICH = "which"  # which of two compares: "which is bigger, the red one or the blue one?"
+    PLACE = "place"  # "put it down", "put the red block next to the blue one", "put it back"
     STOP = "stop"
 
 
@@ -81,6 +85,8 @@ class Request:
     medicine: bool | None = None  # KIND: "it is a medicine" (True) / "it is not a medicine" (False)
     compare: str | None = None  # VERIFY/WHICH: bigger, smaller, taller, shorter, wider, narrower
     relation: str | None = None  # VERIFY: the relation asked about (its landmarks: the noun phrase's)
+    placement: str | None = None  # PLACE: down, back, left, right, nearer, further, next_to, left_of, ...
+    landmark: NounPhrase | None = None  # PLACE: the object a relation is about ("next to the blue one")
 
 
 _ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
@@ -138,6 +144,11 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return Request(RequestKind.TEACH_OPEN, np, verb=_verb(slots), takes_object="ARG" in slots)
     if slots.get("CMD") == "stop":
         return Request(RequestKind.STOP, np, command="stop")
+    if "PUT" in slots and "PLACE" in slots:
+        # the landmark is the place's, not part of what the object is (no relation narrows it)
+        landmark = noun_phrase(scoped(slots, "LANDMARK")) if "LANDMARK" in slots else None
+        return Request(RequestKind.PLACE, replace(np, landmarks=()), command=PLACE_COMMAND,
+                       placement=slots["PLACE"], landmark=landmark)
     if "CMD" in slots:
         return Request(RequestKind.COMMAND, np, command=slots["CMD"])
     if "QUERY" in slots:
@@ -165,6 +176,11 @@ def _verb(slots: Mapping[str, str]) -> str | None:
     return slots.get("ACT-1") or slots.get("ACT-0") or slots.get("VERB")
 
 
+def landmark_iri(utterance: URIRef) -> URIRef:
+    """The IRI of an utterance's second noun phrase (its landmark), asked for on its own."""
+    return URIRef(f"{utterance}/landmark")
+
+
 def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[str, str],
                       request: Request, at: Literal) -> list[tuple]:
     """The utterance as RDF: its words, slots, query pattern (asks) and assertion."""
@@ -182,6 +198,11 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
     asks = BNode()
     triples.append((utterance, ELI.asks, asks))
     triples += pattern_triples(asks, request.noun_phrase)
+    if request.landmark is not None:
+        # the landmark is asked for as a query of its own, so the reference rules resolve it alike
+        landmark, landmark_asks = landmark_iri(utterance), BNode()
+        triples += [(utterance, ELI.landmark, landmark), (landmark, ELI.asks, landmark_asks),
+                    *pattern_triples(landmark_asks, request.landmark)]
     for prop, said in ((ELI.command, request.command), (ELI.query, request.query),
                        (ELI.verbText, request.verb)):
         if said:

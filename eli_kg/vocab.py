@@ -118,6 +118,7 @@ class ELI(DefinedNamespace):
     slotName: URIRef
     slotValue: URIRef
     asks: URIRef
+    landmark: URIRef
     asserts: URIRef
     requestKind: URIRef
     command: URIRef
@@ -144,6 +145,11 @@ class ELI(DefinedNamespace):
     focus: URIRef
     focusOrder: URIRef
     pendingQuestion: URIRef
+    lastMove: URIRef
+    movedFromX: URIRef
+    movedFromY: URIRef
+    movedToX: URIRef
+    movedToY: URIRef
     pendingUtterance: URIRef
     askedAbout: URIRef
     suggested: URIRef

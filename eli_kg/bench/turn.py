@@ -54,6 +54,7 @@ class StillRobot:
     """A robot whose routines take no time: the benchmark measures thinking, not moving."""
 
     limits: RuleLimits = field(default_factory=lambda: RuleLimits(68, 800, (0.0, 0.6)))
+    holding: None = None  # nothing is ever held: its routines take no time
 
     def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
             target_iri: URIRef | None = None, may_release: Callable[[], bool] = keep_hold) -> ActionRecord:

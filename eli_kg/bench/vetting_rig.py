@@ -102,6 +102,7 @@ class BenchArm:
     on_release: Callable[[Release], None]
     honour_gate: bool = True
     limits: RuleLimits = field(default_factory=lambda: RuleLimits.of(ArmLimits()))
+    holding: None = None  # the fake arm never keeps hold of anything between turns
     arm: FakeArm = field(default_factory=FakeArm)
     kill: KillSwitch | None = None
     releases: list[Release] = field(default_factory=list)

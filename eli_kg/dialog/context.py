@@ -9,6 +9,7 @@ from typing import Protocol
 from rdflib import Literal, URIRef
 
 from actuation.body import Target
+from actuation.obstacles import Obstacle
 from eli_kg.clock import Clock
 from eli_kg.dialog.commands import CommandTable
 from eli_kg.dialog.replies import Replies
@@ -28,6 +29,10 @@ class Robot(Protocol):
     """The body as the dialog sees it: run a routine, report what physically happened."""
 
     limits: RuleLimits
+
+    @property
+    def holding(self) -> Obstacle | None:
+        """What the hand holds now, as perceived before it was taken (None: nothing)."""
 
     def run(self, routine: str, target: Target | None, numbers: tuple[float, ...],
             target_iri: URIRef | None = None, may_release: Callable[[], bool] = ...) -> ActionRecord: ...

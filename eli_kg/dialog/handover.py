@@ -81,12 +81,16 @@ def vet(services: Services, proposal: Proposal) -> Verdict:
 
 
 def run_routine(services: Services, ctx: TurnContext, routine: str, target: URIRef | None,
-                numbers: tuple[float, ...] = (), place: Target | None = None) -> RoutineRun:
+                numbers: tuple[float, ...] = (), place: Target | None = None,
+                destination: tuple[float, float] | None = None) -> RoutineRun:
     """Run one routine on a scene object (or none); a hand-over only with the supervisor's yes.
     `place` is where on the table the routine goes instead of the object's own place
-    (setting a held object down elsewhere)."""
+    (setting a held object down elsewhere); `destination` is where on the table a routine
+    that moves the object sets it down (TableMove)."""
     view = ctx.scene.objects.get(target) if target is not None else None
     arm_target = place or (target_from_detection(view.detected) if view is not None else None)
+    if destination is not None and arm_target is not None:
+        arm_target = replace(arm_target, place=destination)
     if not releases_to_person(routine):
         return RoutineRun(services.robot.run(routine, arm_target, numbers, target))
     item = item_of(services, ctx, target)

@@ -8,6 +8,7 @@ from eli_kg.dialog.handlers.command import Command
 from eli_kg.dialog.handlers.kind import Kind
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
+from eli_kg.dialog.handlers.place import Place
 from eli_kg.dialog.handlers.query import Query
 from eli_kg.dialog.handlers.related import Related
 from eli_kg.dialog.handlers.stop import Stop
@@ -31,6 +32,7 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.RELATED: Related(),
     RequestKind.VERIFY: Verify(),
     RequestKind.WHICH: Which(),
+    RequestKind.PLACE: Place(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

@@ -1,0 +1,174 @@
+"""Placing (issue 20): "put it down", "put the red block next to the blue one", "move the cup to
+the left", "move it closer to me", "put it back".
+
+The rules pick the object (as for "grab": unique, graspable, reachable) and, in
+`rules/placing.lp`, the spots that are free, reachable and in the relation asked for; the
+planner rehearses the whole move to each (best first) before the arm moves. No spot: the
+robot says so and does not move. The object is set down on the table, never released to
+the person, so it is no hand-over (no dose), but it is vetted as words like any command.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from rdflib import URIRef
+
+from actuation.body import ArmLimits, Target
+from eli_kg.clingo_runner import RulesError
+from eli_kg.dialog import acting
+from eli_kg.dialog.blocked import blocked_outcome
+from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.describe import object_words
+from eli_kg.dialog.handlers import referent
+from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.dialog.handover import RoutineRun, run_routine
+from eli_kg.dialog.placing import (RELATIONS_TO_LANDMARK, Footprint, LastMove, PlacementAsk, PlacingConfig,
+                                   choose_spots, footprint, last_move, object_at, others_of, remember_move)
+from eli_kg.dialog.state import StateChange
+from eli_kg.interpret import PLACE_COMMAND, Request, landmark_iri
+from eli_kg.reasoning.decide import DecisionKind
+from eli_kg.scene_bridge import TRACK_RADIUS
+
+MOVE_ROUTINE = "TableMove"
+
+
+class Place(Handler):
+    def referent_needs(self, request: Request, services: Services) -> tuple[str, ...]:
+        spec = services.commands.commands.get(PLACE_COMMAND)
+        return spec.needs if spec else ("unique",)
+
+    def handle(self, turn: Turn) -> Outcome:
+        placement = turn.ctx.request.placement
+        if placement == "down":
+            return _put_down(turn)
+        if placement == "back":
+            return _put_back(turn)
+        return referent.resolve(turn, self, turn.ctx.utterance)
+
+    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+        """Set the object the rules picked down in the relation asked for."""
+        ctx, replies = turn.ctx, turn.services.replies
+        relation = ctx.request.placement or ""
+        if relation in ("down", "back"):
+            return self.handle(turn)
+        view = ctx.scene.objects[target]
+        moved = footprint(view)
+        if moved is None:
+            return Outcome(say=(replies.say("cant_do"),), decision="unsupported", change=StateChange(focus=target))
+        iris, others = others_of(ctx.scene, target)
+        landmark: int | None = None
+        what = object_words(view)
+        if relation in RELATIONS_TO_LANDMARK:
+            found = _landmark(turn)
+            if isinstance(found, Outcome):
+                return found
+            if found == target or found not in iris:
+                return Outcome(say=(replies.say("beside_itself"),), decision="refuse:itself",
+                               change=StateChange(focus=target))
+            landmark, what = iris.index(found), object_words(ctx.scene.objects[found])
+        where = replies.say(f"spot_{relation}", what=what)
+        return _place(turn, target, PlacementAsk(relation, moved, tuple(others), landmark), where)
+
+
+def _landmark(turn: Turn) -> URIRef | Outcome:
+    """The object a relation is about ("the blue one"), resolved by the same rules as any
+    reference; when it is not one object, say so (the robot does not guess)."""
+    services, ctx = turn.services, turn.ctx
+    decision = services.reasoner.decide(services.facts.build(landmark_iri(ctx.utterance), ("unique",)))
+    if decision.kind is DecisionKind.ACT and decision.target is not None:
+        return decision.target
+    if decision.kind in (DecisionKind.CONFUSED, DecisionKind.SUGGEST):
+        count = decision.count or len(decision.candidates)
+        return Outcome(say=(services.replies.say("confused", count=count),), decision="confused:landmark")
+    np = ctx.request.landmark
+    description = acting.describe(np) if np is not None else "that"
+    return Outcome(say=(services.replies.say("none_seen", description=description),), decision="none:landmark")
+
+
+def _put_down(turn: Turn) -> Outcome:
+    """The held object, set down on the free spot nearest to where it was taken from."""
+    services, ctx = turn.services, turn.ctx
+    replies = services.replies
+    held = services.robot.holding
+    if held is None:
+        return Outcome(say=(replies.say("not_holding"),), decision="refuse:not_held")
+    _iris, others = others_of(ctx.scene, None)  # the held object is not on the table
+    moved = Footprint(held.x, held.y, (held.length ** 2 + held.width ** 2) ** 0.5 / 2)
+    spots = _spots(PlacementAsk("down", moved, tuple(others)))
+    if isinstance(spots, Outcome):
+        return spots
+    if not spots:
+        return Outcome(say=(replies.say("no_spot", where=replies.say("spot_down")),), decision="refuse:no_spot")
+    limits = ArmLimits()
+    runs: list[RoutineRun] = []
+    for x, y in spots:
+        place = Target(x, y, limits.radial_angle(x, y), held.width, held.height, shape=replace(held, x=x, y=y))
+        runs.append(run_routine(services, ctx, "TableDeposit", None, place=place))
+        if runs[-1].action.reason != "blocked":
+            break
+    return _said(turn, None, runs, LastMove((held.x, held.y), (x, y)))
+
+
+def _put_back(turn: Turn) -> Outcome:
+    """The object the robot last moved, back to where it stood before."""
+    services, ctx = turn.services, turn.ctx
+    replies = services.replies
+    move = last_move(services.memory)
+    if move is None:
+        return Outcome(say=(replies.say("nothing_moved"),), decision="refuse:nothing_moved")
+    moved_iri = object_at(ctx.scene, move.moved_to, TRACK_RADIUS)
+    moved = footprint(ctx.scene.objects[moved_iri]) if moved_iri is not None else None
+    if moved_iri is None or moved is None:
+        return Outcome(say=(replies.say("moved_gone"),), decision="refuse:moved_gone")
+    _iris, others = others_of(ctx.scene, moved_iri)
+    where = replies.say("spot_back", what=object_words(ctx.scene.objects[moved_iri]))
+    return _place(turn, moved_iri, PlacementAsk("back", moved, tuple(others), back_to=move.moved_from), where)
+
+
+def _spots(ask: PlacementAsk) -> tuple[tuple[float, float], ...] | Outcome:
+    try:
+        return choose_spots(ask, PlacingConfig.load())
+    except (RulesError, ValueError) as err:  # a broken rules or config file never moves anything
+        return Outcome(say=(str(err),), decision="refuse:rules")
+
+
+def _place(turn: Turn, target: URIRef, ask: PlacementAsk, where: str) -> Outcome:
+    """Vet, then try the rules' spots best first until the planner finds one safe."""
+    services, ctx = turn.services, turn.ctx
+    replies = services.replies
+    spots = _spots(ask)
+    if isinstance(spots, Outcome):
+        return spots
+    if not spots:
+        return Outcome(say=(replies.say("no_spot", where=where),), decision="refuse:no_spot",
+                       change=StateChange(focus=target))
+    item = acting.item_name(ctx, ctx.request.noun_phrase)
+    view = ctx.scene.objects[target]
+    verdict = acting.vet(services, acting.proposal(services, ctx, PLACE_COMMAND,
+                                                   view.model.name if view.model else item, target))
+    if verdict.kind == "veto":
+        return Outcome(say=(acting.veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+                       change=StateChange(focus=target))
+    runs: list[RoutineRun] = []
+    for spot in spots:
+        runs.append(run_routine(services, ctx, MOVE_ROUTINE, target, destination=spot))
+        if runs[-1].action.reason != "blocked":
+            break
+    return _said(turn, target, runs, LastMove((ask.moved.x, ask.moved.y), spot))
+
+
+def _said(turn: Turn, target: URIRef | None, runs: list[RoutineRun], move: LastMove) -> Outcome:
+    """What the person hears after the tries: done, what was in the way, or what went wrong."""
+    services, ctx = turn.services, turn.ctx
+    last = runs[-1]
+    tried = tuple(r.action for r in runs[:-1])
+    if last.action.reason == "blocked":
+        return blocked_outcome(services, ctx, last, target, tried)
+    actions = tried + (last.action,)
+    if last.action.status == "done":
+        remember_move(services.memory, move)
+        said = (services.replies.say("okay"),) + acting.bump_words(services, ctx, last.action)
+        return Outcome(say=said, actions=actions, decision="act", change=StateChange(focus=target))
+    return Outcome(say=acting.action_words(services, ctx, last), actions=actions, decision="failed",
+                   change=StateChange(focus=target))
