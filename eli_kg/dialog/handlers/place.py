@@ -34,6 +34,10 @@ MOVE_ROUTINE = "TableMove"
 
 
 class Place(Handler):
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        # holding something, the arm would park with it to look: set it down by the last look
+        return not (request.placement == "down" and services.robot.holding is not None)
+
     def referent_needs(self, request: Request, services: Services) -> tuple[str, ...]:
         spec = services.commands.commands.get(PLACE_COMMAND)
         return spec.needs if spec else ("unique",)
@@ -93,7 +97,7 @@ def _put_down(turn: Turn) -> Outcome:
     held = services.robot.holding
     if held is None:
         return Outcome(say=(replies.say("not_holding"),), decision="refuse:not_held")
-    _iris, others = others_of(ctx.scene, None)  # the held object is not on the table
+    _iris, others = others_of(ctx.scene, ctx.scene.object_seen_as(held.id))  # where it was taken from is free
     moved = Footprint(held.x, held.y, (held.length ** 2 + held.width ** 2) ** 0.5 / 2)
     spots = _spots(PlacementAsk("down", moved, tuple(others)))
     if isinstance(spots, Outcome):

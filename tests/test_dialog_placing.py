@@ -1,0 +1,135 @@
+"""Placing (issue 20): "put the red block next to the blue one", "move the cup to the right",
+"put it back", "put it down", and a placement with no free spot refused with the reason.
+Judged by the physics: where the object ended up relative to the reference object in the
+person's frame (x to their right, y away from them), that it stands, that nothing else moved."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from actuation.scene import load_scene
+from eli_kg.clock import FixedClock
+from eli_kg.dialog.session import Session
+from eli_kg.embodiment import target_from_detection
+from eli_kg.memory import Memory
+
+SCENES = Path(__file__).parent / "data" / "scenes"
+NEAR_GAP = 0.07  # data/placing.toml near_gap_mm: "next to" leaves at most this between them
+SLACK = 0.01  # what setting down may add to where the spot was (metres)
+
+
+def session_on(scene: str):
+    with Memory.open("memory:") as memory:
+        session = Session.open(load_scene(SCENES / f"{scene}.toml"), memory, FixedClock(), None)
+        try:
+            yield session
+        finally:
+            session.close()
+
+
+@pytest.fixture
+def table():
+    """Seven things with room between them."""
+    yield from session_on("placing_table")
+
+
+@pytest.fixture
+def hemmed():
+    """A blue block ringed by six bottles and cans, a red block away from them."""
+    yield from session_on("placing_hemmed")
+
+
+def places(session: Session) -> dict[str, tuple[float, float, bool]]:
+    world = session.robot.world
+    return {oid: (world.pose(oid).x, world.pose(oid).y, world.upright(oid)) for oid in world.object_ids}
+
+
+def moved(before: dict, after: dict) -> list[str]:
+    return sorted(oid for oid, (x, y, up) in before.items()
+                  if math.hypot(after[oid][0] - x, after[oid][1] - y) > 0.01 or up != after[oid][2])
+
+
+def half(session: Session, oid: str) -> float:
+    """Half the object's width on the table (physics: the scene file's size)."""
+    size = session.robot.world.spec(oid).size
+    return max(size[0], size[1]) / 2
+
+
+def test_next_to_the_blue_one_then_back(table):
+    before = places(table)
+    done = table.say("Eli, put the red block next to the blue one.")
+    assert done.say == "Okay."
+    assert [(a.routine, a.status, a.truth) for a in done.actions] == [("TableMove", "done", "red_block")]
+    after = places(table)
+    assert moved(before, after) == ["red_block"]  # nothing else moved
+    rx, ry, standing = after["red_block"]
+    bx, by, _ = after["blue_block"]
+    assert standing
+    gap = math.hypot(rx - bx, ry - by) - half(table, "red_block") - half(table, "blue_block")
+    assert 0.0 < gap <= NEAR_GAP + SLACK, gap
+    assert abs(ry - by) < abs(rx - bx)  # beside it, to the person's left or right
+
+    back = table.say("Eli, put it back.")
+    assert back.say == "Okay."
+    returned = places(table)
+    assert math.hypot(returned["red_block"][0] - before["red_block"][0],
+                      returned["red_block"][1] - before["red_block"][1]) <= 0.02
+    assert returned["red_block"][2]
+    assert moved(before, returned) == []
+
+
+def test_to_the_right_and_left_of_another_in_the_persons_frame(table):
+    before = places(table)
+    right = table.say("Eli, move the yellow cup to the right.")
+    assert right.say == "Okay."
+    after = places(table)
+    assert moved(before, after) == ["yellow_cup"]
+    assert after["yellow_cup"][0] - before["yellow_cup"][0] >= 0.05  # to the person's right: larger x
+    assert abs(after["yellow_cup"][1] - before["yellow_cup"][1]) <= 0.04 + SLACK
+    assert after["yellow_cup"][2]
+
+    left_of = table.say("Eli, put the orange box left of the white bottle.")
+    assert left_of.say == "Okay."
+    final = places(table)
+    assert moved(after, final) == ["orange_box"]
+    ox, oy, standing = final["orange_box"]
+    wx, wy, _ = final["white_bottle"]
+    assert standing
+    assert ox + half(table, "orange_box") < wx - half(table, "white_bottle")  # wholly on the person's left
+    assert abs(oy - wy) <= 0.04 + SLACK
+
+
+def test_no_free_spot_is_refused_with_the_reason_and_the_arm_does_not_move(hemmed):
+    hemmed.agent.refresh_scene()  # look first: the arm parks for it
+    before, arm = places(hemmed), hemmed.robot.world.arm.joint_positions()
+    refused = hemmed.say("Eli, put the red block next to the blue one.")
+    assert refused.say == "There is no free spot next to the blue box."
+    assert refused.decision == "refuse:no_spot"
+    assert refused.actions == ()
+    assert moved(before, places(hemmed)) == []
+    assert max(abs(a - b) for a, b in zip(arm, hemmed.robot.world.arm.joint_positions())) < 1e-3
+
+
+def test_put_it_down_sets_the_held_object_on_the_table(table):
+    scene = table.agent.refresh_scene()
+    cup = next(v for v in scene.objects.values() if v.detected.colors.dominant == "yellow")
+    lifted = table.robot.run("TableLift", target_from_detection(cup.detected), (), cup.iri)
+    assert (lifted.status, lifted.truth) == ("done", "yellow_cup")
+    before = places(table)
+    done = table.say("Eli, put it down.")
+    assert done.say == "Okay."
+    assert [(a.routine, a.status) for a in done.actions] == [("TableDeposit", "done")]
+    after = places(table)
+    world = table.robot.world
+    assert world.pose("yellow_cup").bottom < 0.005 and after["yellow_cup"][2]  # on the table, standing
+    assert moved(before, after) in ([], ["yellow_cup"])  # only the cup, if anything
+    assert [oid for oid in moved(before, after) if oid != "yellow_cup"] == []
+    assert table.say("Eli, put it down.").say == "I'm not holding anything."
+
+
+def test_put_it_back_before_any_move_says_so(table):
+    said = table.say("Eli, put it back.")
+    assert (said.say, said.decision, said.actions) == ("I haven't moved anything yet.", "refuse:nothing_moved", ())

@@ -1,0 +1,97 @@
+"""rules/placing.lp as a property (issue 20): every spot it offers is free of every other
+object, reachable, outside the transfer zone (unless putting back) and in the relation asked
+for, in the person's frame; and the placing sentences parse to their slots."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from actuation.body import ArmLimits
+from actuation.hand import TRANSFER
+from eli_kg.dialog.placing import Footprint, PlacementAsk, PlacingConfig, choose_spots
+from eli_kg.language import Grammar, Parser
+
+CONFIG = PlacingConfig.load()
+LIMITS = ArmLimits()
+MM = 0.0015  # rounding to millimetres, both ways
+
+coordinate = st.floats(-0.2, 0.2)
+footprints = st.builds(Footprint, coordinate, coordinate, st.floats(0.015, 0.045))
+RELATIONS = ("down", "back", "left", "right", "nearer", "further",
+             "next_to", "left_of", "right_of", "in_front_of", "behind")
+
+
+@st.composite
+def asks(draw) -> PlacementAsk:
+    relation = draw(st.sampled_from(RELATIONS))
+    others = tuple(draw(st.lists(footprints, min_size=1, max_size=7)))
+    landmark = draw(st.integers(0, len(others) - 1)) if relation in ("next_to", "left_of", "right_of",
+                                                                       "in_front_of", "behind") else None
+    back_to = (draw(coordinate), draw(coordinate)) if relation == "back" else None
+    return PlacementAsk(relation, draw(footprints), others, landmark, back_to)
+
+
+def in_relation(ask: PlacementAsk, x: float, y: float) -> bool:
+    m = ask.moved
+    align, shift = CONFIG.align_mm / 1000 + MM, CONFIG.shift_min_mm / 1000 - MM
+    if ask.landmark is not None:
+        lm = ask.others[ask.landmark]
+        reach = m.radius + lm.radius
+        return {"next_to": math.hypot(x - lm.x, y - lm.y) <= reach + CONFIG.near_gap_mm / 1000 + MM,
+                "left_of": x <= lm.x - reach + MM and abs(y - lm.y) <= align,
+                "right_of": x >= lm.x + reach - MM and abs(y - lm.y) <= align,
+                "in_front_of": y <= lm.y - reach + MM and abs(x - lm.x) <= align,
+                "behind": y >= lm.y + reach - MM and abs(x - lm.x) <= align}[ask.relation]
+    if ask.relation == "back":
+        assert ask.back_to is not None
+        return abs(x - ask.back_to[0]) + abs(y - ask.back_to[1]) <= CONFIG.back_mm / 1000 + 2 * MM
+    return {"down": True,
+            "left": x <= m.x - shift and abs(y - m.y) <= align,
+            "right": x >= m.x + shift and abs(y - m.y) <= align,
+            "nearer": y <= m.y - shift and abs(x - m.x) <= align,
+            "further": y >= m.y + shift and abs(x - m.x) <= align}[ask.relation]
+
+
+@settings(max_examples=60, deadline=None)
+@given(asks())
+def test_every_chosen_spot_is_free_reachable_and_in_the_relation(ask):
+    spots = choose_spots(ask, CONFIG, LIMITS)
+    assert len(spots) <= CONFIG.tries
+    for x, y in spots:
+        for other in ask.others:
+            assert math.hypot(x - other.x, y - other.y) >= ask.moved.radius + other.radius + CONFIG.room_mm / 1000 - MM
+        assert math.hypot(x, y) <= CONFIG.table_mm / 1000 + MM
+        assert LIMITS.min_reach - MM <= LIMITS.distance_from_base(x, y) <= LIMITS.max_reach + MM
+        if ask.relation != "back":
+            assert math.hypot(x - TRANSFER.x, y - TRANSFER.y) >= TRANSFER.radius + ask.moved.radius - MM
+        assert in_relation(ask, x, y), (ask.relation, x, y)
+
+
+def test_an_empty_table_always_has_a_spot_to_the_left():
+    spots = choose_spots(PlacementAsk("left", Footprint(0.05, 0.0, 0.03), ()), CONFIG, LIMITS)
+    assert spots and spots[0][0] == pytest.approx(0.05 - CONFIG.shift_mm / 1000, abs=0.011)
+
+
+PARSER = Parser(Grammar.load())
+
+
+@pytest.mark.parametrize("text, slots", [
+    ("Eli, put it down.", {"PUT": "put", "PRON": "it", "PLACE": "down"}),
+    ("Eli, put the red block next to the blue one.",
+     {"PUT": "put", "COLOR": "red", "PLACE": "next_to", "LANDMARK": "desc", "LANDMARK-COLOR": "blue"}),
+    ("Eli, move the cup to the left.", {"PUT": "move", "PLACE": "left"}),
+    ("Eli, move the thing on the left to the right.", {"PUT": "move", "POSITION": "left", "PLACE": "right"}),
+    ("Eli, move it closer to me.", {"PUT": "move", "PRON": "it", "PLACE": "nearer"}),
+    ("Eli, move the white one further away.", {"PUT": "move", "COLOR": "white", "PLACE": "further"}),
+    ("Eli, put it back.", {"PUT": "put", "PRON": "it", "PLACE": "back"}),
+    ("Eli, put the Tylenol left of it.",
+     {"PUT": "put", "NAME": "Tylenol", "PLACE": "left_of", "LANDMARK": "desc", "LANDMARK-PRON": "it"}),
+    ("Eli, move back.", {"CMD": "hand_retract"}),  # still the paper's retract
+])
+def test_placing_sentences_parse_to_their_slots(text, slots):
+    result = PARSER.parse(text)
+    assert result.ok and dict(result.slots) == slots
