@@ -15,6 +15,9 @@ from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.embodiment import target_from_detection
 from eli_kg.memory import Memory
+from eli_kg.supervisor.lifelog import read_lifelog
+
+from conftest import chat_session
 
 SCENES = Path(__file__).parent / "data" / "scenes"
 NEAR_GAP = 0.07  # data/placing.toml near_gap_mm: "next to" leaves at most this between them
@@ -90,6 +93,7 @@ def test_to_the_right_and_left_of_another_in_the_persons_frame(table):
     assert after["yellow_cup"][0] - before["yellow_cup"][0] >= 0.05  # to the person's right: larger x
     assert abs(after["yellow_cup"][1] - before["yellow_cup"][1]) <= 0.04 + SLACK
     assert after["yellow_cup"][2]
+    assert table.say("Eli, what color is it?").say == "It's yellow."  # "it" is still the cup, where it is now
 
     left_of = table.say("Eli, put the orange box left of the white bottle.")
     assert left_of.say == "Okay."
@@ -133,3 +137,21 @@ def test_put_it_down_sets_the_held_object_on_the_table(table):
 def test_put_it_back_before_any_move_says_so(table):
     said = table.say("Eli, put it back.")
     assert (said.say, said.decision, said.actions) == ("I haven't moved anything yet.", "refuse:nothing_moved", ())
+
+
+def test_a_medicine_is_set_down_on_the_table_not_handed_over(tmp_path):
+    """Placing is not a hand-over: even the aspirin the person must not take is moved on the
+    table, no dose is written, and nothing reaches the person's hand."""
+    lifelog = tmp_path / "lifelog"
+    with chat_session("fig19", "memory:", lifelog) as session:
+        assert session.say("Eli, the object on the left is called aspirin.").say == "Okay. This is aspirin."
+        world = session.robot.world
+        before, given = places(session), world.hand.handoffs_done
+        done = session.say("Eli, move the aspirin closer to me.")
+        assert done.say == "Okay."
+        after = places(session)
+        assert moved(before, after) == ["aspirin"]
+        assert after["aspirin"][1] <= before["aspirin"][1] - 0.05 and after["aspirin"][2]  # nearer the person
+        assert world.hand.handoffs_done == given
+        assert read_lifelog(lifelog).events == ()
+        assert session.say("Eli, give me the aspirin.").say == "But that will hurt your stomach."

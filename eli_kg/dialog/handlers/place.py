@@ -173,6 +173,8 @@ def _said(turn: Turn, target: URIRef | None, runs: list[RoutineRun], move: LastM
     if last.action.status == "done":
         remember_move(services.memory, move)
         said = (services.replies.say("okay"),) + acting.bump_words(services, ctx, last.action)
-        return Outcome(say=said, actions=actions, decision="act", change=StateChange(focus=target))
+        # look again, so that "it" is the object where it stands now (it is a new sighting there)
+        there = object_at(turn.look(), move.moved_to, TRACK_RADIUS)
+        return Outcome(say=said, actions=actions, decision="act", change=StateChange(focus=there or target))
     return Outcome(say=acting.action_words(services, ctx, last), actions=actions, decision="failed",
                    change=StateChange(focus=target))
