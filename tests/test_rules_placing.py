@@ -95,3 +95,13 @@ PARSER = Parser(Grammar.load())
 def test_placing_sentences_parse_to_their_slots(text, slots):
     result = PARSER.parse(text)
     assert result.ok and dict(result.slots) == slots
+
+
+def test_a_placing_frame_is_a_place_request_with_its_landmark():
+    from eli_kg.interpret import NounPhrase, RequestKind, request_from_slots
+
+    request = request_from_slots(PARSER.parse("Eli, put the red block next to the blue one.").slots)
+    assert request.kind is RequestKind.PLACE and request.placement == "next_to"
+    assert request.noun_phrase == NounPhrase(color="red")
+    assert request.landmark == NounPhrase(color="blue")
+    assert request_from_slots(PARSER.parse("Eli, put it down.").slots).landmark is None
