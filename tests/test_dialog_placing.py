@@ -134,9 +134,15 @@ def test_put_it_down_sets_the_held_object_on_the_table(table):
     assert table.say("Eli, put it down.").say == "I'm not holding anything."
 
 
-def test_put_it_back_before_any_move_says_so(table):
+def test_put_it_back_before_any_move_or_next_to_what_is_not_there_says_so(table):
+    before = places(table)
     said = table.say("Eli, put it back.")
     assert (said.say, said.decision, said.actions) == ("I haven't moved anything yet.", "refuse:nothing_moved", ())
+    unseen = table.say("Eli, put the red block next to the black one.")
+    assert (unseen.say, unseen.decision, unseen.actions) == ("I don't see a black thing.", "none:landmark", ())
+    itself = table.say("Eli, put the red block next to the red one.")
+    assert (itself.say, itself.decision, itself.actions) == ("I can't put something next to itself.", "refuse:itself", ())
+    assert moved(before, places(table)) == []
 
 
 def test_a_medicine_is_set_down_on_the_table_not_handed_over(tmp_path):

@@ -30,7 +30,7 @@ from eli_kg.interpret import PLACE_COMMAND, Request, landmark_iri
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.scene_bridge import TRACK_RADIUS
 
-MOVE_ROUTINE = "TableMove"
+MOVE_ROUTINE = "TableMove"  # the routine when data/commands.toml names none for hand_place
 
 
 class Place(Handler):
@@ -154,9 +154,11 @@ def _place(turn: Turn, target: URIRef, ask: PlacementAsk, where: str) -> Outcome
     if verdict.kind == "veto":
         return Outcome(say=(acting.veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
                        change=StateChange(focus=target))
+    spec = services.commands.commands.get(PLACE_COMMAND)
+    routine = spec.routine if spec is not None else MOVE_ROUTINE
     runs: list[RoutineRun] = []
     for spot in spots:
-        runs.append(run_routine(services, ctx, MOVE_ROUTINE, target, destination=spot))
+        runs.append(run_routine(services, ctx, routine, target, destination=spot))
         if runs[-1].action.reason != "blocked":
             break
     return _said(turn, target, runs, LastMove((ask.moved.x, ask.moved.y), spot))
