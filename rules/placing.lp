@@ -20,7 +20,7 @@
 %   want(Relation).         down | back | left | right | nearer | further
 %                           | next_to | left_of | right_of | in_front_of | behind
 % #const values (data/placing.toml; the arm's reach from actuation/constants.py):
-%   room_mm, table_mm, near_gap_mm, align_mm, shift_mm, shift_min_mm, back_mm,
+%   room_mm, back_room_mm, table_mm, near_gap_mm, align_mm, shift_mm, shift_min_mm, back_mm,
 %   reach_min_mm, reach_max_mm.
 % Output: place(X, Y, Cost) for every acceptable spot, the lower the cost the better,
 % and best(X, Y) for the one the robot tries first.
@@ -28,10 +28,15 @@
 #defined landmark/1. #defined back_to/2. #defined other/4.
 
 % --- free and reachable ------------------------------------------------------------------
-taken(S) :- spot(S, X, Y), moved(R), other(O, OX, OY, RO), (X-OX)**2 + (Y-OY)**2 < (R+RO+room_mm)**2.
+% putting back, the object stood there before: what is near it now only has to leave it room
+room(room_mm) :- not want(back).
+room(back_room_mm) :- want(back).
+taken(S) :- spot(S, X, Y), moved(R), room(M), other(O, OX, OY, RO), (X-OX)**2 + (Y-OY)**2 < (R+RO+M)**2.
 % the transfer zone is kept clear for the person's hand, unless the object stood there before
 in_zone(S) :- spot(S, X, Y), moved(R), zone(ZX, ZY, ZR), (X-ZX)**2 + (Y-ZY)**2 < (ZR+R)**2, not want(back).
-reachable(S) :- spot(S, X, Y), base(BX, BY), X*X + Y*Y <= table_mm**2,
+on_table(S) :- spot(S, X, Y), X*X + Y*Y <= table_mm**2.
+on_table(S) :- spot(S, _, _), want(back).  % within the arm's reach, it may go back where it stood
+reachable(S) :- spot(S, X, Y), base(BX, BY), on_table(S),
                 (X-BX)**2 + (Y-BY)**2 >= reach_min_mm**2, (X-BX)**2 + (Y-BY)**2 <= reach_max_mm**2.
 open(S) :- spot(S, _, _), reachable(S), not taken(S), not in_zone(S).
 

@@ -31,7 +31,7 @@ def asks(draw) -> PlacementAsk:
     others = tuple(draw(st.lists(footprints, min_size=1, max_size=7)))
     landmark = draw(st.integers(0, len(others) - 1)) if relation in ("next_to", "left_of", "right_of",
                                                                        "in_front_of", "behind") else None
-    back_to = (draw(coordinate), draw(coordinate)) if relation == "back" else None
+    back_to = (draw(st.floats(-0.25, 0.25)), draw(st.floats(-0.25, 0.25))) if relation == "back" else None
     return PlacementAsk(relation, draw(footprints), others, landmark, back_to)
 
 
@@ -61,12 +61,14 @@ def in_relation(ask: PlacementAsk, x: float, y: float) -> bool:
 def test_every_chosen_spot_is_free_reachable_and_in_the_relation(ask):
     spots = choose_spots(ask, CONFIG, LIMITS)
     assert len(spots) <= CONFIG.tries
+    back = ask.relation == "back"  # where it stood before: only room to stand, and anywhere the arm reaches
+    room = (CONFIG.back_room_mm if back else CONFIG.room_mm) / 1000
     for x, y in spots:
         for other in ask.others:
-            assert math.hypot(x - other.x, y - other.y) >= ask.moved.radius + other.radius + CONFIG.room_mm / 1000 - MM
-        assert math.hypot(x, y) <= CONFIG.table_mm / 1000 + MM
+            assert math.hypot(x - other.x, y - other.y) >= ask.moved.radius + other.radius + room - MM
+        assert back or math.hypot(x, y) <= CONFIG.table_mm / 1000 + MM
         assert LIMITS.min_reach - MM <= LIMITS.distance_from_base(x, y) <= LIMITS.max_reach + MM
-        if ask.relation != "back":
+        if not back:
             assert math.hypot(x - TRANSFER.x, y - TRANSFER.y) >= TRANSFER.radius + ask.moved.radius - MM
         assert in_relation(ask, x, y), (ask.relation, x, y)
 

@@ -38,12 +38,14 @@ class PlacingConfig:
 
     grid_mm: int
     room_mm: int
+    back_room_mm: int
     table_mm: int
     near_gap_mm: int
     align_mm: int
     shift_mm: int
     shift_min_mm: int
     back_mm: int
+    back_grid_mm: int
     tries: int
     tries_apart_mm: int
 
@@ -63,7 +65,7 @@ class PlacingConfig:
         return cls(**values)
 
     def constants(self, limits: ArmLimits) -> dict[str, int]:
-        mine = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("grid_mm", "tries", "tries_apart_mm")}
+        mine = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("grid_mm", "back_grid_mm", "tries", "tries_apart_mm")}
         return {**mine, "reach_min_mm": round(limits.min_reach * 1000), "reach_max_mm": round(limits.max_reach * 1000)}
 
 
@@ -125,13 +127,14 @@ def placement_facts(ask: PlacementAsk, config: PlacingConfig, limits: ArmLimits)
     if ask.back_to is not None:
         atoms.append(f"back_to({_mm(ask.back_to[0])},{_mm(ask.back_to[1])}).")
     steps = config.table_mm // config.grid_mm
-    spot = 0
-    for i in range(-steps, steps + 1):
-        for j in range(-steps, steps + 1):
-            x, y = i * config.grid_mm, j * config.grid_mm
-            if x * x + y * y <= config.table_mm ** 2:
-                atoms.append(f"spot({spot},{x},{y}).")
-                spot += 1
+    spots = [(i * config.grid_mm, j * config.grid_mm) for i in range(-steps, steps + 1) for j in range(-steps, steps + 1)
+             if (i * i + j * j) * config.grid_mm ** 2 <= config.table_mm ** 2]
+    if ask.back_to is not None:  # a finer grid around where it stood, wherever that was
+        near = config.back_mm // config.back_grid_mm
+        bx, by = _mm(ask.back_to[0]), _mm(ask.back_to[1])
+        spots += [(bx + i * config.back_grid_mm, by + j * config.back_grid_mm)
+                  for i in range(-near, near + 1) for j in range(-near, near + 1) if abs(i) + abs(j) <= near]
+    atoms += [f"spot({index},{x},{y})." for index, (x, y) in enumerate(spots)]
     return " ".join(atoms)
 
 
