@@ -107,3 +107,16 @@ def test_a_placing_frame_is_a_place_request_with_its_landmark():
     assert request.noun_phrase == NounPhrase(color="red")
     assert request.landmark == NounPhrase(color="blue")
     assert request_from_slots(PARSER.parse("Eli, put it down.").slots).landmark is None
+
+
+def test_a_bad_threshold_is_named_with_its_file(tmp_path):
+    from eli_kg.dialog.placing import PLACING_CONFIG
+
+    bad = tmp_path / "placing.toml"
+    bad.write_text(PLACING_CONFIG.read_text(encoding="utf-8").replace("near_gap_mm = 70", "near_gap_mm = -7"),
+                   encoding="utf-8")
+    with pytest.raises(ValueError, match=rf"{bad}: \[placing\] near_gap_mm must be a positive whole number"):
+        PlacingConfig.load(bad)
+    bad.write_text("[placing\ngrid_mm = 10\n", encoding="utf-8")
+    with pytest.raises(ValueError, match=rf"{bad}: .*line 1"):
+        PlacingConfig.load(bad)
