@@ -45,16 +45,17 @@ open(S) :- spot(S, _, _), reachable(S), not taken(S), not in_zone(S).
 % is preferred over in front or behind.
 fits(S, C) :- want(next_to), open(S), spot(S, X, Y), moved(R), landmark(L), other(L, LX, LY, RL),
               (X-LX)**2 + (Y-LY)**2 <= (R+RL+near_gap_mm)**2, C = |X-LX| + 2*|Y-LY|.
-% left of / right of: wholly to that side, within align_mm of its line; the nearest first.
+% left of / right of: wholly to that side, within align_mm of its line, and more to the side
+% than forward or back (as rules/relations.lp says "left of"); the nearest first.
 fits(S, C) :- want(left_of), open(S), spot(S, X, Y), moved(R), landmark(L), other(L, LX, LY, RL),
-              X <= LX - RL - R, |Y-LY| <= align_mm, C = (LX-X) + 2*|Y-LY|.
+              X <= LX - RL - R, |Y-LY| <= align_mm, LX-X >= |Y-LY|, C = (LX-X) + 2*|Y-LY|.
 fits(S, C) :- want(right_of), open(S), spot(S, X, Y), moved(R), landmark(L), other(L, LX, LY, RL),
-              X >= LX + RL + R, |Y-LY| <= align_mm, C = (X-LX) + 2*|Y-LY|.
-% in front of: between it and the person; behind: on its far side.
+              X >= LX + RL + R, |Y-LY| <= align_mm, X-LX >= |Y-LY|, C = (X-LX) + 2*|Y-LY|.
+% in front of: between it and the person; behind: on its far side (more that way than sideways).
 fits(S, C) :- want(in_front_of), open(S), spot(S, X, Y), moved(R), landmark(L), other(L, LX, LY, RL),
-              Y <= LY - RL - R, |X-LX| <= align_mm, C = (LY-Y) + 2*|X-LX|.
+              Y <= LY - RL - R, |X-LX| <= align_mm, LY-Y > |X-LX|, C = (LY-Y) + 2*|X-LX|.
 fits(S, C) :- want(behind), open(S), spot(S, X, Y), moved(R), landmark(L), other(L, LX, LY, RL),
-              Y >= LY + RL + R, |X-LX| <= align_mm, C = (Y-LY) + 2*|X-LX|.
+              Y >= LY + RL + R, |X-LX| <= align_mm, Y-LY > |X-LX|, C = (Y-LY) + 2*|X-LX|.
 
 % --- moves of the object itself ----------------------------------------------------------
 % to the left / right / closer / further: at least shift_min_mm that way, about shift_mm,

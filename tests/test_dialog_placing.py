@@ -20,7 +20,7 @@ from eli_kg.supervisor.lifelog import read_lifelog
 from conftest import chat_session
 
 SCENES = Path(__file__).parent / "data" / "scenes"
-NEAR_GAP = 0.07  # data/placing.toml near_gap_mm: "next to" leaves at most this between them
+NEAR_GAP = 0.06  # data/placing.toml near_gap_mm: "next to" leaves at most this between them
 SLACK = 0.01  # what setting down may add to where the spot was (metres)
 
 

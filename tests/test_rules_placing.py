@@ -5,6 +5,7 @@ for, in the person's frame; and the placing sentences parse to their slots."""
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 from hypothesis import given, settings
@@ -42,10 +43,11 @@ def in_relation(ask: PlacementAsk, x: float, y: float) -> bool:
         lm = ask.others[ask.landmark]
         reach = m.radius + lm.radius
         return {"next_to": math.hypot(x - lm.x, y - lm.y) <= reach + CONFIG.near_gap_mm / 1000 + MM,
-                "left_of": x <= lm.x - reach + MM and abs(y - lm.y) <= align,
-                "right_of": x >= lm.x + reach - MM and abs(y - lm.y) <= align,
-                "in_front_of": y <= lm.y - reach + MM and abs(x - lm.x) <= align,
-                "behind": y >= lm.y + reach - MM and abs(x - lm.x) <= align}[ask.relation]
+                # wholly to that side, and more that way than any other (rules/relations.lp's cone)
+                "left_of": x <= lm.x - reach + MM and abs(y - lm.y) <= min(align, lm.x - x + MM),
+                "right_of": x >= lm.x + reach - MM and abs(y - lm.y) <= min(align, x - lm.x + MM),
+                "in_front_of": y <= lm.y - reach + MM and abs(x - lm.x) <= min(align, lm.y - y + MM),
+                "behind": y >= lm.y + reach - MM and abs(x - lm.x) <= min(align, y - lm.y + MM)}[ask.relation]
     if ask.relation == "back":
         assert ask.back_to is not None
         return abs(x - ask.back_to[0]) + abs(y - ask.back_to[1]) <= CONFIG.back_mm / 1000 + 2 * MM
@@ -84,14 +86,14 @@ PARSER = Parser(Grammar.load())
 @pytest.mark.parametrize("text, slots", [
     ("Eli, put it down.", {"PUT": "put", "PRON": "it", "PLACE": "down"}),
     ("Eli, put the red block next to the blue one.",
-     {"PUT": "put", "COLOR": "red", "PLACE": "next_to", "LANDMARK": "desc", "LANDMARK-COLOR": "blue"}),
+     {"PUT": "put", "COLOR": "red", "PLACE": "next_to", "LANDMARK": "np", "LANDMARK-COLOR": "blue"}),
     ("Eli, move the cup to the left.", {"PUT": "move", "PLACE": "left"}),
     ("Eli, move the thing on the left to the right.", {"PUT": "move", "POSITION": "left", "PLACE": "right"}),
     ("Eli, move it closer to me.", {"PUT": "move", "PRON": "it", "PLACE": "nearer"}),
     ("Eli, move the white one further away.", {"PUT": "move", "COLOR": "white", "PLACE": "further"}),
     ("Eli, put it back.", {"PUT": "put", "PRON": "it", "PLACE": "back"}),
     ("Eli, put the Tylenol left of it.",
-     {"PUT": "put", "NAME": "Tylenol", "PLACE": "left_of", "LANDMARK": "desc", "LANDMARK-PRON": "it"}),
+     {"PUT": "put", "NAME": "Tylenol", "PLACE": "left_of", "LANDMARK": "np", "LANDMARK-PRON": "it"}),
     ("Eli, move back.", {"CMD": "hand_retract"}),  # still the paper's retract
 ])
 def test_placing_sentences_parse_to_their_slots(text, slots):
@@ -113,7 +115,7 @@ def test_a_bad_threshold_is_named_with_its_file(tmp_path):
     from eli_kg.dialog.placing import PLACING_CONFIG
 
     bad = tmp_path / "placing.toml"
-    bad.write_text(PLACING_CONFIG.read_text(encoding="utf-8").replace("near_gap_mm = 70", "near_gap_mm = -7"),
+    bad.write_text(re.sub(r"near_gap_mm = \d+", "near_gap_mm = -7", PLACING_CONFIG.read_text(encoding="utf-8")),
                    encoding="utf-8")
     with pytest.raises(ValueError, match=rf"{bad}: \[placing\] near_gap_mm must be a positive whole number"):
         PlacingConfig.load(bad)
