@@ -18,7 +18,7 @@ from actuation.body import ArmLimits, Target
 from eli_kg.clingo_runner import RulesError
 from eli_kg.dialog import acting
 from eli_kg.dialog.blocked import blocked_outcome
-from eli_kg.dialog.context import Outcome, Services
+from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
@@ -42,7 +42,7 @@ class Place(Handler):
         spec = services.commands.commands.get(PLACE_COMMAND)
         return spec.needs if spec else ("unique",)
 
-    def handle(self, turn: Turn) -> Outcome:
+    def handle(self, turn: Turn) -> TurnOutcome:
         placement = turn.ctx.request.placement
         if placement == "down":
             return _put_down(turn)
@@ -50,7 +50,7 @@ class Place(Handler):
             return _put_back(turn)
         return referent.resolve(turn, self, turn.ctx.utterance)
 
-    def act_on(self, turn: Turn, target: URIRef) -> Outcome:
+    def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         """Set the object the rules picked down in the relation asked for."""
         ctx, replies = turn.ctx, turn.services.replies
         relation = ctx.request.placement or ""
@@ -59,23 +59,23 @@ class Place(Handler):
         view = ctx.scene.objects[target]
         moved = footprint(view)
         if moved is None:
-            return Outcome(say=(replies.say("cant_do"),), decision="unsupported", change=StateChange(focus=target))
+            return TurnOutcome(say=(replies.say("cant_do"),), decision="unsupported", change=StateChange(focus=target))
         iris, others = others_of(ctx.scene, target)
         landmark: int | None = None
         what = object_words(view)
         if relation in RELATIONS_TO_LANDMARK:
             found = _landmark(turn)
-            if isinstance(found, Outcome):
+            if isinstance(found, TurnOutcome):
                 return found
             if found == target or found not in iris:
-                return Outcome(say=(replies.say("beside_itself"),), decision="refuse:itself",
+                return TurnOutcome(say=(replies.say("beside_itself"),), decision="refuse:itself",
                                change=StateChange(focus=target))
             landmark, what = iris.index(found), object_words(ctx.scene.objects[found])
         where = replies.say(f"spot_{relation}", what=what)
         return _place(turn, target, PlacementAsk(relation, moved, tuple(others), landmark), where)
 
 
-def _landmark(turn: Turn) -> URIRef | Outcome:
+def _landmark(turn: Turn) -> URIRef | TurnOutcome:
     """The object a relation is about ("the blue one"), resolved by the same rules as any
     reference; when it is not one object, say so (the robot does not guess)."""
     services, ctx = turn.services, turn.ctx
@@ -84,26 +84,26 @@ def _landmark(turn: Turn) -> URIRef | Outcome:
         return decision.target
     if decision.kind in (DecisionKind.CONFUSED, DecisionKind.SUGGEST):
         count = decision.count or len(decision.candidates)
-        return Outcome(say=(services.replies.say("confused", count=count),), decision="confused:landmark")
+        return TurnOutcome(say=(services.replies.say("confused", count=count),), decision="confused:landmark")
     np = ctx.request.landmark
     description = acting.describe(np) if np is not None else "that"
-    return Outcome(say=(services.replies.say("none_seen", description=description),), decision="none:landmark")
+    return TurnOutcome(say=(services.replies.say("none_seen", description=description),), decision="none:landmark")
 
 
-def _put_down(turn: Turn) -> Outcome:
+def _put_down(turn: Turn) -> TurnOutcome:
     """The held object, set down on the free spot nearest to where it was taken from."""
     services, ctx = turn.services, turn.ctx
     replies = services.replies
     held = services.robot.holding
     if held is None:
-        return Outcome(say=(replies.say("not_holding"),), decision="refuse:not_held")
+        return TurnOutcome(say=(replies.say("not_holding"),), decision="refuse:not_held")
     _iris, others = others_of(ctx.scene, ctx.scene.object_seen_as(held.id))  # where it was taken from is free
     moved = Footprint(held.x, held.y, (held.length ** 2 + held.width ** 2) ** 0.5 / 2)
     spots = _spots(PlacementAsk("down", moved, tuple(others)))
-    if isinstance(spots, Outcome):
+    if isinstance(spots, TurnOutcome):
         return spots
     if not spots:
-        return Outcome(say=(replies.say("no_spot", where=replies.say("spot_down")),), decision="refuse:no_spot")
+        return TurnOutcome(say=(replies.say("no_spot", where=replies.say("spot_down")),), decision="refuse:no_spot")
     limits = ArmLimits()
     runs: list[RoutineRun] = []
     for x, y in spots:
@@ -114,45 +114,45 @@ def _put_down(turn: Turn) -> Outcome:
     return _said(turn, None, runs, LastMove((held.x, held.y), (x, y)))
 
 
-def _put_back(turn: Turn) -> Outcome:
+def _put_back(turn: Turn) -> TurnOutcome:
     """The object the robot last moved, back to where it stood before."""
     services, ctx = turn.services, turn.ctx
     replies = services.replies
     move = last_move(services.memory)
     if move is None:
-        return Outcome(say=(replies.say("nothing_moved"),), decision="refuse:nothing_moved")
+        return TurnOutcome(say=(replies.say("nothing_moved"),), decision="refuse:nothing_moved")
     moved_iri = object_at(ctx.scene, move.moved_to, TRACK_RADIUS)
     moved = footprint(ctx.scene.objects[moved_iri]) if moved_iri is not None else None
     if moved_iri is None or moved is None:
-        return Outcome(say=(replies.say("moved_gone"),), decision="refuse:moved_gone")
+        return TurnOutcome(say=(replies.say("moved_gone"),), decision="refuse:moved_gone")
     _iris, others = others_of(ctx.scene, moved_iri)
     where = replies.say("spot_back", what=object_words(ctx.scene.objects[moved_iri]))
     return _place(turn, moved_iri, PlacementAsk("back", moved, tuple(others), back_to=move.moved_from), where)
 
 
-def _spots(ask: PlacementAsk) -> tuple[tuple[float, float], ...] | Outcome:
+def _spots(ask: PlacementAsk) -> tuple[tuple[float, float], ...] | TurnOutcome:
     try:
         return choose_spots(ask, PlacingConfig.load())
     except (RulesError, ValueError) as err:  # a broken rules or config file never moves anything
-        return Outcome(say=(str(err),), decision="refuse:rules")
+        return TurnOutcome(say=(str(err),), decision="refuse:rules")
 
 
-def _place(turn: Turn, target: URIRef, ask: PlacementAsk, where: str) -> Outcome:
+def _place(turn: Turn, target: URIRef, ask: PlacementAsk, where: str) -> TurnOutcome:
     """Vet, then try the rules' spots best first until the planner finds one safe."""
     services, ctx = turn.services, turn.ctx
     replies = services.replies
     spots = _spots(ask)
-    if isinstance(spots, Outcome):
+    if isinstance(spots, TurnOutcome):
         return spots
     if not spots:
-        return Outcome(say=(replies.say("no_spot", where=where),), decision="refuse:no_spot",
+        return TurnOutcome(say=(replies.say("no_spot", where=where),), decision="refuse:no_spot",
                        change=StateChange(focus=target))
     item = acting.item_name(ctx, ctx.request.noun_phrase)
     view = ctx.scene.objects[target]
     verdict = acting.vet(services, acting.proposal(services, ctx, PLACE_COMMAND,
                                                    view.model.name if view.model else item, target))
     if verdict.kind == "veto":
-        return Outcome(say=(acting.veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
+        return TurnOutcome(say=(acting.veto_words(services, verdict),), decision=f"veto:{verdict.reason}",
                        change=StateChange(focus=target))
     spec = services.commands.commands.get(PLACE_COMMAND)
     routine = spec.routine if spec is not None else MOVE_ROUTINE
@@ -164,7 +164,7 @@ def _place(turn: Turn, target: URIRef, ask: PlacementAsk, where: str) -> Outcome
     return _said(turn, target, runs, LastMove((ask.moved.x, ask.moved.y), spot))
 
 
-def _said(turn: Turn, target: URIRef | None, runs: list[RoutineRun], move: LastMove) -> Outcome:
+def _said(turn: Turn, target: URIRef | None, runs: list[RoutineRun], move: LastMove) -> TurnOutcome:
     """What the person hears after the tries: done, what was in the way, or what went wrong."""
     services, ctx = turn.services, turn.ctx
     last = runs[-1]
@@ -177,6 +177,6 @@ def _said(turn: Turn, target: URIRef | None, runs: list[RoutineRun], move: LastM
         said = (services.replies.say("okay"),) + acting.bump_words(services, ctx, last.action)
         # look again, so that "it" is the object where it stands now (it is a new sighting there)
         there = object_at(turn.look(), move.moved_to, TRACK_RADIUS)
-        return Outcome(say=said, actions=actions, decision="act", change=StateChange(focus=there or target))
-    return Outcome(say=acting.action_words(services, ctx, last), actions=actions, decision="failed",
+        return TurnOutcome(say=said, actions=actions, decision="act", change=StateChange(focus=there or target))
+    return TurnOutcome(say=acting.action_words(services, ctx, last), actions=actions, decision="failed",
                    change=StateChange(focus=target))
