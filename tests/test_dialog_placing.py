@@ -15,6 +15,7 @@ from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.embodiment import target_from_detection
 from eli_kg.memory import Memory
+from eli_kg.paths import SCENES_DIR
 from eli_kg.supervisor.lifelog import read_lifelog
 
 from conftest import chat_session
@@ -26,7 +27,7 @@ SLACK = 0.01  # what setting down may add to where the spot was (metres)
 
 def session_on(scene: str):
     with Memory.open("memory:") as memory:
-        session = Session.open(load_scene(SCENES / f"{scene}.toml"), memory, FixedClock(), None)
+        session = Session.open(load_scene(SCENES / f"{scene}.toml", SCENES_DIR), memory, FixedClock(), None)
         try:
             yield session
         finally:
