@@ -58,6 +58,14 @@ class DecisionCode(enum.StrEnum):
     REFUSE_NOT_TEACHING = "refuse:not_teaching"
     REFUSE_EMPTY = "refuse:empty"
     REFUSE_SELF_CALL = "refuse:self_call"
+    # placing (grammar/placing.grammar, rules/placing.lp)
+    REFUSE_NO_SPOT = "refuse:no_spot"
+    REFUSE_NOT_HELD = "refuse:not_held"
+    REFUSE_NOTHING_MOVED = "refuse:nothing_moved"
+    REFUSE_MOVED_GONE = "refuse:moved_gone"
+    REFUSE_ITSELF = "refuse:itself"
+    REFUSE_RULES = "refuse:rules"
+    NONE_LANDMARK = "none:landmark"
     # the supervisor's vetoes (rules/supervisor.lp: verdict(veto, Reason, _))
     VETO_INTOLERANT = "veto:intolerant"
     VETO_TOO_SOON = "veto:too_soon"

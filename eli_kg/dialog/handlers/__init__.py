@@ -9,6 +9,7 @@ from eli_kg.dialog.handlers.help import Help
 from eli_kg.dialog.handlers.kind import Kind
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
+from eli_kg.dialog.handlers.place import Place
 from eli_kg.dialog.handlers.question import Question
 from eli_kg.dialog.handlers.query import Query
 from eli_kg.dialog.handlers.related import Related
@@ -35,6 +36,7 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.WHICH: Which(),
     RequestKind.QUESTION: Question(),
     RequestKind.HELP: Help(),
+    RequestKind.PLACE: Place(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]
