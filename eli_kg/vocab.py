@@ -1,6 +1,6 @@
 """The ELI vocabulary as a closed rdflib namespace, mirroring ontology/eli.ttl term for term.
 
-A misspelled term (`ELI.colour`) raises instead of minting a new IRI; tests/test_vocab.py
+A misspelled term (`ELI.colour`) raises instead of minting a new IRI; tests/test_memory_vocab.py
 checks that this class and the Turtle file agree both ways. Also the graph IRIs of memory.
 """
 
