@@ -58,7 +58,7 @@ def test_a_prior_naming_an_alternative_the_grammar_lacks_is_refused_with_its_fil
     from eli_kg.speech.asr import Recognizer
 
     path = tmp_path / "usage.toml"
-    path.write_text(USAGE_FILE.read_text() + "np = { spec = 3, pron = 2, pointing = 1 }\n")
+    path.write_text("[alternative_weight]\nnp = { spec = 3, pron = 2, pointing = 1 }\n")
     jsgf = "#JSGF V1.0;\ngrammar t;\npublic <np> = (<pron>) | (the <obj>);\n<pron> = it | them;\n<obj> = cup | box;\n"
     with pytest.raises(GrammarError, match=r"usage\.toml: <np> has no alternative starting with <pointing>"):
         Recognizer(jsgf, search="ngram", usage_file=path)
