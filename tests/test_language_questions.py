@@ -149,6 +149,8 @@ def test_what_the_paper_grammar_understood_the_grown_one_understands_alike(text)
     plural = re.search(r"\bwhat (colou?r )?are\b", text, re.IGNORECASE)
     if plural and expected.get("QUERY") in PLURAL_OF:  # "what color are ..." is now plural
         expected["QUERY"] = PLURAL_OF[expected["QUERY"]]
+    if plural and expected.get("RELATED") == "what_is":  # and so is "what are next to it"
+        expected["RELATED"] = "what_are_there"
     assert dict(after.slots) == expected
 
 
