@@ -4,6 +4,7 @@ Oxigraph SPARQL server (one `oxigraph serve` process for the test run, emptied f
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+import math
 import os
 from contextlib import contextmanager
 from pathlib import Path
@@ -106,6 +107,35 @@ def chat_session(scene: str, store: str, lifelog: Path) -> Iterator:
             yield session
         finally:
             session.close()
+
+
+TEST_SCENES = Path(__file__).parent / "data" / "scenes"
+
+
+def session_on(scene: str) -> Iterator:
+    """A session on one of the tests' own scenes (tests/data/scenes), on a memory of its own."""
+    from actuation.scene import load_scene
+    from eli_kg.dialog.session import Session
+    from eli_kg.paths import SCENES_DIR
+
+    with Memory.open("memory:") as memory:
+        session = Session.open(load_scene(TEST_SCENES / f"{scene}.toml", SCENES_DIR), memory, FixedClock(), None)
+        try:
+            yield session
+        finally:
+            session.close()
+
+
+def places(session) -> dict[str, tuple[float, float, bool]]:
+    """Where the physics has each object, and whether it stands."""
+    world = session.robot.world
+    return {oid: (world.pose(oid).x, world.pose(oid).y, world.upright(oid)) for oid in world.object_ids}
+
+
+def moved(before: dict, after: dict) -> list[str]:
+    """The objects that moved over 1 cm or fell, by the physics."""
+    return sorted(oid for oid, (x, y, up) in before.items()
+                  if math.hypot(after[oid][0] - x, after[oid][1] - y) > 0.01 or up != after[oid][2])
 
 
 def say_all(session, lines: Iterable[str]) -> list:

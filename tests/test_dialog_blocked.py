@@ -4,29 +4,13 @@ Judged by the physics."""
 
 from __future__ import annotations
 
-import math
 import re
-from pathlib import Path
 
 import pytest
 
-from actuation.scene import load_scene
-from eli_kg.clock import FixedClock
-from eli_kg.dialog.session import Session
-from eli_kg.memory import Memory
-from eli_kg.paths import SCENES_DIR
+from conftest import moved, places, session_on
 
-SCENES = Path(__file__).parent / "data" / "scenes"
 BOTTLES = ("white_bottle", "green_bottle", "blue_bottle", "yellow_bottle")
-
-
-def session_on(scene: str):
-    with Memory.open("memory:") as memory:
-        session = Session.open(load_scene(SCENES / f"{scene}.toml", SCENES_DIR), memory, FixedClock(), None)
-        try:
-            yield session
-        finally:
-            session.close()
 
 
 @pytest.fixture
@@ -39,16 +23,6 @@ def hemmed_in():
 def bottle_in_front():
     """A red box with a tall white bottle just in front of it, on the arm's side."""
     yield from session_on("clutter_one_in_front")
-
-
-def places(session: Session) -> dict[str, tuple[float, float, bool]]:
-    world = session.robot.world
-    return {oid: (world.pose(oid).x, world.pose(oid).y, world.upright(oid)) for oid in world.object_ids}
-
-
-def moved(before: dict, after: dict) -> list[str]:
-    return [oid for oid, (x, y, up) in before.items()
-            if math.hypot(after[oid][0] - x, after[oid][1] - y) > 0.01 or up != after[oid][2]]
 
 
 def test_what_is_in_the_way_is_named_and_the_arm_does_not_move(hemmed_in):

@@ -10,28 +10,14 @@ from pathlib import Path
 
 import pytest
 
-from actuation.scene import load_scene
-from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.embodiment import target_from_detection
-from eli_kg.memory import Memory
-from eli_kg.paths import SCENES_DIR
 from eli_kg.supervisor.lifelog import read_lifelog
 
-from conftest import chat_session
+from conftest import chat_session, moved, places, session_on
 
-SCENES = Path(__file__).parent / "data" / "scenes"
 NEAR_GAP = 0.06  # data/placing.toml near_gap_mm: "next to" leaves at most this between them
 SLACK = 0.01  # what setting down may add to where the spot was (metres)
-
-
-def session_on(scene: str):
-    with Memory.open("memory:") as memory:
-        session = Session.open(load_scene(SCENES / f"{scene}.toml", SCENES_DIR), memory, FixedClock(), None)
-        try:
-            yield session
-        finally:
-            session.close()
 
 
 @pytest.fixture
@@ -44,16 +30,6 @@ def table():
 def hemmed():
     """A blue block ringed by six bottles and cans, a red block away from them."""
     yield from session_on("placing_hemmed")
-
-
-def places(session: Session) -> dict[str, tuple[float, float, bool]]:
-    world = session.robot.world
-    return {oid: (world.pose(oid).x, world.pose(oid).y, world.upright(oid)) for oid in world.object_ids}
-
-
-def moved(before: dict, after: dict) -> list[str]:
-    return sorted(oid for oid, (x, y, up) in before.items()
-                  if math.hypot(after[oid][0] - x, after[oid][1] - y) > 0.01 or up != after[oid][2])
 
 
 def half(session: Session, oid: str) -> float:
