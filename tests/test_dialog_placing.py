@@ -6,7 +6,6 @@ person's frame (x to their right, y away from them), that it stands, that nothin
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
 
