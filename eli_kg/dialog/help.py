@@ -80,7 +80,7 @@ def _table_color(scene: SceneSnapshot) -> str | None:
 
 
 def _fill(template: str, fields: dict[str, str], parser: Parser) -> str | None:
-    """The template with its placeholders filled, if the live parser understands it; else None."""
+    """The template with its {fields} filled, if the live parser understands it; else None."""
     values: dict[str, str] = {}
     for _, name, _, _ in string.Formatter().parse(template):
         if not name:
