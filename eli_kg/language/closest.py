@@ -1,6 +1,6 @@
 """The sentence of the grammar closest to what was said (issue 20: "Did you mean ...?").
 
-An error-correcting parse: the same top-down chart as the parser, where a grammar word may
+An error-correcting parse on the parser's chart (chart.py), where a grammar word may
 also be put in where it was left out (one edit), said instead of another word (one edit),
 and take up to MAX_DELETED surplus words around it (one edit each). The cheapest parse is
 the grammar sentence nearest in words (a Levenshtein distance over words to the grammar's
@@ -11,21 +11,11 @@ never put in. The result is checked with the real parser before it is offered.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
-from eli_kg.language.grammar import (
-    ATTENTION_RULE,
-    START_RULE,
-    Dictation,
-    Element,
-    FreeWords,
-    OneWord,
-    Opt,
-    Ref,
-    Word,
-)
-from eli_kg.language.lexicon import CATEGORIES, fold_word
+from eli_kg.language.chart import Chart
+from eli_kg.language.grammar import ATTENTION_RULE, START_RULE, Dictation, FreeWords, OneWord, Word
+from eli_kg.language.lexicon import CATEGORIES
 from eli_kg.language.parser import Parser, tokenize
 
 MAX_DELETED = 2  # surplus words one grammar word may take up
@@ -81,89 +71,36 @@ def with_attention(parser: Parser, sentence: str) -> str:
     return f"{first}, {sentence}"
 
 
-Cell = dict[int, tuple[float, tuple[str, ...]]]
+Said = dict[int, tuple[float, tuple[str, ...]]]  # end word -> (edits, words of the suggestion)
 
 
-class _EditChart:
-    """Memoized cells (rule, start) -> {end: (edits, words said)}, edits within the budget."""
+class _EditChart(Chart[str]):
+    """Cells (rule, start) -> {end: (edits, words said)}, edits within the budget."""
+
+    rule_cost = DEPTH_COST
 
     def __init__(self, parser: Parser, words: tuple[str, ...], typed: tuple[str, ...], limit: int) -> None:
-        self.rules = parser.grammar.rules
-        self.vocabulary = parser.grammar.vocabulary
-        self.index = parser.learned_index  # learned words: category -> first folded word -> entries
-        self.words = words
-        self.typed = typed
-        self.n = len(words)
-        self.limit = limit + 0.5
-        self.unknown = tuple(w not in self.vocabulary for w in words)
-        self.folded = tuple(fold_word(w) for w in typed)
-        self.memo: dict[tuple[str, int], Cell] = {}
+        super().__init__(parser.grammar, parser.learned_index, words, typed, limit + 0.5)
 
-    def rule(self, name: str, pos: int) -> Cell:
-        key = (name, pos)
-        cached = self.memo.get(key)
-        if cached is not None:
-            return cached
-        results: Cell = {}
-        self.memo[key] = results  # no left recursion (the grammar loader refuses it)
-        for exp in self.rules[name].expansions:
-            for end, (cost, said) in self.sequence(exp.items, pos).items():
-                cost += DEPTH_COST
-                if cost <= self.limit and (end not in results or cost < results[end][0]):
-                    results[end] = (cost, said)
+    def node(self, name: str, value: str | None, pos: int, end: int, kids: tuple[str, ...]) -> tuple[str, ...]:
+        return kids
+
+    def learned(self, name: str, canonical: str, pos: int, end: int) -> tuple[str, ...]:
+        return (canonical,)
+
+    def admit(self, name: str, cell: Said) -> Said:
         if name in CATEGORIES:  # a name or verb is the person's to say: never put in or swapped
-            results = {end: value for end, value in results.items() if value[0] < 0.5}
-            self.memo[key] = results
-        for tokens, canonical in self.index.get(name, {}).get(self.folded[pos] if pos < self.n else "", ()):
-            end = pos + len(tokens)
-            if self.folded[pos:end] == tokens and (end not in results or results[end][0] > 0.0):
-                results[end] = (0.0, (canonical,))
-        return results
+            return {end: value for end, value in cell.items() if value[0] < 0.5}
+        return cell
 
-    def sequence(self, items: tuple[Element, ...], pos: int) -> Cell:
-        states: Cell = {pos: (0.0, ())}
-        for item in items:
-            following: Cell = {}
-            for start, (cost, said) in states.items():
-                for end, (more, words) in self.element(item, start).items():
-                    total = cost + more
-                    if total <= self.limit and (end not in following or total < following[end][0]):
-                        following[end] = (total, said + words)
-            if not following:
-                return following
-            states = following
-        return states
-
-    def element(self, item: Element, pos: int) -> Cell:
-        if isinstance(item, Word):
-            return self.word(item, pos)
-        if isinstance(item, Ref):
-            return self.rule(item.name, pos)
-        if isinstance(item, Opt):
-            optional: Cell = dict(self.sequence(item.items, pos))
-            if pos not in optional or optional[pos][0] > 0.0:
-                optional[pos] = (0.0, ())
-            return optional
-        if isinstance(item, (Dictation, OneWord)):
-            found: Cell = {}
-            end = pos
-            most = 1 if isinstance(item, OneWord) else self.n
-            while end < self.n and end - pos < most and self.unknown[end]:
-                end += 1
-                found[end] = (DICTATED_COST * (end - pos), self.typed[pos:end])
-            return found
+    def unknown_words(self, item: OneWord | Dictation | FreeWords, pos: int, end: int) -> tuple[float, tuple[str, ...]]:
         if isinstance(item, FreeWords):
-            found = {pos: (0.0, ())}
-            end = pos
-            while end < min(self.n, pos + item.limit) and self.unknown[end]:
-                end += 1
-                found[end] = (DICTATED_COST * (end - pos), ())  # fillers are not said back
-            return found
-        return {}
+            return DICTATED_COST * (end - pos), ()  # fillers are not said back
+        return DICTATED_COST * (end - pos), self.typed[pos:end]
 
-    def word(self, item: Word, pos: int) -> Cell:
+    def word(self, item: Word, pos: int) -> Said:
         """A grammar word: put in (1), said (0) or said instead of another (1), with surplus words (1 each)."""
-        found: Cell = {pos: (1.0, (item.spelling,))}
+        found: Said = {pos: (1.0, (item.spelling,))}
         for end in range(pos + 1, min(self.n, pos + 1 + MAX_DELETED) + 1):
             span = self.words[pos:end]
             if item.text in span:

@@ -1,7 +1,7 @@
 """Parse an utterance with the semantic grammar and learned words into a tree and slots.
 
-A memoized top-down chart parser: one chart cell per rule and start word, as in Earley's
-completion, without left recursion (the grammar loader rejects it). Every dictated or
+A memoized top-down chart parser (chart.py: one cell per rule and start word, as in
+Earley's completion, without left recursion). Every dictated or
 free word costs and must be a word the grammar does not know; the cheapest complete
 parse wins, so known words beat dictation and a misplaced known word is an error. A
 filler costs more than a dictated word, so `+` takes every unknown word it can and the
@@ -17,6 +17,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from eli_kg.language.chart import Chart, LearnedIndex
 from eli_kg.language.grammar import (
     ATTENTION_RULE,
     REPLY_RULE,
@@ -42,8 +43,7 @@ FREE_WORD_COST = 1.1  # per filler word of `*`: dearer than dictation, so names 
 
 # A chart node: (rule or "~"/"+"/"*", the slot value, first token, end token, child nodes).
 _ChartNode = tuple[str, str | None, int, int, tuple["_ChartNode", ...]]
-_Cells = dict[int, tuple[float, _ChartNode]]  # end token -> the cheapest (cost, node) of one rule
-_Spans = dict[int, tuple[float, tuple[_ChartNode, ...]]]  # end token -> the cheapest (cost, child nodes)
+_Spans = dict[int, tuple[float, tuple[_ChartNode, ...]]]  # end token -> the cheapest (cost, nodes)
 
 _JOINERS = "'\u2019-"  # inside a word: "O'Brien", "WD-40"
 
@@ -143,7 +143,7 @@ class Parser:
         self._index = _lexicon_index(self.lexicon)
 
     @property
-    def learned_index(self) -> Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]]:
+    def learned_index(self) -> LearnedIndex:
         """Learned words by category and first folded word (for searches over the same words)."""
         return self._index
 
@@ -171,7 +171,7 @@ class Parser:
         for start in starts:
             found = chart.rule(start, 0).get(len(words))
             if found is not None and (best is None or found[0] < best[0]):
-                best = found
+                best = (found[0], found[1][0])
         if best is None:
             if not attention:
                 return ParseResult(text, False, True, MappingProxyType({}), None, message("parse_no_attention"), None, False)
@@ -185,28 +185,13 @@ class Parser:
         return ParseResult(text, True, False, MappingProxyType(extract_slots(tree)), tree, None, None, attention)
 
 
-class _Chart:
-    """One parse: memoized cells (rule, start) -> {end: (cost, node)} over a token list."""
+class _Chart(Chart["_ChartNode"]):
+    """One parse: exact grammar words, dictation and fillers at a cost, parse nodes carried."""
 
-    def __init__(
-        self,
-        grammar: Grammar,
-        starts: Mapping[str, _Starts],
-        index: Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]],
-        words: tuple[str, ...],
-        typed: tuple[str, ...],
-    ) -> None:
-        self.rules = grammar.rules
-        self.vocabulary = grammar.vocabulary
+    def __init__(self, grammar: Grammar, starts: Mapping[str, _Starts], index: LearnedIndex,
+                 words: tuple[str, ...], typed: tuple[str, ...]) -> None:
+        super().__init__(grammar, index, words, typed)
         self.starts = starts
-        self.index = index
-        self.words = words
-        self.typed = typed
-        self.n = len(words)
-        self.memo: dict[tuple[str, int], _Cells] = {}
-        self.furthest = 0
-        self.unknown = tuple(w not in self.vocabulary for w in words)
-        self.folded = tuple(fold_word(w) for w in typed)  # learned words match casefolded
 
     def has_attention(self) -> bool:
         """Whether an attention word opens or closes the utterance."""
@@ -214,7 +199,7 @@ class _Chart:
             return True
         return any(self.n in self.rule(ATTENTION_RULE, i) for i in range(max(0, self.n - 3), self.n))
 
-    def _may_start(self, name: str, pos: int) -> bool:
+    def may_start(self, name: str, pos: int) -> bool:
         start = self.starts[name]
         if start.nullable:
             return True
@@ -225,78 +210,22 @@ class _Chart:
             return True
         return any(self.folded[pos] in self.index.get(cat, {}) for cat in start.categories)
 
-    def rule(self, name: str, pos: int) -> _Cells:
-        key = (name, pos)
-        cached = self.memo.get(key)
-        if cached is not None:
-            return cached
-        results: _Cells = {}
-        self.memo[key] = results
-        if not self._may_start(name, pos):
-            return results
-        for exp in self.rules[name].expansions:
-            for end, (cost, kids) in self.sequence(exp.items, pos).items():
-                if end not in results or cost < results[end][0]:
-                    results[end] = (cost, (name, exp.value, pos, end, kids))
-        if pos < self.n:
-            for tokens, canonical in self.index.get(name, {}).get(self.folded[pos], ()):
-                end = pos + len(tokens)
-                if self.folded[pos:end] == tokens:
-                    self.furthest = max(self.furthest, end)
-                    if end not in results or results[end][0] > 0.0:
-                        results[end] = (0.0, (name, canonical, pos, end, ()))
-        return results
-
-    def sequence(self, items: tuple[Element, ...], pos: int) -> _Spans:
-        states: _Spans = {pos: (0.0, ())}
-        for item in items:
-            following: _Spans = {}
-            for start, (cost, kids) in states.items():
-                for end, (more, node) in self.element(item, start).items():
-                    total = cost + more
-                    if end not in following or total < following[end][0]:
-                        following[end] = (total, kids + node)
-            if not following:
-                return following
-            states = following
-        return states
-
-    def element(self, item: Element, pos: int) -> _Spans:
-        """Ends reachable by one element from `pos`, each with its cost and child nodes."""
-        if isinstance(item, Word):
-            if pos < self.n and self.words[pos] == item.text:
-                if pos + 1 > self.furthest:
-                    self.furthest = pos + 1
-                return {pos + 1: (0.0, ())}
-            return {}
-        if isinstance(item, Ref):
-            return {end: (cost, (node,)) for end, (cost, node) in self.rule(item.name, pos).items()}
-        if isinstance(item, Opt):
-            found = dict(self.sequence(item.items, pos))
-            if pos not in found or found[pos][0] > 0.0:
-                found[pos] = (0.0, ())
-            return found
-        if isinstance(item, OneWord):
-            if pos < self.n and self.unknown[pos]:
-                self.furthest = max(self.furthest, pos + 1)
-                return {pos + 1: (DICTATION_COST, (("~", None, pos, pos + 1, ()),))}
-            return {}
-        if isinstance(item, Dictation):
-            found = {}
-            end = pos
-            while end < self.n and self.unknown[end]:
-                end += 1
-                found[end] = (DICTATION_COST * (end - pos), (("+", None, pos, end, ()),))
-            self.furthest = max(self.furthest, end)
-            return found
-        if isinstance(item, FreeWords):
-            found = {pos: (0.0, ())}
-            end = pos
-            while end < min(self.n, pos + item.limit) and self.unknown[end]:
-                end += 1
-                found[end] = (FREE_WORD_COST * (end - pos), (("*", None, pos, end, ()),))
-            return found
+    def word(self, item: Word, pos: int) -> _Spans:
+        if pos < self.n and self.words[pos] == item.text:
+            self.furthest = max(self.furthest, pos + 1)
+            return {pos + 1: (0.0, ())}
         return {}
+
+    def node(self, name: str, value: str | None, pos: int, end: int,
+             kids: tuple[_ChartNode, ...]) -> tuple[_ChartNode, ...]:
+        return ((name, value, pos, end, kids),)
+
+    def unknown_words(self, item: OneWord | Dictation | FreeWords, pos: int,
+                      end: int) -> tuple[float, tuple[_ChartNode, ...]]:
+        if isinstance(item, FreeWords):
+            return FREE_WORD_COST * (end - pos), (("*", None, pos, end, ()),)
+        label = "~" if isinstance(item, OneWord) else "+"
+        return DICTATION_COST * (end - pos), ((label, None, pos, end, ()),)
 
 
 def _to_tree(node: _ChartNode, typed: tuple[str, ...]) -> ParseTree:
@@ -304,7 +233,7 @@ def _to_tree(node: _ChartNode, typed: tuple[str, ...]) -> ParseTree:
     return ParseTree(label, value, typed[start:end], tuple(_to_tree(kid, typed) for kid in kids))
 
 
-def _lexicon_index(lexicon: Lexicon) -> Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]]:
+def _lexicon_index(lexicon: Lexicon) -> LearnedIndex:
     """category -> first folded word -> ((folded words, canonical spelling), ...), longest first."""
     index: dict[str, dict[str, list[tuple[tuple[str, ...], str]]]] = {}
     for category, words in lexicon.by_category().items():
