@@ -77,45 +77,50 @@ class Steps(Routine):
 
 
 # --- primitive moves --------------------------------------------------------------------
-class MoveHand(Routine):
-    """A straight-line move of the hand to a fixed pose at a bounded speed."""
+class Move(Routine):
+    """An arm move the body carries out on its own: commanded on the first tick, then watched
+    until it arrives (success) or is blocked (failure "blocked")."""
 
-    def __init__(self, body: Body, pose: HandPose, speed: float = HAND_SPEED) -> None:
-        super().__init__(body)
-        self.pose = pose
-        self.speed = speed
+    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
+        super().__init__(body, target, numbers)
         self._started = False
+
+    @abstractmethod
+    def start(self) -> None:
+        """Command the move (once)."""
 
     def update(self) -> Status:
         if not self._started:
-            self.body.move_hand_to(self.pose, self.speed)
-            self._started = True
-            return Status.RUNNING
-        status = self.body.move_status()
-        if status is MoveStatus.ARRIVED:
-            return Status.SUCCESS
-        if status is MoveStatus.FAILED:
-            return self.fail("blocked")
-        return Status.RUNNING
-
-
-class SwingHand(Routine):
-    """A joint-space move to a pose (transit between places, high above the objects)."""
-
-    def __init__(self, body: Body, pose: HandPose) -> None:
-        super().__init__(body)
-        self.pose = pose
-        self._started = False
-
-    def update(self) -> Status:
-        if not self._started:
-            self.body.swing_hand_to(self.pose)
+            self.start()
             self._started = True
             return Status.RUNNING
         status = self.body.move_status()
         if status is MoveStatus.FAILED:
             return self.fail("blocked")
         return Status.SUCCESS if status is MoveStatus.ARRIVED else Status.RUNNING
+
+
+class MoveHand(Move):
+    """A straight-line move of the hand to a fixed pose at a bounded speed."""
+
+    def __init__(self, body: Body, pose: HandPose, speed: float = HAND_SPEED) -> None:
+        super().__init__(body)
+        self.pose = pose
+        self.speed = speed
+
+    def start(self) -> None:
+        self.body.move_hand_to(self.pose, self.speed)
+
+
+class SwingHand(Move):
+    """A joint-space move to a pose (transit between places, high above the objects)."""
+
+    def __init__(self, body: Body, pose: HandPose) -> None:
+        super().__init__(body)
+        self.pose = pose
+
+    def start(self) -> None:
+        self.body.swing_hand_to(self.pose)
 
 
 class Relative(Routine):

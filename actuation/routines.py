@@ -17,7 +17,7 @@ from enum import Enum
 
 from dataclasses import replace
 
-from .body import ArmLimits, Body, MoveStatus, Target
+from .body import ArmLimits, Body, Target
 from .contact import back_off_pose, target_places, unexpected
 from .grasps import expected_grip
 from .obstacles import Obstacle, nearest_obstacle
@@ -52,7 +52,7 @@ from .constants import (
 )
 from .hand import TRANSFER
 from .pose import HandPose, angle_difference
-from .routine import MoveHand, Relative, ReleaseGate, Routine, Status, Steps, SwingHand, Wait, WaitForUser
+from .routine import Move, MoveHand, Relative, ReleaseGate, Routine, Status, Steps, SwingHand, Wait, WaitForUser
 
 __all__ = ["ROUTINES", "RoutineOutcome", "Refusal", "Routine", "RoutineResult", "RoutineSpec", "Status", "Surroundings", "check",
            "run_routine"]
@@ -201,22 +201,11 @@ class CheckGrip(Routine):
         return Status.SUCCESS
 
 
-class GoHome(Routine):
+class GoHome(Move):
     """Back to the rest pose above the robot's base, out of the camera's view of the table."""
 
-    def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
-        super().__init__(body, target, numbers)
-        self._started = False  # the move home is commanded on the first tick
-
-    def update(self) -> Status:
-        if not self._started:
-            self._started = True
-            self.body.move_home()
-            return Status.RUNNING
-        status = self.body.move_status()
-        if status is MoveStatus.FAILED:
-            return self.fail("blocked")
-        return Status.SUCCESS if status is MoveStatus.ARRIVED else Status.RUNNING
+    def start(self) -> None:
+        self.body.move_home()
 
 
 class ExtendHand(Steps):
