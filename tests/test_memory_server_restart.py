@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from conftest import chat_session
 from eli_kg.memory import Memory
+from eli_kg.memory.errors import StoreUnreachable
 from eli_kg.memory.oxigraph_server import OxigraphServer
 
 LABELS = "SELECT ?label WHERE { GRAPH eligraph:lexicon { ?w a eli:Word ; skos:prefLabel ?label } }"
@@ -56,3 +57,44 @@ def test_lessons_queued_when_the_robot_stopped_are_sent_by_its_next_run(tmp_path
         assert not list((tmp_path / "data" / "journal").iterdir())
     finally:
         server.stop()
+
+
+def test_a_server_that_dies_while_the_robot_copies_it_back_leaves_the_robot_working(tmp_path, monkeypatch):
+    """Found by `eli bench fleet --restarts`: a kill cut the reply to the copy made on reconnecting
+    short (IncompleteRead), and the robot crashed instead of saying its memory was away again."""
+    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "data"))
+    monkeypatch.setenv("ELI_ROBOT", "room-a")
+    server = OxigraphServer(tmp_path / "store").start()
+    try:
+        with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
+            server.kill()
+            assert robot.say("Eli, the object on the left is called Rolaids.").warnings
+            server.start()
+            backend = robot.memory._backend
+            copy = backend._copy_locally
+
+            def cut_short() -> None:
+                raise StoreUnreachable(f"cannot reach the SPARQL endpoint {server.base}/query: "
+                                       "IncompleteRead(15769 bytes read)", f"{server.base}/query")
+
+            monkeypatch.setattr(backend, "_copy_locally", cut_short)
+            taught = robot.say("Eli, the object on the right is called Tums.")
+            assert taught.say == "Okay. This is Tums." and taught.warnings  # away again, and says so
+            monkeypatch.setattr(backend, "_copy_locally", copy)
+            assert robot.say("Eli, what is the object on the left?").say == "It's Rolaids."
+            assert labels(server.setting) == ["Rolaids", "Tums"]
+    finally:
+        server.stop()
+
+
+def test_the_restart_bench_counts_what_robots_were_told_against_what_the_server_kept(capsys):
+    """`eli bench fleet --restarts`: robots teach while the server is killed; the tally is read back."""
+    import argparse
+
+    from eli_kg.bench import fleet
+
+    fleet.run(argparse.Namespace(robots="1", restarts=2, seed=3))
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert "1 robot, 2 kills" in last
+    acknowledged = int(last.split("lessons acknowledged ")[1].split(",")[0])
+    assert acknowledged >= 2 and last.endswith("lost 0")

@@ -6,6 +6,10 @@ utterance to reply (arm motion included: teaching points at the object), and the
 each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The same
 script on the embedded store, one robot, is the baseline of the same run. A lesson is lost when the
 robot said "Okay. This is NAME." but NAME is not in the server's lexicon at the end.
+
+With `--restarts N` a last run has the first count's robots teach name after name while the
+server is killed (as a power cut would) and started again N times; lessons taught while it
+is down wait in each robot's journal and must all be on the server at the end.
 """
 
 from __future__ import annotations
@@ -13,11 +17,13 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import random
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,6 +37,9 @@ SCRIPT = (
     "Eli, how many white things do you see?",
 )
 _SYLLABLES = ("ka", "lo", "mi", "ne", "ru", "so", "ta", "vi", "zo", "be", "du", "fa")
+PLACES = ("left", "right", "middle")
+RESTART_UP_SECONDS = (0.8, 2.0)  # how long the server stays up between two kills (random in this range)
+RESTART_DOWN_SECONDS = 0.5  # how long it stays down
 LABELS = "SELECT ?label WHERE { GRAPH eligraph:lexicon { ?w a eli:Word ; skos:prefLabel ?label } }"
 
 
@@ -40,6 +49,12 @@ def robot_names(index: int) -> tuple[str, str]:
         return (_SYLLABLES[n % 12] + _SYLLABLES[(n // 12) % 12] + _SYLLABLES[(n // 144) % 12]).capitalize()
 
     return name(2 * index + 13), name(2 * index + 14)
+
+
+def lesson_name(robot: int, lesson: int) -> str:
+    """The name robot `robot` is taught in its lesson `lesson` of the restart run: unique in the run."""
+    n = 1000 * robot + lesson
+    return "".join(_SYLLABLES[(n // 12 ** i) % 12] for i in range(4)).capitalize()
 
 
 @dataclass(frozen=True)
@@ -53,12 +68,16 @@ class RobotRun:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--robots", default="1,4,16", help="robot counts to run, comma-separated (default 1,4,16)")
+    parser.add_argument("--restarts", type=int, default=0,
+                        help="then kill and restart the server this many times while the first count's robots teach")
+    parser.add_argument("--seed", type=int, default=0, help="random seed for the restart run's timing")
 
 
-def _robot_process(setting: str, robot: str, index: int, data: Path) -> subprocess.Popen[bytes]:
+def _robot_process(setting: str, robot: str, index: int, data: Path, until: Path | None = None) -> subprocess.Popen[bytes]:
     env = {**os.environ, "ELI_DATA_DIR": str(data / robot), "PYTHONPATH": os.pathsep.join(sys.path)}
     return subprocess.Popen([sys.executable, "-m", "eli_kg.bench.fleet", "--robot-process", setting, robot, str(index),
-                             str(data / robot / "lifelog")], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+                             str(data / robot / "lifelog"), str(until or "")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
 
 
 def _collect(process: subprocess.Popen[bytes], robot: str) -> RobotRun:
@@ -108,11 +127,42 @@ def run(args: argparse.Namespace) -> int:
             lost = sum(1 for r in runs for name in r.acknowledged if name not in kept)
             print(_line(f"oxigraph, {count} robot{'s' if count > 1 else ''}", runs, lost)
                   + f"   (server ready in {ready:.2f} s)")
+        if args.restarts > 0 and counts:
+            _restart_run(data / "restarts", counts[0], args.restarts, random.Random(args.seed))
     return 0
 
 
-def _robot_main(setting: str, robot: str, index: int, lifelog: Path) -> None:
-    """One robot: the script on fig19; prints one JSON line, its turn seconds and acknowledged names."""
+def _restart_run(data: Path, count: int, restarts: int, rng: random.Random) -> None:
+    """`count` robots teach until the server has been killed and restarted `restarts` times."""
+    from eli_kg.memory import Memory
+    from eli_kg.memory.oxigraph_server import OxigraphServer
+
+    server = OxigraphServer(data / "server").start()
+    stop_file = data / "stop"
+    try:
+        robots = [f"robot-{i}" for i in range(count)]
+        processes = [_robot_process(server.setting, robot, i, data, stop_file) for i, robot in enumerate(robots)]
+        for _ in range(restarts):
+            time.sleep(rng.uniform(*RESTART_UP_SECONDS))
+            server.kill()
+            time.sleep(RESTART_DOWN_SECONDS)
+            server.start()
+        time.sleep(RESTART_UP_SECONDS[1])
+        stop_file.touch()  # each robot finishes its lesson, asks once more (sending its journal) and stops
+        runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
+        with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
+            kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+    finally:
+        server.stop()
+    taught = [name for run in runs for name in run.acknowledged]
+    lost = sum(1 for name in taught if name not in kept)
+    print(_line(f"oxigraph, {count} robot{'s' if count > 1 else ''}, {restarts} kills", runs, None)
+          + f"   lessons acknowledged {len(taught)}, lost {lost}")
+
+
+def _robot_main(setting: str, robot: str, index: int, lifelog: Path, until: Path | None = None) -> None:
+    """One robot: the script on fig19 (or, with `until`, lessons until that file exists, then one
+    question); prints one JSON line, its turn seconds and acknowledged names."""
     from eli_kg.clock import FixedClock
     from eli_kg.dialog.session import Session
     from eli_kg.memory import Memory
@@ -125,19 +175,31 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path) -> None:
         spent = _time_memory_calls(memory)
         session = Session.open("fig19", memory, FixedClock(), open_supervisor(None, lifelog))
         try:
-            for line in SCRIPT:
-                text = line.format(first=first, second=second)
+            for text, names in _lines(index, until):
                 spent[0] = 0.0
                 began = time.perf_counter()
                 record = session.say(text)
                 seconds.append(time.perf_counter() - began)
                 memory_seconds.append(spent[0])
-                for name in (first, second):
-                    if record.say == f"Okay. This is {name}.":
-                        acknowledged.append(name)
+                acknowledged += [name for name in names if record.say == f"Okay. This is {name}."]
         finally:
             session.close()
     print(json.dumps({"seconds": seconds, "memory_seconds": memory_seconds, "acknowledged": acknowledged}))
+
+
+def _lines(index: int, until: Path | None) -> Iterator[tuple[str, tuple[str, ...]]]:
+    """What robot `index` says, each line with the names it teaches."""
+    if until is None:
+        first, second = robot_names(index)
+        for line in SCRIPT:
+            yield line.format(first=first, second=second), (first, second)
+        return
+    lesson = 0
+    while not until.exists():
+        name = lesson_name(index, lesson)
+        yield f"Eli, the object on the {PLACES[lesson % len(PLACES)]} is called {name}.", (name,)
+        lesson += 1
+    yield "Eli, what is the object on the left?", ()
 
 
 def _time_memory_calls(memory: Any) -> list[float]:
@@ -157,5 +219,5 @@ def _time_memory_calls(memory: Any) -> list[float]:
     return spent
 
 
-if __name__ == "__main__" and len(sys.argv) == 6 and sys.argv[1] == "--robot-process":
-    _robot_main(sys.argv[2], sys.argv[3], int(sys.argv[4]), Path(sys.argv[5]))
+if __name__ == "__main__" and len(sys.argv) == 7 and sys.argv[1] == "--robot-process":
+    _robot_main(sys.argv[2], sys.argv[3], int(sys.argv[4]), Path(sys.argv[5]), Path(sys.argv[6]) if sys.argv[6] else None)

@@ -112,6 +112,14 @@ class SparqlEndpointBackend:
                       for row in ox.parse_query_results(reply.body, _RESULT_FORMATS[reply.media_type]))  # type: ignore[union-attr]
         self._mirror = mirror
 
+    def _copy_again(self) -> None:
+        """The server is back: copy its graphs anew; if it goes away meanwhile (a reply cut
+        short), keep the copy we had and say it is down again."""
+        try:
+            self._copy_locally()
+        except StoreUnreachable as err:
+            self._went_down(err)
+
     def _went_down(self, err: StoreUnreachable) -> None:
         self.down = (f"I can't reach my memory at {self.url}; what I learn now is kept on this robot "
                      f"until it is back ({err.reason}).")
@@ -135,7 +143,7 @@ class SparqlEndpointBackend:
                 self._journal.taken(sent)
         self.down = None
         if was_down and self._mirror is not None:
-            self._copy_locally()  # what the other robots wrote meanwhile
+            self._copy_again()  # what the other robots wrote meanwhile
 
     def _write(self, text: str) -> None:
         if self._journal is None:
@@ -160,7 +168,7 @@ class SparqlEndpointBackend:
             else:
                 if self.down is not None:  # back, with nothing of ours waiting
                     self.down = None
-                    self._copy_locally()
+                    self._copy_again()
                 return reply
         assert self._mirror is not None
         result = self._mirror.query(text, use_default_graph_as_union=True)
