@@ -21,6 +21,7 @@ class DecisionCode(enum.StrEnum):
     ASK_HEARD = "ask:heard"
     CONFUSED = "confused"
     SUGGEST = "suggest"
+    CONFIRM_NAME = "ask:confirm_name"  # a fleet's robots see a name differently (issue 18)
     ASK_MOVE_OBSTACLE = "ask:move_obstacle"
     ASK_IS_MEDICINE = "ask:is_medicine"
     ASK_RETEACH = "ask:reteach"

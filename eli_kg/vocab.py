@@ -6,6 +6,8 @@ checks that this class and the Turtle file agree both ways. Also the graph IRIs 
 
 from __future__ import annotations
 
+from urllib.parse import quote
+
 from rdflib.namespace import DefinedNamespace, Namespace
 from rdflib.term import URIRef
 
@@ -25,6 +27,7 @@ UTTERANCE_NS = "https://w3id.org/eli-kg/dialog/utterance/"
 WORD_NS = "https://w3id.org/eli-kg/lexicon/word/"
 MODEL_NS = "https://w3id.org/eli-kg/model/"  # visual models
 PROCEDURE_NS = "https://w3id.org/eli-kg/procedure/"
+ROBOT_NS = "https://w3id.org/eli-kg/robot/"  # + the robot id (--robot), percent-encoded: a prov:Agent
 
 
 class ELI(DefinedNamespace):
@@ -99,6 +102,7 @@ class ELI(DefinedNamespace):
     # lexicon and models
     category: URIRef
     namesWord: URIRef
+    confirmedBy: URIRef
     featureVector: URIRef
     elongation: URIRef
 
@@ -208,3 +212,8 @@ PREFIXES: dict[str, str] = {
     "prov": "http://www.w3.org/ns/prov#",
     "sosa": "http://www.w3.org/ns/sosa/",
 }
+
+
+def robot_iri(robot: str) -> URIRef:
+    """The robot `robot` (its --robot id) as a PROV agent: who taught or confirmed a model."""
+    return URIRef(ROBOT_NS + quote(robot, safe=""))

@@ -7,13 +7,18 @@
 %   width_mm(O,W). distance_mm(O,D).   estimated from the camera
 %   limit(grip_mm,W). limit(reach_mm,R).  the arm's limits (actuation/constants.py)
 
-#defined needs/1. #defined width_mm/2. #defined distance_mm/2. #defined limit/2.
+%   unsure_name(O). it looks like another robot's view of a name this robot knows by its own
+#defined needs/1. #defined width_mm/2. #defined distance_mm/2. #defined limit/2. #defined unsure_name/1.
 
 too_big(O) :- candidate(O), needs(grasp), width_mm(O,W), limit(grip_mm,G), W > G.
 out_of_reach(O) :- candidate(O), needs(reach), distance_mm(O,D), limit(reach_mm,R), D > R.
 
+% Found by a name whose views disagree between robots: point and ask first ("Is this the Tums?").
+unsure(O) :- candidate(O), want(name,_), unsure_name(O).
+
 % One referent: act on it, unless the arm's limits forbid it.
-decision(act,O) :- needs(unique), candidates(1), candidate(O), not too_big(O), not out_of_reach(O).
+decision(act,O) :- needs(unique), candidates(1), candidate(O), not too_big(O), not out_of_reach(O), not unsure(O).
+decision(confirm_name,O) :- needs(unique), candidates(1), candidate(O), unsure(O), not too_big(O), not out_of_reach(O).
 decision(refuse,too_big,O) :- needs(unique), candidates(1), too_big(O).
 decision(refuse,out_of_reach,O) :- needs(unique), candidates(1), out_of_reach(O), not too_big(O).
 

@@ -78,3 +78,25 @@ def test_each_robot_reads_its_own_scene_and_any_robots_by_its_full_name(oxigraph
         other = "SELECT ?o WHERE { GRAPH <https://w3id.org/eli-kg/graph/robot/room-a/scene> { ?o ?p ?c } }"
         assert room_b.query(other).rows == [{"o": URIRef("urn:cup")}]
         assert room_b.count(GraphName.SCENE) == 1 and room_b.count(GraphName.ONTOLOGY) == room_a.count(GraphName.ONTOLOGY)
+
+
+def test_a_name_two_robots_see_differently_is_asked_about_once(oxigraph, tmp_path, monkeypatch):
+    """Robot B knows its own Tums; robot A taught a different-looking Tums. B keeps both views,
+    says so, and asks before acting on A's ("Is this the Tums?"); the person's yes settles it."""
+    monkeypatch.setenv("ELI_ROBOT", "room-a")
+    with chat_session("fig19", oxigraph.setting, tmp_path / "lifelog-a") as robot_a:
+        assert robot_a.say("Eli, the object on the right is called Tums.").say == "Okay. This is Tums."
+    monkeypatch.setenv("ELI_ROBOT", "room-b")
+    with chat_session("fig14", oxigraph.setting, tmp_path / "lifelog-b") as robot_b:
+        taught = robot_b.say("Eli, the object on the left is called Tums.")
+        assert taught.say == "Okay. This is Tums. Another robot knows a Tums that looks different; I'll remember both."
+    with chat_session(str(ROOM_B), oxigraph.setting, tmp_path / "lifelog-b") as robot_b:
+        asked = robot_b.say("Eli, point at the Tums.")
+        assert asked.say == "Is this the Tums?" and asked.decision == "ask:confirm_name"
+        assert [(a.routine, a.truth) for a in asked.actions] == [("Point", "tums")]  # shows which
+        yes = robot_b.say("Yes.")
+        assert [(a.routine, a.truth, a.status) for a in yes.actions] == [("TablePoint", "tums", "done")]
+    with chat_session(str(ROOM_B), oxigraph.setting, tmp_path / "lifelog-b") as robot_b:  # a restart
+        again = robot_b.say("Eli, point at the Tums.")
+        assert [(a.routine, a.truth, a.status) for a in again.actions] == [("TablePoint", "tums", "done")]
+        assert again.decision != "ask:confirm_name"

@@ -24,6 +24,7 @@ from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
+CONFIRM_NAME_QUESTION = "confirm_name"  # the pending question "Is this the Tums?" (a fleet's views differ)
 
 
 def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending_utterance: URIRef) -> TurnOutcome:
@@ -38,6 +39,13 @@ def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending
         return TurnOutcome(say=(replies.say("suggest"),), actions=(pointing,), decision=DecisionCode.SUGGEST,
                        change=StateChange(ask="suggest", ask_utterance=pending_utterance,
                                           suggested=decision.target, asked_about=decision.candidates))
+    if decision.kind is DecisionKind.CONFIRM_NAME and decision.target is not None:
+        name = item_name(ctx, ctx.request.noun_phrase) or ""
+        pointing = run_routine(services, ctx, services.commands.pointing.routine, decision.target).action
+        return TurnOutcome(say=(replies.say("confirm_name", name=name),), actions=(pointing,),
+                           decision=DecisionCode.CONFIRM_NAME,
+                           change=StateChange(ask=CONFIRM_NAME_QUESTION, ask_utterance=pending_utterance,
+                                              suggested=decision.target, asked_about=decision.candidates))
     if decision.kind is DecisionKind.REFUSE:
         code = coded("refuse", decision.reason)  # the arm's limits, from rules/decide.lp
         return TurnOutcome(say=(replies.say(replies.reply_of(code, "out_of_reach")),), decision=code,

@@ -29,7 +29,7 @@ class DialogState:
 
     focus: tuple[URIRef, ...] = ()  # most recent first
     next_focus_order: int = 1
-    pending: str | None = None  # "suggest" | "which" | "offer" | "heard": the robot asked something
+    pending: str | None = None  # "suggest" | "which" | "offer" | "heard" | "confirm_name" ...: the robot asked something
     pending_utterance: URIRef | None = None  # the request the question is about
     suggested: URIRef | None = None
     asked_about: tuple[URIRef, ...] = ()

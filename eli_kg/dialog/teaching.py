@@ -42,12 +42,14 @@ def name_object(services: Services, ctx: TurnContext, target: URIRef, reserved: 
     view = ctx.scene.objects[target]
     result = services.nouns.teach_name(name, view.detected.features, ctx.at)
     spelled = result.word.label
+    # another robot's view of this name looks different: both are kept, and the person is told
+    also = (replies.say("other_robots_view", name=spelled),) if result.others_differ else ()
     gestured = ctx.scene.pointed == target
     if gestured:
-        return TurnOutcome(say=(replies.say("named_pointed", name=spelled),), decision=DecisionCode.LEARN_NOUN,
+        return TurnOutcome(say=(replies.say("named_pointed", name=spelled),) + also, decision=DecisionCode.LEARN_NOUN,
                        change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
     pointing = run_routine(services, ctx, services.commands.pointing.routine, target).action
-    return TurnOutcome(say=(replies.say("named_shown", name=spelled),), actions=(pointing,),
+    return TurnOutcome(say=(replies.say("named_shown", name=spelled),) + also, actions=(pointing,),
                        decision=DecisionCode.LEARN_NOUN,
                    change=StateChange(focus=target), lexicon_changed=result.new_word, models_changed=True)
 

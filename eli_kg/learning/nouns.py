@@ -3,7 +3,9 @@
 "NP is called X" adds X to the lexicon under NAME (a label first: a misheard "offering"
 works as well as "aspirin") and stores the object's visual model with it; the same name
 taught again on a different-looking view adds a model only when the view is far enough
-from the old ones (section 3.2). Names are kept NFC-normalized, as said, and compared
+from the old ones (section 3.2). Each model says which robot taught it (prov:wasAttributedTo);
+a robot of a fleet that finds an object by another robot's view of a name it knows
+differently asks first ("Is this the Tums?"), and a yes confirms that view for it. Names are kept NFC-normalized, as said, and compared
 casefolded; one longer than MAX_NAME_CHARS is refused before memory changes.
 """
 
@@ -20,7 +22,7 @@ from eli_kg.learning.words import WordEntry, add_word, find_word
 from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.scene_bridge import ModelEntry
-from eli_kg.vocab import ELI, MODEL_NS
+from eli_kg.vocab import ELI, MODEL_NS, robot_iri
 from perception.config import MIN_NEW_VIEW_DIFFERENCE
 from perception.models import is_new_view
 from perception.types import VisualFeatures
@@ -28,6 +30,7 @@ from perception.types import VisualFeatures
 MAX_NAME_CHARS = 60  # longer is more likely a misheard sentence than a name, and unsayable back
 
 _MODELS = read_query(__file__, "visual_models")
+_OWN_MODELS = read_query(__file__, "own_models")
 
 
 def name_refusal(name: str) -> str | None:
@@ -44,6 +47,7 @@ class NamingResult:
     word: WordEntry
     new_word: bool
     new_model: bool
+    others_differ: bool = False  # other robots taught this name for views unlike this one
 
 
 class Nouns:
@@ -75,8 +79,9 @@ class Nouns:
         new_word = word is None
         if word is None:
             word = self.add_name(name, at)
-        old = [m.features for m in self.models() if name_key(m.name) == name_key(word.label)]
-        new_model = is_new_view(features, old, MIN_NEW_VIEW_DIFFERENCE)
+        views = [m for m in self.models() if name_key(m.name) == name_key(word.label)]
+        new_model = is_new_view(features, [m.features for m in views], MIN_NEW_VIEW_DIFFERENCE)
+        me = robot_iri(self.memory.robot)
         if new_model:
             model = URIRef(MODEL_NS + uuid.uuid4().hex[:12])
             self.memory.add(GraphName.MODELS, [
@@ -84,8 +89,18 @@ class Nouns:
                 (model, ELI.namesWord, word.iri),
                 (model, ELI.featureVector, Literal(" ".join(f"{v:.6g}" for v in features.vector))),
                 (model, PROV.generatedAtTime, at),
+                (model, PROV.wasAttributedTo, me),
             ])
-        return NamingResult(word, new_word, new_model)
+        others = {m.model for m in views} - self._taught_or_confirmed_by(me)
+        return NamingResult(word, new_word, new_model, others_differ=new_model and bool(others))
+
+    def _taught_or_confirmed_by(self, robot: URIRef) -> set[URIRef]:
+        rows = self.memory.query(_OWN_MODELS, {"robot": robot}).rows
+        return {as_iri(row["model"]) for row in rows}
+
+    def confirm(self, model: URIRef) -> None:
+        """This robot's person said an object that looks like `model` is its name: no need to ask again."""
+        self.memory.add(GraphName.MODELS, [(model, ELI.confirmedBy, robot_iri(self.memory.robot))])
 
     def correct(self, heard: str, intended: str) -> WordEntry | None:
         """'offering means aspirin': respell the word, keep the misheard form as a hidden label."""

@@ -20,6 +20,7 @@ class DecisionKind(enum.Enum):
 
     ACT = "act"  # one referent, within the arm's limits
     SUGGEST = "suggest"  # two candidates: point at one, "Do you mean this one?"
+    CONFIRM_NAME = "confirm_name"  # one, found by another robot's view of a name: "Is this the Tums?"
     CONFUSED = "confused"  # several: "Which of the N things do you mean?"
     NONE = "none"  # nothing fits what was said
     REFUSE = "refuse"  # one referent the arm cannot handle (too big, out of reach)
@@ -109,7 +110,7 @@ def _decision(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], c
             continue
         args = symbol.arguments
         kind = DecisionKind(args[0].name)
-        if kind is DecisionKind.ACT or kind is DecisionKind.SUGGEST:
+        if kind in (DecisionKind.ACT, DecisionKind.SUGGEST, DecisionKind.CONFIRM_NAME):
             return Decision(kind, target=objects[args[1].name], candidates=candidates, solve_seconds=seconds)
         if kind is DecisionKind.REFUSE:
             return Decision(kind, target=objects[args[2].name], reason=args[1].name,

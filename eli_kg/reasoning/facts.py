@@ -20,7 +20,7 @@ from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.spatial import load_spatial
-from eli_kg.vocab import ELI
+from eli_kg.vocab import ELI, robot_iri
 from perception.config import MINOR_COLOR_SHARE
 
 _CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -98,6 +98,7 @@ class FactBuilder:
                 ids[obj] = f"o{len(ids) + 1}"
             return ids[obj]
 
+        named = False
         for row in self.memory.query(read_query(__file__, "scene_objects")).rows:
             o = ident(row["object"])
             atoms += [f"object({o}).", f"pixels({o},{int(row['pixels'])}).",
@@ -117,6 +118,12 @@ class FactBuilder:
                 atoms.append(f"distance_mm({o},{round(distance * 1000)}).")
             if row.get("name") is not None:
                 atoms.append(f"looks_like({o},{name_term(str(row['name']))}).")
+                named = True
+        if named:  # another robot's view of a name this robot knows by its own: ask first
+            mine = {"robot": robot_iri(self.memory.robot)}
+            for row in self.memory.query(read_query(__file__, "unsure_names"), mine).rows:
+                if row["object"] in ids:
+                    atoms.append(f"unsure_name({ids[row['object']]}).")
         for row in self.memory.query(read_query(__file__, "scene_colors")).rows:
             if row["object"] in ids:
                 percent = round(float(row["fraction"]) * 100)

@@ -49,6 +49,10 @@ class Answer(Handler):
                                     extra=(f"want(name,{name_term(state.offered_item)}).",), from_utterance=False)
         if answer.answer == "no" and not answer.noun_phrase.other:
             return TurnOutcome(say=(services.replies.say("never_mind"),), decision=DecisionCode.DECLINED)
+        if state.pending == acting.CONFIRM_NAME_QUESTION and answer.answer == "yes" and state.suggested is not None:
+            seen = ctx.scene.objects.get(state.suggested)
+            if seen is not None and seen.model is not None:
+                services.nouns.confirm(seen.model.model)  # this robot's person says so: not asked again
         extra = ("want(within_question).",) if state.pending == "which" and not answer.noun_phrase.other else ()
         facts = services.facts.build(ctx.utterance, handler.referent_needs(pending, services), extra)
         decision = services.reasoner.decide(facts)

@@ -87,7 +87,7 @@ def _landmark(turn: Turn) -> URIRef | TurnOutcome:
     reference; when it is not one object, say so (the robot does not guess)."""
     services, ctx = turn.services, turn.ctx
     decision = services.reasoner.decide(services.facts.build(landmark_iri(ctx.utterance), ("unique",)))
-    if decision.kind is DecisionKind.ACT and decision.target is not None:
+    if decision.kind in (DecisionKind.ACT, DecisionKind.CONFIRM_NAME) and decision.target is not None:
         return decision.target
     if decision.kind in (DecisionKind.CONFUSED, DecisionKind.SUGGEST):
         count = decision.count or len(decision.candidates)

@@ -37,7 +37,7 @@ def target_if_unique(turn: Turn) -> URIRef | None:
     """The one object the utterance means, if the rules can tell; else None (no questions asked)."""
     services = turn.services
     decision = services.reasoner.decide(services.facts.build(turn.ctx.utterance, ("unique",)))
-    return decision.target if decision.kind is DecisionKind.ACT else None
+    return decision.target if decision.kind in (DecisionKind.ACT, DecisionKind.CONFIRM_NAME) else None
 
 
 def missing_item(turn: Turn, name: str) -> TurnOutcome:
