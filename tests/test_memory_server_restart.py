@@ -3,6 +3,8 @@ of memory, keeps what it learns in a local journal, and writes it when the serve
 
 from __future__ import annotations
 
+import pytest
+
 from conftest import chat_session
 from eli_kg.memory import Memory
 from eli_kg.memory.errors import StoreUnreachable
@@ -16,75 +18,69 @@ def labels(setting: str) -> list[str]:
         return sorted(str(row["label"]) for row in memory.query(LABELS).rows)
 
 
-def test_a_server_killed_mid_session_loses_no_lesson(tmp_path, monkeypatch):
+@pytest.fixture
+def server(tmp_path, monkeypatch):
+    """A real Oxigraph server the test may kill and start again; robot room-a journals to the test's folder."""
     monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "data"))  # where the journal lives
     monkeypatch.setenv("ELI_ROBOT", "room-a")
     server = OxigraphServer(tmp_path / "store").start()
     try:
-        with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
-            assert robot.say("Eli, the object on the right is called Tums.").say == "Okay. This is Tums."
-            server.kill()
-            taught = robot.say("Eli, the object on the left is called Rolaids.")
-            assert taught.say == "Okay. This is Rolaids."
-            assert taught.warnings[-1].startswith(f"I can't reach my memory at {server.base}/query; what I learn "
-                                                  f"now is kept on this robot until it is back")
-            asked = robot.say("Eli, what is the object on the left?")  # from the robot's own copy
-            assert asked.say == "It's Rolaids." and asked.warnings
-            assert list((tmp_path / "data" / "journal").iterdir())  # the lesson waits on disk
-            server.start()  # the same folder and port
-            back = robot.say("Eli, what is the object on the right?")
-            assert back.say == "It's Tums." and not back.warnings
-            assert labels(server.setting) == ["Rolaids", "Tums"]
-            looks = robot.memory.query("SELECT ?m WHERE { GRAPH eligraph:models { ?m a eli:VisualModel } }").rows
-            assert len(looks) == 2  # the look taught while the server was away is on it too
+        yield server
     finally:
         server.stop()
 
 
-def test_lessons_queued_when_the_robot_stopped_are_sent_by_its_next_run(tmp_path, monkeypatch):
-    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "data"))
-    monkeypatch.setenv("ELI_ROBOT", "room-a")
-    server = OxigraphServer(tmp_path / "store").start()
-    try:
-        with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
-            server.kill()
-            assert robot.say("Eli, the object on the left is called Rolaids.").warnings
-        server.start()
-        assert labels(server.setting) == []  # the reader is another robot: nothing sent yet
-        with Memory.open(server.setting, ontology=None):  # room-a again: its journal goes first
-            pass
-        assert labels(server.setting) == ["Rolaids"]
-        assert not list((tmp_path / "data" / "journal").iterdir())
-    finally:
-        server.stop()
+def test_a_server_killed_mid_session_loses_no_lesson(server, tmp_path):
+    with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
+        assert robot.say("Eli, the object on the right is called Tums.").say == "Okay. This is Tums."
+        server.kill()
+        taught = robot.say("Eli, the object on the left is called Rolaids.")
+        assert taught.say == "Okay. This is Rolaids."
+        assert taught.warnings[-1].startswith(f"I can't reach my memory at {server.base}/query; what I learn "
+                                              f"now is kept on this robot until it is back")
+        asked = robot.say("Eli, what is the object on the left?")  # from the robot's own copy
+        assert asked.say == "It's Rolaids." and asked.warnings
+        assert list((tmp_path / "data" / "journal").iterdir())  # the lesson waits on disk
+        server.start()  # the same folder and port
+        back = robot.say("Eli, what is the object on the right?")
+        assert back.say == "It's Tums." and not back.warnings
+        assert labels(server.setting) == ["Rolaids", "Tums"]
+        looks = robot.memory.query("SELECT ?m WHERE { GRAPH eligraph:models { ?m a eli:VisualModel } }").rows
+        assert len(looks) == 2  # the look taught while the server was away is on it too
 
 
-def test_a_server_that_dies_while_the_robot_copies_it_back_leaves_the_robot_working(tmp_path, monkeypatch):
+def test_lessons_queued_when_the_robot_stopped_are_sent_by_its_next_run(server, tmp_path):
+    with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
+        server.kill()
+        assert robot.say("Eli, the object on the left is called Rolaids.").warnings
+    server.start()
+    assert labels(server.setting) == []  # the reader is another robot: nothing sent yet
+    with Memory.open(server.setting, ontology=None):  # room-a again: its journal goes first
+        pass
+    assert labels(server.setting) == ["Rolaids"]
+    assert not list((tmp_path / "data" / "journal").iterdir())
+
+
+def test_a_server_that_dies_while_the_robot_copies_it_back_leaves_the_robot_working(server, tmp_path, monkeypatch):
     """Found by `eli bench fleet --restarts`: a kill cut the reply to the copy made on reconnecting
     short (IncompleteRead), and the robot crashed instead of saying its memory was away again."""
-    monkeypatch.setenv("ELI_DATA_DIR", str(tmp_path / "data"))
-    monkeypatch.setenv("ELI_ROBOT", "room-a")
-    server = OxigraphServer(tmp_path / "store").start()
-    try:
-        with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
-            server.kill()
-            assert robot.say("Eli, the object on the left is called Rolaids.").warnings
-            server.start()
-            backend = robot.memory._backend
-            copy = backend._copy_locally
+    with chat_session("fig19", server.setting, tmp_path / "lifelog") as robot:
+        server.kill()
+        assert robot.say("Eli, the object on the left is called Rolaids.").warnings
+        server.start()
+        backend = robot.memory._backend
+        copy = backend._copy_locally
 
-            def cut_short() -> None:
-                raise StoreUnreachable(f"cannot reach the SPARQL endpoint {server.base}/query: "
-                                       "IncompleteRead(15769 bytes read)", f"{server.base}/query")
+        def cut_short() -> None:
+            raise StoreUnreachable(f"cannot reach the SPARQL endpoint {server.base}/query: "
+                                   "IncompleteRead(15769 bytes read)", f"{server.base}/query")
 
-            monkeypatch.setattr(backend, "_copy_locally", cut_short)
-            taught = robot.say("Eli, the object on the right is called Tums.")
-            assert taught.say == "Okay. This is Tums." and taught.warnings  # away again, and says so
-            monkeypatch.setattr(backend, "_copy_locally", copy)
-            assert robot.say("Eli, what is the object on the left?").say == "It's Rolaids."
-            assert labels(server.setting) == ["Rolaids", "Tums"]
-    finally:
-        server.stop()
+        monkeypatch.setattr(backend, "_copy_locally", cut_short)
+        taught = robot.say("Eli, the object on the right is called Tums.")
+        assert taught.say == "Okay. This is Tums." and taught.warnings  # away again, and says so
+        monkeypatch.setattr(backend, "_copy_locally", copy)
+        assert robot.say("Eli, what is the object on the left?").say == "It's Rolaids."
+        assert labels(server.setting) == ["Rolaids", "Tums"]
 
 
 def test_the_restart_bench_counts_what_robots_were_told_against_what_the_server_kept(capsys):

@@ -142,6 +142,11 @@ def _restart_run(data: Path, count: int, restarts: int, rng: random.Random) -> N
     try:
         robots = [f"robot-{i}" for i in range(count)]
         processes = [_robot_process(server.setting, robot, i, data, stop_file) for i, robot in enumerate(robots)]
+        # a robot opens its memory on a server that answers (one down at start is another test)
+        while not all((data / f"ready-{robot}").exists() for robot in robots):
+            if any(p.poll() is not None for p in processes):
+                break  # one failed to start: _collect says why
+            time.sleep(0.1)
         for _ in range(restarts):
             time.sleep(rng.uniform(*RESTART_UP_SECONDS))
             server.kill()
@@ -174,6 +179,8 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path, until: Path
     with Memory.open(setting, robot=robot) as memory:
         spent = _time_memory_calls(memory)
         session = Session.open("fig19", memory, FixedClock(), open_supervisor(None, lifelog))
+        if until is not None:
+            (until.parent / f"ready-{robot}").touch()
         try:
             for text, names in _lines(index, until):
                 spent[0] = 0.0
