@@ -21,6 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "parse": ("eli_kg.language.parse_cli", "parse an utterance: tree and slots"),
     "listen": ("eli_kg.speech.listen_cli", "recognize a WAV file: text heard and slots"),
     "supervisor": ("eli_kg.supervisor.cli", "run the vetting supervisor service"),
+    "rules": ("eli_kg.taught.cli", "the rules taught by talk: clingo text and the sentence that taught each"),
     "bench": ("eli_kg.bench", "benchmarks: memory, arm, perception, parse, turn, supervisor, asr"),
 }
 

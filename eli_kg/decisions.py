@@ -81,6 +81,12 @@ class DecisionCode(enum.StrEnum):
     LEARN_KIND = "learn:kind"
     LEARN_OPEN = "learn:open"
     LEARN_VERB = "learn:verb"
+    # rules taught by talk and why (issue 21 items 2 and 4: eli_kg/taught/)
+    LEARN_RULE = "learn:rule"
+    FORGET_RULE = "forget:rule"
+    ASK_RULE_CONFLICT = "ask:rule_conflict"
+    REFUSE_TAUGHT = "refuse:taught"
+    WHY = "why"
 
 
 def coded(family: str, reason: str | None) -> str:

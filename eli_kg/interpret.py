@@ -42,6 +42,8 @@ class RequestKind(enum.Enum):
     QUESTION = "question"  # yes/no, "what do you see", "which ...", plural questions (issue 20)
     HELP = "help"  # "what can you do?", "help"
     PLACE = "place"  # "put it down", "put the red block next to the blue one", "put it back"
+    TAUGHT_RULE = "taught_rule"  # "never give me the aspirin", "if something is a cup, it is fragile"
+    WHY = "why"  # "why did you do that?", "why not?", "how do you know it's Tylenol?"
     STOP = "stop"
 
 
@@ -65,6 +67,7 @@ class NounPhrase:
     closest: str | None = None  # me | you: "the bottle closest to me"
     relation: str | None = None  # next_to, left_of, right_of, in_front_of, behind, between
     landmarks: tuple["NounPhrase", ...] = ()  # what the relation is to (LANDMARK, LANDMARK2)
+    quality: str | None = None  # a taught quality said as an adjective: "the glass things" (HASQUALITY)
 
     @property
     def is_empty(self) -> bool:
@@ -92,6 +95,10 @@ class Request:
     check: str | None = None  # QUESTION: the property a yes/no asks about one object ("big", "red")
     placement: str | None = None  # PLACE: down, back, left, right, nearer, further, next_to, left_of, ...
     landmark: NounPhrase | None = None  # PLACE: the object a relation is about ("next to the blue one")
+    rule: str | None = None  # TAUGHT_RULE: forbid | permit | property | forget (grammar/taught_rules.grammar)
+    grade: str | None = None  # TAUGHT_RULE: never, usually_not (FORBID) or always, usually ... (GRADE)
+    quality: str | None = None  # TAUGHT_RULE: the quality a general rule gives ("fragile")
+    why: str | None = None  # WHY: why_did | why_that | why_not | why_ask | how_know
 
 
 _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
@@ -130,6 +137,9 @@ def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
 
 def request_from_slots(slots: Mapping[str, str]) -> Request:
     """The paper's slot frame -> Request; slot names follow grammar/*.grammar."""
+    taught = _taught_rule(slots)
+    if taught is not None:
+        return taught
     if "VERIFY" in slots or "COMPARE" in slots:
         return _spatial_question(slots)
     if "RELATED" in slots:
@@ -190,6 +200,26 @@ def _spatial_question(slots: Mapping[str, str]) -> Request:
         return Request(RequestKind.WHICH, NounPhrase(landmarks=landmarks), compare=slots["COMPARE"])
     return Request(RequestKind.VERIFY, noun_phrase(slots, relation=False), compare=slots.get("COMPARE"),
                    relation=None if "COMPARE" in slots else slots.get("RELATION"))
+
+
+def _taught_rule(slots: Mapping[str, str]) -> Request | None:
+    """A rule said in words, or a question why (grammar/taught_rules.grammar); None for anything else."""
+    np = replace(noun_phrase(slots), quality=slots.get("HASQUALITY"))
+    if "WHY" in slots:
+        return Request(RequestKind.WHY, NounPhrase(), why=slots["WHY"])
+    if "HOWKNOW" in slots:
+        about = np if not np.is_empty else NounPhrase(pronoun=True)  # "how do you know it's Tylenol?"
+        return Request(RequestKind.WHY, replace(about, name=None, dictated=None), why="how_know",
+                       asserted_name=slots.get("NAME") or slots.get("DICT"))
+    if "FORGETRULE" in slots:
+        return Request(RequestKind.TAUGHT_RULE, NounPhrase(), rule="forget")
+    if "FORBID" in slots or "PERMIT" in slots:
+        return Request(RequestKind.TAUGHT_RULE, np, command=slots.get("CMD"),
+                       rule="forbid" if "FORBID" in slots else "permit", grade=slots.get("FORBID"))
+    if "QUALITY" in slots:
+        return Request(RequestKind.TAUGHT_RULE, np, rule="property", grade=slots.get("GRADE"),
+                       quality=slots["QUALITY"])
+    return None
 
 
 def _verb(slots: Mapping[str, str]) -> str | None:

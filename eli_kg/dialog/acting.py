@@ -22,6 +22,8 @@ from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
+from eli_kg.taught.because import Because
+from eli_kg.taught.refusal import taught_refusal
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
 CONFIRM_NAME_QUESTION = "confirm_name"  # the pending question "Is this the Tums?" (a fleet's views differ)
@@ -47,6 +49,8 @@ def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending
                            change=StateChange(ask=CONFIRM_NAME_QUESTION, ask_utterance=pending_utterance,
                                               suggested=decision.target, asked_about=decision.candidates))
     if decision.kind is DecisionKind.REFUSE:
+        if decision.reason == "taught":  # a prohibition taught by talk (rules/taught.lp)
+            return taught_refusal(services, ctx, decision)
         code = coded("refuse", decision.reason)  # the arm's limits, from rules/decide.lp
         return TurnOutcome(say=(replies.say(replies.reply_of(code, "out_of_reach")),), decision=code,
                        change=StateChange(focus=decision.target))
@@ -100,7 +104,7 @@ def refused_hand_over(services: Services, ctx: TurnContext, run: RoutineRun, tar
                        decision=DecisionCode.ASK_IS_MEDICINE,
                        change=StateChange(focus=target, ask="is_medicine", ask_utterance=ctx.utterance, asked_item=name))
     return TurnOutcome(say=(veto_words(services, verdict),), actions=actions, decision=coded("veto", verdict.reason),
-                   change=StateChange(focus=target))
+                   change=StateChange(focus=target), because=Because(verdict=verdict))
 
 
 def bump_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tuple[str, ...]:
@@ -143,7 +147,7 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
         verdict = vet(services, proposal(services, ctx, spec.name, item, target))
         if verdict.kind == "veto":
             return TurnOutcome(say=(veto_words(services, verdict),), decision=coded("veto", verdict.reason),
-                           change=StateChange(focus=target))
+                           change=StateChange(focus=target), because=Because(verdict=verdict))
     run = run_routine(services, ctx, spec.routine, target, spec.numbers)
     if run.vetoed:
         return refused_hand_over(services, ctx, run, target)
@@ -151,7 +155,7 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
         return blocked_outcome(services, ctx, run, target)
     step = Step(spec.routine, spec.numbers, binds_argument=False)
     outcome = TurnOutcome(say=action_words(services, ctx, run), actions=(run.action,), decision=DecisionCode.ACT,
-                      change=StateChange(focus=target))
+                      change=StateChange(focus=target), because=Because(verdict=run.verdict) if run.verdict else None)
     return record_step(services, ctx, outcome, step, target)
 
 
@@ -195,7 +199,7 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     verdict = vet(services, proposal(services, ctx, procedure.verb or "procedure", item, target))
     if verdict.kind == "veto":
         return TurnOutcome(say=(veto_words(services, verdict),), decision=coded("veto", verdict.reason),
-                       change=StateChange(focus=target))
+                       change=StateChange(focus=target), because=Because(verdict=verdict))
     lost = services.procedures.missing_call(procedure)
     if lost is not None:  # a called verb is gone: say so, never a verb that silently does nothing
         key, verb = ("lost_verb", lost.callee) if lost.callee else ("lost_step", lost.caller)

@@ -31,6 +31,7 @@ from eli_kg.memory import GraphName
 from eli_kg.memory.query_files import read_query
 from eli_kg.paths import GRAMMAR_DIR
 from eli_kg.scene_bridge import SceneBridge, SceneSnapshot
+from eli_kg.taught.because import record_turn
 from eli_kg.vocab import UTTERANCE_NS
 from perception.types import Click, Percept
 
@@ -103,7 +104,8 @@ class Agent:
             memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, heard_text, slots, request, at))
             # decide, vet, act: the handler's (handlers/), through the rules and the supervisor
             outcome = self._confirm_heard(turn, heard_text) if confirm else handler.handle(turn)
-            # remember
+            # remember, and why it was decided (for "why?")
+            record_turn(memory, iri, request.kind.value, outcome.decision, " ".join(outcome.say), at, outcome.because)
             apply_change(memory, state, outcome.change)
             if self.scene.pointed is not None:
                 self.bridge.point(None, None)  # a gesture counts for one utterance

@@ -25,6 +25,7 @@ from eli_kg.reasoning.decide import Reasoner
 from eli_kg.reasoning.facts import FactBuilder, RuleLimits
 from eli_kg.scene_bridge import SceneSnapshot
 from eli_kg.supervisor.protocol import Proposal, Verdict
+from eli_kg.taught.because import Because
 
 
 class Robot(Protocol):
@@ -87,3 +88,4 @@ class TurnOutcome:
     change: StateChange = field(default_factory=StateChange)
     lexicon_changed: bool = False
     models_changed: bool = False
+    because: Because | None = None  # why it was decided, recorded for "why?" (eli_kg/taught/because.py)

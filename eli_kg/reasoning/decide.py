@@ -39,6 +39,7 @@ class Decision:
     solve_seconds: float = 0.0
     grounds: tuple[tuple[URIRef, ...], ...] = ()  # what each landmark may be ("next to the cup")
     sizes: Mapping[URIRef, str] = field(default_factory=dict)  # graded size of each object: big | medium | small
+    fired: tuple[tuple[str, URIRef], ...] = ()  # taught rules that applied (rules/taught.lp fired/2): rule id, object
 
 
 @dataclass(frozen=True)
@@ -100,6 +101,10 @@ def _read(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], secon
     candidates = tuple(sorted((objects[s.arguments[0].name] for s in symbols if s.name == "candidate"), key=str))
     sizes = {objects[s.arguments[0].name]: s.arguments[1].name for s in symbols if s.name == "size_grade"}
     decision = _decision(symbols, objects, candidates, seconds)
+    fired = tuple(sorted((s.arguments[0].name, objects[s.arguments[1].name]) for s in symbols
+                         if s.name == "fired" and s.arguments[1].name in objects))
+    if fired:
+        decision = replace(decision, fired=fired)
     return replace(decision, sizes=sizes) if sizes else decision
 
 

@@ -84,8 +84,11 @@ class FactBuilder:
     """Reads one turn's facts from memory; object constants are o1, o2, ... per turn."""
 
     def __init__(self, memory: Memory, limits: RuleLimits):
+        from eli_kg.taught.facts import TaughtFacts  # here: the taught rules' compiler uses term() of this module
+
         self.memory = memory
         self.limits = limits
+        self.taught = TaughtFacts(memory)
 
     def build(self, utterance: URIRef | None, needs: tuple[str, ...],
               extra_request: tuple[str, ...] = ()) -> FactBase:
@@ -148,6 +151,7 @@ class FactBuilder:
         if utterance is not None:
             atoms += self.request_atoms(utterance)
             grounds = self.landmarks(utterance)
+        atoms += self.taught.atoms(utterance)  # rules taught by talk (rules/taught.lp)
         atoms += list(extra_request)
         return FactBase(tuple(atoms), {v: as_iri(k) for k, v in ids.items()}, scene, grounds)
 

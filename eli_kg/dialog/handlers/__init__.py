@@ -14,6 +14,8 @@ from eli_kg.dialog.handlers.question import Question
 from eli_kg.dialog.handlers.query import Query
 from eli_kg.dialog.handlers.related import Related
 from eli_kg.dialog.handlers.stop import Stop
+from eli_kg.dialog.handlers.taught_rule import TaughtRuleHandler
+from eli_kg.dialog.handlers.why import Why
 from eli_kg.dialog.handlers.teach import Correct, TeachFinish, TeachOpen, UnknownVerb
 from eli_kg.dialog.handlers.verify import Verify
 from eli_kg.dialog.handlers.which import Which
@@ -37,6 +39,8 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.QUESTION: Question(),
     RequestKind.HELP: Help(),
     RequestKind.PLACE: Place(),
+    RequestKind.TAUGHT_RULE: TaughtRuleHandler(),
+    RequestKind.WHY: Why(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

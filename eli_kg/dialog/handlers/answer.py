@@ -13,7 +13,7 @@ from eli_kg.decisions import DecisionCode
 from eli_kg.dialog import acting, blocked, item_kinds, teaching
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.context import TurnOutcome
-from eli_kg.dialog.handlers import referent
+from eli_kg.dialog.handlers import referent, taught_rule
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
 from eli_kg.reasoning.decide import DecisionKind
@@ -34,6 +34,8 @@ class Answer(Handler):
             if answer.answer != "yes":
                 return TurnOutcome(say=(services.replies.say("say_again"),), decision=DecisionCode.DECLINED)
             return turn.rerun_pending()  # as it was heard, as if it had been heard for sure
+        if state.pending == taught_rule.CONFLICT_QUESTION:
+            return taught_rule.answer_conflict(services, ctx)
         if state.pending == "is_medicine":
             return item_kinds.answer_is_medicine(services, ctx, turn.rerun_pending)
         if state.pending == teaching.RETEACH_QUESTION:

@@ -13,7 +13,8 @@ from eli_kg.dialog import acting, asking, handover
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
-from eli_kg.reasoning.decide import DecisionKind
+from eli_kg.reasoning.decide import Decision, DecisionKind
+from eli_kg.taught.explained import explained
 
 
 def resolve(turn: Turn, handler: Handler, pending_utterance: URIRef, extra: tuple[str, ...] = (),
@@ -23,6 +24,11 @@ def resolve(turn: Turn, handler: Handler, pending_utterance: URIRef, extra: tupl
     needs = handler.referent_needs(ctx.request, services)
     facts = services.facts.build(ctx.utterance if from_utterance else None, needs, extra)
     decision = services.reasoner.decide(facts)
+    return explained(services, ctx, decision, facts, _decided(turn, handler, decision, pending_utterance))
+
+
+def _decided(turn: Turn, handler: Handler, decision: Decision, pending_utterance: URIRef) -> TurnOutcome:
+    services, ctx = turn.services, turn.ctx
     if decision.kind is DecisionKind.ACT and decision.target is not None:
         return handler.act_on(turn, decision.target)
     if decision.kind is DecisionKind.COUNT:

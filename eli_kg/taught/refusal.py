@@ -1,0 +1,31 @@
+"""A request a taught prohibition forbids: refused, with the rule said back."""
+
+from __future__ import annotations
+
+from eli_kg.decisions import DecisionCode
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
+from eli_kg.dialog.describe import noun_phrase_words, object_words
+from eli_kg.dialog.state import StateChange
+from eli_kg.reasoning.decide import Decision
+from eli_kg.taught.because import Because
+from eli_kg.taught.compile import rule_id
+from eli_kg.taught.store import RuleStore
+from eli_kg.taught.words import rule_words
+
+
+def taught_refusal(services: Services, ctx: TurnContext, decision: Decision) -> TurnOutcome:
+    """'You told me never to give you the aspirin.': the latest prohibition that fired on the object."""
+    fired = {rid for rid, obj in decision.fired if obj == decision.target}
+    rules = [r for r in RuleStore(services.memory).rules() if rule_id(r) in fired and r.kind.value == "forbid"]
+    replies = services.replies
+    target = decision.target
+    because = Because(asked=noun_phrase_words(replies, ctx.request.noun_phrase), target=target,
+                      seen_as=object_words(replies, ctx.scene.objects.get(target)) if target else None,
+                      candidates=len(decision.candidates), fired=tuple(sorted(fired)),
+                      atoms=(f"decision(refuse,taught,{target})",))
+    if not rules:  # the rules changed between solving and now: say so plainly
+        return TurnOutcome(say=(replies.say("veto_other"),), decision=DecisionCode.REFUSE_TAUGHT,
+                           change=StateChange(focus=target), because=because)
+    rule = max(rules, key=lambda r: r.order)
+    return TurnOutcome(say=(replies.say("refuse_taught", rule=rule_words(replies, rule)),),
+                       decision=DecisionCode.REFUSE_TAUGHT, change=StateChange(focus=target), because=because)

@@ -1,0 +1,79 @@
+"""'Why did you do that?', 'why not?', 'why did you ask?', 'how do you know it's Tylenol?':
+answered in plain words from the decision records (taught/because.py) and the lessons'
+provenance in memory, never from what the running program remembers."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+from rdflib import Literal
+
+from eli_kg.memory import Memory, as_iri
+from eli_kg.memory.query_files import read_query
+from eli_kg.replies import Replies
+from eli_kg.taught.store import RuleStore
+from eli_kg.taught.words import rule_words, when_words
+
+_LAST = read_query(__file__, "last_decision")
+_RULES = read_query(__file__, "record_rules")
+_MODEL_TAUGHT = read_query(__file__, "model_taught")
+_KNOWLEDGE = read_query(__file__, "scene_knowledge")
+_SIMPLE = {"confused": "why_confused", "suggest": "why_suggest", "none": "why_none",
+           "refuse:too_big": "why_too_big", "refuse:out_of_reach": "why_out_of_reach",
+           "unavailable": "why_unavailable", "ask:is_medicine": "why_ask_medicine"}
+
+
+def why_words(memory: Memory, replies: Replies) -> str | None:
+    """Why the latest decision was made; None when nothing was decided yet."""
+    rows = memory.query(_LAST).rows
+    if not rows:
+        return None
+    row = rows[0]
+    decided = str(row["decided"])
+    asked, chosen = _str(row.get("asked")) or replies.phrase("np_that"), _str(row.get("seen")) or ""
+    fired = [as_iri(r["rule"]) for r in memory.query(_RULES, {"record": row["record"]}).rows]
+    store = RuleStore(memory)
+    rules = [rule for rule in (store.find(iri) for iri in fired) if rule is not None]
+    if rules and decided == "refuse:taught":
+        rule = max((r for r in rules if r.kind.value == "forbid"), key=lambda r: r.order, default=rules[-1])
+        return replies.say("why_rule", rule=rule_words(replies, rule))
+    if decided.startswith("veto:"):
+        key = f"why_veto_{decided.removeprefix('veto:')}"
+        drug = _str(row.get("drug")) or replies.phrase("drug_unnamed")
+        return replies.say(key if key in replies.entries else "why_veto_other", drug=drug)
+    if decided in _SIMPLE:
+        count = int(str(row["candidates"])) if row.get("candidates") is not None else 0
+        return replies.say(_SIMPLE[decided], asked=asked, chosen=chosen, count=replies.number(count))
+    if decided == "act" and chosen:
+        if _str(row.get("verdict")) == "accept":
+            return replies.say("why_supervised", asked=asked)
+        if asked == replies.phrase("np_that"):
+            return replies.say("why_act_pointed")
+        return replies.say("why_act", asked=asked, chosen=chosen)
+    return replies.say("why_said", utterance=_str(row.get("text")) or "")
+
+
+def how_know_words(memory: Memory, replies: Replies, name: str, seen_name: str | None,
+                   kinds_of_seen: tuple[str, ...], now: datetime) -> str:
+    """How the robot knows the object it means is `name`: the view it was shown, or the kind it was told."""
+    if seen_name is not None and seen_name.casefold() == name.casefold():
+        rows = memory.query(_MODEL_TAUGHT, {"name": Literal(name)}).rows
+        first = rows[0].get("first") if rows else None
+        if isinstance(first, Literal) and isinstance(first.toPython(), datetime):
+            return replies.say("how_know_model", name=seen_name, when=when_words(replies, first.toPython(), now))
+    if seen_name is not None and name.casefold() in (k.casefold() for k in kinds_of_seen):
+        return replies.say("how_know_kind", name=seen_name, kind=name)
+    return replies.say("how_know_not", name=name)
+
+
+def kinds_of(memory: Memory, name: str) -> tuple[str, ...]:
+    """The labels of every kind a learned name was said to be (up rdfs:subClassOf)."""
+    return tuple(str(row["label"]) for row in memory.query(_KNOWLEDGE).rows
+                 if str(row["what"]) == "kind" and row.get("label") is not None
+                 and str(row["name"]).casefold() == name.casefold())
+
+
+def _str(value: object) -> str | None:
+    return str(value) if value is not None else None
+
+
