@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rdflib import Literal, URIRef
+from rdflib.term import Node
 
 from actuation.body import Target
 from actuation.routines import ROUTINES
@@ -94,9 +95,30 @@ def percept_of_20() -> Percept:
         return perceive(world.render().rgb, default_homography().array)
 
 
-def measure(percept: Percept, filler: int, turns: int, folder: Path) -> TurnTimes:
-    with Memory.open(str(folder / f"turn-{filler}")) as memory:
+def taught_rules(count: int) -> list[tuple[Node, Node, Node]]:
+    """`count` taught prohibitions and general rules of the shapes people say, none about the
+    bench's table ("never give me the aspirin 7"), so every decision weighs them all."""
+    from eli_kg.taught.rule import Condition, RuleKind, TaughtRule
+    from eli_kg.taught.store import rule_triples
+    from eli_kg.taught.vocab import RULE_NS
+
+    triples: list[tuple[Node, Node, Node]] = []
+    colours = ("red", "blue", "green", "white", "yellow")
+    for i in range(count):
+        if i % 2:
+            rule = TaughtRule(RuleKind.FORBID, Condition((("name", f"aspirin {i}"),)), action="hand_give",
+                              sentence=f"Eli, never give me the aspirin {i}.", order=i + 1)
+        else:
+            rule = TaughtRule(RuleKind.PROPERTY, Condition((("color", colours[i % 5]), ("name", f"cup {i}"))),
+                              quality="fragile", weight=80, sentence=f"Eli, cup {i} is usually fragile.", order=i + 1)
+        triples += rule_triples(rule, URIRef(f"{RULE_NS}bench{i}"))
+    return triples
+
+
+def measure(percept: Percept, filler: int, turns: int, folder: Path, rules: int = 0) -> TurnTimes:
+    with Memory.open(str(folder / f"turn-{filler}-{rules}")) as memory:
         memory.add(GraphName.LIFELOG, lifelog(filler, 50).triples)
+        memory.add(GraphName.LEXICON, taught_rules(rules))
         reasoner = TimedReasoner(RuleBook())
         robot = StillRobot()
         services = Services(memory=memory, robot=robot, clock=FixedClock(), vetter=None, reasoner=reasoner,
@@ -127,19 +149,23 @@ def measure(percept: Percept, filler: int, turns: int, folder: Path) -> TurnTime
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sizes", default="1000,1000000", help="filler triples in memory, comma-separated")
     parser.add_argument("--turns", type=int, default=200, help="timed turns per size")
+    parser.add_argument("--rules", default="0", help="taught rules in memory, comma-separated (each size is run with each)")
 
 
 def run(args: argparse.Namespace) -> int:
     sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
+    rule_counts = [int(s) for s in args.rules.split(",") if s.strip()] or [0]
     percept = percept_of_20()
     print(f"turn: {len(percept.objects)} objects perceived; {args.turns} turns per size; arm motion and rendering excluded")
-    print(f"{'triples':>10} {'median ms':>10} {'p99 ms':>8} {'clingo share':>13} {'scene write ms':>15}")
+    print(f"{'triples':>10} {'rules':>6} {'median ms':>10} {'p99 ms':>8} {'clingo share':>13} {'scene write ms':>15}")
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         for size in sizes:
-            row = measure(percept, size, args.turns, Path(folder))
-            rows.append(row)
-            print(f"{row.triples:>10} {row.median_ms:>10.2f} {row.p99_ms:>8.2f} {row.clingo_share:>12.0%} {row.publish_ms:>15.2f}", flush=True)
+            for count in rule_counts:
+                row = measure(percept, size, args.turns, Path(folder), count)
+                rows.append(row)
+                print(f"{row.triples:>10} {count:>6} {row.median_ms:>10.2f} {row.p99_ms:>8.2f} {row.clingo_share:>12.0%} "
+                      f"{row.publish_ms:>15.2f}", flush=True)
     if len(rows) > 1:
         print(f"ratio of medians, largest to smallest: {rows[-1].median_ms / rows[0].median_ms:.2f}")
     return 0

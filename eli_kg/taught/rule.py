@@ -44,10 +44,17 @@ class Condition:
     def value(self, feature: str) -> str | None:
         return next((v for f, v in self.pairs if f == feature), None)
 
+    def folded(self) -> tuple[tuple[str, str], ...]:
+        """The pairs with values casefolded: names match whatever their case ('Tylenol', 'tylenol')."""
+        return tuple(sorted((f, v.casefold()) for f, v in self.pairs))
+
+    def same_as(self, other: "Condition") -> bool:
+        return self.folded() == other.folded()
+
     def overlaps(self, other: "Condition") -> bool:
         """Some object could fit both: no feature both give has two different values."""
-        mine = dict(self.pairs)
-        return all(mine.get(f, v) == v for f, v in other.pairs)
+        mine = dict(self.folded())
+        return all(mine.get(f, v) == v for f, v in other.folded())
 
 
 @dataclass(frozen=True)
@@ -73,7 +80,7 @@ class TaughtRule:
         return self.weight >= ABSOLUTE
 
     def same_scope(self, other: "TaughtRule") -> bool:
-        return self.condition == other.condition and self.action == other.action and self.quality == other.quality
+        return self.condition.same_as(other.condition) and self.action == other.action and self.quality == other.quality
 
     def disagrees(self, other: "TaughtRule", covers: "ActionCover") -> bool:
         """The two rules say opposite things about some object (one forbids what the other
@@ -101,7 +108,7 @@ class ActionCover:
 
 def condition_of(np: NounPhrase) -> Condition:
     """A noun phrase's features as a rule condition ('the glass things on the right')."""
-    pairs = [(f, v) for f, v in (("color", np.color), ("name", (np.name or np.dictated or "").lower() or None),
+    pairs = [(f, v) for f, v in (("color", np.color), ("name", np.name or np.dictated),
                                  ("shape", np.shape), ("position", np.position), ("quality", np.quality)) if v]
     return Condition(tuple(pairs))
 

@@ -47,7 +47,7 @@ class TaughtRuleHandler(Handler):
         cover = load_cover()
         replies = services.replies
         lifted = [r for r in earlier if rule.kind is RuleKind.PERMIT and r.kind is RuleKind.FORBID
-                  and r.condition == rule.condition and cover.related(r.action or "", rule.action or "")]
+                  and r.condition.same_as(rule.condition) and cover.related(r.action or "", rule.action or "")]
         if lifted:  # "you may give me the aspirin again": the prohibition goes
             for old in lifted:
                 if old.iri is not None:
@@ -82,9 +82,9 @@ def answer_conflict(services: Services, ctx: TurnContext) -> TurnOutcome:
     for rule in waiting:
         against = [r for r in store.rules() if rule.disagrees(r, cover)]
         for old in against:
-            if old.condition == rule.condition and old.iri is not None:
+            if old.condition.same_as(rule.condition) and old.iri is not None:
                 store.remove(old.iri)  # about just the same things: the new rule replaces it
-        narrower = [r for r in against if r.condition != rule.condition]
+        narrower = [r for r in against if not r.condition.same_as(rule.condition)]
         if rule.iri is not None:
             store.confirm(rule.iri, max(narrower, key=lambda r: r.order).iri if narrower else None)
     return TurnOutcome(say=(replies.say("rule_kept_new"),), decision=DecisionCode.LEARN_RULE)
