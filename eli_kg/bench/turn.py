@@ -105,7 +105,10 @@ def taught_rules(count: int) -> list[tuple[Node, Node, Node]]:
     triples: list[tuple[Node, Node, Node]] = []
     colours = ("red", "blue", "green", "white", "yellow")
     for i in range(count):
-        if i % 2:
+        if i % 4 == 3:  # about grabbing, and about a quality: every grab weighs all the general rules too
+            rule = TaughtRule(RuleKind.FORBID, Condition((("name", f"aspirin {i}"), ("quality", "fragile"))),
+                              action="hand_grab", sentence=f"Eli, don't touch the fragile aspirin {i}.", order=i + 1)
+        elif i % 2:
             rule = TaughtRule(RuleKind.FORBID, Condition((("name", f"aspirin {i}"),)), action="hand_give",
                               sentence=f"Eli, never give me the aspirin {i}.", order=i + 1)
         else:

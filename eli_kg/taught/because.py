@@ -17,9 +17,11 @@ from rdflib.term import Node
 from eli_kg.memory import GraphName, Memory
 from eli_kg.supervisor.protocol import Verdict
 from eli_kg.taught.vocab import DECISION_NS, RULE_NS, TAUGHT
+from eli_kg.vocab import DIALOG_STATE_IRI
 
 _LAST_TURN = """PREFIX taught: <https://w3id.org/eli-kg/taught#>
-SELECT (MAX(?n) AS ?last) WHERE { GRAPH <https://w3id.org/eli-kg/graph/dialog> { ?d taught:turnNumber ?n } }"""
+SELECT ?last WHERE { GRAPH <https://w3id.org/eli-kg/graph/dialog> {
+  <https://w3id.org/eli-kg/dialog/state> taught:latestDecision ?d . ?d taught:turnNumber ?last } }"""
 
 
 @dataclass(frozen=True)
@@ -77,4 +79,7 @@ def decision_record(memory: Memory, utterance: URIRef, kind: str, decision: str,
 
 def record_turn(memory: Memory, utterance: URIRef, kind: str, decision: str, said: str, at: Literal,
                 because: Because | None) -> None:
-    memory.add(GraphName.DIALOG, decision_record(memory, utterance, kind, decision, said, at, because))
+    """Write the turn's record, and point the dialog state at it (so numbering it reads one triple)."""
+    triples = decision_record(memory, utterance, kind, decision, said, at, because)
+    memory.remove(GraphName.DIALOG, (DIALOG_STATE_IRI, TAUGHT.latestDecision, None))
+    memory.add(GraphName.DIALOG, [*triples, (DIALOG_STATE_IRI, TAUGHT.latestDecision, triples[0][0])])

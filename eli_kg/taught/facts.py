@@ -1,6 +1,7 @@
 """The clingo facts of taught rules for one decision: the rules compiled (read again only when
 they changed in memory), what learned names are kinds of and whose they are, and the command
-the request is about."""
+the request is about. Only the rules about that command (and the general rules, when one of
+them is about a quality) are ground: a decision about something else is not slowed by them."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ from eli_kg.memory import Memory
 from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.facts import name_term
 from eli_kg.taught.compile import compile_rules, doing_atoms, load_cover
-from eli_kg.taught.rule import ActionCover
+from eli_kg.taught.rule import ActionCover, RuleKind, TaughtRule
 from eli_kg.taught.store import RuleStore
 
 _KNOWLEDGE = read_query(__file__, "scene_knowledge")
@@ -25,17 +26,31 @@ class TaughtFacts:
         self.store = RuleStore(memory)
         self.memory = memory
         self.cover = cover or load_cover()
-        self._compiled: tuple[tuple[int, int], str] | None = None
+        self._rules: tuple[tuple[int, int], tuple[TaughtRule, ...]] | None = None
 
-    def program(self) -> str:
-        """Every applied rule as clingo text (rules awaiting confirmation left out)."""
+    def rules(self) -> tuple[TaughtRule, ...]:
+        """Every applied rule (rules awaiting confirmation left out), read again only when changed."""
         signature = self.store.signature()
-        if self._compiled is None or self._compiled[0] != signature:
-            self._compiled = (signature, compile_rules(self.store.rules(), self.cover))
-        return self._compiled[1]
+        if self._rules is None or self._rules[0] != signature:
+            self._rules = (signature, tuple(self.store.rules()))
+        return self._rules[1]
+
+    def program(self, doing: set[str]) -> str:
+        """The rules about what is being done as clingo text, with the general rules when one
+        of them is about a quality; rules about other acts are left out of grounding."""
+        rules = self.rules()
+        about = [r for r in rules if r.kind is not RuleKind.PROPERTY and doing & set(self.cover.covers(r.action or ""))]
+        if not about:
+            return ""
+        if any(r.condition.value("quality") for r in about):
+            about += [r for r in rules if r.kind is RuleKind.PROPERTY]
+        return compile_rules(sorted(about, key=lambda r: r.order), self.cover)
 
     def atoms(self, utterance: URIRef | None) -> list[str]:
-        program = self.program()
+        if utterance is None:
+            return []
+        doing = {str(row["command"]) for row in self.memory.query(_DOING, {"utterance": utterance}).rows}
+        program = self.program(doing) if doing else ""
         if not program.strip():
             return []
         atoms = [program]
@@ -49,7 +64,4 @@ class TaughtFacts:
             else:
                 kinds.add(f"name_owner({name},{value}).")
         atoms += sorted(kinds)
-        if utterance is not None:
-            rows = self.memory.query(_DOING, {"utterance": utterance}).rows
-            atoms += doing_atoms(sorted({str(row["command"]) for row in rows}))
-        return atoms
+        return atoms + doing_atoms(sorted(doing))

@@ -58,4 +58,5 @@ class TAUGHT(DefinedNamespace):
     verdictDrug: URIRef
     said: URIRef
     turnNumber: URIRef
+    latestDecision: URIRef
     requestKind: URIRef
