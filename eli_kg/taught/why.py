@@ -18,6 +18,8 @@ _LAST = read_query(__file__, "last_decision")
 _RULES = read_query(__file__, "record_rules")
 _MODEL_TAUGHT = read_query(__file__, "model_taught")
 _KNOWLEDGE = read_query(__file__, "scene_knowledge")
+_VETOES = {"veto:intolerant": "why_veto_intolerant", "veto:too_soon": "why_veto_too_soon",
+           "veto:no_known_dose": "why_veto_no_known_dose"}
 _SIMPLE = {"confused": "why_confused", "suggest": "why_suggest", "none": "why_none",
            "refuse:too_big": "why_too_big", "refuse:out_of_reach": "why_out_of_reach",
            "unavailable": "why_unavailable", "ask:is_medicine": "why_ask_medicine"}
@@ -38,9 +40,8 @@ def why_words(memory: Memory, replies: Replies) -> str | None:
         rule = max((r for r in rules if r.kind.value == "forbid"), key=lambda r: r.order, default=rules[-1])
         return replies.say("why_rule", rule=rule_words(replies, rule))
     if decided.startswith("veto:"):
-        key = f"why_veto_{decided.removeprefix('veto:')}"
         drug = _str(row.get("drug")) or replies.phrase("drug_unnamed")
-        return replies.say(key if key in replies.entries else "why_veto_other", drug=drug)
+        return replies.say(_VETOES.get(decided, "why_veto_other"), drug=drug)
     if decided in _SIMPLE:
         count = int(str(row["candidates"])) if row.get("candidates") is not None else 0
         return replies.say(_SIMPLE[decided], asked=asked, chosen=chosen, count=replies.number(count))

@@ -7,6 +7,14 @@ from datetime import datetime
 from eli_kg.replies import Replies
 from eli_kg.taught.rule import RuleKind, TaughtRule
 
+# the reply keys (data/templates/replies.toml) each verb, shape and grade is said with
+VERB_KEYS = {"hand_give": "rule_verb_hand_give", "hand_grab": "rule_verb_hand_grab",
+             "hand_indicate": "rule_verb_hand_indicate", "hand_select": "rule_verb_hand_select",
+             "hand_place": "rule_verb_hand_place"}
+NOUN_KEYS = {"box": "rule_noun_box", "round": "rule_noun_round", "ball": "rule_noun_ball"}
+GRADE_KEYS = ((100, "rule_grade_always"), (80, "rule_grade_usually"), (60, "rule_grade_often"),
+              (30, "rule_grade_sometimes"))
+
 
 def what_words(replies: Replies, rule: TaughtRule) -> str:
     """The things the rule is about: 'the aspirin', 'the glass things', 'the round things on the right'."""
@@ -17,7 +25,7 @@ def what_words(replies: Replies, rule: TaughtRule) -> str:
     if not condition.pairs:
         return replies.say("rule_what_anything")
     adjectives = "".join(f"{v} " for v in (condition.value("quality"), condition.value("color")) if v)
-    noun = replies.say(f"rule_noun_{condition.value('shape') or 'none'}")
+    noun = replies.say(NOUN_KEYS.get(condition.value("shape") or "", "rule_noun_none"))
     position = condition.value("position")
     where = "" if position is None else (replies.say("rule_where_middle") if position == "middle"
                                          else replies.say("rule_where", position=position))
@@ -25,8 +33,7 @@ def what_words(replies: Replies, rule: TaughtRule) -> str:
 
 
 def verb_words(replies: Replies, action: str | None) -> str:
-    key = f"rule_verb_{action}"
-    return replies.say(key if key in replies.entries else "rule_verb_other")
+    return replies.say(VERB_KEYS.get(action or "", "rule_verb_other"))
 
 
 def rule_words(replies: Replies, rule: TaughtRule) -> str:
@@ -45,8 +52,7 @@ def rule_words(replies: Replies, rule: TaughtRule) -> str:
 
 
 def _grade_key(weight: int) -> str:
-    for least, key in ((100, "rule_grade_always"), (80, "rule_grade_usually"), (60, "rule_grade_often"),
-                       (30, "rule_grade_sometimes")):
+    for least, key in GRADE_KEYS:
         if weight >= least:
             return key
     return "rule_grade_rarely"
