@@ -56,4 +56,5 @@ decision(refuse,taught,O) :- needs(unique), candidates(1), candidate(O), forbidd
     not too_big(O), not out_of_reach(O).
 
 #show fired/2.
+#show forbidden/1.
 #show quality_source/3.

@@ -122,3 +122,18 @@ def test_the_vocabulary_and_its_turtle_file_agree_and_every_term_is_commented():
     in_python = {TAUGHT[name] for name in TAUGHT.__annotations__}
     assert in_file == in_python
     assert all(len(str(graph.value(term, RDFS.comment) or "")) > 10 for term in in_file)
+
+
+def test_a_learned_verb_that_hands_over_is_held_to_a_taught_prohibition_too(tmp_path, lifelog_dir):
+    with chat_session("fig19", str(tmp_path / "memory"), lifelog_dir) as session:
+        assert session.say("Eli, the object in the middle is called Tylenol.").decision == "learn:noun"
+        assert session.say("Eli, the object on the right is called Tums.").decision == "learn:noun"
+        session.say("Eli, let me show you how to serve something.")
+        assert session.say("Eli, give me the Tylenol.").say == "Here you go Thanks."
+        assert session.say("Eli, that is how you serve something.").decision == "learn:verb"
+        assert session.say("Eli, never give me the Tums.").decision == "learn:rule"
+        start = session.robot.world.pose("tums")
+        served = session.say("Eli, serve the Tums.")
+        assert served.say == "You told me never to give you the Tums."
+        assert served.decision == "refuse:taught" and still_there(session, "tums", start)
+        assert session.say("Eli, why not?").say == "Because you told me never to give you the Tums."

@@ -23,7 +23,7 @@ from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
-from eli_kg.taught.refusal import taught_refusal
+from eli_kg.taught.refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
 CONFIRM_NAME_QUESTION = "confirm_name"  # the pending question "Is this the Tums?" (a fleet's views differ)
@@ -149,6 +149,8 @@ def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, tar
             return TurnOutcome(say=(veto_words(services, verdict),), decision=coded("veto", verdict.reason),
                            change=StateChange(focus=target), because=Because(verdict=verdict))
     run = run_routine(services, ctx, spec.routine, target, spec.numbers)
+    if refused_by_taught_rule(run.action):
+        return guarded_refusal(services, ctx, run.action, target)
     if run.vetoed:
         return refused_hand_over(services, ctx, run, target)
     if run.action.reason == "blocked":
@@ -189,7 +191,7 @@ def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, ta
         elif step.routine is not None:
             run = run_routine(services, ctx, step.routine, step_target, step.numbers)
             actions.append(run.action)
-            if run.vetoed or run.action.status in ("stopped", "failed"):
+            if run.vetoed or run.action.status in ("stopped", "failed") or refused_by_taught_rule(run.action):
                 return ProcedureRun(tuple(actions), run)
     return ProcedureRun(tuple(actions))
 
@@ -206,6 +208,8 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
         return TurnOutcome(say=(services.replies.say(key, verb=verb),), decision=DecisionCode.REFUSE_LOST_VERB)
     ran = run_procedure(services, ctx, procedure, target)
     stop = ran.stopped_by
+    if stop is not None and refused_by_taught_rule(stop.action):
+        return guarded_refusal(services, ctx, stop.action, target, ran.actions[:-1])
     if stop is not None and stop.vetoed:
         return refused_hand_over(services, ctx, stop, target, ran.actions[:-1])
     if stop is not None and stop.action.reason == "blocked":

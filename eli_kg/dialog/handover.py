@@ -21,6 +21,7 @@ from eli_kg.dialog.context import Services, TurnContext
 from eli_kg.embodiment import ActionRecord, target_from_detection
 from eli_kg.learning.kinds import ItemKinds
 from eli_kg.supervisor.protocol import HAND_OVER, Proposal, Verdict
+from eli_kg.taught.guard import TAUGHT_REFUSAL, forbidding_rule
 
 DOSE_NOT_RECORDED = "dose_not_recorded"  # the release gate's failure when the lifelog could not be written
 
@@ -91,6 +92,10 @@ def run_routine(services: Services, ctx: TurnContext, routine: str, target: URIR
     arm_target = place or (target_from_detection(view.detected) if view is not None else None)
     if destination is not None and arm_target is not None:
         arm_target = replace(arm_target, place=destination)
+    forbidding = forbidding_rule(services, routine, target)  # a taught prohibition: the arm does not move
+    if forbidding is not None:
+        return RoutineRun(ActionRecord(routine=routine, target=str(target) if target else None, truth=None,
+                                       status="refused", numbers=numbers, reason=f"{TAUGHT_REFUSAL}:{forbidding.iri}"))
     if not releases_to_person(routine):
         return RoutineRun(services.robot.run(routine, arm_target, numbers, target))
     item = item_of(services, ctx, target)

@@ -38,6 +38,7 @@ def explained(services: Services, ctx: TurnContext, decision: Decision, facts: F
         asked=asked_words(services, ctx),
         target=target, seen_as=object_words(replies, ctx.scene.objects.get(target)) if target is not None else None,
         candidates=decision.count if decision.count is not None else len(decision.candidates),
-        fired=tuple(sorted({rid for rid, _ in decision.fired})), atoms=(atom, *wants), matched=matched,
+        fired=tuple(sorted({rid for rid, _ in decision.fired} | set(earlier.fired if earlier else ()))),
+        atoms=(atom, *wants, *(earlier.atoms if earlier else ())), matched=matched,
         verdict=earlier.verdict if earlier is not None else None)
     return replace(outcome, because=because)

@@ -50,6 +50,10 @@ class TaughtFacts:
         if utterance is None:
             return []
         doing = {str(row["command"]) for row in self.memory.query(_DOING, {"utterance": utterance}).rows}
+        return self.atoms_for(doing)
+
+    def atoms_for(self, doing: set[str]) -> list[str]:
+        """The rules about doing these commands, what names are, and doing/1 itself."""
         program = self.program(doing) if doing else ""
         if not program.strip():
             return []

@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+from rdflib import URIRef
+
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.describe import noun_phrase_words, object_words
 from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import Decision
+from eli_kg.embodiment import ActionRecord
 from eli_kg.taught.because import Because
+from eli_kg.taught.guard import TAUGHT_REFUSAL
 from eli_kg.taught.compile import rule_id
 from eli_kg.taught.store import RuleStore
 from eli_kg.taught.words import rule_words
@@ -29,3 +33,21 @@ def taught_refusal(services: Services, ctx: TurnContext, decision: Decision) -> 
     rule = max(rules, key=lambda r: r.order)
     return TurnOutcome(say=(replies.say("refuse_taught", rule=rule_words(replies, rule)),),
                        decision=DecisionCode.REFUSE_TAUGHT, change=StateChange(focus=target), because=because)
+
+
+def refused_by_taught_rule(action: ActionRecord) -> bool:
+    """The arm did not move because a taught prohibition forbids it (eli_kg/taught/guard.py)."""
+    return action.status == "refused" and (action.reason or "").startswith(TAUGHT_REFUSAL + ":")
+
+
+def guarded_refusal(services: Services, ctx: TurnContext, action: ActionRecord, target: URIRef | None,
+                    done: tuple[ActionRecord, ...] = ()) -> TurnOutcome:
+    """A routine the guard stopped: the rule said back, the steps done before it kept."""
+    replies = services.replies
+    rule = RuleStore(services.memory).find(URIRef((action.reason or "").split(":", 1)[1]))
+    said = replies.say("refuse_taught", rule=rule_words(replies, rule)) if rule else replies.say("veto_other")
+    fired = (rule_id(rule),) if rule is not None else ()
+    because = Because(target=target, seen_as=object_words(replies, ctx.scene.objects.get(target)) if target else None,
+                      fired=fired, atoms=(f"forbidden({target})",))
+    return TurnOutcome(say=(said,), actions=done, decision=DecisionCode.REFUSE_TAUGHT,
+                       change=StateChange(focus=target), because=because)
