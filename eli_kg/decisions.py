@@ -85,6 +85,7 @@ class DecisionCode(enum.StrEnum):
     LEARN_RULE = "learn:rule"
     FORGET_RULE = "forget:rule"
     ASK_RULE_CONFLICT = "ask:rule_conflict"
+    ASK_RULE_CAUTION = "ask:rule_caution"
     REFUSE_TAUGHT = "refuse:taught"
     WHY = "why"
 

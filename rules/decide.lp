@@ -9,7 +9,7 @@
 
 %   unsure_name(O). it looks like another robot's view of a name this robot knows by its own
 #defined needs/1. #defined width_mm/2. #defined distance_mm/2. #defined limit/2. #defined unsure_name/1.
-#defined forbidden/1.
+#defined held_back/1.
 
 too_big(O) :- candidate(O), needs(grasp), width_mm(O,W), limit(grip_mm,G), W > G.
 out_of_reach(O) :- candidate(O), needs(reach), distance_mm(O,D), limit(reach_mm,R), D > R.
@@ -19,8 +19,8 @@ unsure(O) :- candidate(O), want(name,_), unsure_name(O).
 
 % One referent: act on it, unless the arm's limits forbid it.
 % ... and unless a taught prohibition forbids it (rules/taught.lp).
-decision(act,O) :- needs(unique), candidates(1), candidate(O), not too_big(O), not out_of_reach(O), not unsure(O), not forbidden(O).
-decision(confirm_name,O) :- needs(unique), candidates(1), candidate(O), unsure(O), not too_big(O), not out_of_reach(O), not forbidden(O).
+decision(act,O) :- needs(unique), candidates(1), candidate(O), not too_big(O), not out_of_reach(O), not unsure(O), not held_back(O).
+decision(confirm_name,O) :- needs(unique), candidates(1), candidate(O), unsure(O), not too_big(O), not out_of_reach(O), not held_back(O).
 decision(refuse,too_big,O) :- needs(unique), candidates(1), too_big(O).
 decision(refuse,out_of_reach,O) :- needs(unique), candidates(1), out_of_reach(O), not too_big(O).
 

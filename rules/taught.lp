@@ -10,12 +10,13 @@
 %   name_kind(N, K).     the learned name N is a kind of K (eli:itemKind, up rdfs:subClassOf)
 %   kind_label(K, L).    the kind K is called L ("aspirin")
 %   name_owner(N, P).    what is called N belongs to person P (eli:belongsTo)
+%   overridden(R).       the person said yes to doing it this time despite R (a graded rule)
 % holds_from: the weight from which a general rule's quality holds (#const, eli_kg/taught/rule.py).
 
 #defined taught/5. #defined applies/2. #defined denies/1. #defined doing/1. #defined covers/2.
 #defined name_kind/2. #defined kind_label/2. #defined name_owner/2. #defined shape/2.
 #defined looks_like/2. #defined dominant/2. #defined image_x/2. #defined object/1.
-#defined candidate/1. #defined candidates/1. #defined needs/1. #defined too_big/1. #defined out_of_reach/1.
+#defined overridden/1. #defined candidate/1. #defined candidates/1. #defined needs/1. #defined too_big/1. #defined out_of_reach/1.
 #const holds_from = 50.
 
 % --- what an object is, as a rule's condition may ask
@@ -47,12 +48,19 @@ about(R) :- taught(R,permit,A,_,_), doing(D), covers(A,D).
 forbids(R,O) :- about(R), taught(R,forbid,_,_,_), applies(R,O).
 permits(R,O) :- about(R), taught(R,permit,_,_,_), applies(R,O).
 lifted(R,O) :- forbids(R,O), taught(R,_,_,_,N), permits(R2,O), taught(R2,_,_,_,N2), N2 > N.
-forbidden(O) :- forbids(R,O), not lifted(R,O).
-fired(R,O) :- forbids(R,O), not lifted(R,O).
+holds_back(R,O) :- forbids(R,O), not lifted(R,O).
+% "never" refuses; "usually don't" asks first, unless the person said yes to doing it this time
+forbidden(O) :- holds_back(R,O), taught(R,_,_,W,_), W >= 100.
+cautioned(O) :- holds_back(R,O), taught(R,_,_,W,_), W < 100, not overridden(R), not forbidden(O).
+held_back(O) :- forbidden(O).
+held_back(O) :- cautioned(O).
+fired(R,O) :- holds_back(R,O).
 fired(R2,O) :- lifted(R,O), permits(R2,O), taught(R,_,_,_,N), taught(R2,_,_,_,N2), N2 > N.
 
 % A taught prohibition refuses the one object meant (the arm's own limits are said first).
 decision(refuse,taught,O) :- needs(unique), candidates(1), candidate(O), forbidden(O),
+    not too_big(O), not out_of_reach(O).
+decision(caution,O) :- needs(unique), candidates(1), candidate(O), cautioned(O),
     not too_big(O), not out_of_reach(O).
 
 #show fired/2.

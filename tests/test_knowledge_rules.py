@@ -137,3 +137,17 @@ def test_a_learned_verb_that_hands_over_is_held_to_a_taught_prohibition_too(tmp_
         assert served.say == "You told me never to give you the Tums."
         assert served.decision == "refuse:taught" and still_there(session, "tums", start)
         assert session.say("Eli, why not?").say == "Because you told me never to give you the Tums."
+
+
+def test_a_graded_prohibition_asks_first_and_yes_does_it_that_once(tmp_path, lifelog_dir):
+    with chat_session("fig19", str(tmp_path / "memory"), lifelog_dir) as session:
+        assert session.say("Eli, the object on the right is called Tums.").decision == "learn:noun"
+        assert session.say("Eli, usually don't give me the Tums.").decision == "learn:rule"
+        start = session.robot.world.pose("tums")
+        asked = session.say("Eli, give me the Tums.")
+        assert asked.say == "You told me usually not to give you the Tums. Shall I do it anyway?"
+        assert asked.actions == () and still_there(session, "tums", start)
+        assert session.say("Eli, why did you ask?").say == "Because you told me usually not to give you the Tums."
+        given = session.say("yes")
+        assert given.decision == "act" and [a.routine for a in given.actions] == ["HandOff"]
+        assert [a.status for a in given.actions] == ["done"]

@@ -23,6 +23,7 @@ from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
+from eli_kg.taught.caution import ask_caution
 from eli_kg.taught.refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
@@ -48,6 +49,8 @@ def unresolved(services: Services, ctx: TurnContext, decision: Decision, pending
                            decision=DecisionCode.CONFIRM_NAME,
                            change=StateChange(ask=CONFIRM_NAME_QUESTION, ask_utterance=pending_utterance,
                                               suggested=decision.target, asked_about=decision.candidates))
+    if decision.kind is DecisionKind.CAUTION:  # "usually don't ...": asked first
+        return ask_caution(services, ctx, decision, pending_utterance)
     if decision.kind is DecisionKind.REFUSE:
         if decision.reason == "taught":  # a prohibition taught by talk (rules/taught.lp)
             return taught_refusal(services, ctx, decision)

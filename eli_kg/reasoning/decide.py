@@ -26,6 +26,7 @@ class DecisionKind(enum.Enum):
     REFUSE = "refuse"  # one referent the arm cannot handle (too big, out of reach)
     COUNT = "count"  # how many fit
     YES = "yes"  # a yes/no question (rules/questions.lp): it is so
+    CAUTION = "caution"  # one referent a graded taught rule ("usually don't") asks about first
     NO = "no"  # ... it is not: `count` is how many fit, or `reason` what the object is instead
 
 
@@ -115,7 +116,7 @@ def _decision(symbols: Sequence[clingo.Symbol], objects: Mapping[str, URIRef], c
             continue
         args = symbol.arguments
         kind = DecisionKind(args[0].name)
-        if kind in (DecisionKind.ACT, DecisionKind.SUGGEST, DecisionKind.CONFIRM_NAME):
+        if kind in (DecisionKind.ACT, DecisionKind.SUGGEST, DecisionKind.CONFIRM_NAME, DecisionKind.CAUTION):
             return Decision(kind, target=objects[args[1].name], candidates=candidates, solve_seconds=seconds)
         if kind is DecisionKind.REFUSE:
             return Decision(kind, target=objects[args[2].name], reason=args[1].name,

@@ -8,15 +8,16 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.clingo_runner import clingo_string
-from eli_kg.memory import Memory
+from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.facts import name_term
-from eli_kg.taught.compile import compile_rules, doing_atoms, load_cover
+from eli_kg.taught.compile import compile_rules, doing_atoms, load_cover, rule_id
 from eli_kg.taught.rule import ActionCover, RuleKind, TaughtRule
 from eli_kg.taught.store import RuleStore
 
 _KNOWLEDGE = read_query(__file__, "scene_knowledge")
 _DOING = read_query(__file__, "doing")
+_OVERRIDDEN = read_query(__file__, "overridden")
 
 
 class TaughtFacts:
@@ -50,7 +51,13 @@ class TaughtFacts:
         if utterance is None:
             return []
         doing = {str(row["command"]) for row in self.memory.query(_DOING, {"utterance": utterance}).rows}
-        return self.atoms_for(doing)
+        atoms = self.atoms_for(doing)
+        if atoms:  # graded rules the person said yes to setting aside for this request
+            rules = {r.iri: r for r in self.rules()}
+            atoms += [f"overridden({rule_id(rules[iri])})." for iri in
+                      (as_iri(row["rule"]) for row in self.memory.query(_OVERRIDDEN, {"utterance": utterance}).rows)
+                      if iri in rules]
+        return atoms
 
     def atoms_for(self, doing: set[str]) -> list[str]:
         """The rules about doing these commands, what names are, and doing/1 itself."""

@@ -43,6 +43,8 @@ class TAUGHT(DefinedNamespace):
     sentence: URIRef
     awaitsConfirmation: URIRef
     exceptionTo: URIRef
+    cautionedBy: URIRef
+    overrides: URIRef
     # why each decision was made
     DecisionRecord: URIRef
     decided: URIRef

@@ -36,7 +36,7 @@ def why_words(memory: Memory, replies: Replies) -> str | None:
     fired = [as_iri(r["rule"]) for r in memory.query(_RULES, {"record": row["record"]}).rows]
     store = RuleStore(memory)
     rules = [rule for rule in (store.find(iri) for iri in fired) if rule is not None]
-    if rules and decided == "refuse:taught":
+    if rules and decided in ("refuse:taught", "ask:rule_caution"):
         rule = max((r for r in rules if r.kind.value == "forbid"), key=lambda r: r.order, default=rules[-1])
         return replies.say("why_rule", rule=rule_words(replies, rule))
     if decided.startswith("veto:"):

@@ -14,6 +14,7 @@ from eli_kg.dialog import acting, blocked, item_kinds, teaching
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers import referent, taught_rule
+from eli_kg.taught import caution
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
 from eli_kg.reasoning.decide import DecisionKind
@@ -36,6 +37,11 @@ class Answer(Handler):
             return turn.rerun_pending()  # as it was heard, as if it had been heard for sure
         if state.pending == taught_rule.CONFLICT_QUESTION:
             return taught_rule.answer_conflict(services, ctx)
+        if state.pending == caution.CAUTION_QUESTION:
+            if answer.answer != "yes":
+                return TurnOutcome(say=(services.replies.say("never_mind"),), decision=DecisionCode.DECLINED)
+            caution.set_aside(services, state.pending_utterance)
+            return turn.rerun_pending()  # decided again, with the graded rule set aside this once
         if state.pending == "is_medicine":
             return item_kinds.answer_is_medicine(services, ctx, turn.rerun_pending)
         if state.pending == teaching.RETEACH_QUESTION:
