@@ -89,3 +89,38 @@ def test_any_taught_rule_round_trips_to_the_same_decisions(said, table):
     facts = "\n".join([program, *table_atoms(table), *doing_atoms([spec["command"]]), "#show forbidden/1."])
     shown = solve(RULES, facts, rule_constants()).shown
     assert {str(s.arguments[0]) for s in shown if s.name == "forbidden"} == python_reading(spec, table)
+
+
+GRADES = {"always": True, "usually": True, "often": True, "sometimes": False, "rarely": False, "never": False}
+
+
+@st.composite
+def general_rules(draw):
+    colour = draw(st.sampled_from((None, *COLOURS)))
+    shape = draw(st.sampled_from(sorted(SHAPES, key=str)))
+    grade = draw(st.sampled_from(sorted(GRADES)))
+    words = " ".join(w for w in (colour, SHAPES[shape]) if w)
+    return f"Eli, {words} are {grade} fragile.", dict(color=colour, name=None, shape=shape, position=None), grade
+
+
+@settings(max_examples=30, deadline=None)
+@given(general_rules(), tables())
+def test_a_general_rule_round_trips_through_the_quality_a_prohibition_is_about(said, table):
+    sentence, spec, grade = said
+    taught = []
+    for words in (sentence, "Eli, don't ever touch the fragile things."):
+        parsed = PARSER.parse(words)
+        assert parsed.ok, parsed.error
+        taught.append(rule_from_request(request_from_slots(parsed.meaning), words))
+    with Memory.open("memory:") as memory:
+        store = RuleStore(memory)
+        for rule in taught:
+            store.add(rule, None, None)
+        back = store.rules()
+    assert [(r.kind.value, r.condition, r.quality, r.holds) for r in back] == \
+        [(r.kind.value, r.condition, r.quality, r.holds) for r in taught]
+    facts = "\n".join([compile_rules(back, load_cover()), *table_atoms(table), *doing_atoms(["hand_give"]),
+                       "#show forbidden/1."])
+    shown = solve(RULES, facts, rule_constants()).shown
+    expected = python_reading(spec, table) if GRADES[grade] else set()
+    assert {str(s.arguments[0]) for s in shown if s.name == "forbidden"} == expected
