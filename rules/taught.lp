@@ -55,6 +55,8 @@ cautioned(O) :- holds_back(R,O), taught(R,_,_,W,_), W < 100, not overridden(R), 
 held_back(O) :- forbidden(O).
 held_back(O) :- cautioned(O).
 fired(R,O) :- holds_back(R,O).
+% ... and the general rules that gave the object a quality the rule holding it back is about
+fired(R,O) :- quality_source(R,O,_), holds_back(_,O).
 fired(R2,O) :- lifted(R,O), permits(R2,O), taught(R,_,_,_,N), taught(R2,_,_,_,N2), N2 > N.
 
 % A taught prohibition refuses the one object meant (the arm's own limits are said first).

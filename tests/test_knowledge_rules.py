@@ -68,6 +68,8 @@ def test_a_general_rule_gives_a_quality_a_prohibition_is_about_and_a_conflict_is
         refused = session.say("Eli, grab the yellow thing.")
         assert refused.say == "You told me never to touch the fragile things."
         assert still_there(session, "tums", start)
+        assert session.say("Eli, why not?").say == \
+            "Because you told me never to touch the fragile things, and that the yellow things are fragile."
         grabbed = session.say("Eli, grab the object on the left.")  # white, not fragile
         assert grabbed.decision == "act" and [a.status for a in grabbed.actions] == ["done"]
         asked = session.say("Eli, you may grab the yellow bottle.")

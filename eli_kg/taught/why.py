@@ -38,6 +38,11 @@ def why_words(memory: Memory, replies: Replies) -> str | None:
     rules = [rule for rule in (store.find(iri) for iri in fired) if rule is not None]
     if rules and decided in ("refuse:taught", "ask:rule_caution"):
         rule = max((r for r in rules if r.kind.value == "forbid"), key=lambda r: r.order, default=rules[-1])
+        wanted = rule.condition.value("quality")
+        gave = [r for r in rules if r.kind.value == "property" and r.quality == wanted and r.holds]
+        if gave:  # "... the fragile things, and that the yellow things are fragile"
+            return replies.say("why_rule_because", rule=rule_words(replies, rule),
+                               quality_rule=rule_words(replies, max(gave, key=lambda r: r.order)))
         return replies.say("why_rule", rule=rule_words(replies, rule))
     if decided.startswith("veto:"):
         drug = _str(row.get("drug")) or replies.phrase("drug_unnamed")
