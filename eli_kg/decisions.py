@@ -88,6 +88,20 @@ class DecisionCode(enum.StrEnum):
     ASK_RULE_CAUTION = "ask:rule_caution"
     REFUSE_TAUGHT = "refuse:taught"
     WHY = "why"
+    # knowledge told by talk, corrections, forgetting, undoing (issue 21, handlers/knowledge.py, amend.py)
+    LEARN_OWNER = "learn:owner"
+    LEARN_PERSON = "learn:person"
+    LEARN_PURPOSE = "learn:purpose"
+    LEARN_RENAME = "learn:rename"
+    LEARN_NOT_VIEW = "learn:not_view"
+    LEARN_CONDITION = "learn:condition"
+    LEARN_FORGET = "learn:forget"
+    UNDONE = "undone"
+    ANSWER_TOLD = "answer:told"
+    ANSWER_UNTOLD = "answer:untold"
+    REFUSE_NOTHING_TO_UNDO = "refuse:nothing_to_undo"
+    REFUSE_NO_MODEL_USED = "refuse:no_model_used"
+    REFUSE_NAME_NUMBER = "refuse:name_number"
 
 
 def coded(family: str, reason: str | None) -> str:

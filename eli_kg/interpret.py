@@ -17,6 +17,7 @@ from rdflib.term import Node
 from rdflib.namespace import PROV, RDF
 
 from eli_kg.language.slots import LANDMARK_SLOTS, scoped
+from eli_kg.learning.knowledge_vocab import KNOW
 from eli_kg.vocab import ELI
 
 
@@ -41,6 +42,11 @@ class RequestKind(enum.Enum):
     WHICH = "which"  # which of two compares: "which is bigger, the red one or the blue one?"
     QUESTION = "question"  # yes/no, "what do you see", "which ...", plural questions (issue 20)
     HELP = "help"  # "what can you do?", "help"
+    TELL = "tell"  # a fact told (issue 21): "the blue cup is Anna's", "Anna is my daughter", "... are for the morning"
+    KNOW_QUESTION = "know_question"  # "whose cup is this?", "what are the red pills for?", "who is Anna?", "what is Advil?"
+    AMEND = "amend"  # "no, that is the fish oil", "no, that's not the Tylenol", "Tums has to be yellow"
+    FORGET = "forget"  # "forget what Tums looks like", "forget how to poke"
+    UNDO = "undo"  # "that's wrong": the last lesson is undone
     PLACE = "place"  # "put it down", "put the red block next to the blue one", "put it back"
     TAUGHT_RULE = "taught_rule"  # "never give me the aspirin", "if something is a cup, it is fragile"
     WHY = "why"  # "why did you do that?", "why not?", "how do you know it's Tylenol?"
@@ -68,6 +74,7 @@ class NounPhrase:
     relation: str | None = None  # next_to, left_of, right_of, in_front_of, behind, between
     landmarks: tuple["NounPhrase", ...] = ()  # what the relation is to (LANDMARK, LANDMARK2)
     quality: str | None = None  # a taught quality said as an adjective: "the glass things" (HASQUALITY)
+    owner: str | None = None  # whose: "me" ("my cup") or a person's name ("Anna's cup")
 
     @property
     def is_empty(self) -> bool:
@@ -99,6 +106,13 @@ class Request:
     grade: str | None = None  # TAUGHT_RULE: never, usually_not (FORBID) or always, usually ... (GRADE)
     quality: str | None = None  # TAUGHT_RULE: the quality a general rule gives ("fragile")
     why: str | None = None  # WHY: why_did | why_that | why_not | why_ask | how_know
+    owner: str | None = None  # TELL: whose the thing is ("me" or a person's name)
+    person: str | None = None  # TELL / KNOW_QUESTION: a person named ("Anna is my daughter", "who is Anna?")
+    kinship: str | None = None  # TELL: how the person is related to the speaker ("daughter")
+    purpose: str | None = None  # TELL: what the thing is for ("the morning")
+    amend: str | None = None  # AMEND: rename | not_view | condition
+    forget: str | None = None  # FORGET: look | verb
+    remembered: bool = False  # "remember that ...": said as a fact to keep
 
 
 _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
@@ -109,6 +123,28 @@ PLURAL_QUERIES = ("what_colors", "what_are")
 
 
 _ANSWERS = {"yes": "yes", "no": "no", "this_one": "yes"}
+
+
+_ME = ("my", "mine", "me", "my own")
+
+
+def owner_of(words: str | None) -> str | None:
+    """Whose, as said: 'me' for my/mine, else the name without its "'s" ("Anna's" -> "Anna")."""
+    if words is None:
+        return None
+    said = " ".join(words.split())
+    if said.casefold() in _ME:
+        return "me"
+    for ending in ("'s", "\u2019s", "s'", "'"):
+        if said.casefold().endswith(ending) and len(said) > len(ending):
+            return said[: -len(ending)]
+    return said
+
+
+def is_possessive(word: str) -> bool:
+    """A possessive said where a name could go ("Anna's"): never a name."""
+    folded = word.casefold()
+    return " " not in folded and folded.endswith(("'s", "\u2019s")) and len(folded) > 2
 
 
 def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
@@ -132,6 +168,7 @@ def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
         closest=slots.get("CLOSEST"),
         relation=slots.get("RELATION") if relation else None,
         landmarks=landmarks,
+        owner=owner_of(slots.get("OWNED_BY")),
     )
 
 
@@ -144,6 +181,9 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return _spatial_question(slots)
     if "RELATED" in slots:
         return Request(RequestKind.RELATED, noun_phrase(slots), query=slots["RELATED"])
+    knowledge = _knowledge_request(slots)
+    if knowledge is not None:
+        return knowledge
     naming = "FACT" in slots or "CORRECT" in slots  # the name is asserted, not looked for
     np = replace(noun_phrase(slots), name=None if naming else slots.get("NAME"),
                  dictated=None if naming else slots.get("DICT"),
@@ -190,6 +230,59 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
     if not np.is_empty:  # a bare noun phrase, e.g. "this one" said as an answer
         return Request(RequestKind.ANSWER, np, answer="yes" if np.pointing or np.yes else None)
     raise ValueError(f"no request in slots {dict(slots)}")
+
+
+_AMENDS = {"RENAME": "rename", "NOT_VIEW": "not_view", "CONDITION": "condition"}
+
+
+def _knowledge_request(slots: Mapping[str, str]) -> Request | None:
+    """Facts, questions, corrections and forgetting of grammar/knowledge.grammar (issue 21); also
+    a naming whose name is a possessive ("the blue cup is Anna's" is whose it is, not a name) and
+    a name said to be something ("the Tylenol is a pain reliever" is what kind it is)."""
+    remembered = "REMEMBER" in slots
+    np = replace(noun_phrase(slots), name=slots.get("NAME"), dictated=slots.get("DICT"))
+    if "UNDO" in slots:
+        return Request(RequestKind.UNDO, NounPhrase())
+    if "FORGET" in slots:
+        verb = _verb(slots)
+        return Request(RequestKind.FORGET, NounPhrase(name=slots.get("NAME")), verb=verb,
+                       forget="verb" if verb else "look")
+    amend = next((kind for slot, kind in _AMENDS.items() if slot in slots), None)
+    if amend is not None:
+        said = slots.get("NAME") if amend != "rename" else slots.get("NAME") or slots.get("DICT")
+        if amend == "condition":
+            return Request(RequestKind.AMEND, NounPhrase(name=slots.get("NAME"), color=slots.get("COLOR")),
+                           amend=amend, asserted_name=slots.get("NAME"))
+        return Request(RequestKind.AMEND, NounPhrase(), amend=amend, asserted_name=said)
+    if "WHOSE" in slots or "FOR_WHAT" in slots or "WHO" in slots:
+        query = "whose" if "WHOSE" in slots else "what_for" if "FOR_WHAT" in slots else "who"
+        return Request(RequestKind.KNOW_QUESTION, np, query=query, person=slots.get("PERSON"))
+    if "PERSON" in slots and "KINSHIP" in slots:
+        return Request(RequestKind.TELL, NounPhrase(), person=slots["PERSON"], kinship=slots["KINSHIP"],
+                       remembered=remembered)
+    if "OWNER" in slots:
+        return Request(RequestKind.TELL, np, owner=owner_of(slots["OWNER"]), remembered=remembered)
+    if "PURPOSE" in slots:
+        return Request(RequestKind.TELL, np, purpose=slots["PURPOSE"], remembered=remembered)
+    asserted = slots.get("DICT") if "FACT" in slots and "NAME" not in slots else None
+    if "FACT" in slots and "NAME" not in slots and asserted is not None and is_possessive(asserted):
+        described = replace(noun_phrase(slots), dictated=None)
+        return Request(RequestKind.TELL, described, owner=owner_of(asserted), remembered=remembered)
+    if slots.get("FACT") == "is" and "NAME" in slots and "DICT" in slots and _only_named(slots):
+        # "the Tylenol is a pain reliever": a learned name said to be a kind is a kind, not a new name
+        return Request(RequestKind.KIND, NounPhrase(), kind_word=slots["DICT"], asserted_name=slots["NAME"])
+    if slots.get("QUERY") == "what_is" and _only_named(slots) and ("NAME" in slots or "DICT" in slots):
+        return Request(RequestKind.KNOW_QUESTION, np, query="what_is")
+    return None
+
+
+_NOUN_SLOTS = ("COLOR", "POSITION", "SIZE", "PRON", "POINT", "REF", "SHAPE", "HEIGHT", "WIDTH", "MOST",
+               "CLOSEST", "RELATION", "OWNED_BY", *LANDMARK_SLOTS)
+
+
+def _only_named(slots: Mapping[str, str]) -> bool:
+    """The noun phrase is a name alone: "the Tylenol", "Advil"."""
+    return not any(slot in slots for slot in _NOUN_SLOTS)
 
 
 def _spatial_question(slots: Mapping[str, str]) -> Request:
@@ -273,7 +366,8 @@ def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple[Node, Node, Node]
     for prop, value in ((ELI.wantColor, np.color), (ELI.wantPosition, np.position),
                         (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated),
                         (ELI.wantShape, np.shape), (ELI.wantHeight, np.height), (ELI.wantWidth, np.width),
-                        (ELI.wantMost, np.most), (ELI.wantClosest, np.closest), (ELI.wantRelation, np.relation)):
+                        (ELI.wantMost, np.most), (ELI.wantClosest, np.closest), (ELI.wantRelation, np.relation),
+                       (KNOW.wantOwner, np.owner)):
         if value:
             triples.append((node, prop, Literal(value)))
     for prop, flag in ((ELI.wantPronoun, np.pronoun), (ELI.wantPointing, np.pointing),

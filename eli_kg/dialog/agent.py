@@ -27,6 +27,7 @@ from eli_kg.interpret import Request, request_from_slots, utterance_triples
 from eli_kg.language import Grammar, Lexicon, ParseResult, Parser, lexicon_from_graph
 from eli_kg.language.closest import closest_sentence, with_attention
 from eli_kg.language.grammar import Word
+from eli_kg.learning.lessons import Lessons, is_lesson, net_changes
 from eli_kg.memory import GraphName
 from eli_kg.memory.query_files import read_query
 from eli_kg.paths import GRAMMAR_DIR
@@ -103,7 +104,10 @@ class Agent:
         with memory.transaction():  # a turn that fails leaves no trace, not even its utterance
             memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, heard_text, slots, request, at))
             # decide, vet, act: the handler's (handlers/), through the rules and the supervisor
-            outcome = self._confirm_heard(turn, heard_text) if confirm else handler.handle(turn)
+            with memory.recording() as writes:  # what a lesson changes, so "that's wrong" can undo it
+                outcome = self._confirm_heard(turn, heard_text) if confirm else handler.handle(turn)
+            if is_lesson(outcome.decision):
+                Lessons(memory).record(outcome.decision, iri, at, " ".join(outcome.say), net_changes(writes))
             # remember, and why it was decided (for "why?")
             record_turn(memory, iri, request.kind.value, outcome.decision, " ".join(outcome.say), at, outcome.because)
             apply_change(memory, state, outcome.change)

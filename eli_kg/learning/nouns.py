@@ -37,6 +37,8 @@ def name_refusal(name: str) -> str | None:
     """The reply key for why `name` cannot be learned, or None if it can."""
     if len(normalize_name(name)) > MAX_NAME_CHARS:
         return "name_too_long"
+    if normalize_name(name).replace(" ", "").isdigit():  # "this is 5": a number is not a name (issue 21)
+        return "name_number"
     return None
 
 

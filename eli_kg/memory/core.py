@@ -47,6 +47,15 @@ IMPORT_FORMATS: dict[str, ox.RdfFormat] = {
 
 
 @dataclass(frozen=True)
+class Written:
+    """Triples one write added (`added`) or removed from one graph (None: the default graph)."""
+
+    added: bool
+    graph: URIRef | None
+    triples: tuple[Triple, ...]
+
+
+@dataclass(frozen=True)
 class _Undo:
     """The inverse of one change: triples to take out again or put back, or (for "replaced")
     the graph's old content as the store's own snapshot."""
@@ -232,6 +241,18 @@ class Memory:
             self._depth -= 1
             if not self._depth:
                 self._undo.clear()
+
+    @contextlib.contextmanager
+    def recording(self) -> Iterator[list[Written]]:
+        """Inside a transaction: every triple added or removed inside, in order, as `Written`
+        (a lesson's record of what it changed, so it can be undone later)."""
+        written: list[Written] = []
+        with self.transaction():
+            mark = len(self._undo)
+            yield written
+            for undo in self._undo[mark:]:
+                if undo.kind != "replaced" and undo.triples:
+                    written.append(Written(undo.kind == "added", undo.graph, tuple(undo.triples)))
 
     def _roll_back(self, mark: int) -> None:
         while len(self._undo) > mark:

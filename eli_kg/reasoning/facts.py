@@ -19,7 +19,9 @@ from actuation.body import ArmLimits
 from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
+from eli_kg.reasoning.knowledge_facts import knowledge_atoms
 from eli_kg.reasoning.spatial import load_spatial
+from eli_kg.learning.knowledge_vocab import KNOW
 from eli_kg.vocab import ELI, robot_iri
 from perception.config import MINOR_COLOR_SHARE
 
@@ -145,6 +147,7 @@ class FactBuilder:
                 atoms.append(f"suggested({ids[obj]}).")
             elif role == "asked":
                 atoms.append(f"asked_about({ids[obj]}).")
+        atoms += knowledge_atoms(self.memory, ids, term, name_term)  # owners, kinds, conditions told
         scene = tuple(atoms)
         atoms += [f"needs({need})." for need in needs]
         grounds: tuple[Ground, ...] = ()
@@ -176,7 +179,8 @@ class FactBuilder:
 
 _LINKS = (ELI.landmark, ELI.landmark2)
 _WANTS = {ELI.wantShape: "shape", ELI.wantHeight: "height", ELI.wantWidth: "width", ELI.wantMost: "most",
-          ELI.wantClosest: "closest", ELI.wantRelation: "relation", ELI.askedRelation: "asked_relation"}
+          ELI.wantClosest: "closest", ELI.wantRelation: "relation", ELI.askedRelation: "asked_relation",
+          KNOW.wantOwner: "owner"}
 
 
 def _mm(metres: object) -> int:

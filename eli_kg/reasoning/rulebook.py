@@ -16,7 +16,7 @@ from eli_kg.clingo_runner import RulesError, RuleText, check, read_rules, solve
 from eli_kg.last_good import LastGoodCopies
 from eli_kg.paths import RULES_DIR
 
-DIALOG_RULES = ("reference.lp", "measures.lp", "relations.lp", "questions.lp", "taught.lp", "decide.lp")
+DIALOG_RULES = ("reference.lp", "measures.lp", "relations.lp", "questions.lp", "taught.lp", "knowledge.lp", "decide.lp")
 CHECK_SCENE = RULES_DIR / "check" / "dialog_scene.lp"
 
 

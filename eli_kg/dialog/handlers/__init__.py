@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from eli_kg.dialog.handlers.amend import Amend, Forget, Undo
 from eli_kg.dialog.handlers.answer import Answer
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.handlers.command import Command
 from eli_kg.dialog.handlers.help import Help
 from eli_kg.dialog.handlers.kind import Kind
+from eli_kg.dialog.handlers.knowledge import KnowQuestion, Tell
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
 from eli_kg.dialog.handlers.place import Place
@@ -41,6 +43,11 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.PLACE: Place(),
     RequestKind.TAUGHT_RULE: TaughtRuleHandler(),
     RequestKind.WHY: Why(),
+    RequestKind.TELL: Tell(),
+    RequestKind.KNOW_QUESTION: KnowQuestion(),
+    RequestKind.AMEND: Amend(),
+    RequestKind.FORGET: Forget(),
+    RequestKind.UNDO: Undo(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]
