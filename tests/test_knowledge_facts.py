@@ -1,0 +1,140 @@
+"""Facts told by talk (issue 21): whose a thing is, who a person is, what a thing is for, what
+kind a named item is; used in reference and questions, kept across a restart, in SPARQL and
+through export/import. Judged by the physics (what the arm grabbed or the hand was given) and
+by the replies."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from hypothesis import given, settings, strategies as st
+from rdflib import Graph, URIRef
+from rdflib.namespace import RDFS
+
+from actuation.scene import load_scene
+from eli_kg.clock import FixedClock
+from eli_kg.dialog.session import Session
+from eli_kg.interpret import RequestKind, request_from_slots
+from eli_kg.language import Grammar, Parser
+from eli_kg.learning.knowledge_vocab import KNOW
+from eli_kg.memory import Memory
+from eli_kg.paths import GRAMMAR_DIR, ONTOLOGY_DIR, SCENES_DIR
+from eli_kg.supervisor.local import open_supervisor
+
+SCENE = Path(__file__).parent / "data" / "scenes" / "knowledge_table.toml"
+
+
+@contextmanager
+def robot(store: Path | str, lifelog: Path) -> Iterator[Session]:
+    """A session on the knowledge table over `store` (a folder: a restart is a new one on it)."""
+    with Memory.open(str(store)) as memory:
+        session = Session.open(load_scene(SCENE, SCENES_DIR), memory, FixedClock(), open_supervisor(None, lifelog))
+        try:
+            yield session
+        finally:
+            session.close()
+
+
+def grabbed(record) -> list[str]:
+    """What the physics says the arm grabbed this turn (scene-file ids)."""
+    return [a.truth for a in record.actions if a.routine == "GrabCycle" and a.status == "done"]
+
+
+def test_owners_and_people_survive_a_restart_and_pick_the_object(tmp_path):
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        assert eli.say("Eli, the blue cup is Anna's.").say == "Okay. It's Anna's."
+        assert eli.say("Eli, the green cup is mine.").say == "Okay. It's yours."
+        anna = eli.say("Eli, Anna is my daughter.")
+        assert (anna.decision, anna.say) == ("learn:person", "Okay. Anna is your daughter.")
+        assert not any(w.label == "Anna's" for w in eli.agent.lexicon.names)  # a possessive is no name
+    with robot(store, lifelog) as eli:  # a restart: the facts are in memory
+        assert grabbed(eli.say("Eli, grab Anna's cup.")) == ["blue_cup"]
+        assert eli.say("Eli, whose cup is it?").say == "It's Anna's."
+        assert eli.say("Eli, who is Anna?").say == "Anna is your daughter."
+    with robot(store, lifelog) as eli:
+        assert grabbed(eli.say("Eli, grab my cup.")) == ["green_mug"]
+        assert eli.say("Eli, whose cup is this?").say == "It's yours."
+
+
+def test_a_kind_told_of_a_name_is_used_to_find_and_hand_over(tmp_path):
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        eli.point_at("tylenol")
+        assert eli.say("Eli, this is Tylenol.").decision == "learn:noun"
+        told = eli.say("Eli, remember that the Tylenol is a pain reliever.")
+        assert (told.decision, told.say) == ("learn:kind", "Okay. Tylenol is a kind of pain reliever.")
+        assert eli.say("Eli, Advil is a kind of ibuprofen.").decision == "learn:kind"
+    with robot(store, lifelog) as eli:
+        before = eli.robot.world.hand.handoffs_done
+        given_over = eli.say("Eli, give me a pain reliever.")
+        assert [a.truth for a in given_over.actions if a.routine == "HandOff"] == ["tylenol"]
+        assert eli.robot.world.hand.handoffs_done == before + 1  # the hand really took it
+        assert eli.say("Eli, what is Advil?").say == "Advil is a kind of ibuprofen."
+
+
+def test_remember_that_stores_a_fact_and_never_opens_a_verb_lesson(tmp_path):
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        told = eli.say("Eli, remember that the red pills are for the morning.")
+        assert (told.decision, told.say) == ("learn:purpose", "Okay. That's for the morning.")
+        assert told.actions == ()
+    with robot(store, lifelog) as eli:
+        assert eli.say("Eli, what are the red pills for?").say == "For the morning."
+        assert eli.say("Eli, what is the green cup for?").say == "I don't know what it's for."
+
+
+def test_misreadings_are_not_namings(tmp_path):
+    with robot("memory:", tmp_path / "lifelog") as eli:
+        for sentence in ("Eli, this is it.", "Eli, this is 5.", "Eli, the blue cup is mine."):
+            record = eli.say(sentence)
+            assert record.decision != "learn:noun", sentence
+        assert eli.agent.lexicon.names == () or all(w.label not in ("it", "5", "mine") for w in eli.agent.lexicon.names)
+        assert eli.say("Eli, Anna is my daughter.").decision == "learn:person"  # not "which object?"
+
+
+def test_facts_are_queryable_and_round_trip_through_export(tmp_path):
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        eli.say("Eli, the blue cup is Anna's.")
+        eli.say("Eli, Anna is my daughter.")
+    query = ("SELECT ?name ?kin WHERE { GRAPH eligraph:lexicon { ?thing eli:belongsTo ?p . "
+             "?p a eli:Person ; rdfs:label ?name ; eli:kinship ?kin } }")
+    with Memory.open(str(store)) as memory:
+        rows = [(str(r["name"]), str(r["kin"])) for r in memory.query(query).rows]
+        memory.export_trig(tmp_path / "backup.trig")
+    assert rows == [("Anna", "daughter")]
+    with Memory.open("memory:") as fresh:
+        fresh.import_file(tmp_path / "backup.trig")
+        assert [(str(r["name"]), str(r["kin"])) for r in fresh.query(query).rows] == rows
+    with robot(store, lifelog) as eli:  # and the imported-into store still serves the robot
+        assert grabbed(eli.say("Eli, grab Anna's cup.")) == ["blue_cup"]
+
+
+def test_every_knowledge_term_is_documented_and_mirrored():
+    graph = Graph().parse(ONTOLOGY_DIR / "knowledge.ttl", format="turtle")
+    defined = {s for s in graph.subjects(RDFS.comment, None) if isinstance(s, URIRef) and s.startswith(str(KNOW._NS))}
+    mirrored = {URIRef(str(KNOW._NS) + name) for name in KNOW.__annotations__}
+    assert defined == mirrored
+    for term in defined:
+        assert graph.value(term, RDFS.label) is not None and len(str(graph.value(term, RDFS.comment))) > 20
+
+
+_PARSER = Parser(Grammar.load(GRAMMAR_DIR))
+_NAMES = st.text(alphabet="bcdfghjklmnpqrstvwxz", min_size=3, max_size=8).map(lambda s: "Zy" + s)
+_KIN = st.sampled_from(["daughter", "son", "nurse", "neighbour", "granddaughter"])
+_COLORS = st.sampled_from(["blue", "green", "red", "white", "yellow"])
+
+
+@settings(max_examples=40, deadline=None)
+@given(name=_NAMES, kin=_KIN, color=_COLORS)
+def test_told_facts_parse_to_what_was_said(name, kin, color):
+    person = request_from_slots(_PARSER.parse(f"Eli, {name} is my {kin}").meaning)
+    assert (person.kind, person.person, person.kinship) == (RequestKind.TELL, name, kin)
+    owned = request_from_slots(_PARSER.parse(f"Eli, the {color} cup is {name}'s").meaning)
+    assert (owned.kind, owned.owner, owned.noun_phrase.color) == (RequestKind.TELL, name, color)
+    wanted = request_from_slots(_PARSER.parse(f"Eli, grab {name}'s {color} cup").meaning)
+    assert (wanted.kind, wanted.noun_phrase.owner, wanted.noun_phrase.color) == (RequestKind.COMMAND, name, color)
+    assert request_from_slots(_PARSER.parse(f"Eli, remember that {name} is my {kin}").meaning).remembered
