@@ -14,6 +14,7 @@ from rdflib import Graph, URIRef
 from rdflib.namespace import RDFS
 
 from actuation.scene import load_scene
+from eli_kg import cli
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.session import Session
 from eli_kg.interpret import RequestKind, request_from_slots
@@ -95,8 +96,8 @@ def test_misreadings_are_not_namings(tmp_path):
         assert eli.say("Eli, Anna is my daughter.").decision == "learn:person"  # not "which object?"
 
 
-def test_facts_are_queryable_and_round_trip_through_export(tmp_path):
-    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+def test_facts_are_queryable_and_round_trip_through_eli_memory(tmp_path, capsys):
+    store, copy, lifelog = tmp_path / "memory", tmp_path / "copy", tmp_path / "lifelog"
     with robot(store, lifelog) as eli:
         eli.say("Eli, the blue cup is Anna's.")
         eli.say("Eli, Anna is my daughter.")
@@ -104,13 +105,17 @@ def test_facts_are_queryable_and_round_trip_through_export(tmp_path):
              "?p a eli:Person ; rdfs:label ?name ; eli:kinship ?kin } }")
     with Memory.open(str(store)) as memory:
         rows = [(str(r["name"]), str(r["kin"])) for r in memory.query(query).rows]
-        memory.export_trig(tmp_path / "backup.trig")
     assert rows == [("Anna", "daughter")]
-    with Memory.open("memory:") as fresh:
-        fresh.import_file(tmp_path / "backup.trig")
-        assert [(str(r["name"]), str(r["kin"])) for r in fresh.query(query).rows] == rows
-    with robot(store, lifelog) as eli:  # and the imported-into store still serves the robot
+    assert cli.main(["memory", "--memory", str(store), "export", str(tmp_path / "backup.trig")]) == 0
+    assert cli.main(["memory", "--memory", str(copy), "import", str(tmp_path / "backup.trig")]) == 0
+    capsys.readouterr()
+    with Memory.open(str(copy)) as memory:
+        assert [(str(r["name"]), str(r["kin"])) for r in memory.query(query).rows] == rows
+    with robot(copy, lifelog) as eli:  # the restored store serves the robot: facts and lessons
         assert grabbed(eli.say("Eli, grab Anna's cup.")) == ["blue_cup"]
+        assert eli.say("Eli, that's wrong.").decision == "undone"  # the last lesson: who Anna is
+        assert eli.say("Eli, who is Anna?").say == "I don't know who Anna is."
+        assert eli.say("Eli, whose cup is it?").say == "It's Anna's."
 
 
 def test_every_knowledge_term_is_documented_and_mirrored():
