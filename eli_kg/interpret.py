@@ -251,8 +251,9 @@ def _knowledge_request(slots: Mapping[str, str]) -> Request | None:
     if amend is not None:
         said = slots.get("NAME") if amend != "rename" else slots.get("NAME") or slots.get("DICT")
         if amend == "condition":
-            return Request(RequestKind.AMEND, NounPhrase(name=slots.get("NAME"), color=slots.get("COLOR")),
-                           amend=amend, asserted_name=slots.get("NAME"))
+            named = slots.get("NAME") or slots.get("DICT")
+            return Request(RequestKind.AMEND, NounPhrase(name=named, color=slots.get("COLOR")),
+                           amend=amend, asserted_name=named)
         return Request(RequestKind.AMEND, NounPhrase(), amend=amend, asserted_name=said)
     if "WHOSE" in slots or "FOR_WHAT" in slots or "WHO" in slots:
         query = "whose" if "WHOSE" in slots else "what_for" if "FOR_WHAT" in slots else "who"

@@ -143,3 +143,9 @@ def test_told_facts_parse_to_what_was_said(name, kin, color):
     wanted = request_from_slots(_PARSER.parse(f"Eli, grab {name}'s {color} cup").meaning)
     assert (wanted.kind, wanted.noun_phrase.owner, wanted.noun_phrase.color) == (RequestKind.COMMAND, name, color)
     assert request_from_slots(_PARSER.parse(f"Eli, remember that {name} is my {kin}").meaning).remembered
+
+
+def test_a_condition_on_a_name_parses_with_its_object_word():
+    condition = request_from_slots(_PARSER.parse("Eli, a juice box has to be orange").meaning)
+    assert (condition.kind, condition.amend, condition.asserted_name, condition.noun_phrase.color) == \
+        (RequestKind.AMEND, "condition", "juice", "orange")

@@ -15,7 +15,7 @@ from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, name_key
-from eli_kg.learning.nouns import name_refusal
+from eli_kg.learning.nouns import is_number, name_refusal
 from eli_kg.learning.words import verb_word
 
 RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught verb waits for "yes"
@@ -26,6 +26,8 @@ def refuse_name(services: Services, name: str, reserved: frozenset[str]) -> Turn
     if name_key(name) in reserved:
         return TurnOutcome(say=(services.replies.say("reserved_word", name=name),),
                            decision=DecisionCode.REFUSE_RESERVED)
+    if is_number(name):
+        return TurnOutcome(say=(services.replies.say("name_number"),), decision=DecisionCode.REFUSE_NAME_NUMBER)
     refusal = name_refusal(name)
     if refusal is not None:
         return TurnOutcome(say=(services.replies.say(refusal),), decision=coded("refuse", refusal))

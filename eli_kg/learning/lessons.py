@@ -20,6 +20,7 @@ import pyoxigraph as ox
 from rdflib import BNode, Literal, URIRef
 from rdflib.namespace import PROV, RDF
 
+from eli_kg.decisions import DecisionCode
 from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.backend import Triple
 from eli_kg.memory.core import Written
@@ -78,7 +79,7 @@ def net_changes(writes: Sequence[Written]) -> tuple[Change, ...]:
 
 def is_lesson(decision: str) -> bool:
     """Whether a turn that ended in `decision` taught something (opening a verb lesson is not yet one)."""
-    return decision.startswith("learn:") and decision != "learn:open"
+    return decision.startswith("learn:") and decision != DecisionCode.LEARN_OPEN
 
 
 class Lessons:

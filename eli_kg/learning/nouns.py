@@ -37,9 +37,12 @@ def name_refusal(name: str) -> str | None:
     """The reply key for why `name` cannot be learned, or None if it can."""
     if len(normalize_name(name)) > MAX_NAME_CHARS:
         return "name_too_long"
-    if normalize_name(name).replace(" ", "").isdigit():  # "this is 5": a number is not a name (issue 21)
-        return "name_number"
     return None
+
+
+def is_number(name: str) -> bool:
+    """'this is 5': a number said where a name goes is not a name (issue 21)."""
+    return normalize_name(name).replace(" ", "").isdigit()
 
 
 @dataclass(frozen=True)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 
 from eli_kg.decisions import DecisionCode
+from eli_kg.dialog import teaching
 from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
@@ -15,7 +16,6 @@ from eli_kg.interpret import Request
 from eli_kg.language.lexicon import name_key
 from eli_kg.learning.knowledge import Knowledge
 from eli_kg.learning.lessons import Lessons
-from eli_kg.learning.nouns import name_refusal
 from eli_kg.memory import GraphName
 from eli_kg.vocab import ELI
 
@@ -48,9 +48,9 @@ class Amend(Handler):
             services.memory.remove(GraphName.MODELS, (view.model.model, None, None))
             return TurnOutcome(say=(replies.say("view_removed", name=old),), decision=DecisionCode.LEARN_NOT_VIEW,
                                models_changed=True)
-        refused = name_refusal(name)
-        if refused is not None or name_key(name) in turn.reserved:
-            return TurnOutcome(say=(replies.say("reserved_word", name=name),), decision=DecisionCode.REFUSE_RESERVED)
+        refused = teaching.refuse_name(services, name, turn.reserved)
+        if refused is not None:
+            return refused
         word = services.nouns.find_word(name)
         new_word = word is None
         if word is None:
