@@ -142,9 +142,9 @@ def owner_of(words: str | None) -> str | None:
 
 
 def is_possessive(word: str) -> bool:
-    """A possessive said where a name could go ("Anna's"): never a name."""
+    """A possessive said where a name could go ("Anna's", "mine"): never a name."""
     folded = word.casefold()
-    return " " not in folded and folded.endswith(("'s", "\u2019s")) and len(folded) > 2
+    return folded == "mine" or (" " not in folded and folded.endswith(("'s", "\u2019s")) and len(folded) > 2)
 
 
 def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
@@ -261,8 +261,8 @@ def _knowledge_request(slots: Mapping[str, str]) -> Request | None:
     if "PERSON" in slots and "KINSHIP" in slots:
         return Request(RequestKind.TELL, NounPhrase(), person=slots["PERSON"], kinship=slots["KINSHIP"],
                        remembered=remembered)
-    if "OWNER" in slots:
-        return Request(RequestKind.TELL, np, owner=owner_of(slots["OWNER"]), remembered=remembered)
+    if "OWNER" in slots or "BELONGS_ME" in slots:
+        return Request(RequestKind.TELL, np, owner=owner_of(slots.get("OWNER", "me")), remembered=remembered)
     if "PURPOSE" in slots:
         return Request(RequestKind.TELL, np, purpose=slots["PURPOSE"], remembered=remembered)
     asserted = slots.get("DICT") if "FACT" in slots and "NAME" not in slots else None

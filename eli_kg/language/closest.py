@@ -21,6 +21,9 @@ from eli_kg.language.parser import Parser, tokenize
 MAX_DELETED = 2  # surplus words one grammar word may take up
 DEPTH_COST = 0.001  # per rule used: of two equally near sentences, the plainer wins
 DICTATED_COST = 0.01  # per dictated word: a known word wins over dictation
+# Rules whose words only the person can choose: learned names and verbs, and whose a thing is
+# ("mine", grammar/knowledge.grammar), so that no sentence is made up around them.
+_THEIRS = (*CATEGORIES, "OWNER")
 LOST_WORD_COST = 0.005  # per word said that the suggestion drops: of two as near, the one keeping more
 
 
@@ -89,7 +92,7 @@ class _EditChart(Chart[str]):
         return (canonical,)
 
     def admit(self, name: str, cell: Said) -> Said:
-        if name in CATEGORIES:  # a name or verb is the person's to say: never put in or swapped
+        if name in _THEIRS:  # a name, verb or owner is the person's to say: never put in or swapped
             return {end: value for end, value in cell.items() if value[0] < 0.5}
         return cell
 
