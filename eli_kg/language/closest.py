@@ -21,9 +21,10 @@ from eli_kg.language.parser import Parser, tokenize
 MAX_DELETED = 2  # surplus words one grammar word may take up
 DEPTH_COST = 0.001  # per rule used: of two equally near sentences, the plainer wins
 DICTATED_COST = 0.01  # per dictated word: a known word wins over dictation
-# Rules whose words only the person can choose: learned names and verbs, and whose a thing is
-# ("mine", grammar/knowledge.grammar), so that no sentence is made up around them.
-_THEIRS = (*CATEGORIES, "OWNER")
+# Rules whose words only the person can choose: learned names and verbs, whose a thing is
+# ("mine", grammar/knowledge.grammar) and the quality a taught rule gives ("... is fragile",
+# grammar/taught_rules.grammar), so that no sentence or lesson is made up around them.
+_THEIRS = (*CATEGORIES, "OWNER", "QUALITY")
 LOST_WORD_COST = 0.005  # per word said that the suggestion drops: of two as near, the one keeping more
 
 
