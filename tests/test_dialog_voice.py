@@ -37,9 +37,6 @@ def test_a_spoken_question_is_answered_like_a_typed_one(session, tmp_path):
     assert record.say == "It's blue."
 
 
-@pytest.mark.xfail(reason="known regression, issue 20 item 7 open: with the grown grammar (relations, "
-                          "placing) the n-gram recognizer hears 'grab the white thing' said without the "
-                          "attention word as 'eli bow white thing'", strict=False)
 def test_speech_without_the_attention_word_does_nothing(session, tmp_path):
     wav = tmp_path / "chatter.wav"
     speak_to_file("grab the white thing", wav)

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from eli_kg.bench.asr import figure_lexicon, same_slots
-from eli_kg.speech.asr import Recognizer
+from eli_kg.speech.asr import SEARCH_NAME, Recognizer
 from eli_kg.speech.audio import read_audio
 from eli_kg.speech.noise import add_noise
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
@@ -165,14 +165,16 @@ class _Hypothesis:
 
 class _DecoderHearing:
     """A decoder stand-in: for each utterance in turn, a best guess and an N-best list
-    (the last one again for any further utterance)."""
+    (the last one again for any further utterance), the same in both of its searches."""
 
     def __init__(self, *hearings: tuple[str, list[str]]) -> None:
         self.hearings = list(hearings)
         self.best, self.rest = "", []
+        self.search = ""
 
     def start_utt(self):
-        self.best, self.rest = self.hearings.pop(0) if len(self.hearings) > 1 else self.hearings[0]
+        if self.search != SEARCH_NAME:   # the model of every sentence hears the same utterance again
+            self.best, self.rest = self.hearings.pop(0) if len(self.hearings) > 1 else self.hearings[0]
 
     def hyp(self):
         return _Hypothesis(self.best)
@@ -181,6 +183,8 @@ class _DecoderHearing:
         return iter(_Hypothesis(h) for h in self.rest)
 
     def reinit_feat(self): pass
+    def activate_search(self, name):
+        self.search = name
     def process_raw(self, *_args, **_kwargs): pass
     def end_utt(self): pass
 

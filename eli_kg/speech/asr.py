@@ -20,7 +20,7 @@ import itertools
 import tempfile
 import time
 import tomllib
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,7 +38,8 @@ from eli_kg.speech.pronounce import (
     load_extra_pronunciations,
 )
 
-SEARCH_NAME = "eli"
+SEARCH_NAME = "eli"          # the n-gram model of every sentence (or the grammar's graph)
+USUAL_SEARCH = "eli_usual"   # the n-gram model of the sentences usually said (UsagePrior.seldom)
 NBEST = 30                  # hypotheses checked against the grammar, best first (100: no better, slower)
 CORPUS_SENTENCES = 40000    # sentences drawn from the grammar to train the n-gram model
 CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
@@ -84,7 +85,10 @@ def load_usage(path: Path = USAGE_FILE) -> UsagePrior:
             raise GrammarError(f"{path}: alternative_weight.{rule} must be a table like {{ det = 12, point = 1 }}")
         weights[rule] = {first: _number(path, f"alternative_weight.{rule}.{first}", weight, most=None)
                          for first, weight in alternatives.items()}
-    return UsagePrior(chances, weights)
+    listening = table.get("listening", {})
+    seldom = _number(path, "listening.seldom", listening.get("seldom", 0.0), most=1e9)
+    unaddressed = _number(path, "listening.unaddressed", listening.get("unaddressed", 0.0), most=1.0)
+    return UsagePrior(chances, weights, seldom, unaddressed)
 
 
 def _number(path: Path, key: str, value: object, most: float | None) -> float:
@@ -118,6 +122,15 @@ class Heard:
     def real_time_factor(self) -> float:
         """Decoding time over audio length (0.1 means ten times faster than real time)."""
         return self.seconds_decoding / self.seconds_audio if self.seconds_audio > 0 else 0.0
+
+
+@dataclass(frozen=True)
+class _Guess:
+    """One search's guess: its words, and whether they were said to the robot (with the
+    attention word) or are a request said to someone else."""
+
+    text: str
+    addressed: bool
 
 
 def dither(pcm: np.ndarray) -> np.ndarray:
@@ -208,6 +221,8 @@ class Recognizer:
         if search == "auto":
             search = "fsg" if len(self.grammar.words()) <= FSG_MAX_WORDS else "ngram"
         self.search = search
+        self._searches = (SEARCH_NAME,) if search == "fsg" else (USUAL_SEARCH, SEARCH_NAME)
+        self._attention_words = self.grammar.rule_words(load_usage(self.usage_file).attention)
         config = Config(hmm=get_model_path("en-us/en-us"), dict=get_model_path("en-us/cmudict-en-us.dict"),
                         samprate=RECOGNIZER_RATE_HZ, loglevel="FATAL")
         for key, value in (DECODER_OPTIONS | (NGRAM_OPTIONS if search == "ngram" else {})).items():
@@ -221,7 +236,7 @@ class Recognizer:
                 self._decoder.add_jsgf_string(SEARCH_NAME, lowered)
             else:
                 self._add_language_model()
-            self._decoder.activate_search(SEARCH_NAME)
+            self._decoder.activate_search(self._searches[0])
         except GrammarError:
             raise
         except (RuntimeError, ValueError) as err:
@@ -260,51 +275,88 @@ class Recognizer:
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
     def _decode(self, pcm: np.ndarray, *, best_only: bool = False) -> str:
-        # A fresh front end for every utterance: its noise estimate would otherwise carry
-        # over from the last one, and the same recording be heard differently after another.
-        self._decoder.reinit_feat()
-        self._decoder.start_utt()
-        self._decoder.process_raw(pcm.tobytes(), no_search=False, full_utt=True)
-        self._decoder.end_utt()
-        return self._best_in_grammar(best_only)
+        """What the grammar makes of the recording ("" if nothing, or speech not meant for the robot).
 
-    def _best_in_grammar(self, best_only: bool) -> str:
-        """The best hypothesis the grammar accepts, or "" (with `best_only`: the best
-        hypothesis if the grammar accepts it, else "")."""
+        The n-gram search hears it first with the model of the usual sentences and takes
+        its guess; only when that model makes nothing of it, with the model of every
+        sentence. One model of both would share n-gram histories between them, so every
+        seldom request kind added to the grammar would blur the usual commands ("grab the
+        white thing" heard as "grab wide thing"); the usual model stays the same however
+        many seldom kinds are added. (pocketsphinx's N-best scores are normalized per
+        search, so the two models' guesses cannot be weighed against each other.)
+        """
+        for search in self._searches:
+            if len(self._searches) > 1:
+                self._decoder.activate_search(search)
+            # A fresh front end for every utterance: its noise estimate would otherwise carry
+            # over from the last one, and the same recording be heard differently after another.
+            self._decoder.reinit_feat()
+            self._decoder.start_utt()
+            self._decoder.process_raw(pcm.tobytes(), no_search=False, full_utt=True)
+            self._decoder.end_utt()
+            guess = self._best_in_grammar(best_only)
+            if guess is not None:
+                return guess.text if guess.addressed else ""
+        return ""
+
+    def _best_in_grammar(self, best_only: bool) -> _Guess | None:
+        """The best hypothesis the grammar accepts or that is a request said to someone
+        else (without the attention word), or None (with `best_only`: only the best
+        hypothesis is looked at)."""
         best = self._decoder.hyp()
         if best is None:
-            return ""
+            return None
         if self.search == "fsg":
-            return " ".join(best.hypstr.lower().split())
-        if best_only:
-            words = hypothesis_words(best.hypstr)
-            return " ".join(words) if words and self.grammar.accepts(words) else ""
+            return _Guess(" ".join(best.hypstr.lower().split()), True)
         tried: set[tuple[str, ...]] = set()
         # Lazily: the N-best search runs only when the best hypothesis is not in the grammar.
         # On near-silence pocketsphinx's N-best list can hold None.
-        nbest = (h.hypstr for h in itertools.islice(self._decoder.nbest(), NBEST) if h is not None)
+        nbest = (h.hypstr for h in itertools.islice(self._decoder.nbest(), 0 if best_only else NBEST)
+                 if h is not None)
         for hypstr in itertools.chain((best.hypstr,), nbest):
             words = hypothesis_words(hypstr)
-            if words in tried:   # the N-best list repeats word strings (fillers, variants)
+            if not words or words in tried:   # the N-best list repeats word strings (fillers, variants)
                 continue
             tried.add(words)
-            if words and self.grammar.accepts(words):
-                return " ".join(words)
-        return ""
+            if self.grammar.accepts(words):
+                return _Guess(" ".join(words), True)
+            if self._unaddressed(words):
+                return _Guess(" ".join(words), False)
+        return None
+
+    def _unaddressed(self, words: tuple[str, ...]) -> bool:
+        """Whether the words are a request of the grammar said without the attention word."""
+        if not self._attention_words or any(w in self._attention_words for w in words):
+            return False
+        attention = (self._attention_words[0],)
+        return self.grammar.accepts(attention + words) or self.grammar.accepts(words + attention)
 
     def _add_language_model(self) -> None:
-        """Train the n-gram model on sentences from the grammar and add it as the search."""
-        corpus = self.grammar.sentences(CORPUS_SENTENCES, CORPUS_SEED, load_usage(self.usage_file))
+        """Train the n-gram models on sentences from the grammar and add them as searches:
+        every sentence (SEARCH_NAME) and the usual ones (USUAL_SEARCH), each with its share
+        of requests said to someone else."""
+        usage = load_usage(self.usage_file)
         sayable = [w for w in self.grammar.words() if w not in set(self.unpronounceable)]
-        try:
-            counts = NGramCounts.from_sentences(corpus, LM_ORDER)
-        except JsgfSyntaxError as err:   # the prior names a rule or alternative this grammar lacks
-            raise GrammarError(f"{self.usage_file}: {err}") from None
-        text = arpa_text(counts, sayable)
-        with tempfile.TemporaryDirectory(prefix="eli-lm-") as folder:
-            path = Path(folder) / "grammar.arpa"
-            path.write_text(text, encoding="utf-8")
-            self._decoder.add_lm_file(SEARCH_NAME, str(path))
+        for search, prior in ((SEARCH_NAME, usage), (USUAL_SEARCH, usage.without_seldom())):
+            try:
+                counts = NGramCounts.from_sentences(self._corpus(prior), LM_ORDER)
+            except JsgfSyntaxError as err:   # the prior names a rule or alternative this grammar lacks
+                raise GrammarError(f"{self.usage_file}: {err}") from None
+            text = arpa_text(counts, sayable)
+            with tempfile.TemporaryDirectory(prefix="eli-lm-") as folder:
+                path = Path(folder) / "grammar.arpa"
+                path.write_text(text, encoding="utf-8")
+                self._decoder.add_lm_file(search, str(path))
+
+    def _corpus(self, usage: UsagePrior) -> Iterator[tuple[str, ...]]:
+        """Sentences drawn from the grammar, and a share of them said to someone else: a
+        model that can hear "grab the white thing" as it was said, without "Eli", is not
+        made to hear an attention word that was not said ("eli bow white thing")."""
+        unaddressed = round(CORPUS_SENTENCES * usage.unaddressed) if self._attention_words else 0
+        yield from self.grammar.sentences(CORPUS_SENTENCES - unaddressed, CORPUS_SEED, usage)
+        if unaddressed:
+            yield from self.grammar.sentences(unaddressed, CORPUS_SEED + 1, usage,
+                                              silent=frozenset({usage.attention}))
 
     def _add_extra_pronunciations(self) -> None:
         """Add the shipped pronunciation variants (e.g. "eli" as "ee-lee") under free names."""

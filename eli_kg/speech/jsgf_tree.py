@@ -117,19 +117,25 @@ class JsgfGrammar:
                 seen.setdefault(word, None)
         return tuple(seen)
 
+    def rule_words(self, name: str) -> tuple[str, ...]:
+        """The words of one rule's own body, in first-seen order (none if no such rule)."""
+        body = self.rules.get(name)
+        return tuple(dict.fromkeys(_terminals(body))) if body is not None else ()
+
     def accepts(self, words: tuple[str, ...]) -> bool:
         """Whether a public rule derives exactly these words."""
         return any(len(words) in _Matcher(self, words).ends(RuleRef(name), 0) for name in self.public)
 
     def sentences(self, count: int, seed: int, usage: UsagePrior | None = None,
-                  max_words: int = 30) -> Iterator[tuple[str, ...]]:
+                  max_words: int = 30, silent: frozenset[str] = frozenset()) -> Iterator[tuple[str, ...]]:
         """`count` random sentences; options are taken with OPTION_CHANCE (people
         say few of a grammar's optional words; 0.2 measured better than 0.1, 0.3 and 0.5).
 
         Alternatives that are single words are drawn uniformly; alternatives with
         structure are drawn in proportion to 1 / rank, on the assumption that grammar
         writers list the usual form first (attention word first, commands before replies).
-        `usage` overrides both where it knows better (see UsagePrior).
+        `usage` overrides both where it knows better (see UsagePrior). The rules named in
+        `silent` say nothing (the attention word left unsaid: speech not meant for the robot).
         """
         usage = usage or UsagePrior()
         # A prior for rules this grammar does not have does not apply to it.
@@ -144,11 +150,9 @@ class JsgfGrammar:
             if unknown:
                 raise JsgfSyntaxError(f"<{rule}> has no alternative starting with "
                                       + ", ".join(f"<{u}>" for u in sorted(unknown)))
-        drawing = _Drawing(
-            random.Random(seed), usage.option_chances,
-            {rule: tuple(itertools.accumulate(weights.get(_leading_ref(a) or "", 1.0)
-                                              for a in choices[rule].alternatives))
-             for rule, weights in weighted.items()})
+        drawing = _Drawing(random.Random(seed), usage.option_chances,
+                           {rule: _cumulative_weights(choices[rule], weights) for rule, weights in weighted.items()},
+                           silent)
         made = 0
         while made < count:
             out: list[str] = []
@@ -164,6 +168,8 @@ class JsgfGrammar:
         if isinstance(node, Terminal):
             out.append(node.word)
         elif isinstance(node, RuleRef):
+            if node.name in drawing.silent:
+                return
             body = self.rules[node.name]
             weights = drawing.rule_weights.get(node.name)
             if weights is not None and isinstance(body, Choice):
@@ -200,10 +206,25 @@ class UsagePrior:
     OPTION_CHANCE / REPEAT_CHANCE): rare for filler words, often for articles.
     `alternative_weights`: rule name -> {rule its alternative starts with -> weight}:
     how often each alternative of that rule is said, relative to the others (1 if unlisted).
+    `seldom`: alternatives weighted below this are seldom said (see without_seldom).
+    `unaddressed`: the share of what the recognizer hears that is a request said to
+    someone else, without the attention word (`attention` names its rule).
     """
 
     option_chances: Mapping[str, float] = field(default_factory=dict)
     alternative_weights: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+    seldom: float = 0.0
+    unaddressed: float = 0.0
+    attention: str = "attn"
+
+    def without_seldom(self) -> UsagePrior:
+        """This prior with every alternative weighted below `seldom` never said: the
+        sentences people usually say. A rule whose listed alternatives are all seldom
+        and that has no unlisted one keeps them all (see `sentences`: unlisted weigh 1)."""
+        usual: dict[str, Mapping[str, float]] = {}
+        for rule, weights in self.alternative_weights.items():
+            usual[rule] = {first: (weight if weight >= self.seldom else 0.0) for first, weight in weights.items()}
+        return UsagePrior(self.option_chances, usual, 0.0, self.unaddressed, self.attention)
 
 
 @dataclass
@@ -213,6 +234,7 @@ class _Drawing:
     rng: random.Random
     option_chances: Mapping[str, float]
     rule_weights: Mapping[str, tuple[float, ...]]
+    silent: frozenset[str]
 
 
 class _Matcher:
@@ -350,6 +372,15 @@ def _terminals(node: Node) -> Iterator[str]:
 @lru_cache(maxsize=64)
 def _cumulative_rank_weights(size: int) -> tuple[float, ...]:
     return tuple(itertools.accumulate(1.0 / (rank + 1) ** RANK_EXPONENT for rank in range(size)))
+
+
+def _cumulative_weights(choice: Choice, weights: Mapping[str, float]) -> tuple[float, ...]:
+    """The running sum of the alternatives' weights (1 if unlisted); when every one weighs
+    nothing (all left out as seldom, see UsagePrior.without_seldom), they weigh alike."""
+    cumulative = tuple(itertools.accumulate(weights.get(_leading_ref(a) or "", 1.0) for a in choice.alternatives))
+    if cumulative[-1] <= 0.0:
+        return tuple(float(n) for n in range(1, len(choice.alternatives) + 1))
+    return cumulative
 
 
 def _leading_ref(node: Node) -> str | None:
