@@ -73,3 +73,36 @@ def test_a_prior_for_rules_the_grammar_lacks_does_not_apply():
 def test_an_undefined_rule_is_named():
     with pytest.raises(JsgfSyntaxError, match="<nowhere>"):
         JsgfGrammar.parse("public <top> = eli <nowhere>;")
+
+
+GROWING = """#JSGF V1.0;
+grammar growing;
+public <top> = <attn> <request>;
+<attn> = eli | robot;
+<request> = (<grab> <obj>) | (<look> <obj>) %s;
+<grab> = grab | take;
+<look> = look at;
+<obj> = it | the (red | blue) thing;
+<forget> = forget | never mind;
+<wash> = wash | clean;
+"""
+
+
+def test_a_seldom_request_kind_added_to_the_grammar_leaves_the_usual_sentences_as_they_were():
+    # as a part adding a request kind does: a grammar file, a line in <request>, a weight of 0.05
+    weights = {"request": {"grab": 2.0, "look": 1.0, "forget": 0.05}}
+    grown = {"request": {**weights["request"], "wash": 0.05}}
+    before = JsgfGrammar.parse(GROWING % "| (<forget> <obj>)")
+    after = JsgfGrammar.parse(GROWING % "| (<forget> <obj>) | (<wash> <obj>)")
+    drawn = list(before.sentences(500, seed=4, usage=UsagePrior({}, weights, seldom=0.1).without_seldom()))
+    assert drawn == list(after.sentences(500, seed=4, usage=UsagePrior({}, grown, seldom=0.1).without_seldom()))
+    assert not {"forget", "never", "wash", "clean"} & {w for s in drawn for w in s}
+    everything = [w for s in after.sentences(2000, seed=4, usage=UsagePrior({}, grown)) for w in s]
+    assert "wash" in everything or "clean" in everything   # the model of every sentence still says them
+
+
+def test_a_rule_left_silent_says_nothing():
+    grammar = JsgfGrammar.parse(SMALL)
+    drawn = list(grammar.sentences(200, seed=2, silent=frozenset({"attn"})))
+    assert not {"eli", "robot"} & {w for s in drawn for w in s}
+    assert any(s[0] == "grab" for s in drawn)

@@ -263,6 +263,8 @@ class Recognizer:
             return Heard(self._decode(dither(pcm)), seconds_audio, time.perf_counter() - start, None)
         text = self._decode(dither(gate_noise(pcm)))
         if not text:
+            # (Also after speech heard as said to someone else: in noise the attention word
+            # is what is lost first, and what the second hearing alone made out is asked about.)
             # A second hearing through RNNoise, taken only when its best guess is in the
             # grammar. Measured on the benchmark (MBROLA voices, live grammar, of 150):
             # 10 dB pink noise 125 -> 135 right (3 more wrong), white 105 -> 116 (5 more
@@ -275,7 +277,12 @@ class Recognizer:
         return Heard(text, seconds_audio, time.perf_counter() - start, None)
 
     def _decode(self, pcm: np.ndarray, *, best_only: bool = False) -> str:
-        """What the grammar makes of the recording ("" if nothing, or speech not meant for the robot).
+        """What the grammar makes of the recording ("" if nothing, or speech not meant for the robot)."""
+        guess = self._hear(pcm, best_only=best_only)
+        return guess.text if guess is not None and guess.addressed else ""
+
+    def _hear(self, pcm: np.ndarray, *, best_only: bool = False) -> _Guess | None:
+        """The guess of the first of the searches that makes something of the recording.
 
         The n-gram search hears it first with the model of the usual sentences and takes
         its guess; only when that model makes nothing of it, with the model of every
@@ -296,8 +303,8 @@ class Recognizer:
             self._decoder.end_utt()
             guess = self._best_in_grammar(best_only)
             if guess is not None:
-                return guess.text if guess.addressed else ""
-        return ""
+                return guess
+        return None
 
     def _best_in_grammar(self, best_only: bool) -> _Guess | None:
         """The best hypothesis the grammar accepts or that is a request said to someone
