@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from eli_kg.paths import PROJECT_ROOT
-from eli_kg.speech.asr import Recognizer
+from eli_kg.speech.asr import USAGE_FILE, Recognizer
 from eli_kg.speech.audio import read_audio
 from eli_kg.speech.noise import NOISE_COLOURS, add_noise, sox_missing
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
@@ -53,21 +53,25 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--rates", default=",".join(map(str, RATES_WPM)), help="speaking rates, words per minute")
     parser.add_argument("--grammar", choices=("live", "figures"), default="live",
                         help="live: grammar/ with the figures' names, scored on slots; figures: the test grammar, word for word")
+    parser.add_argument("--grammar-dir", type=Path, default=None,
+                        help="with --grammar live: another folder of *.grammar files (e.g. grammar/ with request kinds added)")
+    parser.add_argument("--usage", type=Path, default=USAGE_FILE,
+                        help="the usage prior of the recognizer's n-gram models (default: the shipped usage.toml)")
 
 
 def _words(text: str) -> str:
     return " ".join(re.sub(r"[^a-z' ]", " ", text.lower()).split())
 
 
-def _jsgf(grammar: str) -> str:
-    """The JSGF the benchmark recognizes with."""
+def _jsgf(grammar: str, folder: Path | None = None) -> str:
+    """The JSGF the benchmark recognizes with (`folder`: the live grammar's files, if not grammar/)."""
     if grammar == "figures":
         dictation = [w for w in (DATA / "dictation.txt").read_text().split() if w]
         return string.Template((DATA / "figures.jsgf").read_text()).substitute(
             names=" | ".join(FIGURE_NAMES), dictation=" | ".join(dictation))
     from eli_kg.language import Grammar, export_jsgf, load_dictation_words
 
-    return export_jsgf(Grammar.load(), figure_lexicon(), load_dictation_words())
+    return export_jsgf(Grammar.load(folder) if folder else Grammar.load(), figure_lexicon(), load_dictation_words())
 
 
 def figure_lexicon() -> Lexicon:
@@ -82,11 +86,11 @@ def figure_lexicon() -> Lexicon:
     return lexicon
 
 
-def _figure_parser() -> Parser:
+def _figure_parser(folder: Path | None = None) -> Parser:
     """The live grammar's parser with the figures' words: what a turn does next with speech."""
     from eli_kg.language import Grammar, Parser
 
-    return Parser(Grammar.load(), figure_lexicon())
+    return Parser(Grammar.load(folder) if folder else Grammar.load(), figure_lexicon())
 
 
 def _scorer(grammar: str, parser: Parser) -> Callable[[str, str], bool]:
@@ -139,10 +143,10 @@ def run(args: argparse.Namespace) -> int:
         return 2
     lines = (DATA / "figure_utterances.txt").read_text().splitlines()
     utterances = [line for line in lines if line and not line.startswith("#")]
-    parser = _figure_parser()
+    parser = _figure_parser(args.grammar_dir)
     same = _scorer(args.grammar, parser)
     start = time.perf_counter()
-    recognizer = Recognizer(_jsgf(args.grammar), denoise=not args.no_denoise)
+    recognizer = Recognizer(_jsgf(args.grammar, args.grammar_dir), denoise=not args.no_denoise, usage_file=args.usage)
     print(f"grammar: {args.grammar}, {recognizer.search} search, noise removal {'off' if args.no_denoise else 'on'}, "
           f"built in {time.perf_counter() - start:.1f} s")
     conditions = ("clean",) + NOISE_COLOURS
