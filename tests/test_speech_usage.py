@@ -62,3 +62,21 @@ def test_a_prior_naming_an_alternative_the_grammar_lacks_is_refused_with_its_fil
     jsgf = "#JSGF V1.0;\ngrammar t;\npublic <np> = (<pron>) | (the <obj>);\n<pron> = it | them;\n<obj> = cup | box;\n"
     with pytest.raises(GrammarError, match=r"usage\.toml: <np> has no alternative starting with <pointing>"):
         Recognizer(jsgf, search="ngram", usage_file=path)
+
+
+@pytest.mark.parametrize("table, message", [
+    ("seldom = -1", r"listening\.seldom must be a number above 0"),
+    ("unaddressed = 2", r"listening\.unaddressed must be a number from 0 to 1"),
+])
+def test_a_listening_setting_out_of_range_is_refused_by_name(tmp_path, table, message):
+    path = tmp_path / "usage.toml"
+    path.write_text(f"[listening]\n{table}\n")
+    with pytest.raises(GrammarError, match=message):
+        load_usage(path)
+
+
+def test_the_shipped_prior_leaves_the_issue_20_kinds_out_of_the_usual_sentences():
+    usage = load_usage()
+    usual = usage.without_seldom()
+    drawn = {w for s in live_jsgf().sentences(3000, seed=1, usage=usual) for w in s}
+    assert "grab" in drawn and not {"beside", "tallest", "reddest", "between"} & drawn

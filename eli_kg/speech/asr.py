@@ -86,7 +86,7 @@ def load_usage(path: Path = USAGE_FILE) -> UsagePrior:
         weights[rule] = {first: _number(path, f"alternative_weight.{rule}.{first}", weight, most=None)
                          for first, weight in alternatives.items()}
     listening = table.get("listening", {})
-    seldom = _number(path, "listening.seldom", listening.get("seldom", 0.0), most=1e9)
+    seldom = _number(path, "listening.seldom", listening["seldom"], most=None) if "seldom" in listening else 0.0
     unaddressed = _number(path, "listening.unaddressed", listening.get("unaddressed", 0.0), most=1.0)
     return UsagePrior(chances, weights, seldom, unaddressed)
 
