@@ -6,9 +6,11 @@ nothing then heard is in the grammar, the recognizer listens once more through R
 (`denoise.suppress_noise`) and takes that hearing only if its best guess is a sentence of
 the grammar.
 Decoding the grammar itself as a finite-state graph is far too slow for the live
-grammar (a minute per utterance), so by default the recognizer trains a small n-gram
-model on sentences drawn from the grammar, decodes with it, and takes the best of the
-N-best hypotheses the grammar accepts ("" when none does). Every word the grammar uses
+grammar (a minute per utterance), so by default the recognizer trains small n-gram
+models on sentences drawn from the grammar (one of the sentences usually said, one of
+every sentence: see `Recognizer._hear`), decodes with them, and takes the best of the
+N-best hypotheses the grammar accepts ("" when none does, or when the best is a request
+said without the attention word: speech meant for someone else). Every word the grammar uses
 must be pronounceable: words missing from cmudict get phones from espeak-ng; words that
 still have none are listed in `Recognizer.unpronounceable` so callers can say "I can
 hear that name only when typed".
