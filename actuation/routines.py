@@ -296,8 +296,15 @@ class TableDeposit(Steps):
             carrying = [lambda: rise_to(self.body, grasp.carry_z), lambda: MoveHand(self.body, high),
                         lambda: MoveHand(self.body, above)]
         opening = grasp.opening if grasp is not None else GRIPPER_MAX_OPENING
+        # Holding something at the start, the grip is felt again over the place, before the
+        # hand goes down: an object that slipped out on the way is "dropped", never "set down"
+        # (after a hand-off the regrabbed object slipped on the way back, and the robot said
+        # nothing of it).
+        held = CheckGrip(self.body).update() is Status.SUCCESS
+        felt: list[Callable[[], Routine]] = [lambda: CheckGrip(self.body)] if held and carrying else []
         return [
             *carrying,
+            *felt,
             lambda: MoveHand(self.body, down, APPROACH_SPEED),
             lambda: OpenHand(self.body, width=opening),
             lambda: MoveHand(self.body, via_pose(target), APPROACH_SPEED),

@@ -4,8 +4,12 @@ offer an empty hand or to set nothing down; the physics is the judge."""
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import pytest
 
+from actuation.hand import TRANSFER
 from actuation.routines import RoutineOutcome, run_routine
 from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
 from actuation.truth import target_for
@@ -41,3 +45,28 @@ def test_an_object_held_all_the_way_is_not_taken_for_dropped() -> None:
     with World(SCENE) as world:
         result = run_routine("GrabCycle", world.arm.body(), target_for(world, "red_box"))
         assert result.ok and world.upright("red_box")
+
+
+def test_an_object_that_slips_out_on_the_way_back_from_the_person_is_not_reported_set_back() -> None:
+    """The person took the object and gave it back; it slips out of the regrab on the way
+    back to its place: the hand-off fails as "dropped" (it once ended "done", an empty hand
+    going through the motions of setting it down)."""
+    with World(SCENE) as world:
+        body = replace(world.arm.body(), may_release=lambda: True)  # the release is approved
+        world.hand.start_fetch()
+        slipped = {"done": False}
+
+        def slip() -> bool:  # given back, and carried 5 cm or more from the zone: it falls out
+            here = body.hand_pose()
+            if not slipped["done"] and world.hand.handoffs_done == 1 and world.object_in_gripper() == "red_box" \
+                    and math.hypot(here.x - TRANSFER.x, here.y - TRANSFER.y) > 0.05:
+                world.move_object("red_box", *FELL_TO)
+                slipped["done"] = True
+            return False
+
+        result = run_routine("HandOff", body, target_for(world, "red_box"), should_stop=slip)
+        assert world.hand.handoffs_done == 1 and slipped["done"]  # the person had it, then it fell
+        assert (result.outcome, result.reason) == (RoutineOutcome.FAILED, "dropped")
+        assert world.object_in_gripper() is None
+        pose = world.pose("red_box")
+        assert abs(pose.x - FELL_TO[0]) < 0.01 and abs(pose.y - FELL_TO[1]) < 0.01  # not pushed about afterwards
