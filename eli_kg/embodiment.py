@@ -28,7 +28,7 @@ from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
 from eli_kg.zone_wait import ZoneWait
 from perception.calibration import Homography
-from perception.changes import scene_changes
+from perception.changes import found_again, scene_changes
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker
 from perception.pipeline import perceive
@@ -106,6 +106,17 @@ class ActionRecord:
     disturbed: tuple[str, ...] = ()  # scene-file ids of other objects moved > 1 cm or toppled (physics)
     blocking: str | None = None  # refused "blocked": the perceived object in the way (an obstacle id, or "table")
     bumped: tuple[str, ...] = ()  # perceived objects the arm touched or that moved (obstacle ids; the robot's own view)
+    whereabouts: Whereabouts | None = None  # "dropped": where the robot then sees the object (perception)
+
+
+@dataclass(frozen=True)
+class Whereabouts:
+    """Where a dropped object is, as the robot sees it after parking the arm: `kind` is
+    "in_place" (standing where it stood), "moved" (standing elsewhere, `distance` metres
+    from its place), "toppled" (lying on the table) or "unseen" (not on the table in view)."""
+
+    kind: str
+    distance: float = 0.0
 
 
 @dataclass
@@ -198,10 +209,27 @@ class SimRobot:
             self.needs_look = True
             bumped += [b for b in self._seen_disturbed(target) if b not in bumped]
         truth = self._truth(routine)
+        whereabouts = self._dropped_where(result.planned or target) if result.reason == "dropped" else None
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
                             truth=truth, status=result.outcome.value, numbers=tuple(numbers),
                             reason=result.reason, disturbed=self._disturbed(before, truth),
-                            blocking=result.blocking, bumped=tuple(bumped))
+                            blocking=result.blocking, bumped=tuple(bumped), whereabouts=whereabouts)
+
+    def _dropped_where(self, target: Target | None) -> Whereabouts | None:
+        """After a drop: park the arm out of the view and look where the object went (the
+        object as it was last seen, matched in a fresh look). None: it was never seen."""
+        shape = target.shape if target is not None else None
+        if self._percept is None or shape is None or not shape.id.startswith(OBSTACLE_PREFIX):
+            return None
+        index = int(shape.id.removeprefix(OBSTACLE_PREFIX))
+        self._park()
+        frame = self.world.render()
+        after = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        change = found_again(index, self._percept, after)
+        if change is None:
+            return Whereabouts("in_place")
+        kinds = {"moved": "moved", "toppled": "toppled", "gone": "unseen"}
+        return Whereabouts(kinds[change.kind], change.distance)
 
     @property
     def holding(self) -> Obstacle | None:

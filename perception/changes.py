@@ -67,3 +67,23 @@ def _hidden(box: BBox, hidden: np.ndarray | None) -> bool:
     m = HIDDEN_MARGIN_PX
     region = hidden[max(0, box.y0 - m):min(h, box.y1 + m), max(0, box.x0 - m):min(w, box.x1 + m)]
     return bool(region.any())
+
+
+def found_again(index: int, before: Percept, after: Percept) -> Change | None:
+    """Where object `index` of `before` is in `after`, however far it went (a dropped object):
+    the nearest same-coloured object of `after` that is not one of the others of `before`
+    still in their places. None: it is where it was; "gone": nowhere in view."""
+    lost = next((d for d in before.objects if d.index == index and d.solid is not None), None)
+    if lost is None:
+        return None
+    others = [d for d in before.objects if d.index != index and d.solid is not None]
+    free = [a for a in after.objects if a.solid is not None and a.colors.dominant == lost.colors.dominant
+            and not any(o.colors.dominant == a.colors.dominant and _gap(a, o) <= MOVED_DISTANCE for o in others)]
+    if not free:
+        return Change(index, "gone", 0.0)
+    match = min(free, key=lambda a: _gap(a, lost))
+    distance = _gap(match, lost)
+    assert lost.solid is not None and match.solid is not None
+    if lost.solid.height - match.solid.height > max(TOPPLED_DROP, TOPPLED_SHARE * lost.solid.height):
+        return Change(index, "toppled", distance)
+    return Change(index, "moved", distance) if distance > MOVED_DISTANCE else None

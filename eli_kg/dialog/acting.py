@@ -117,6 +117,18 @@ def bump_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tu
                  for iri in seen if iri is not None)
 
 
+DROPPED_WHERE = {"in_place": "dropped_in_place", "moved": "dropped_moved", "toppled": "dropped_toppled",
+                 "unseen": "dropped_unseen"}  # a dropped object's whereabouts (embodiment.Whereabouts) as a reply
+
+
+def dropped_where(services: Services, action: ActionRecord) -> tuple[str, ...]:
+    """Where a dropped object went, as the robot saw it after the drop ("It fell over on the table.")."""
+    where = action.whereabouts
+    if action.reason != "dropped" or where is None:
+        return ()
+    return (services.replies.say(DROPPED_WHERE[where.kind], centimetres=round(100 * where.distance)),)
+
+
 def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple[str, ...]:
     """What to say after a routine ran: thanks after a hand-over, the reason after a failure,
     and whatever the arm bumped on the way (no failure, and no bump, is silent)."""
@@ -137,7 +149,8 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
     if action.reason in ("no_hand", "dropped"):
         target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
         what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
-        return (replies.say("no_hand" if action.reason == "no_hand" else "dropped", what=what),) + bumps
+        said = (replies.say("no_hand" if action.reason == "no_hand" else "dropped", what=what),)
+        return said + dropped_where(services, action) + bumps
     if action.status == "failed":
         return (replies.say("failed"),) + bumps
     return bumps

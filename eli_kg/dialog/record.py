@@ -32,7 +32,9 @@ class TurnRecord:
             "actions": [
                 {"routine": a.routine, "target": a.target, "truth": a.truth, "status": a.status,
                  "reason": a.reason, "numbers": list(a.numbers), "disturbed": list(a.disturbed),
-                 "blocking": a.blocking, "bumped": list(a.bumped)} for a in self.actions
+                 "blocking": a.blocking, "bumped": list(a.bumped),
+                 **({"whereabouts": {"kind": a.whereabouts.kind, "distance": round(a.whereabouts.distance, 3)}}
+                    if a.whereabouts is not None else {})} for a in self.actions
             ],
             "decision": self.decision,
         }

@@ -1,0 +1,44 @@
+"""No silent drop: an object that slips out of the hand is said as dropped, with where the
+robot then sees it, and a hand-off is never said as done unless the person had the
+object and it came back to its place. Judged by the physics (the simulated user's count
+of hand-offs, where the object lies)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from actuation.hand import TRANSFER
+from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
+from conftest import chat_session
+
+START = (0.05, 0.05)
+SCENE = Scene("dropped", (SceneObjectSpec("red_box", "box", (0.04, 0.05, 0.08), COLOR_WORDS["red"], START),))
+FELL_TO = (0.15, -0.05)  # where the slipped object lands, standing
+
+
+def test_an_object_dropped_on_the_way_back_from_the_person_is_said_with_where_it_is(tmp_path: Path) -> None:
+    with chat_session(SCENE, "memory:", tmp_path) as session:
+        world = session.robot.world
+        body = world.arm.body()
+        slipped = {"done": False}
+
+        def slip() -> None:  # given back, then carried 5 cm from the zone: it falls out, standing
+            here = body.hand_pose()
+            if not slipped["done"] and world.hand.handoffs_done == 1 and world.object_in_gripper() == "red_box" \
+                    and math.hypot(here.x - TRANSFER.x, here.y - TRANSFER.y) > 0.05:
+                world.move_object("red_box", *FELL_TO)
+                slipped["done"] = True
+
+        session.robot.on_tick = slip
+        record = session.say("Eli, give me the red object.")
+        assert slipped["done"] and world.hand.handoffs_done == 1  # the person had it; then it fell
+        pose = world.pose("red_box")
+        assert world.object_in_gripper() is None and world.upright("red_box")
+        assert math.hypot(pose.x - FELL_TO[0], pose.y - FELL_TO[1]) < 0.01
+        away = round(100 * math.hypot(pose.x - START[0], pose.y - START[1]))
+        assert "Here you go" not in record.say, record.say  # once said, with the box lying away from its place
+        assert record.say.startswith("Sorry, I dropped the red box. It is standing on the table, "), record.say
+        said_cm = int(record.say.split("table, ")[1].split()[0])
+        assert abs(said_cm - away) <= 2, (record.say, away)
+        assert record.actions[-1].reason == "dropped"
