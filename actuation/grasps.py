@@ -22,6 +22,15 @@ from .pose import angle_difference
 TOP_PITCH = math.pi / 2  # pointing straight down
 OPEN_SLACK = 0.03  # metres the gripper opens wider than the object it goes around
 TOP_GRASP_DEPTH = 0.028  # metres below the object's top where a top-down grasp holds it
+# On a capped bottle 2.8 cm down the fingertips pinch the body's rim, and bottles slipped
+# out as they were lifted. Knowing the cap (perception), the fingers close on the cap
+# alone where it is tall enough for them, else on the body under it where the palm stays
+# off the cap's top (measured with the simulated Panda, the grasp point 7 mm above its
+# fingertips and 4.7 cm below its palm: 10-19 cm bottles).
+CAP_GRASP_DEPTH = 0.013  # metres under the cap's top: the fingertips 2 cm down
+CAP_GRIP_MIN = 0.026  # metres: a cap at least this tall is gripped itself
+BODY_UNDER_SHOULDER = 0.010  # metres: the grasp point this far under the body's top
+PALM_ROOM = 0.036  # metres: the object's top at most this far above the grasp point (the palm clear)
 FINGERTIP_CLEARANCE = 0.022  # metres: the grasp point at least this high (fingertips off the table)
 TRANSIT_MARGIN = 0.10  # metres a transit passes above the tallest object
 CARRY_MARGIN = 0.035  # metres a carried object's bottom passes above the tallest object
@@ -83,8 +92,8 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
     radial = limits.radial_angle(target.x, target.y)
     found: list[Grasp] = []
 
-    def add(kind: str, yaw: float, pitch: float, z: float) -> None:
-        width = across(shape, target.width, yaw + math.pi / 2)
+    def add(kind: str, yaw: float, pitch: float, z: float, span: float | None = None) -> None:
+        width = across(shape, target.width, yaw + math.pi / 2) if span is None else span
         if width > limits.max_grasp_width:
             return
         opening = min(GRIPPER_MAX_OPENING, width + OPEN_SLACK)
@@ -95,21 +104,34 @@ def grasp_candidates(target: Target, obstacles: Sequence[Obstacle], limits: ArmL
         found.append(Grasp(kind, yaw, pitch, z, opening, width, min(MAX_TRANSIT, max(transit, via_z + TRANSIT_RISE)), carry,
                            offer))
 
-    top_z = max(FINGERTIP_CLEARANCE, height - TOP_GRASP_DEPTH)
+    top_z, span = top_grasp(shape, height)
     if shape is not None and shape.shape == "box":
         closing = sorted((shape.angle, shape.angle + math.pi / 2), key=lambda a: across(shape, target.width, a))
     else:
         closing = [radial + math.pi / 2, radial, radial + math.pi / 4, radial - math.pi / 4]
     for angle in closing:
         yaw = _nearest_turn(angle - math.pi / 2, radial)
-        add("top", yaw, TOP_PITCH, top_z)
+        if top_z is not None:
+            add("top", yaw, TOP_PITCH, top_z, span)
     for angle in closing:  # the same grasps turned half round: the wrist's offset on the other side
-        add("top", _nearest_turn(angle - math.pi / 2, radial) + math.pi, TOP_PITCH, top_z)
+        if top_z is not None:
+            add("top", _nearest_turn(angle - math.pi / 2, radial) + math.pi, TOP_PITCH, top_z, span)
     for off in LEVEL_YAWS:
         yaw = target.approach_angle + off
         if abs(angle_difference(yaw, radial)) <= limits.max_approach_off_radial:
             add("level", yaw, 0.0, GRASP_HEIGHT)
     return found
+
+
+def top_grasp(shape: Obstacle | None, height: float) -> tuple[float | None, float | None]:
+    """A top-down grasp's height and, on a cap, the width closed on (None: the body's);
+    None for the height when no top-down grasp holds the object (a short cap, a long neck)."""
+    if shape is None or shape.top_width is None or shape.shoulder is None:
+        return max(FINGERTIP_CLEARANCE, height - TOP_GRASP_DEPTH), None
+    if height - shape.shoulder >= CAP_GRIP_MIN:
+        return max(FINGERTIP_CLEARANCE, height - CAP_GRASP_DEPTH), shape.top_width
+    z = shape.shoulder - BODY_UNDER_SHOULDER
+    return (z, None) if height - z <= PALM_ROOM and z >= FINGERTIP_CLEARANCE else (None, None)
 
 
 def _nearest_turn(yaw: float, radial: float) -> float:

@@ -29,6 +29,8 @@ class Obstacle:
     width: float
     angle: float
     height: float
+    top_width: float | None = None  # a narrower top (a bottle's cap), as perceived: its width
+    shoulder: float | None = None  # ... and the height where the wide body under it ends
 
     def contains(self, x: float, y: float, z: float, margin: float = 0.0) -> bool:
         """Whether a table-frame point lies inside this solid grown by `margin`."""

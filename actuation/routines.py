@@ -411,7 +411,10 @@ class HandOff(Steps):
             lambda: OpenHand(self.body),
             lambda: ExtendHand(self.body, None, (-1.0,)),
             lambda: WaitForUser(self.body),
-            lambda: ExtendHand(self.body, None, (1.0,)),
+            # back to the very pose of the offer, where the hand returns the object: out and
+            # in again by 3 inches each lands the hand up to a centimetre off, and a bottle
+            # regrabbed by its cap that far off centre hangs tilted and is set down 2 cm away
+            lambda: MoveHand(self.body, offer, APPROACH_SPEED),
             lambda: CloseHand(self.body),
             lambda: CheckHolding(self.body),
             lambda: Wait(self.body, 0.5),

@@ -85,7 +85,8 @@ def obstacle_of(d: DetectedObject) -> Obstacle | None:
     s = d.solid
     if s is None:
         return None
-    return Obstacle(obstacle_id(d), s.shape, s.centre[0], s.centre[1], s.length, s.width, s.angle, s.height)
+    return Obstacle(obstacle_id(d), s.shape, s.centre[0], s.centre[1], s.length, s.width, s.angle, s.height,
+                    s.top_width, s.shoulder)
 
 
 def obstacles_of(percept: Percept) -> tuple[Obstacle, ...]:

@@ -6,7 +6,7 @@ This is the single entry point the agent calls every perception cycle (`perceive
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -16,6 +16,7 @@ from perception.homography import area_scale, to_table
 from perception.models import features_of
 from perception.objects import Blob, BlobGeometry, Blobs, blobs_geometry, find_blobs
 from perception.solids import solids_of
+from perception.split import split_blob
 from perception.table_color import fit_table_color, opponent_images, table_mask_from_color
 from perception.table_depth import fit_table_plane, table_mask_from_depth
 from perception.types import ColorHistogram, ColorTableModel, DepthTableModel, DetectedObject, Percept, Solid
@@ -58,15 +59,20 @@ def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndar
     else:
         raise ValueError(f"table_source must be 'color' or 'depth', not {config.table_source!r}")
     blobs = find_blobs(mask, config)
+    plane: DepthTableModel | None = None
+    if depth is not None and homography is not None and config.focal_px is not None:
+        # heights come from the depth plane even when the table was found by colour
+        plane = table if isinstance(table, DepthTableModel) else fit_table_plane(depth, config)
+        # a blob standing on two separate footprints is two objects touching in the image
+        parts = tuple(p for b in blobs.blobs for p in split_blob(b, depth, plane, config.focal_px, homography))
+        blobs = replace(blobs, blobs=parts)
     ordered = _reading_order(blobs)
     crops = [rgb[b.bbox.y0:b.bbox.y1, b.bbox.x0:b.bbox.x1] for b in ordered]
     colors = objects_colors(crops, [b.mask for b in ordered], config)
     nadir = config.nadir_px or (rgb.shape[1] / 2.0, rgb.shape[0] / 2.0)
     shapes = blobs_geometry(ordered, nadir, config)
     solids: list[Solid | None] = [None] * len(ordered)
-    if depth is not None and homography is not None and config.focal_px is not None:
-        # heights come from the depth plane even when the table was found by colour
-        plane = table if isinstance(table, DepthTableModel) else fit_table_plane(depth, config)
+    if plane is not None and depth is not None and homography is not None and config.focal_px is not None:
         solids = solids_of(depth, [b.mask for b in ordered], [b.bbox for b in ordered], plane, config.focal_px, homography)
     objects = tuple(_describe(i, blob, c, g, homography, s)
                     for i, (blob, c, g, s) in enumerate(zip(ordered, colors, shapes, solids)))

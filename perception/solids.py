@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -25,6 +26,10 @@ SURFACE_MIN_HEIGHT = 0.004  # metres: pixels lower than this are table, not obje
 TOP_PERCENTILE = 98.0  # the object's top: this percentile of its pixels' heights
 CIRCLE_FILL = 0.82  # footprints filling more of their enclosing circle are cylinders (a square: 2/pi)
 EDGE_ERODE_PX = 1  # blob pixels this close to the edge are left out (mixed depths)
+TOP_BAND = 0.008  # metres below the top within which pixels are the top surface
+NARROW_TOP = 0.8  # a top surface narrower than this share of the footprint is a cap (or neck)
+MIN_TOP_PIXELS = 8  # fewer top pixels than this say nothing about the top's width
+CAP_GAP = 0.003  # metres out from a cap's edge where the body's top surface is looked for
 
 
 def camera_height(model: DepthTableModel, focal_px: float, centre: tuple[float, float]) -> tuple[float, np.ndarray]:
@@ -35,10 +40,31 @@ def camera_height(model: DepthTableModel, focal_px: float, centre: tuple[float, 
     return k, m * k
 
 
+@dataclass(frozen=True)
+class Feet:
+    """A blob's pixels above the table: where each is in the blob's crop (rows, cols), how
+    high it is (metres), and its foot on the table (Nx2, table metres)."""
+
+    rows: np.ndarray
+    cols: np.ndarray
+    heights: np.ndarray
+    table: np.ndarray
+
+
 def solid_of(depth: np.ndarray, mask: np.ndarray, bbox: BBox, model: DepthTableModel, focal_px: float,
              homography: np.ndarray) -> Solid | None:
     """The object under one blob (mask cropped to `bbox`) as a solid on the table, or None
     when its pixels have no usable depth."""
+    feet = feet_of(depth, mask, bbox, model, focal_px, homography)
+    if feet is None:
+        return None
+    return _solid(feet.table, feet.heights)
+
+
+def feet_of(depth: np.ndarray, mask: np.ndarray, bbox: BBox, model: DepthTableModel, focal_px: float,
+            homography: np.ndarray) -> Feet | None:
+    """Each pixel of a blob above the table, dropped along the plane normal to its foot on
+    the table; None when fewer than three have usable depth."""
     h_img, w_img = depth.shape
     centre = (w_img / 2.0, h_img / 2.0)
     k, normal = camera_height(model, focal_px, centre)
@@ -53,19 +79,39 @@ def solid_of(depth: np.ndarray, mask: np.ndarray, bbox: BBox, model: DepthTableM
     valid = np.isfinite(d) & (d > 0) & (plane_inverse > 0)
     if not valid.any():
         return None
+    rows, cols = rows[valid], cols[valid]
     u, v, d, plane_inverse = u[valid], v[valid], d[valid], plane_inverse[valid]
     heights = k * (1.0 - d * plane_inverse)
     surface = heights >= SURFACE_MIN_HEIGHT
     if surface.sum() < 3:
         return None
+    rows, cols = rows[surface], cols[surface]
     u, v, d, heights = u[surface], v[surface], d[surface], heights[surface]
     # camera-frame points, dropped along the normal (towards the table) by their height
     points = np.stack([d * (u - centre[0]) / focal_px, d * (v - centre[1]) / focal_px, d], axis=1)
     feet = points + heights[:, None] * normal[None, :]
     foot_u = focal_px * feet[:, 0] / feet[:, 2] + centre[0]
     foot_v = focal_px * feet[:, 1] / feet[:, 2] + centre[1]
-    table = to_table_many(homography, foot_u, foot_v)
-    return footprint_solid(table, float(np.percentile(heights, TOP_PERCENTILE)))
+    return Feet(rows, cols, heights, to_table_many(homography, foot_u, foot_v))
+
+
+def _solid(table: np.ndarray, heights: np.ndarray) -> Solid:
+    """The solid over the feet of its pixels, with a cap if its top is narrower."""
+    top = float(np.percentile(heights, TOP_PERCENTILE))
+    solid = footprint_solid(table, top)
+    # A bottle's cap: the top surface, seen from above, covers less than the footprint. A
+    # top-down grasp 2.8 cm under the top of a capped bottle pinches the body's rim and the
+    # bottle slips out as it is lifted; knowing the cap, the grasp takes the cap itself.
+    near_top = table[heights >= top - TOP_BAND]
+    if len(near_top) >= MIN_TOP_PIXELS:
+        (cx, cy), radius = cv2.minEnclosingCircle((near_top * 1000.0).astype(np.float32))
+        top_width = 2.0 * float(radius) / 1000
+        # the body's own top: the highest pixels standing clear of the cap
+        beside = np.hypot(table[:, 0] - cx / 1000, table[:, 1] - cy / 1000) > top_width / 2 + CAP_GAP
+        if top_width < NARROW_TOP * solid.width and beside.sum() >= MIN_TOP_PIXELS:
+            shoulder = float(np.percentile(heights[beside], TOP_PERCENTILE))
+            solid = replace(solid, top_width=top_width, shoulder=min(shoulder, top))
+    return solid
 
 
 def footprint_solid(table_points: np.ndarray, height: float) -> Solid:

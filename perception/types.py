@@ -117,6 +117,8 @@ class Solid:
     width: float
     angle: float
     height: float
+    top_width: float | None = None  # a narrower top (a bottle's cap) seen from above: its width, metres
+    shoulder: float | None = None  # ... and where the wide body under it ends, metres above the table
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from dataclasses import replace
 
+from actuation.constants import CAP_DIAMETER_FRACTION, CAP_HEIGHT_FRACTION
 from actuation.obstacles import Obstacle
 from actuation.routines import Surroundings, run_routine
 from actuation.truth import target_for
@@ -151,13 +152,16 @@ def run_command(session: Session, command: ClutterCommand, spec: CommandSpec, in
 
 
 def true_obstacles(world: World) -> tuple[Obstacle, ...]:
-    """Every object as the obstacle a perfect perception would make of it."""
+    """Every object as the obstacle a perfect perception would make of it (a bottle's cap too)."""
     found = []
     for object_id in world.object_ids:
         spec, pose = world.spec(object_id), world.pose(object_id)
         length, width = max(spec.size[:2]), min(spec.size[:2])
         angle = pose.yaw if spec.size[0] >= spec.size[1] else pose.yaw + math.pi / 2
-        found.append(Obstacle(object_id, spec.shape, pose.x, pose.y, length, width, angle, spec.height))
+        capped = spec.cap is not None and spec.shape != "sphere"
+        cap = CAP_DIAMETER_FRACTION * width if capped else None
+        shoulder = spec.size[2] * (1.0 - CAP_HEIGHT_FRACTION) if capped else None
+        found.append(Obstacle(object_id, spec.shape, pose.x, pose.y, length, width, angle, spec.height, cap, shoulder))
     return tuple(found)
 
 
