@@ -30,9 +30,9 @@ def split_blob(blob: Blob, depth: np.ndarray, model: DepthTableModel, focal_px: 
     if feet is None or len(feet.table) < 2 * MIN_PART_PIXELS:
         return [blob]
     cells = np.floor((feet.table - feet.table.min(axis=0)) / CELL).astype(np.int32)
-    grid = np.zeros((int(cells[:, 1].max()) + 1, int(cells[:, 0].max()) + 1), np.uint8)
-    grid[cells[:, 1], cells[:, 0]] = 255
-    grid = cv2.dilate(grid, np.ones((2 * JOIN_CELLS + 1,) * 2, np.uint8))
+    drawn = np.zeros((int(cells[:, 1].max()) + 1, int(cells[:, 0].max()) + 1), np.uint8)
+    drawn[cells[:, 1], cells[:, 0]] = 255
+    grid = cv2.dilate(drawn, np.ones((2 * JOIN_CELLS + 1,) * 2, np.uint8))
     count, labels = cv2.connectedComponents(grid, connectivity=8)
     of_foot = labels[cells[:, 1], cells[:, 0]]
     sizes = np.bincount(of_foot, minlength=count)
