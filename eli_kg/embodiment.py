@@ -113,8 +113,10 @@ class ActionRecord:
 @dataclass(frozen=True)
 class Whereabouts:
     """Where a dropped object is, as the robot sees it after parking the arm: `kind` is
-    "in_place" (standing where it stood), "moved" (standing elsewhere, `distance` metres
-    from its place), "toppled" (lying on the table) or "unseen" (not on the table in view)."""
+    "in_place" (standing where it stood), "put_back" (it stood elsewhere, and the robot
+    took it back to its place), "moved" (standing elsewhere, `distance` metres from its
+    place: taking it back failed), "toppled" (lying on the table) or "unseen" (not on the
+    table in view)."""
 
     kind: str
     distance: float = 0.0
@@ -229,8 +231,23 @@ class SimRobot:
         change = found_again(index, self._percept, after)
         if change is None:
             return Whereabouts("in_place")
+        if change.kind == "moved" and change.seen_as is not None and self._put_back(after, index, change.seen_as):
+            return Whereabouts("put_back", change.distance)
         kinds = {"moved": "moved", "toppled": "toppled", "gone": "unseen"}
         return Whereabouts(kinds[change.kind], change.distance)
+
+    def _put_back(self, after: Percept, index: int, seen_as: int) -> bool:
+        """A dropped object that stands elsewhere, taken back to where it stood (planned
+        around what is seen now, like any move); True when it is back."""
+        assert self._percept is not None
+        place = next(d for d in self._percept.objects if d.index == index).solid
+        where = target_from_detection(next(d for d in after.objects if d.index == seen_as))
+        if place is None or where is None:
+            return False
+        self._percept, self._held, self._attending = after, None, None
+        result = run_routine("TableMove", self._body, replace(where, place=place.centre), surroundings=self._surroundings())
+        self.needs_look = True
+        return result.ok
 
     @property
     def holding(self) -> Obstacle | None:

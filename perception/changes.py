@@ -29,6 +29,7 @@ class Change:
     index: int
     kind: str  # "moved" | "toppled" | "gone"
     distance: float  # metres its footprint moved (0 when gone)
+    seen_as: int | None = None  # found_again: its index in the second look (None when gone)
 
 
 def scene_changes(before: Percept, after: Percept, hidden: np.ndarray | None = None,
@@ -85,5 +86,5 @@ def found_again(index: int, before: Percept, after: Percept) -> Change | None:
     distance = _gap(match, lost)
     assert lost.solid is not None and match.solid is not None
     if lost.solid.height - match.solid.height > max(TOPPLED_DROP, TOPPLED_SHARE * lost.solid.height):
-        return Change(index, "toppled", distance)
-    return Change(index, "moved", distance) if distance > MOVED_DISTANCE else None
+        return Change(index, "toppled", distance, match.index)
+    return Change(index, "moved", distance, match.index) if distance > MOVED_DISTANCE else None

@@ -8,6 +8,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import pybullet as p
+
 from actuation.hand import TRANSFER
 from actuation.scene import COLOR_WORDS, Scene, SceneObjectSpec
 from conftest import chat_session
@@ -17,7 +19,7 @@ SCENE = Scene("dropped", (SceneObjectSpec("red_box", "box", (0.04, 0.05, 0.08), 
 FELL_TO = (0.15, -0.05)  # where the slipped object lands, standing
 
 
-def test_an_object_dropped_on_the_way_back_from_the_person_is_said_with_where_it_is(tmp_path: Path) -> None:
+def test_an_object_dropped_on_the_way_back_from_the_person_is_put_back_and_said(tmp_path: Path) -> None:
     with chat_session(SCENE, "memory:", tmp_path) as session:
         world = session.robot.world
         body = world.arm.body()
@@ -33,12 +35,27 @@ def test_an_object_dropped_on_the_way_back_from_the_person_is_said_with_where_it
         session.robot.on_tick = slip
         record = session.say("Eli, give me the red object.")
         assert slipped["done"] and world.hand.handoffs_done == 1  # the person had it; then it fell
-        pose = world.pose("red_box")
+        assert "Here you go" not in record.say, record.say  # once said, with the box left where it fell
+        assert record.say == "Sorry, I dropped the red box. I picked it up and put it back.", record.say
+        pose = world.pose("red_box")  # and so it is: back where it stood, upright, let go
         assert world.object_in_gripper() is None and world.upright("red_box")
-        assert math.hypot(pose.x - FELL_TO[0], pose.y - FELL_TO[1]) < 0.01
-        away = round(100 * math.hypot(pose.x - START[0], pose.y - START[1]))
-        assert "Here you go" not in record.say, record.say  # once said, with the box lying away from its place
-        assert record.say.startswith("Sorry, I dropped the red box. It is standing on the table, "), record.say
-        said_cm = int(record.say.split("table, ")[1].split()[0])
-        assert abs(said_cm - away) <= 2, (record.say, away)
-        assert record.actions[-1].reason == "dropped"
+        assert math.hypot(pose.x - START[0], pose.y - START[1]) < 0.02
+        assert record.actions[-1].reason == "dropped" and record.actions[-1].whereabouts is not None
+
+
+def test_a_dropped_object_that_fell_over_is_said_as_lying_there(tmp_path: Path) -> None:
+    with chat_session(SCENE, "memory:", tmp_path) as session:
+        world = session.robot.world
+        slipped = {"done": False}
+
+        def slip() -> None:  # lifted on the way to the person: it falls out and lands on its side
+            if not slipped["done"] and world.object_in_gripper() == "red_box" and world.lifted("red_box", 0.06):
+                p.resetBasePositionAndOrientation(world.body_id("red_box"), (*FELL_TO, 0.025),
+                                                  p.getQuaternionFromEuler((math.pi / 2, 0.0, 0.0)),
+                                                  physicsClientId=world.client_id)
+                slipped["done"] = True
+
+        session.robot.on_tick = slip
+        record = session.say("Eli, give me the red object.")
+        assert slipped["done"] and world.hand.handoffs_done == 0 and not world.upright("red_box")
+        assert record.say == "Sorry, I dropped the red box. It fell over on the table.", record.say

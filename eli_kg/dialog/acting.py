@@ -117,8 +117,8 @@ def bump_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tu
                  for iri in seen if iri is not None)
 
 
-DROPPED_WHERE = {"in_place": "dropped_in_place", "moved": "dropped_moved", "toppled": "dropped_toppled",
-                 "unseen": "dropped_unseen"}  # a dropped object's whereabouts (embodiment.Whereabouts) as a reply
+DROPPED_WHERE = {"in_place": "dropped_in_place", "put_back": "dropped_put_back", "moved": "dropped_moved",
+                 "toppled": "dropped_toppled", "unseen": "dropped_unseen"}  # a dropped object's whereabouts (embodiment.Whereabouts) as a reply
 
 
 def dropped_where(services: Services, action: ActionRecord) -> tuple[str, ...]:
