@@ -99,6 +99,7 @@ class UserHand:
         self._arrivals_seen = 0
         self.handoffs_done = 0
         self.takes_offers = True  # False: a user who never reaches for what the robot offers
+        self.gives_back = True  # False: a user who keeps what they took (holds it away, out of the zone)
         self._offer_still_for = 0.0
 
     # --- requests ---------------------------------------------------------------------
@@ -254,6 +255,9 @@ class UserHand:
                 self.state = HandState.LEAVING
                 self._goal = (HAND_ENTRY[0], HAND_ENTRY[1], self._tip[2])
         elif state is HandState.CARRYING_AWAY and self._advance(dt):
+            if not self.gives_back:
+                self.state = HandState.IDLE  # keeps holding it, away from the zone
+                return
             self._pause_left = HAND_PAUSE
             self._after_pause = HandState.RETURNING
             self.state = HandState.PAUSED

@@ -366,6 +366,7 @@ class Point(Steps):
 
 
 HANDOFF_HOLDING = (1, 6)  # HandOff's steps from the carry to the release gate: the object is held
+HANDOFF_WAITING_BACK = 9  # HandOff's step waiting for the person to bring the object back
 
 
 class Carry(Steps):
@@ -427,6 +428,9 @@ class HandOff(Steps):
             if status is Status.SUCCESS and self._failure is not None:
                 return self.fail(self._failure)  # put back after a failure: still a failure
             return status
+        if self.started - 1 == HANDOFF_WAITING_BACK and self.reason == "no_hand":
+            # let go to the person, who has not brought it back: it is theirs now, not put back
+            return self.fail("not_given_back")
         if not HANDOFF_HOLDING[0] <= self.started - 1 <= HANDOFF_HOLDING[1]:
             return status  # nothing lifted yet, or already let go: nothing to put back
         if self.reason == "dropped" or CheckGrip(self.body).update() is Status.FAILURE:

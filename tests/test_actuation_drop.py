@@ -70,3 +70,17 @@ def test_an_object_that_slips_out_on_the_way_back_from_the_person_is_not_reporte
         assert world.object_in_gripper() is None
         pose = world.pose("red_box")
         assert abs(pose.x - FELL_TO[0]) < 0.01 and abs(pose.y - FELL_TO[1]) < 0.01  # not pushed about afterwards
+
+
+def test_a_person_who_keeps_the_object_is_not_told_it_was_put_back() -> None:
+    """The person took it and never brought it back: the hand-off fails as "not_given_back"
+    (it was once "no_hand", said as "You didn't take it, so I put it back.")."""
+    with World(SCENE) as world:
+        body = replace(world.arm.body(), may_release=lambda: True)
+        world.hand.start_fetch()
+        world.hand.gives_back = False
+        result = run_routine("HandOff", body, target_for(world, "red_box"))
+        assert (result.outcome, result.reason) == (RoutineOutcome.FAILED, "not_given_back")
+        assert world.hand.handoffs_done == 0 and world.object_in_gripper() is None
+        pose = world.pose("red_box")  # still in the person's hand, off the table, nowhere near its place
+        assert pose.bottom > 0.02 and math.hypot(pose.x - SCENE.objects[0].at[0], pose.y - SCENE.objects[0].at[1]) > 0.1

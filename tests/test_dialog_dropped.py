@@ -59,3 +59,13 @@ def test_a_dropped_object_that_fell_over_is_said_as_lying_there(tmp_path: Path) 
         record = session.say("Eli, give me the red object.")
         assert slipped["done"] and world.hand.handoffs_done == 0 and not world.upright("red_box")
         assert record.say == "Sorry, I dropped the red box. It fell over on the table.", record.say
+
+
+def test_a_person_who_keeps_what_they_were_given_is_told_they_have_it(tmp_path: Path) -> None:
+    with chat_session(SCENE, "memory:", tmp_path) as session:
+        world = session.robot.world
+        world.hand.gives_back = False
+        record = session.say("Eli, give me the red object.")
+        pose = world.pose("red_box")  # in the person's hand, away from the table
+        assert world.hand.handoffs_done == 0 and world.object_in_gripper() is None and pose.bottom > 0.02
+        assert record.say == "I let go of the red box, and I didn't see it come back: you still have it.", record.say

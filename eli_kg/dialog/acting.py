@@ -146,10 +146,11 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
         return bumps
     if action.reason == "wrong_object":
         return (replies.say("wrong_object"),) + bumps
-    if action.reason in ("no_hand", "dropped"):
+    if action.reason in ("no_hand", "dropped", "not_given_back"):
         target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
         what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
-        said = (replies.say("no_hand" if action.reason == "no_hand" else "dropped", what=what),)
+        said = (replies.say({"no_hand": "no_hand", "dropped": "dropped", "not_given_back": "not_given_back"}[action.reason],
+                            what=what),)
         return said + dropped_where(services, action) + bumps
     if action.status == "failed":
         return (replies.say("failed"),) + bumps
