@@ -41,6 +41,8 @@ POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
 PARK_RISE = 0.25  # metres: how high the hand rises before going home when the direct way looks blocked
 DISTURBED_DISTANCE = 0.01  # metres another object may move before it counts as disturbed
 ZONE_CLICK_GROWTH = 1.2  # the zone as seen for clicks: a little wider than where objects are offered
+SETS_BACK = ("GrabCycle", "HandOff")  # routines that end with the object set back where it stood
+PUT_BACK_WITHIN = 0.02  # metres: set back farther than this from its place, it is taken back again
 HIGHEST_OFFER = 0.30  # metres: the hand-off's offer is held at most this high (above tall neighbours)
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
 
@@ -213,14 +215,22 @@ class SimRobot:
             bumped += [b for b in self._seen_disturbed(target) if b not in bumped]
         truth = self._truth(routine)
         whereabouts = self._dropped_where(result.planned or target) if result.reason == "dropped" else None
+        status, reason = result.outcome.value, result.reason
+        if result.ok and routine in SETS_BACK:
+            # set back where it stood? Seen, not assumed: a bottle held off centre was set
+            # down 3 cm away after a hand-off, and the robot said only "Here you go"
+            where = self._dropped_where(result.planned or target, PUT_BACK_WITHIN)
+            if where is not None and where.kind not in ("in_place", "put_back"):
+                status, reason, whereabouts = RoutineOutcome.FAILED.value, "not_put_back", where
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
-                            truth=truth, status=result.outcome.value, numbers=tuple(numbers),
-                            reason=result.reason, disturbed=self._disturbed(before, truth),
+                            truth=truth, status=status, numbers=tuple(numbers),
+                            reason=reason, disturbed=self._disturbed(before, truth),
                             blocking=result.blocking, bumped=tuple(bumped), whereabouts=whereabouts)
 
-    def _dropped_where(self, target: Target | None) -> Whereabouts | None:
-        """After a drop: park the arm out of the view and look where the object went (the
-        object as it was last seen, matched in a fresh look). None: it was never seen."""
+    def _dropped_where(self, target: Target | None, within: float = 0.0) -> Whereabouts | None:
+        """After a drop (or a set-back): park the arm out of the view and look where the
+        object is (as it was last seen, matched in a fresh look); standing farther than
+        `within` from its place, it is taken back there. None: it was never seen."""
         shape = target.shape if target is not None else None
         if self._percept is None or shape is None or not shape.id.startswith(OBSTACLE_PREFIX):
             return None
@@ -229,7 +239,7 @@ class SimRobot:
         frame = self.world.render()
         after = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
         change = found_again(index, self._percept, after)
-        if change is None:
+        if change is None or (change.kind == "moved" and change.distance <= within):
             return Whereabouts("in_place")
         if change.kind == "moved" and change.seen_as is not None and self._put_back(after, index, change.seen_as):
             return Whereabouts("put_back", change.distance)

@@ -124,7 +124,7 @@ DROPPED_WHERE = {"in_place": "dropped_in_place", "put_back": "dropped_put_back",
 def dropped_where(services: Services, action: ActionRecord) -> tuple[str, ...]:
     """Where a dropped object went, as the robot saw it after the drop ("It fell over on the table.")."""
     where = action.whereabouts
-    if action.reason != "dropped" or where is None:
+    if action.reason not in ("dropped", "not_put_back") or where is None:
         return ()
     return (services.replies.say(DROPPED_WHERE[where.kind], centimetres=round(100 * where.distance)),)
 
@@ -146,6 +146,10 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
         return bumps
     if action.reason == "wrong_object":
         return (replies.say("wrong_object"),) + bumps
+    if action.reason == "not_put_back":
+        target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
+        what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
+        return (replies.say("not_put_back", what=what),) + dropped_where(services, action) + bumps
     if action.reason in ("no_hand", "dropped", "not_given_back"):
         target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
         what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
