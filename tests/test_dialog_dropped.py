@@ -69,3 +69,25 @@ def test_a_person_who_keeps_what_they_were_given_is_told_they_have_it(tmp_path: 
         pose = world.pose("red_box")  # in the person's hand, away from the table
         assert world.hand.handoffs_done == 0 and world.object_in_gripper() is None and pose.bottom > 0.02
         assert record.say == "I let go of the red box, and I didn't see it come back: you still have it.", record.say
+
+
+def test_an_object_set_down_off_its_place_is_taken_back_there(tmp_path: Path) -> None:
+    with chat_session(SCENE, "memory:", tmp_path) as session:
+        world = session.robot.world
+        state = {"lifted": False, "nudged": False}
+        off = (START[0] + 0.035, START[1])
+
+        def nudge() -> None:  # set down, let go, hand backing off: it ends up 3.5 cm off its place
+            state["lifted"] = state["lifted"] or world.lifted("red_box", 0.03)
+            here, box = world.arm.body().hand_pose(), world.pose("red_box")
+            if state["lifted"] and not state["nudged"] and world.object_in_gripper() is None \
+                    and not world.lifted("red_box", 0.005) and math.dist((here.x, here.y, here.z), (box.x, box.y, 0.04)) > 0.07:
+                world.move_object("red_box", *off)
+                state["nudged"] = True
+
+        session.robot.on_tick = nudge
+        record = session.say("Eli, grab the red object.")
+        assert state["nudged"]
+        pose = world.pose("red_box")  # seen off its place, and taken back there
+        assert math.hypot(pose.x - START[0], pose.y - START[1]) < 0.02 and world.upright("red_box"), (pose, record.say)
+        assert world.object_in_gripper() is None
