@@ -296,8 +296,15 @@ class TableDeposit(Steps):
             carrying = [lambda: rise_to(self.body, grasp.carry_z), lambda: MoveHand(self.body, high),
                         lambda: MoveHand(self.body, above)]
         opening = grasp.opening if grasp is not None else GRIPPER_MAX_OPENING
+        # Holding something at the start, the grip is felt again over the place, before the
+        # hand goes down: an object that slipped out on the way is "dropped", never "set down"
+        # (after a hand-off the regrabbed object slipped on the way back, and the robot said
+        # nothing of it).
+        held = CheckGrip(self.body).update() is Status.SUCCESS
+        felt: list[Callable[[], Routine]] = [lambda: CheckGrip(self.body)] if held and carrying else []
         return [
             *carrying,
+            *felt,
             lambda: MoveHand(self.body, down, APPROACH_SPEED),
             lambda: OpenHand(self.body, width=opening),
             lambda: MoveHand(self.body, via_pose(target), APPROACH_SPEED),
@@ -359,6 +366,7 @@ class Point(Steps):
 
 
 HANDOFF_HOLDING = (1, 6)  # HandOff's steps from the carry to the release gate: the object is held
+HANDOFF_WAITING_BACK = 9  # HandOff's step waiting for the person to bring the object back
 
 
 class Carry(Steps):
@@ -404,7 +412,10 @@ class HandOff(Steps):
             lambda: OpenHand(self.body),
             lambda: ExtendHand(self.body, None, (-1.0,)),
             lambda: WaitForUser(self.body),
-            lambda: ExtendHand(self.body, None, (1.0,)),
+            # back to the very pose of the offer, where the hand returns the object: out and
+            # in again by 3 inches each lands the hand up to a centimetre off, and a bottle
+            # regrabbed by its cap that far off centre hangs tilted and is set down 2 cm away
+            lambda: MoveHand(self.body, offer, APPROACH_SPEED),
             lambda: CloseHand(self.body),
             lambda: CheckHolding(self.body),
             lambda: Wait(self.body, 0.5),
@@ -417,6 +428,9 @@ class HandOff(Steps):
             if status is Status.SUCCESS and self._failure is not None:
                 return self.fail(self._failure)  # put back after a failure: still a failure
             return status
+        if self.started - 1 == HANDOFF_WAITING_BACK and self.reason == "no_hand":
+            # let go to the person, who has not brought it back: it is theirs now, not put back
+            return self.fail("not_given_back")
         if not HANDOFF_HOLDING[0] <= self.started - 1 <= HANDOFF_HOLDING[1]:
             return status  # nothing lifted yet, or already let go: nothing to put back
         if self.reason == "dropped" or CheckGrip(self.body).update() is Status.FAILURE:

@@ -28,7 +28,7 @@ from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
 from eli_kg.zone_wait import ZoneWait
 from perception.calibration import Homography
-from perception.changes import scene_changes
+from perception.changes import found_again, scene_changes
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker
 from perception.pipeline import perceive
@@ -41,6 +41,8 @@ POINT_TIMEOUT = 12.0  # simulated seconds the hand may take to point and leave
 PARK_RISE = 0.25  # metres: how high the hand rises before going home when the direct way looks blocked
 DISTURBED_DISTANCE = 0.01  # metres another object may move before it counts as disturbed
 ZONE_CLICK_GROWTH = 1.2  # the zone as seen for clicks: a little wider than where objects are offered
+SETS_BACK = ("GrabCycle", "HandOff")  # routines that end with the object set back where it stood
+PUT_BACK_WITHIN = 0.02  # metres: set back farther than this from its place, it is taken back again
 HIGHEST_OFFER = 0.30  # metres: the hand-off's offer is held at most this high (above tall neighbours)
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
 
@@ -85,7 +87,8 @@ def obstacle_of(d: DetectedObject) -> Obstacle | None:
     s = d.solid
     if s is None:
         return None
-    return Obstacle(obstacle_id(d), s.shape, s.centre[0], s.centre[1], s.length, s.width, s.angle, s.height)
+    return Obstacle(obstacle_id(d), s.shape, s.centre[0], s.centre[1], s.length, s.width, s.angle, s.height,
+                    s.top_width, s.shoulder)
 
 
 def obstacles_of(percept: Percept) -> tuple[Obstacle, ...]:
@@ -106,6 +109,19 @@ class ActionRecord:
     disturbed: tuple[str, ...] = ()  # scene-file ids of other objects moved > 1 cm or toppled (physics)
     blocking: str | None = None  # refused "blocked": the perceived object in the way (an obstacle id, or "table")
     bumped: tuple[str, ...] = ()  # perceived objects the arm touched or that moved (obstacle ids; the robot's own view)
+    whereabouts: Whereabouts | None = None  # "dropped": where the robot then sees the object (perception)
+
+
+@dataclass(frozen=True)
+class Whereabouts:
+    """Where a dropped object is, as the robot sees it after parking the arm: `kind` is
+    "in_place" (standing where it stood), "put_back" (it stood elsewhere, and the robot
+    took it back to its place), "moved" (standing elsewhere, `distance` metres from its
+    place: taking it back failed), "toppled" (lying on the table) or "unseen" (not on the
+    table in view)."""
+
+    kind: str
+    distance: float = 0.0
 
 
 @dataclass
@@ -198,10 +214,50 @@ class SimRobot:
             self.needs_look = True
             bumped += [b for b in self._seen_disturbed(target) if b not in bumped]
         truth = self._truth(routine)
+        whereabouts = self._dropped_where(result.planned or target) if result.reason == "dropped" else None
+        status, reason = result.outcome.value, result.reason
+        if result.ok and routine in SETS_BACK:
+            # set back where it stood? Seen, not assumed: a bottle held off centre was set
+            # down 3 cm away after a hand-off, and the robot said only "Here you go"
+            where = self._dropped_where(result.planned or target, PUT_BACK_WITHIN)
+            if where is not None and where.kind not in ("in_place", "put_back"):
+                status, reason, whereabouts = RoutineOutcome.FAILED.value, "not_put_back", where
         return ActionRecord(routine=routine, target=str(target_iri) if target_iri else None,
-                            truth=truth, status=result.outcome.value, numbers=tuple(numbers),
-                            reason=result.reason, disturbed=self._disturbed(before, truth),
-                            blocking=result.blocking, bumped=tuple(bumped))
+                            truth=truth, status=status, numbers=tuple(numbers),
+                            reason=reason, disturbed=self._disturbed(before, truth),
+                            blocking=result.blocking, bumped=tuple(bumped), whereabouts=whereabouts)
+
+    def _dropped_where(self, target: Target | None, within: float = 0.0) -> Whereabouts | None:
+        """After a drop (or a set-back): park the arm out of the view and look where the
+        object is (as it was last seen, matched in a fresh look); standing farther than
+        `within` from its place, it is taken back there. None: it was never seen."""
+        shape = target.shape if target is not None else None
+        if self._percept is None or shape is None or not shape.id.startswith(OBSTACLE_PREFIX):
+            return None
+        index = int(shape.id.removeprefix(OBSTACLE_PREFIX))
+        self._park()
+        frame = self.world.render()
+        after = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        change = found_again(index, self._percept, after)
+        if change is None or (change.kind == "moved" and change.distance <= within):
+            return Whereabouts("in_place")
+        if change.kind == "moved" and change.seen_as is not None and self._put_back(after, index, change.seen_as):
+            return Whereabouts("put_back", change.distance)
+        kinds = {"moved": "moved", "toppled": "toppled", "gone": "unseen"}
+        return Whereabouts(kinds[change.kind], change.distance)
+
+    def _put_back(self, after: Percept, index: int, seen_as: int) -> bool:
+        """A dropped object that stands elsewhere, taken back to where it stood (planned
+        around what is seen now, like any move); True when it is back."""
+        assert self._percept is not None
+        place = next(d for d in self._percept.objects if d.index == index).solid
+        where = target_from_detection(next(d for d in after.objects if d.index == seen_as))
+        if place is None or where is None:
+            return False
+        self._percept, self._held, self._attending = after, None, None
+        result = run_routine("TableMove", self._body, replace(where, place=place.centre), surroundings=self._surroundings())
+        self.needs_look = True
+        return result.ok
 
     @property
     def holding(self) -> Obstacle | None:
