@@ -15,6 +15,7 @@ from pathlib import Path
 
 import clingo
 
+_CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")  # a word clingo reads as a constant
 _LOCATION = re.compile(r"^(?P<path>.*?):(?P<line>\d+):(?P<col>\d+)(?:-\d+(?::\d+)?)?: (?P<kind>\w+): (?P<msg>.*)$", re.S)
 MESSAGE_LIMIT = 5  # clingo stops logging after this many messages; the first error is the one reported
 
@@ -47,6 +48,17 @@ class Solution:
 def clingo_string(text: str) -> str:
     """`text` as a quoted clingo string literal (backslash, quote and newline escaped)."""
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def term(value: str) -> str:
+    """A clingo constant for grammar words, a quoted string for anything else."""
+    lowered = value.lower()
+    return lowered if _CONSTANT.match(lowered) else clingo_string(lowered)
+
+
+def name_term(value: str) -> str:
+    """Names are always strings (case-folded), so 'Advil' and 'advil' are one name."""
+    return clingo_string(value.lower())
 
 
 def read_rules(path: Path) -> RuleText:

@@ -23,8 +23,8 @@ from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
-from eli_kg.taught.caution import ask_caution
-from eli_kg.taught.refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
+from eli_kg.dialog.taught_caution import ask_caution
+from eli_kg.dialog.taught_refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
 CONFIRM_NAME_QUESTION = "confirm_name"  # the pending question "Is this the Tums?" (a fleet's views differ)

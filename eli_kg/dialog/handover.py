@@ -21,7 +21,7 @@ from eli_kg.dialog.context import Services, TurnContext
 from eli_kg.embodiment import ActionRecord, target_from_detection
 from eli_kg.learning.kinds import ItemKinds
 from eli_kg.supervisor.protocol import HAND_OVER, Proposal, Verdict
-from eli_kg.taught.guard import TAUGHT_REFUSAL, forbidding_rule
+from eli_kg.dialog.taught_guard import TAUGHT_REFUSAL, forbidding_rule
 
 DOSE_NOT_RECORDED = "dose_not_recorded"  # the release gate's failure when the lifelog could not be written
 

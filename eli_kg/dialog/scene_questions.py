@@ -19,7 +19,8 @@ from eli_kg.dialog.listing import colors_of, list_objects
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import NounPhrase
 from eli_kg.reasoning.decide import Decision, DecisionKind
-from eli_kg.reasoning.facts import FactBase, term
+from eli_kg.clingo_runner import term
+from eli_kg.reasoning.facts import FactBase
 
 
 NO_SIZE_REPLIES = {"big": "no_size_big", "small": "no_size_small", "medium": "no_size_medium"}  # "is it big?" - "No, ..."

@@ -8,7 +8,6 @@ that owns each number, so a threshold is set in one place. Everything comes out 
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
@@ -16,16 +15,16 @@ from rdflib import Literal, URIRef
 from rdflib.term import Identifier
 
 from actuation.body import ArmLimits
-from eli_kg.clingo_runner import clingo_string
+from eli_kg.clingo_runner import name_term, term
 from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.knowledge_facts import knowledge_atoms
 from eli_kg.reasoning.spatial import load_spatial
+from eli_kg.taught.facts import TaughtFacts
 from eli_kg.learning.knowledge_vocab import KNOW
 from eli_kg.vocab import ELI, robot_iri
 from perception.config import MINOR_COLOR_SHARE
 
-_CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
 @dataclass(frozen=True)
@@ -67,17 +66,6 @@ class RuleLimits:
         return cls(round(limits.max_grasp_width * 1000), round(limits.max_reach * 1000), limits.base)
 
 
-def term(value: str) -> str:
-    """A clingo constant for grammar words, a quoted string for anything else."""
-    lowered = value.lower()
-    return lowered if _CONSTANT.match(lowered) else clingo_string(lowered)
-
-
-def name_term(value: str) -> str:
-    """Names are always strings (case-folded), so 'Advil' and 'advil' are one name."""
-    return clingo_string(value.lower())
-
-
 def _local(iri: Identifier) -> str:
     return str(iri).rsplit("#", 1)[-1].rsplit("/", 1)[-1]
 
@@ -86,8 +74,6 @@ class FactBuilder:
     """Reads one turn's facts from memory; object constants are o1, o2, ... per turn."""
 
     def __init__(self, memory: Memory, limits: RuleLimits):
-        from eli_kg.taught.facts import TaughtFacts  # here: the taught rules' compiler uses term() of this module
-
         self.memory = memory
         self.limits = limits
         self.taught = TaughtFacts(memory)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from eli_kg.clingo_runner import clingo_string
 from eli_kg.paths import DATA_DIR
-from eli_kg.reasoning.facts import name_term, term
+from eli_kg.clingo_runner import name_term, term
 from eli_kg.taught.rule import ActionCover, RuleKind, TaughtRule
 
 TAUGHT_DATA = DATA_DIR / "taught_rules.toml"

@@ -10,7 +10,7 @@ from rdflib import URIRef
 from eli_kg.clingo_runner import clingo_string
 from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
-from eli_kg.reasoning.facts import name_term
+from eli_kg.clingo_runner import name_term
 from eli_kg.taught.compile import compile_rules, doing_atoms, load_cover, rule_id
 from eli_kg.taught.rule import ActionCover, RuleKind, TaughtRule
 from eli_kg.taught.store import RuleStore

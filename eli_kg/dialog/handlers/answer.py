@@ -14,11 +14,11 @@ from eli_kg.dialog import acting, blocked, item_kinds, teaching
 from eli_kg.dialog.describe import object_words
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers import referent, taught_rule
-from eli_kg.taught import caution
+from eli_kg.dialog import taught_caution as caution
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
 from eli_kg.reasoning.decide import DecisionKind
-from eli_kg.reasoning.facts import name_term
+from eli_kg.clingo_runner import name_term
 
 
 class Answer(Handler):

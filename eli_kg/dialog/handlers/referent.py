@@ -14,7 +14,7 @@ from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import Decision, DecisionKind
-from eli_kg.taught.explained import explained
+from eli_kg.dialog.taught_explained import explained
 
 
 def resolve(turn: Turn, handler: Handler, pending_utterance: URIRef, extra: tuple[str, ...] = (),

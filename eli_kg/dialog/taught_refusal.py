@@ -11,7 +11,7 @@ from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import Decision
 from eli_kg.embodiment import ActionRecord
 from eli_kg.taught.because import Because
-from eli_kg.taught.guard import TAUGHT_REFUSAL
+from eli_kg.dialog.taught_guard import TAUGHT_REFUSAL
 from eli_kg.taught.compile import rule_id
 from eli_kg.taught.store import RuleStore
 from eli_kg.taught.words import rule_words
@@ -36,7 +36,7 @@ def taught_refusal(services: Services, ctx: TurnContext, decision: Decision) -> 
 
 
 def refused_by_taught_rule(action: ActionRecord) -> bool:
-    """The arm did not move because a taught prohibition forbids it (eli_kg/taught/guard.py)."""
+    """The arm did not move because a taught prohibition forbids it (eli_kg/dialog/taught_guard.py)."""
     return action.status == "refused" and (action.reason or "").startswith(TAUGHT_REFUSAL + ":")
 
 
