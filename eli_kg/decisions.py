@@ -102,6 +102,19 @@ class DecisionCode(enum.StrEnum):
     REFUSE_NOTHING_TO_UNDO = "refuse:nothing_to_undo"
     REFUSE_NO_MODEL_USED = "refuse:no_model_used"
     REFUSE_NAME_NUMBER = "refuse:name_number"
+    # procedures by talk (issue 22): sequences, definitions in words, edits
+    SAID = "said"
+    STOPPED_MIDWAY = "stopped:midway"
+    NONE_EACH = "none:each"
+    ANSWER_MEANING = "answer:meaning"
+    LEARN_EDIT = "learn:edit"
+    LEARN_UNDO = "learn:undo"
+    REFUSE_UNBOUNDED = "refuse:unbounded"
+    REFUSE_UNKNOWN_STEP = "refuse:unknown_step"
+    REFUSE_STEP = "refuse:step"
+    REFUSE_NO_VERB = "refuse:no_verb"
+    REFUSE_NO_CHANGE = "refuse:no_change"
+    REFUSE_NOTHING_DONE = "refuse:nothing_done"
 
 
 def coded(family: str, reason: str | None) -> str:

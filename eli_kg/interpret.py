@@ -16,7 +16,7 @@ from rdflib import BNode, Literal, URIRef
 from rdflib.term import Node
 from rdflib.namespace import PROV, RDF
 
-from eli_kg.language.slots import LANDMARK_SLOTS, scoped
+from eli_kg.language.slots import LANDMARK_SLOTS, SCOPE_SEPARATOR, scoped
 from eli_kg.learning.knowledge_vocab import KNOW
 from eli_kg.vocab import ELI
 
@@ -51,6 +51,14 @@ class RequestKind(enum.Enum):
     TAUGHT_RULE = "taught_rule"  # "never give me the aspirin", "if something is a cup, it is fragile"
     WHY = "why"  # "why did you do that?", "why not?", "how do you know it's Tylenol?"
     STOP = "stop"
+    # procedures by talk (issue 22, grammar/procedures.grammar)
+    SEQUENCE = "sequence"  # "grab the red thing and then give me the Tylenol", "point at each bottle"
+    DEFINE = "define"  # "to knock on something, point at it and then extend your hand twice"
+    ADD_STEP = "add_step"  # "add: say done at the end"
+    MEANING = "meaning"  # "what does poke mean?"
+    UNDO_CHANGE = "undo_change"  # "undo that change"
+    INSTEAD = "instead"  # "no, point at it instead", right after an action
+    SAY = "say"  # a step: "say done"
 
 
 @dataclass(frozen=True)
@@ -113,6 +121,22 @@ class Request:
     amend: str | None = None  # AMEND: rename | not_view | condition
     forget: str | None = None  # FORGET: look | verb
     remembered: bool = False  # "remember that ...": said as a fact to keep
+    steps: tuple["StepRequest", ...] = ()  # SEQUENCE, DEFINE, ADD_STEP, INSTEAD: in order, repeats unrolled
+    unbounded: bool = False  # a repetition without end ("forever"): refused
+    at_start: bool = False  # ADD_STEP: "at the start" (else at the end)
+    words: str | None = None  # SAY: the words to say
+
+
+@dataclass(frozen=True)
+class StepRequest:
+    """One step of a sequence or definition: a request as if said alone, perhaps done to each of
+    several objects in turn (`over`: what they are, `order`: left_to_right | right_to_left)."""
+
+    request: Request
+    over: NounPhrase | None = None
+    order: str = "left_to_right"
+    text: str = ""  # the step's words as said, for "I stopped at ..."
+    slots: tuple[tuple[str, str], ...] = ()  # the step's own slots, kept with its utterance
 
 
 _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
@@ -177,6 +201,9 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
     taught = _taught_rule(slots)
     if taught is not None:
         return taught
+    procedure = _procedure_request(slots)
+    if procedure is not None:
+        return procedure
     if "VERIFY" in slots or "COMPARE" in slots:
         return _spatial_question(slots)
     if "RELATED" in slots:
@@ -284,6 +311,70 @@ _NOUN_SLOTS = ("COLOR", "POSITION", "SIZE", "PRON", "POINT", "REF", "SHAPE", "HE
 def _only_named(slots: Mapping[str, str]) -> bool:
     """The noun phrase is a name alone: "the Tylenol", "Advil"."""
     return not any(slot in slots for slot in _NOUN_SLOTS)
+# How many times a REPEAT says (grammar/procedures.grammar); "forever" is None: without end.
+REPEATS: dict[str, int | None] = {"once": 1, "twice": 2, "thrice": 3, "four_times": 4, "five_times": 5,
+                                  "six_times": 6, "forever": None}
+_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "WHERE")
+
+
+def _procedure_request(slots: Mapping[str, str]) -> Request | None:
+    """Sequences, definitions and edits (issue 22), or None for any other request."""
+    if "DEFINE" in slots:
+        steps, unbounded = _steps(slots)
+        return Request(RequestKind.DEFINE, NounPhrase(), verb=slots["DEFINE"], takes_object="ARG" in slots,
+                       steps=steps, unbounded=unbounded)
+    if "SEQUENCE" in slots:
+        steps, unbounded = _steps(slots)
+        return Request(RequestKind.SEQUENCE, NounPhrase(), steps=steps, unbounded=unbounded)
+    if "ADD" in slots and "STEP1" in slots:
+        steps, unbounded = _steps(slots)
+        return Request(RequestKind.ADD_STEP, NounPhrase(), verb=slots["ADD"] if "VERBNAME" in slots else None,
+                       steps=steps, unbounded=unbounded, at_start=slots.get("ENDS") == "at_start")
+    if "INSTEAD" in slots and "STEP1" in slots:
+        steps, unbounded = _steps(slots)
+        return Request(RequestKind.INSTEAD, NounPhrase(), steps=steps, unbounded=unbounded)
+    if "MEANING" in slots:
+        return Request(RequestKind.MEANING, NounPhrase(), verb=slots["MEANING"])
+    if "REVERT" in slots:
+        return Request(RequestKind.UNDO_CHANGE, NounPhrase())
+    if "SAY" in slots:
+        return Request(RequestKind.SAY, NounPhrase(), words=slots.get("WORDS"))
+    return None
+
+
+def _steps(slots: Mapping[str, str]) -> tuple[tuple[StepRequest, ...], bool]:
+    """The numbered steps (STEP1, STEP2 ...) or, for one command said with a repeat or "each",
+    the utterance's own slots; "and" groups steps, a REPEAT repeats the group it ends."""
+    said = [scoped(slots, f"STEP{n}") for n in range(1, len(slots) + 1) if f"STEP{n}" in slots]
+    if not said:
+        said = [dict(slots)]
+    flat: list[StepRequest] = []
+    group: list[StepRequest] = []
+    unbounded = False
+    for index, step_slots in enumerate(said):
+        if group and step_slots.get("JOIN") != "and":
+            flat += group
+            group = []
+        group.append(_step(step_slots, slots.get(f"STEP{index + 1}", "")))
+        if "REPEAT" in step_slots:
+            times = REPEATS.get(step_slots["REPEAT"], 1)
+            unbounded = unbounded or times is None
+            flat += group * (times or 1)
+            group = []
+    return tuple(flat + group), unbounded
+
+
+def _step(slots: Mapping[str, str], text: str) -> StepRequest:
+    """One step's slots -> the request it is on its own; "each X": done to "it", X in turn."""
+    own = {name: value for name, value in slots.items()
+           if name.split(SCOPE_SEPARATOR, 1)[0] not in _STEP_MARKERS}
+    if "SET" not in slots:
+        return StepRequest(request_from_slots(own), text=text, slots=tuple(own.items()))
+    over = noun_phrase(scoped(slots, "SET"))
+    if not any(name in own for name in ("PRON", "POINT")):
+        own["PRON"] = "it"
+    return StepRequest(request_from_slots(own), over=over, order=slots.get("SET-ORDER", "left_to_right"), text=text,
+                       slots=tuple(own.items()))
 
 
 def _spatial_question(slots: Mapping[str, str]) -> Request:

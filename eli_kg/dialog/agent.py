@@ -20,6 +20,7 @@ from rdflib.namespace import XSD
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.handlers import HANDLERS, Turn
+from eli_kg.dialog.handlers.procedure import STEPWISE, remember_act
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.watch import FileWatch
 from eli_kg.dialog.state import DialogState, StateChange, apply_change, forget_conversation, read_state
@@ -106,6 +107,8 @@ class Agent:
             # decide, vet, act: the handler's (handlers/), through the rules and the supervisor
             with memory.recording() as writes:  # what a lesson changes, so "that's wrong" can undo it
                 outcome = self._confirm_heard(turn, heard_text) if confirm else handler.handle(turn)
+            if outcome.actions and request.kind not in STEPWISE:
+                remember_act(services, iri)  # what "no, ... instead" would correct (steps keep their own)
             if is_lesson(outcome.decision):
                 Lessons(memory).record(outcome.decision, iri, at, " ".join(outcome.say), net_changes(writes))
             # remember, and why it was decided (for "why?")

@@ -20,6 +20,12 @@ if TYPE_CHECKING:
     from eli_kg.language.parser import ParseTree
 
 LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named after them
+# Slots that may come several times in one utterance, each time with slots of its own (issue 22,
+# grammar/procedures.grammar): the steps of a sequence are numbered in order, STEP1, STEP2 ...,
+# and what a step is done to in turn ("each bottle") is its SET; their inner slots are named
+# after them (STEP2-CMD, STEP1-SET-COLOR), so one command's slots never mix with another's.
+NUMBERED_SLOTS = ("STEP",)
+SCOPING_SLOTS = ("SET",)
 SCOPE_SEPARATOR = "-"
 NOUN_FEATURES = {"shape": "SHAPE"}  # lowercase rule -> the name interpretation reads it under
 
@@ -42,22 +48,32 @@ def extract_meaning(tree: "ParseTree") -> dict[str, str]:
 
 def _walk(tree: "ParseTree", features: Mapping[str, str]) -> dict[str, str]:
     slots: dict[str, str] = {}
-    stack: list[tuple["ParseTree", str]] = [(tree, "")]
+    numbered: dict[tuple[str, str], int] = {}  # (scope, slot) -> how many so far
+    # each node with its scope and the scope of the step it is in (a landmark's own rule,
+    # LANDMARK-LANDMARK, is named whole but still within its step)
+    stack: list[tuple["ParseTree", str, str]] = [(tree, "", "")]
     while stack:
-        node, scope = stack.pop()
-        inner = scope
+        node, scope, step = stack.pop()
+        inner, inner_step = scope, step
         if node.label in features:
             name = scope + features[node.label]
             if name not in slots and node.value is not None:
                 slots[name] = node.value
         elif is_slot_name(node.label):
             landmark = node.label.rsplit(SCOPE_SEPARATOR, 1)[-1] in LANDMARK_SLOTS
-            name = node.label if landmark and SCOPE_SEPARATOR in node.label else scope + node.label
+            name = step + node.label if landmark and SCOPE_SEPARATOR in node.label else scope + node.label
+            if node.label in NUMBERED_SLOTS:
+                count = numbered.get((scope, node.label), 0) + 1
+                numbered[(scope, node.label)] = count
+                name = f"{scope}{node.label}{count}"
+                inner = inner_step = name + SCOPE_SEPARATOR
+            elif node.label in SCOPING_SLOTS:
+                inner = inner_step = name + SCOPE_SEPARATOR
+            elif landmark:
+                inner = name + SCOPE_SEPARATOR
             if name not in slots:
                 slots[name] = _value(node)
-            if landmark:
-                inner = name + SCOPE_SEPARATOR
-        stack.extend((child, inner) for child in reversed(node.children))
+        stack.extend((child, inner, inner_step) for child in reversed(node.children))
     return slots
 
 

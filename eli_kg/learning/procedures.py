@@ -20,7 +20,9 @@ from rdflib.term import Node
 from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.backend import Triple
 from eli_kg.memory.query_files import read_query
-from eli_kg.vocab import ELI, PROCEDURE_NS
+from eli_kg.vocab import ELI, ELI_NS, PROCEDURE_NS
+
+SAYS = URIRef(ELI_NS + "says")  # ontology/procedures.ttl: the words a step says
 
 
 
@@ -33,6 +35,7 @@ class Step:
     binds_argument: bool = False  # the procedure's object argument is this step's target
     calls: URIRef | None = None  # another procedure (a learned verb used as a step)
     calls_verb: str | None = None  # that procedure's verb as spelled when the step was recorded
+    says: str | None = None  # a step that says these words ("add: say done at the end")
 
 
 @dataclass(frozen=True)
@@ -86,10 +89,12 @@ class ProcedureStore:
                 binds = graph.value(node, ELI.bindsArgument)
                 called = graph.value(node, ELI.verbText)
                 calls = graph.value(node, ELI.callsProcedure)
+                says = graph.value(node, SAYS)
                 steps.append(Step(str(routine) if routine is not None else None, numbers,
                                   bool(_literal(binds).toPython()) if binds is not None else False,
                                   as_iri(calls) if calls is not None else None,
-                                  str(called) if called is not None else None))
+                                  str(called) if called is not None else None,
+                                  str(says) if says is not None else None))
         verb = graph.value(iri, ELI.verbText)
         draft = graph.value(iri, ELI.draft)
         arity = graph.value(iri, ELI.arity)
@@ -114,6 +119,19 @@ class ProcedureStore:
         self.memory.remove(GraphName.PROCEDURES, (iri, ELI.steps, None))
         triples, head = steps_triples(steps)
         self.memory.add(GraphName.PROCEDURES, triples + [(iri, ELI.steps, head)])
+
+    def define(self, verb: str, arity: int, steps: list[Step], word: URIRef, at: Literal) -> Procedure:
+        """A verb defined in words: a finished procedure at once, stored as a taught one is."""
+        iri = self.open_draft(verb, arity, None, at)
+        self._write_steps(iri, steps)
+        return self.finish(iri, verb, arity, word)
+
+    def set_steps(self, iri: URIRef, steps: list[Step], arity: int) -> Procedure:
+        """New steps (and arity) for a learned verb, in place: its callers do the new way."""
+        self._write_steps(iri, steps)
+        self.memory.remove(GraphName.PROCEDURES, (iri, ELI.arity, None))
+        self.memory.add(GraphName.PROCEDURES, [(iri, ELI.arity, Literal(arity))])
+        return self.read(iri)
 
     def set_argument(self, iri: URIRef, argument: URIRef) -> None:
         """The first object a draft's steps refer to becomes its argument."""
@@ -196,6 +214,8 @@ def steps_triples(steps: list[Step]) -> tuple[list[Triple], URIRef | BNode]:
             triples.append((node, ELI.callsProcedure, step.calls))
         if step.calls_verb is not None:
             triples.append((node, ELI.verbText, Literal(step.calls_verb)))
+        if step.says is not None:
+            triples.append((node, SAYS, Literal(step.says)))
         numbers_head: URIRef | BNode = RDF.nil
         for number in reversed(step.numbers):
             cell = BNode()

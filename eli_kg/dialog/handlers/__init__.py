@@ -12,6 +12,7 @@ from eli_kg.dialog.handlers.knowledge import KnowQuestion, Tell
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.naming import Naming
 from eli_kg.dialog.handlers.place import Place
+from eli_kg.dialog.handlers.procedure import AddStep, Define, Instead, Meaning, Say, Sequence, UndoChange
 from eli_kg.dialog.handlers.question import Question
 from eli_kg.dialog.handlers.query import Query
 from eli_kg.dialog.handlers.related import Related
@@ -48,6 +49,13 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.AMEND: Amend(),
     RequestKind.FORGET: Forget(),
     RequestKind.UNDO: Undo(),
+    RequestKind.SEQUENCE: Sequence(),
+    RequestKind.DEFINE: Define(),
+    RequestKind.ADD_STEP: AddStep(),
+    RequestKind.MEANING: Meaning(),
+    RequestKind.UNDO_CHANGE: UndoChange(),
+    RequestKind.INSTEAD: Instead(),
+    RequestKind.SAY: Say(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

@@ -1,0 +1,257 @@
+"""Procedures by talk (issue 22): several steps in one utterance, verbs defined and edited in words.
+
+A sequence runs each step through the handler of that step's kind, exactly as if it had
+been said alone (`Turn.about` a step utterance of its own in the dialog graph): the same
+rules pick its object, the same supervisor vets it, the same planner checks its motion. A
+step done to "each" or "all" of some objects resolves them all first (rules/questions.lp's
+plural needs), then does the step to "it" with each in turn as the focus, left to right as
+the person sees them unless said otherwise. A step that does not succeed stops the rest, and
+the robot says where it stopped.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from rdflib import URIRef
+from rdflib.namespace import PROV
+
+from eli_kg.decisions import DecisionCode
+from eli_kg.dialog import defining
+from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
+from eli_kg.dialog.describe import noun_phrase_words
+from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.dialog.state import StateChange, apply_change, read_state
+from eli_kg.embodiment import ActionRecord
+from eli_kg.interpret import PLACE_COMMAND, NounPhrase, Request, RequestKind, StepRequest, utterance_triples
+from eli_kg.learning.versions import PROCTERMS
+from eli_kg.memory import GraphName, as_iri
+from eli_kg.reasoning.decide import DecisionKind
+from eli_kg.vocab import DIALOG_STATE_IRI, ELI
+
+# What a step may end in and still let the next one run: it acted, or it answered.
+_SUCCEEDED = frozenset({DecisionCode.ACT, DecisionCode.ANSWER, DecisionCode.ANSWER_YES, DecisionCode.ANSWER_NO,
+                        DecisionCode.ANSWER_SAME, DecisionCode.SAID})
+
+
+STEPWISE = frozenset({RequestKind.SEQUENCE, RequestKind.INSTEAD})  # requests that remember each step's act
+
+
+def succeeded(outcome: TurnOutcome) -> bool:
+    return outcome.decision in _SUCCEEDED and all(a.status == "done" for a in outcome.actions)
+
+
+class Sequence(Handler):
+    """'Grab the red thing and then give me the Tylenol', 'point at each bottle', 'extend your hand twice'."""
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return True
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        return run_steps(turn, turn.ctx.request.steps, turn.ctx.request.unbounded)
+
+
+def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool) -> TurnOutcome:
+    """Each step in turn, as if said alone; the first that does not succeed stops the rest."""
+    services, ctx = turn.services, turn.ctx
+    replies = services.replies
+    if unbounded:
+        return TurnOutcome(say=(replies.say("unbounded"),), decision=DecisionCode.REFUSE_UNBOUNDED)
+    unknown = next((s for s in steps if s.request.kind is RequestKind.UNKNOWN_VERB), None)
+    if unknown is not None:  # never half a sequence for a verb nobody taught
+        return TurnOutcome(say=(replies.say("unknown_step", step=unknown.request.verb),),
+                           decision=DecisionCode.REFUSE_UNKNOWN_STEP)
+    said: list[str] = []
+    actions: list[ActionRecord] = []
+    done = 0
+    for index, step in enumerate(steps):
+        step_ctx = _step_context(turn, ctx, index, step)
+        if index and turn.handlers[step.request.kind].looks_at_table(step.request, services):
+            step_ctx = replace(step_ctx, scene=turn.look())
+        outcomes = _each(turn, step_ctx, step) if step.over is not None else [_one(turn, step_ctx)]
+        for outcome in outcomes:
+            said += outcome.say
+            actions += outcome.actions
+            if not succeeded(outcome):
+                return _stopped(turn, outcome, said, actions, done, step)
+            if outcome.change.focus is not None:
+                _focus(services, outcome.change.focus)
+            if outcome.actions:
+                remember_act(services, step_ctx.utterance)
+            done += 1
+    return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=DecisionCode.ACT)
+
+
+def _stopped(turn: Turn, outcome: TurnOutcome, said: list[str], actions: list[ActionRecord], done: int,
+             step: StepRequest) -> TurnOutcome:
+    """Where a sequence stopped, said after what the step itself said (a question stays asked)."""
+    replies = turn.services.replies
+    if done == 0:
+        return replace(outcome, say=tuple(said), actions=tuple(actions))
+    where = replies.say("stopped_at", step=step.text or replies.say("stopped_step"), done=replies.number(done))
+    change = replace(outcome.change, focus=None)
+    return TurnOutcome(say=tuple(said) + (where,), actions=tuple(actions), decision=DecisionCode.STOPPED_MIDWAY,
+                       change=change)
+
+
+def _step_context(turn: Turn, ctx: TurnContext, index: int, step: StepRequest) -> TurnContext:
+    """A step as an utterance of its own (its slots and query pattern in the dialog graph)."""
+    memory = turn.services.memory
+    iri = URIRef(f"{ctx.utterance}/step/{index + 1}")
+    if (iri, ELI.text, None) not in memory.graph(GraphName.DIALOG):
+        memory.add(GraphName.DIALOG, utterance_triples(iri, step.text, step.text, dict(step.slots), step.request,
+                                                       ctx.at) + [(iri, PROV.wasDerivedFrom, ctx.utterance)])
+    return replace(ctx, utterance=iri, request=step.request, state=read_state(memory))
+
+
+def _one(turn: Turn, ctx: TurnContext) -> TurnOutcome:
+    return turn.handlers[ctx.request.kind].handle(turn.about(ctx))
+
+
+def _each(turn: Turn, ctx: TurnContext, step: StepRequest) -> list[TurnOutcome]:
+    """The step done to each object that fits, in the order said; none fits: said so."""
+    services = turn.services
+    over = step.over or NounPhrase()
+    members = members_of(turn, ctx, over, step.order)
+    if not members:
+        description = noun_phrase_words(services.replies, replace(over, pronoun=False))
+        return [TurnOutcome(say=(services.replies.say("none_each", description=_plural(services, over, description)),),
+                            decision=DecisionCode.NONE_EACH)]
+    outcomes: list[TurnOutcome] = []
+    for n, member in enumerate(members):
+        _focus(services, member)
+        scene = turn.look() if n else ctx.scene
+        if member not in scene.objects:  # it went while the others were done
+            outcomes.append(TurnOutcome(say=(services.replies.say("member_gone"),), decision=DecisionCode.NONE_EACH))
+            break
+        outcome = _one(turn, replace(ctx, scene=scene, state=read_state(services.memory)))
+        outcomes.append(outcome)
+        if not succeeded(outcome):
+            break
+    return outcomes
+
+
+def members_of(turn: Turn, ctx: TurnContext, over: NounPhrase, order: str) -> list[URIRef]:
+    """Every object the noun phrase fits (the rules' plural reading), left to right or right to left."""
+    services = turn.services
+    probe = URIRef(f"{ctx.utterance}/set")
+    if (probe, ELI.text, None) not in services.memory.graph(GraphName.DIALOG):
+        services.memory.add(GraphName.DIALOG, utterance_triples(probe, "", "", {}, Request(RequestKind.QUESTION, over),
+                                                                ctx.at))
+    decision = services.reasoner.decide(services.facts.build(probe, ("plural",)))
+    if decision.kind is DecisionKind.NONE and not decision.candidates:
+        return []
+    seen = [c for c in decision.candidates if c in ctx.scene.objects]
+
+    def x_of(iri: URIRef) -> float:
+        xy = ctx.scene.objects[iri].detected.table_xy
+        return xy[0] if xy is not None else 0.0
+
+    return sorted(seen, key=x_of, reverse=order == "right_to_left")
+
+
+def _plural(services: Services, over: NounPhrase, description: str) -> str:
+    """'any blue things' from 'a blue thing': the words the person used, as a plural."""
+    words = description.split()
+    if words and words[0] in ("a", "an", "the", "any"):
+        words = words[1:]
+    if words:
+        words[-1] = services.replies.plural(words[-1])
+    return " ".join(["any"] + words)
+
+
+def _focus(services: Services, target: URIRef) -> None:
+    """`target` becomes "it" for the next step, at once (the turn's own change comes later)."""
+    memory = services.memory
+    apply_change(memory, read_state(memory), StateChange(focus=target, keep_pending=True))
+
+
+def remember_act(services: Services, utterance: URIRef) -> None:
+    """The last utterance (or step) that moved the arm: what "no, ... instead" corrects."""
+    memory = services.memory
+    memory.remove(GraphName.DIALOG, (DIALOG_STATE_IRI, PROCTERMS.lastAct, None))
+    memory.add(GraphName.DIALOG, [(DIALOG_STATE_IRI, PROCTERMS.lastAct, utterance)])
+
+
+class Define(Handler):
+    """'To knock on something, point at it and then extend your hand twice.'"""
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return False
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        allowed = frozenset()
+        if turn.parser is not None and defining.VERB_WORDS_RULE in turn.parser.grammar.rules:
+            rule = turn.parser.grammar.rules[defining.VERB_WORDS_RULE]
+            allowed = frozenset(item.value or "" for item in rule.expansions)
+        return defining.define_verb(turn.services, turn.ctx, turn.reserved, allowed)
+
+
+class AddStep(Handler):
+    """'Add: say done at the end.'"""
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return False
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        return defining.add_steps(turn.services, turn.ctx)
+
+
+class Meaning(Handler):
+    """'What does poke mean?'"""
+
+    asks_when_unsure = False
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return False
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        return defining.explain(turn.services, turn.ctx.request.verb or "")
+
+
+class UndoChange(Handler):
+    """'Undo that change.'"""
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return False
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        return defining.undo_change(turn.services)
+
+
+class Say(Handler):
+    """A step that says words ("say done")."""
+
+    asks_when_unsure = False
+
+    def looks_at_table(self, request: Request, services: Services) -> bool:
+        return False
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        return TurnOutcome(say=(turn.services.replies.say("said", words=turn.ctx.request.words or ""),),
+                           decision=DecisionCode.SAID)
+
+
+class Instead(Handler):
+    """'No, point at it instead': undo what the last action left changed, then do this."""
+
+    def handle(self, turn: Turn) -> TurnOutcome:
+        services, ctx = turn.services, turn.ctx
+        replies = services.replies
+        dialog = services.memory.graph(GraphName.DIALOG)
+        last = dialog.value(DIALOG_STATE_IRI, PROCTERMS.lastAct)
+        if last is None:
+            return TurnOutcome(say=(replies.say("nothing_to_correct"),), decision=DecisionCode.REFUSE_NOTHING_DONE)
+        kind = dialog.value(as_iri(last), ELI.requestKind)
+        said: list[str] = []
+        actions: list[ActionRecord] = []
+        if kind is not None and str(kind) == RequestKind.PLACE.value:  # it moved something: put it back first
+            back = Request(RequestKind.PLACE, NounPhrase(), command=PLACE_COMMAND, placement="back")
+            undone = turn.handlers[RequestKind.PLACE].handle(turn.about(replace(ctx, request=back)))
+            if not succeeded(undone):
+                return undone
+            said.append(replies.say("put_back_first"))
+            actions += undone.actions
+            ctx = replace(ctx, scene=turn.look(), state=read_state(services.memory))
+        outcome = run_steps(turn.about(ctx), ctx.request.steps, ctx.request.unbounded)
+        return replace(outcome, say=tuple(said) + outcome.say, actions=tuple(actions) + outcome.actions)
