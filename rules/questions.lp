@@ -31,9 +31,13 @@ decision(count,N) :- needs(which), candidates(N).
 % --- "is it big?": the one object asked about has the property, or what it has instead
 size_word(big). size_word(small).
 holds :- needs(check), about(O), want(check,S), size_word(S), size_grade(O,S).
-holds :- needs(check), about(O), want(check,C), not size_word(C), dominant(O,C).
+holds :- needs(check), about(O), want(check,C), not size_word(C), not shape_word(C), dominant(O,C).
 decision(yes) :- needs(check), holds.
 decision(no,G) :- needs(check), not holds, about(O), want(check,S), size_word(S), size_grade(O,G).
-decision(no,color) :- needs(check), not holds, about(O), want(check,C), not size_word(C).
+decision(no,color) :- needs(check), not holds, about(O), want(check,C), not size_word(C), not shape_word(C).
+% "tell me if it is a box" (issue 22, grammar/procedures.grammar): a shape of rules/measures.lp
+shape_word(box). shape_word(round). shape_word(ball).
+holds :- needs(check), about(O), want(check,S), shape_word(S), shape(O,S).
+decision(no,shape) :- needs(check), not holds, about(O), want(check,S), shape_word(S).
 
 #show size_grade/2.

@@ -117,4 +117,6 @@ def answer_check(services: Services, ctx: TurnContext, target: URIRef) -> TurnOu
         return TurnOutcome(say=(replies.say("no_color", color=color),), decision=DecisionCode.ANSWER_NO, change=focus)
     if decision.reason in ("big", "small", "medium"):
         return TurnOutcome(say=(replies.say(NO_SIZE_REPLIES.get(decision.reason or "", "no_size_medium")),), decision=DecisionCode.ANSWER_NO, change=focus)
+    if decision.reason == "shape":
+        return TurnOutcome(say=(replies.say("no_shape"),), decision=DecisionCode.ANSWER_NO, change=focus)
     return TurnOutcome(say=(replies.say("dont_know"),), decision=DecisionCode.ANSWER_UNKNOWN, change=focus)

@@ -88,7 +88,7 @@ def _stopped(turn: Turn, outcome: TurnOutcome, said: list[str], actions: list[Ac
     replies = turn.services.replies
     if done == 0:
         return replace(outcome, say=tuple(said), actions=tuple(actions))
-    where = replies.say("stopped_at", step=step.text or replies.say("stopped_step"), done=replies.number(done))
+    where = replies.say("stopped_at", step=step.text or replies.say("stopped_step"))
     change = replace(outcome.change, focus=None)
     return TurnOutcome(say=tuple(said) + (where,), actions=tuple(actions), decision=DecisionCode.STOPPED_MIDWAY,
                        change=change)
