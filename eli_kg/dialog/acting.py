@@ -188,6 +188,7 @@ class ProcedureRun:
 
     actions: tuple[ActionRecord, ...]
     stopped_by: RoutineRun | None = None
+    said: tuple[str, ...] = ()  # the words of steps that say something ("say done")
 
 
 def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None,
@@ -202,19 +203,28 @@ def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, ta
                                 reason="too_deep")
         return ProcedureRun((too_deep,), RoutineRun(too_deep))
     actions: list[ActionRecord] = []
+    said: list[str] = []
     for step in procedure.steps:
         step_target = target if step.binds_argument else None
         if step.calls is not None:
             inner = run_procedure(services, ctx, services.procedures.read(step.calls), step_target, depth + 1)
             actions += inner.actions
+            said += inner.said
             if inner.stopped_by is not None:
-                return ProcedureRun(tuple(actions), inner.stopped_by)
+                return ProcedureRun(tuple(actions), inner.stopped_by, tuple(said))
         elif step.routine is not None:
             run = run_routine(services, ctx, step.routine, step_target, step.numbers)
             actions.append(run.action)
             if run.vetoed or run.action.status in ("stopped", "failed") or refused_by_taught_rule(run.action):
-                return ProcedureRun(tuple(actions), run)
-    return ProcedureRun(tuple(actions))
+                return ProcedureRun(tuple(actions), run, tuple(said))
+        elif step.says is not None:
+            said.append(said_words(services, step.says))
+    return ProcedureRun(tuple(actions), said=tuple(said))
+
+
+def said_words(services: Services, words: str) -> str:
+    """A step's words as a sentence: "done" -> "Done."."""
+    return services.replies.say("said", words=words[:1].upper() + words[1:])
 
 
 def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None) -> TurnOutcome:
@@ -236,11 +246,11 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     if stop is not None and stop.action.reason == "blocked":
         return blocked_outcome(services, ctx, stop, target, ran.actions[:-1])
     if stop is not None:
-        say = action_words(services, ctx, stop)
+        say = ran.said + action_words(services, ctx, stop)
     else:  # done: a verb that handed something over says so, as "give me" does; and any bump
         handed = any(releases_to_person(a.routine) for a in ran.actions)
         thanks = (services.replies.say("here_you_go"), services.replies.say("thanks")) if handed else ()
-        say = thanks + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
+        say = thanks + ran.said + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
     return record_step(services, ctx, TurnOutcome(say=say, actions=ran.actions, decision=DecisionCode.ACT,
                                               change=StateChange(focus=target)), step, target)

@@ -17,7 +17,7 @@ from rdflib import URIRef
 from rdflib.namespace import PROV
 
 from eli_kg.decisions import DecisionCode
-from eli_kg.dialog import defining
+from eli_kg.dialog import acting, defining
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.describe import noun_phrase_words
 from eli_kg.dialog.handlers.base import Handler, Turn
@@ -228,7 +228,7 @@ class Say(Handler):
         return False
 
     def handle(self, turn: Turn) -> TurnOutcome:
-        return TurnOutcome(say=(turn.services.replies.say("said", words=turn.ctx.request.words or ""),),
+        return TurnOutcome(say=(acting.said_words(turn.services, turn.ctx.request.words or ""),),
                            decision=DecisionCode.SAID)
 
 
@@ -252,6 +252,8 @@ class Instead(Handler):
                 return undone
             said.append(replies.say("put_back_first"))
             actions += undone.actions
+            if undone.change.focus is not None:
+                _focus(services, undone.change.focus)
             ctx = replace(ctx, scene=turn.look(), state=read_state(services.memory))
         outcome = run_steps(turn.about(ctx), ctx.request.steps, ctx.request.unbounded)
         return replace(outcome, say=tuple(said) + outcome.say, actions=tuple(actions) + outcome.actions)
