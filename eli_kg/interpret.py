@@ -314,7 +314,9 @@ def _only_named(slots: Mapping[str, str]) -> bool:
 # How many times a REPEAT says (grammar/procedures.grammar); "forever" is None: without end.
 REPEATS: dict[str, int | None] = {"once": 1, "twice": 2, "thrice": 3, "four_times": 4, "five_times": 5,
                                   "six_times": 6, "forever": None}
-_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "WHERE")
+# Slots about the sequence or definition, not about what a step does.
+_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "WHERE", "DEFINE", "NEWVERB",
+                 "ARG", "VERBNAME")
 
 
 def _procedure_request(slots: Mapping[str, str]) -> Request | None:
@@ -326,11 +328,11 @@ def _procedure_request(slots: Mapping[str, str]) -> Request | None:
     if "SEQUENCE" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.SEQUENCE, NounPhrase(), steps=steps, unbounded=unbounded)
-    if "ADD" in slots and "STEP1" in slots:
+    if "ADD" in slots and "DO" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.ADD_STEP, NounPhrase(), verb=slots["ADD"] if "VERBNAME" in slots else None,
-                       steps=steps, unbounded=unbounded, at_start=slots.get("ENDS") == "at_start")
-    if "INSTEAD" in slots and "STEP1" in slots:
+                       steps=steps, unbounded=unbounded, at_start=slots.get("WHERE") == "at_start")
+    if "INSTEAD" in slots and "DO" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.INSTEAD, NounPhrase(), steps=steps, unbounded=unbounded)
     if "MEANING" in slots:
@@ -343,19 +345,25 @@ def _procedure_request(slots: Mapping[str, str]) -> Request | None:
 
 
 def _steps(slots: Mapping[str, str]) -> tuple[tuple[StepRequest, ...], bool]:
-    """The numbered steps (STEP1, STEP2 ...) or, for one command said with a repeat or "each",
-    the utterance's own slots; "and" groups steps, a REPEAT repeats the group it ends."""
-    said = [scoped(slots, f"STEP{n}") for n in range(1, len(slots) + 1) if f"STEP{n}" in slots]
-    if not said:
-        said = [dict(slots)]
+    """The first step (the utterance's own slots) and the numbered ones after it (STEP1,
+    STEP2 ...); "and" groups steps, a REPEAT repeats the group it ends."""
+    numbered: dict[int, dict[str, str]] = {}
+    first: dict[str, str] = {}
+    for name, value in slots.items():
+        head, _, rest = name.partition(SCOPE_SEPARATOR)
+        if rest and head.startswith("STEP") and head[4:].isdigit():
+            numbered.setdefault(int(head[4:]), {})[rest] = value
+        else:
+            first[name] = value
+    said = [first] + [numbered[n] for n in sorted(numbered)]
     flat: list[StepRequest] = []
     group: list[StepRequest] = []
     unbounded = False
-    for index, step_slots in enumerate(said):
+    for step_slots in said:
         if group and step_slots.get("JOIN") != "and":
             flat += group
             group = []
-        group.append(_step(step_slots, slots.get(f"STEP{index + 1}", "")))
+        group.append(_step(step_slots, step_slots.get("DO", "")))
         if "REPEAT" in step_slots:
             times = REPEATS.get(step_slots["REPEAT"], 1)
             unbounded = unbounded or times is None

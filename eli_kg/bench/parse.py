@@ -40,6 +40,9 @@ SPATIAL_TEMPLATES = (
     "Eli, is it taller than the green thing on the left?",
     "Eli, please grab the tallest white bottle closest to me now.",
 )
+# A verb defined in words, five steps (issue 22; `eli bench turn` also times its storing).
+FIVE_STEP_DEFINITION = ("Eli, to {verb} something, point at it, then extend your hand and retract your hand, "
+                        "then grab it and then point at it.")
 _SYLLABLES = ("ka", "zo", "ri", "mu", "te", "lo", "vi", "sa", "ne", "pu", "gra", "dex")
 
 
@@ -91,6 +94,17 @@ def run(args: argparse.Namespace) -> int:
             spatial.append(time.perf_counter() - start)
     print(f"relations and comparisons ({len(SPATIAL_TEMPLATES)} utterances): median "
           f"{statistics.median(spatial) * 1e3:.3f} ms")
+    defining: list[float] = []
+    definition = FIVE_STEP_DEFINITION.format(verb="kazomu")
+    if not parser.parse(definition).ok:
+        print(f"  NOT PARSED: {definition!r}")
+        return 1
+    for _ in range(args.repeat):
+        start = time.perf_counter()
+        parser.parse(definition)
+        defining.append(time.perf_counter() - start)
+    print(f"a five-step verb defined in words: median {statistics.median(defining) * 1e3:.3f} ms to parse "
+          "(eli bench turn: parsed and stored; target 20 ms)")
     bare = parser.with_lexicon(Lexicon())
     baseline: list[float] = []
     for text in utterances:

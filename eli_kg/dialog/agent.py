@@ -118,7 +118,7 @@ class Agent:
                 self.bridge.point(None, None)  # a gesture counts for one utterance
         self.scene = replace(self.scene, pointed=None)
         if outcome.lexicon_changed:
-            self._parser = self._parser.with_lexicon(self._lexicon())
+            self._parser = self._parser.with_lexicon(self._learned(outcome))
         if outcome.models_changed:
             self._models_dirty = True
         if outcome.lexicon_changed or outcome.models_changed:
@@ -198,6 +198,15 @@ class Agent:
         """The user's hand pointed at an object (perception chose `target`) for the next utterance."""
         self.bridge.point(target, click)
         self.scene = replace(self.scene, pointed=target)
+
+    def _learned(self, outcome: TurnOutcome) -> Lexicon:
+        """The lexicon after a turn that taught words: the turn's own words added, or read afresh."""
+        if not outcome.learned_words:
+            return self._lexicon()
+        lexicon = self._parser.lexicon
+        for word in outcome.learned_words:
+            lexicon = lexicon.with_word(word)
+        return lexicon
 
     def _lexicon(self) -> Lexicon:
         return lexicon_from_graph(self.services.memory.graph(GraphName.LEXICON))

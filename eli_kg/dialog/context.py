@@ -18,6 +18,7 @@ from eli_kg.replies import Replies
 from eli_kg.dialog.state import DialogState, StateChange
 from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import Request
+from eli_kg.language.lexicon import LearnedWord
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
@@ -89,3 +90,6 @@ class TurnOutcome:
     lexicon_changed: bool = False
     models_changed: bool = False
     because: Because | None = None  # why it was decided, recorded for "why?" (eli_kg/taught/because.py)
+    # the words this turn added to the lexicon, when it knows them all: the parser takes them
+    # without reading the whole lexicon again (a verb defined in words, issue 22)
+    learned_words: tuple[LearnedWord, ...] = ()

@@ -20,13 +20,18 @@ from actuation.routines import ROUTINES
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.interpret import RequestKind, StepRequest
-from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, name_key
+from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, LearnedWord, name_key
 from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.learning.versions import PROCTERMS, Versions
 from eli_kg.learning.words import verb_word
 from eli_kg.memory import GraphName, as_iri
 from eli_kg.vocab import DIALOG_STATE_IRI, ELI
 
+# How each command of data/commands.toml is said as a step ("what does poke mean?"); a command
+# not listed is said by its routine's name.
+STEP_WORDS = {"hand_grab": "step_hand_grab", "hand_give": "step_hand_give", "hand_indicate": "step_hand_indicate",
+              "hand_select": "step_hand_select", "hand_extend": "step_hand_extend",
+              "hand_retract": "step_hand_retract", "hand_home": "step_hand_home", "hand_place": "step_hand_place"}
 VERB_WORDS_RULE = "verb_word"  # grammar/procedures.grammar: known words that may become verbs ("fetch")
 
 
@@ -42,12 +47,13 @@ def _refuse(services: Services, code: str, key: str, **fields: object) -> Spoken
     return SpokenSteps(refusal=TurnOutcome(say=(services.replies.say(key, **fields),), decision=code))
 
 
-def spoken_steps(services: Services, verb: str | None, said: tuple[StepRequest, ...], unbounded: bool) -> SpokenSteps:
-    """The said steps as a procedure's steps; `verb` is the verb being defined (for self-calls)."""
+def spoken_steps(services: Services, verb: str | None, said: tuple[StepRequest, ...], unbounded: bool,
+                 existing: Procedure | None) -> SpokenSteps:
+    """The said steps as a procedure's steps; `verb` is the verb being defined and `existing`
+    its procedure if it has one (a step may not call it, even through another verb)."""
     if unbounded:
         return _refuse(services, DecisionCode.REFUSE_UNBOUNDED, "unbounded")
     procedures = services.procedures
-    existing = procedures.by_verb(verb) if verb else None
     steps: list[Step] = []
     for step in said:
         request = step.request
@@ -86,10 +92,10 @@ def define_verb(services: Services, ctx: TurnContext, reserved: frozenset[str], 
     verb = request.verb or ""
     if name_key(verb) in reserved - allowed:
         return TurnOutcome(say=(replies.say("reserved_word", name=verb),), decision=DecisionCode.REFUSE_RESERVED)
-    spoken = spoken_steps(services, verb, request.steps, request.unbounded)
+    existing = services.procedures.by_verb(verb)
+    spoken = spoken_steps(services, verb, request.steps, request.unbounded, existing)
     if spoken.refusal is not None:
         return spoken.refusal
-    existing = services.procedures.by_verb(verb)
     arity = 1 if request.takes_object or any(s.binds_argument for s in spoken.steps) else 0
     return _store(services, ctx, verb, existing, list(spoken.steps), arity)
 
@@ -101,7 +107,7 @@ def add_steps(services: Services, ctx: TurnContext) -> TurnOutcome:
     if procedure is None or procedure.verb is None:
         key = "dont_know_verb0" if request.verb else "which_verb"
         return TurnOutcome(say=(replies.say(key, verb=request.verb),), decision=DecisionCode.REFUSE_NO_VERB)
-    spoken = spoken_steps(services, procedure.verb, request.steps, request.unbounded)
+    spoken = spoken_steps(services, procedure.verb, request.steps, request.unbounded, procedure)
     if spoken.refusal is not None:
         return spoken.refusal
     steps = list(spoken.steps) + list(procedure.steps) if request.at_start else list(procedure.steps) + list(spoken.steps)
@@ -127,7 +133,8 @@ def _store(services: Services, ctx: TurnContext, verb: str, existing: Procedure 
         say = replies.say("verb_changed", meaning=meaning_words(services, procedure))
         code = DecisionCode.LEARN_EDIT
     focus_verb(services, procedure.iri)
-    return TurnOutcome(say=(say,), decision=code, lexicon_changed=True)
+    learned = LearnedWord(word.label, word.category, (), ctx.at.toPython())
+    return TurnOutcome(say=(say,), decision=code, lexicon_changed=True, learned_words=(learned,))
 
 
 def undo_change(services: Services) -> TurnOutcome:
@@ -173,8 +180,8 @@ def step_words(services: Services, step: Step) -> str:
         return replies.say("step_verb_it" if step.binds_argument else "step_verb", verb=verb)
     for spec in services.commands.commands.values():
         if spec.routine == step.routine and spec.numbers == step.numbers:
-            key = f"step_{spec.name}"
-            if key in replies.entries:
+            key = STEP_WORDS.get(spec.name)
+            if key is not None:
                 return replies.say(key)
     return replies.say("step_routine", routine=step.routine or "")
 

@@ -22,6 +22,10 @@ from eli_kg.language.lexicon import fold_word
 
 Carried = TypeVar("Carried")  # what a span of the utterance carries: parse nodes, or words said
 Cell = dict[int, tuple[float, tuple[Carried, ...]]]  # end word -> (cheapest cost, what it carries)
+# Rules whose words alone are no progress in an utterance that does not parse: "and" after a
+# command fits only if a step follows, so "give me the Tylenol and the aspirin" is not
+# understood from "and" on, as before steps could be joined (grammar/procedures.grammar).
+CONNECTIVE_RULES = frozenset({"JOIN"})
 # learned words: category -> first folded word -> ((folded words, canonical spelling), ...)
 LearnedIndex = Mapping[str, Mapping[str, tuple[tuple[tuple[str, ...], str], ...]]]
 
@@ -85,11 +89,14 @@ class Chart(ABC, Generic[Carried]):
         self.memo[key] = results
         if not self.may_start(name, pos):
             return results
+        reached = self.furthest
         for exp in self.rules[name].expansions:
             for end, (cost, kids) in self.sequence(exp.items, pos).items():
                 cost += self.rule_cost
                 if cost <= self.limit and (end not in results or cost < results[end][0]):
                     results[end] = (cost, self.node(name, exp.value, pos, end, kids))
+        if name in CONNECTIVE_RULES:
+            self.furthest = reached
         results = self.memo[key] = self.admit(name, results)
         if pos < self.n:
             for tokens, canonical in self.index.get(name, {}).get(self.folded[pos], ()):

@@ -24,8 +24,11 @@ LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named 
 # grammar/procedures.grammar): the steps of a sequence are numbered in order, STEP1, STEP2 ...,
 # and what a step is done to in turn ("each bottle") is its SET; their inner slots are named
 # after them (STEP2-CMD, STEP1-SET-COLOR), so one command's slots never mix with another's.
+# The numbered node gives no slot of its own, only its inner ones. A learned verb named in a
+# definition (NEWVERB, VERBNAME) scopes its ACT-0/ACT-1 so that they are not read as a step's.
 NUMBERED_SLOTS = ("STEP",)
-SCOPING_SLOTS = ("SET",)
+SCOPING_SLOTS = ("SET", "NEWVERB", "VERBNAME")
+TEXT_SLOTS = ("DO",)  # slots whose value is the words they cover (a step as said)
 SCOPE_SEPARATOR = "-"
 NOUN_FEATURES = {"shape": "SHAPE"}  # lowercase rule -> the name interpretation reads it under
 
@@ -65,14 +68,15 @@ def _walk(tree: "ParseTree", features: Mapping[str, str]) -> dict[str, str]:
             if node.label in NUMBERED_SLOTS:
                 count = numbered.get((scope, node.label), 0) + 1
                 numbered[(scope, node.label)] = count
-                name = f"{scope}{node.label}{count}"
-                inner = inner_step = name + SCOPE_SEPARATOR
-            elif node.label in SCOPING_SLOTS:
+                inner = inner_step = f"{scope}{node.label}{count}{SCOPE_SEPARATOR}"
+                stack.extend((child, inner, inner_step) for child in reversed(node.children))
+                continue
+            if node.label in SCOPING_SLOTS:
                 inner = inner_step = name + SCOPE_SEPARATOR
             elif landmark:
                 inner = name + SCOPE_SEPARATOR
             if name not in slots:
-                slots[name] = _value(node)
+                slots[name] = " ".join(node.words) if node.label in TEXT_SLOTS else _value(node)
         stack.extend((child, inner, inner_step) for child in reversed(node.children))
     return slots
 

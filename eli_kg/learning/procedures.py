@@ -121,10 +121,14 @@ class ProcedureStore:
         self.memory.add(GraphName.PROCEDURES, triples + [(iri, ELI.steps, head)])
 
     def define(self, verb: str, arity: int, steps: list[Step], word: URIRef, at: Literal) -> Procedure:
-        """A verb defined in words: a finished procedure at once, stored as a taught one is."""
-        iri = self.open_draft(verb, arity, None, at)
-        self._write_steps(iri, steps)
-        return self.finish(iri, verb, arity, word)
+        """A verb defined in words: a finished procedure at once, stored as a taught one is
+        (the same triples a finished lesson leaves), in one write."""
+        iri = URIRef(PROCEDURE_NS + uuid.uuid4().hex[:12])
+        triples, head = steps_triples(steps)
+        triples += [(iri, RDF.type, ELI.Procedure), (iri, ELI.arity, Literal(arity)), (iri, PROV.generatedAtTime, at),
+                    (iri, ELI.steps, head), (iri, ELI.verbText, Literal(verb)), (iri, ELI.verb, word)]
+        self.memory.add(GraphName.PROCEDURES, triples)
+        return Procedure(iri, verb, arity, tuple(steps), draft=False)
 
     def set_steps(self, iri: URIRef, steps: list[Step], arity: int) -> Procedure:
         """New steps (and arity) for a learned verb, in place: its callers do the new way."""

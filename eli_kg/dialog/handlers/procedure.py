@@ -180,7 +180,7 @@ class Define(Handler):
         return False
 
     def handle(self, turn: Turn) -> TurnOutcome:
-        allowed = frozenset()
+        allowed: frozenset[str] = frozenset()
         if turn.parser is not None and defining.VERB_WORDS_RULE in turn.parser.grammar.rules:
             rule = turn.parser.grammar.rules[defining.VERB_WORDS_RULE]
             allowed = frozenset(item.value or "" for item in rule.expansions)
