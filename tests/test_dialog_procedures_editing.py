@@ -83,3 +83,19 @@ def test_no_instead_before_anything_was_done(table):
     record = table.say("Eli, no, point at it instead.")
     assert record.say == "I haven't done anything yet."
     assert record.actions == ()
+
+
+def test_a_demonstrated_verb_is_edited_in_words_and_a_reteach_can_be_undone(tmp_path):
+    lesson = ["Eli, poke the thing in the middle.", "Eli, point at it.", "Eli, extend your hand.",
+              "Eli, retract your hand.", "Eli, that is how you poke something."]
+    with chat_session("fig20", str(tmp_path / "memory"), tmp_path) as session:
+        say_all(session, lesson)
+        added = session.say("Eli, add: say done at the end.")  # the verb just taught
+        assert added.say == ("Okay. To poke something, I point at it, then extend my hand, then retract my hand, "
+                             "then say \"done\".")
+        say_all(session, ["Eli, let me show you how to poke something.", "Eli, point at the red object.",
+                          "Eli, that is how you poke something."])
+        assert session.say("Eli, what does poke mean?").say == "To poke something, I point at it."
+        undone = session.say("Eli, undo that change.")
+        assert undone.say == ("Okay, I undid that change. To poke something, I point at it, then extend my hand, "
+                              "then retract my hand, then say \"done\".")

@@ -16,7 +16,9 @@ from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.state import StateChange
 from eli_kg.language.lexicon import VERB0_CATEGORY, VERB1_CATEGORY, name_key
 from eli_kg.learning.nouns import is_number, name_refusal
+from eli_kg.learning.versions import Versions
 from eli_kg.learning.words import verb_word
+from eli_kg.dialog.defining import focus_verb
 
 RETEACH_QUESTION = "reteach"  # the pending question's kind while a re-taught verb waits for "yes"
 
@@ -144,9 +146,11 @@ def _bind_verb(services: Services, ctx: TurnContext, verb: str, draft_iri: URIRe
     word = verb_word(services.memory, verb, category, ctx.at)
     existing = services.procedures.by_verb(verb)
     if existing is not None:  # taught again: same IRI, so the verbs that call it do the new way
+        Versions(services.procedures).keep(existing, ctx.utterance, ctx.at)  # "undo that change" restores it
         services.procedures.replace_in_place(existing.iri, draft_iri, arity, word.iri)
     else:
         services.procedures.finish(draft_iri, verb, arity, word.iri)
+    focus_verb(services, existing.iri if existing is not None else draft_iri)  # what "add: ..." edits
     key = "learned_verb" if arity else "learned_verb0"
     return TurnOutcome(say=(replies.say(key, verb=verb),), decision=DecisionCode.LEARN_VERB,
                    change=StateChange(close_procedure=True), lexicon_changed=True)
