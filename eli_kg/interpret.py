@@ -316,27 +316,27 @@ REPEATS: dict[str, int | None] = {"once": 1, "twice": 2, "thrice": 3, "four_time
                                   "six_times": 6, "forever": None}
 # Slots about the sequence or definition, not about what a step does.
 _STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "WHERE", "DEFINE", "NEWVERB",
-                 "ARG", "VERBNAME")
+                 "SOMETHING", "VERBNAME")
 
 
 def _procedure_request(slots: Mapping[str, str]) -> Request | None:
     """Sequences, definitions and edits (issue 22), or None for any other request."""
     if "DEFINE" in slots:
         steps, unbounded = _steps(slots)
-        return Request(RequestKind.DEFINE, NounPhrase(), verb=slots["DEFINE"], takes_object="ARG" in slots,
+        return Request(RequestKind.DEFINE, NounPhrase(), verb=slots.get("NEWVERB"), takes_object="SOMETHING" in slots,
                        steps=steps, unbounded=unbounded)
     if "SEQUENCE" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.SEQUENCE, NounPhrase(), steps=steps, unbounded=unbounded)
     if "ADD" in slots and "DO" in slots:
         steps, unbounded = _steps(slots)
-        return Request(RequestKind.ADD_STEP, NounPhrase(), verb=slots["ADD"] if "VERBNAME" in slots else None,
+        return Request(RequestKind.ADD_STEP, NounPhrase(), verb=slots.get("VERBNAME"),
                        steps=steps, unbounded=unbounded, at_start=slots.get("WHERE") == "at_start")
     if "INSTEAD" in slots and "DO" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.INSTEAD, NounPhrase(), steps=steps, unbounded=unbounded)
     if "MEANING" in slots:
-        return Request(RequestKind.MEANING, NounPhrase(), verb=slots["MEANING"])
+        return Request(RequestKind.MEANING, NounPhrase(), verb=slots.get("VERBNAME"))
     if "REVERT" in slots:
         return Request(RequestKind.UNDO_CHANGE, NounPhrase())
     if "SAY" in slots:
