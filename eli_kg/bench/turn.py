@@ -26,6 +26,7 @@ from eli_kg.bench.perception import grid_scene
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.agent import Agent
 from eli_kg.commands import CommandTable
+from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services
 from eli_kg.embodiment import ActionRecord, keep_hold
 from eli_kg.replies import Replies
@@ -162,7 +163,7 @@ def definitions_ms(agent: Agent, count: int) -> float:
         t0 = time.perf_counter()
         record = agent.turn(FIVE_STEP_DEFINITION.format(verb=verb.lower()))
         times.append(time.perf_counter() - t0)
-        if record.decision != "learn:verb":
+        if record.decision != DecisionCode.LEARN_VERB:
             raise RuntimeError(f"the definition of {verb} was not learned: {record.say}")
     return statistics.median(times) * 1000
 
