@@ -316,7 +316,7 @@ REPEATS: dict[str, int | None] = {"once": 1, "twice": 2, "thrice": 3, "four_time
                                   "six_times": 6, "forever": None}
 # Slots about the sequence or definition, not about what a step does.
 _STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "WHERE", "DEFINE", "NEWVERB",
-                 "SOMETHING", "VERBNAME")
+                 "SOMETHING", "VERBNAME", "WHETHER")
 
 
 def _procedure_request(slots: Mapping[str, str]) -> Request | None:
@@ -376,6 +376,8 @@ def _step(slots: Mapping[str, str], text: str) -> StepRequest:
     """One step's slots -> the request it is on its own; "each X": done to "it", X in turn."""
     own = {name: value for name, value in slots.items()
            if name.split(SCOPE_SEPARATOR, 1)[0] not in _STEP_MARKERS}
+    if "WHETHER" in slots:  # "tell me if it is a box" asks "is it a box?"
+        own["CHECK"] = "is"
     if "SET" not in slots:
         return StepRequest(request_from_slots(own), text=text, slots=tuple(own.items()))
     over = noun_phrase(scoped(slots, "SET"))
