@@ -71,3 +71,15 @@ def test_every_hand_over_in_a_sequence_goes_to_the_supervisor(records):
     vetoed = records[10]
     assert vetoed.decision.startswith("veto:")  # too soon after the last dose
     assert vetoed.actions == ()  # the arm did not move for it, and the red object was not pointed at
+
+
+def test_a_taught_prohibition_stops_a_sequence_and_a_spoken_verb_at_its_step(tmp_path):
+    with chat_session("fig20", str(tmp_path / "memory"), tmp_path) as session:
+        say_all(session, ["Eli, never grab the red things.",
+                          "Eli, to fetch something, grab it and then give it to me."])
+        stopped = session.say("Eli, point at the blue object and then grab the red object and then point at it.")
+        assert truths(stopped) == [("TablePoint", "blue_block")]  # the red object is never touched
+        assert stopped.say == ("You told me never to touch the red things. "
+                               "I stopped before \"grab the red object\".")
+        fetched = session.say("Eli, fetch the red object.")
+        assert fetched.actions == () and fetched.say == "You told me never to touch the red things."
