@@ -315,7 +315,7 @@ def _only_named(slots: Mapping[str, str]) -> bool:
 REPEATS: dict[str, int | None] = {"once": 1, "twice": 2, "thrice": 3, "four_times": 4, "five_times": 5,
                                   "six_times": 6, "forever": None}
 # Slots about the sequence or definition, not about what a step does.
-_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "WHERE", "DEFINE", "NEWVERB",
+_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "ENDS", "DEFINE", "NEWVERB",
                  "SOMETHING", "VERBNAME", "WHETHER")
 
 
@@ -331,7 +331,7 @@ def _procedure_request(slots: Mapping[str, str]) -> Request | None:
     if "ADD" in slots and "DO" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.ADD_STEP, NounPhrase(), verb=slots.get("VERBNAME"),
-                       steps=steps, unbounded=unbounded, at_start=slots.get("WHERE") == "at_start")
+                       steps=steps, unbounded=unbounded, at_start=slots.get("ENDS") == "at_start")
     if "INSTEAD" in slots and "DO" in slots:
         steps, unbounded = _steps(slots)
         return Request(RequestKind.INSTEAD, NounPhrase(), steps=steps, unbounded=unbounded)
