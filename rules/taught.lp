@@ -14,7 +14,7 @@
 % holds_from: the weight from which a general rule's quality holds (#const, eli_kg/taught/rule.py).
 
 #defined taught/5. #defined applies/2. #defined denies/1. #defined doing/1. #defined covers/2.
-#defined name_kind/2. #defined kind_label/2. #defined name_owner/2. #defined shape/2.
+#defined name_kind/2. #defined kind_label/2. #defined name_owner/2. #defined owner_iri/2. #defined shape/2.
 #defined looks_like/2. #defined dominant/2. #defined image_x/2. #defined object/1.
 #defined overridden/1. #defined candidate/1. #defined candidates/1. #defined needs/1. #defined too_big/1. #defined out_of_reach/1.
 #const holds_from = 50.
@@ -25,6 +25,7 @@ has(O,name,N) :- object(O), looks_like(O,N).
 has(O,name,L) :- object(O), looks_like(O,N), name_kind(N,K), kind_label(K,L).
 has(O,kind,K) :- object(O), looks_like(O,N), name_kind(N,K).
 has(O,owner,P) :- object(O), looks_like(O,N), name_owner(N,P).
+has(O,owner,P) :- object(O), owner_iri(O,P).  % told of the object itself ("the blue cup is Anna's")
 has(O,shape,S) :- object(O), shape(O,S).
 % the part of the table: thirds of the span of what is on it
 x_low(L) :- L = #min{ X : object(O), image_x(O,X) }, object(_).

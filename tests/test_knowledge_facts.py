@@ -149,3 +149,17 @@ def test_a_condition_on_a_name_parses_with_its_object_word():
     condition = request_from_slots(_PARSER.parse("Eli, a juice box has to be orange").meaning)
     assert (condition.kind, condition.amend, condition.asserted_name, condition.noun_phrase.color) == \
         (RequestKind.AMEND, "condition", "juice", "orange")
+
+
+def test_a_rule_about_a_persons_things_holds_for_hers_only_across_a_restart(tmp_path):
+    """'Never touch Anna's cup' forbids her cup, not every cup ('you may grab Anna's cup' lifts it)."""
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        assert eli.say("Eli, the blue cup is Anna's.").decision == "learn:owner"
+        assert eli.say("Eli, never touch Anna's cup.").decision == "learn:rule"
+    with robot(store, lifelog) as eli:
+        refused = eli.say("Eli, grab Anna's cup.")
+        assert refused.decision == "refuse:taught" and grabbed(refused) == [] and not refused.actions
+        assert grabbed(eli.say("Eli, grab the green cup.")) == ["green_mug"]  # not hers: allowed
+        assert eli.say("Eli, you may grab Anna's cup.").decision == "forget:rule"
+        assert grabbed(eli.say("Eli, grab Anna's cup.")) == ["blue_cup"]

@@ -9,7 +9,7 @@ known look (eli:KnownLook: its features, matched against later scenes as a model
 from __future__ import annotations
 
 import uuid
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from rdflib import Literal, URIRef
 from rdflib.namespace import PROV, RDF, RDFS
@@ -43,6 +43,7 @@ class Told:
     owners: tuple[str, ...] = ()
     purposes: tuple[str, ...] = ()
     colors: tuple[str, ...] = ()
+    owner_iris: tuple[URIRef, ...] = ()  # the same owners as persons (the patient's IRI for "me")
 
 
 class Knowledge:
@@ -120,10 +121,10 @@ class Knowledge:
             told = found.get(thing, Told())
             if prop == KNOW.belongsTo:
                 owner = ME if value == self.me else str(row.get("label") or "")
-                told = Told(told.owners + (owner,), told.purposes, told.colors)
+                told = replace(told, owners=told.owners + (owner,), owner_iris=told.owner_iris + (as_iri(value),))
             elif prop == KNOW.usedFor:
-                told = Told(told.owners, told.purposes + (str(row["label"]),), told.colors)
+                told = replace(told, purposes=told.purposes + (str(row["label"]),))
             elif prop == KNOW.requiresColor:
-                told = Told(told.owners, told.purposes, told.colors + (str(value).rsplit("#", 1)[-1],))
+                told = replace(told, colors=told.colors + (str(value).rsplit("#", 1)[-1],))
             found[thing] = told
         return found

@@ -1,5 +1,6 @@
 """Told facts as clingo facts for the reference rules (rules/knowledge.lp).
 
+  owner_iri(O,P). the same, P the person's IRI as a string (what a taught rule's condition names)
   owns(O,P).      object O belongs to P (`me` for the patient, else the person's name): told of
                   its learned word, its visual model, or its known look (the nearest within the
                   same difference a visual model matches by)
@@ -16,6 +17,7 @@ from dataclasses import dataclass
 from rdflib import URIRef
 from rdflib.term import Identifier
 
+from eli_kg.clingo_runner import clingo_string
 from eli_kg.learning.knowledge import Knowledge, Told
 from eli_kg.memory import Memory, as_iri
 from eli_kg.memory.query_files import read_query
@@ -61,7 +63,8 @@ def told_about(seen: SeenThing, told: Mapping[URIRef, Told]) -> Told:
     parts = [told[t] for t in seen.things if t in told]
     return Told(tuple(dict.fromkeys(o for p in parts for o in p.owners)),
                 tuple(dict.fromkeys(u for p in parts for u in p.purposes)),
-                tuple(dict.fromkeys(c for p in parts for c in p.colors)))
+                tuple(dict.fromkeys(c for p in parts for c in p.colors)),
+                tuple(dict.fromkeys(i for p in parts for i in p.owner_iris)))
 
 
 def knowledge_atoms(memory: Memory, ids: Mapping[Identifier, str], term: TermFn, name_term: TermFn,
@@ -78,6 +81,7 @@ def knowledge_atoms(memory: Memory, ids: Mapping[Identifier, str], term: TermFn,
             continue
         about = told_about(seen, told)
         atoms += [f"owns({o},{term(owner)})." for owner in about.owners if owner]
+        atoms += [f"owner_iri({o},{clingo_string(str(iri))})." for iri in about.owner_iris]  # rules/taught.lp
         for thing in seen.things:
             atoms += [f"is_a({o},{name_term(label)})." for label in sorted(kinds.get(thing, ()))]
         if seen.name is not None:

@@ -18,7 +18,8 @@ from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
 from eli_kg.taught.compile import load_cover
-from eli_kg.taught.rule import RuleKind, rule_from_request
+from eli_kg.learning.knowledge import Knowledge
+from eli_kg.taught.rule import Condition, RuleKind, rule_from_request
 from eli_kg.taught.store import RuleStore, sentence_of
 from eli_kg.taught.words import rule_words, verb_words, what_words
 from eli_kg.vocab import PATIENT_NS
@@ -41,6 +42,10 @@ class TaughtRuleHandler(Handler):
             return forget_rule(services, ctx)
         store = RuleStore(services.memory)
         rule = rule_from_request(ctx.request, _sentence(services, ctx))
+        owner = ctx.request.noun_phrase.owner
+        if owner:  # "never touch Anna's cup": the rule is about what belongs to that person
+            person = Knowledge(services.memory, services.patient).person_iri(owner, ctx.at)
+            rule = replace(rule, condition=Condition(rule.condition.pairs + (("owner", str(person)),)))
         rule = replace(rule, at=ctx.at.toPython(),
                        protects=speaker(services) if rule.kind is not RuleKind.PROPERTY else None)
         earlier = store.rules()
