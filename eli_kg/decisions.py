@@ -115,6 +115,15 @@ class DecisionCode(enum.StrEnum):
     REFUSE_NO_VERB = "refuse:no_verb"
     REFUSE_NO_CHANGE = "refuse:no_change"
     REFUSE_NOTHING_DONE = "refuse:nothing_done"
+    # motivation: what the robot says of its own accord, and talk about it (issue 17)
+    OFFER = "offer"  # an own-accord offer ("It's nine o'clock. Would you like your Tylenol?")
+    NOTICE = "notice"  # an own-accord remark ("I don't see the Tylenol; it's nearly nine.")
+    NOT_AGAIN = "declined:not_again"  # "no thanks, don't offer that again"
+    MOTIVE_WHY = "motive:why"  # "why are you asking?" (an own offer)
+    EXPECT = "motive:expect"  # "what do you expect me to want?"
+    OFFERS_OFF = "motive:off"  # "stop offering things"
+    OFFERS_ON = "motive:on"  # "you can offer things again"
+    THANKED = "motive:thanked"  # "thank you" / "thanks, that was helpful"
 
 
 def coded(family: str, reason: str | None) -> str:

@@ -59,6 +59,7 @@ class RequestKind(enum.Enum):
     UNDO_CHANGE = "undo_change"  # "undo that change"
     INSTEAD = "instead"  # "no, point at it instead", right after an action
     SAY = "say"  # a step: "say done"
+    MOTIVE = "motive"  # about the robot's own offers: "why are you asking?", "thank you" (issue 17)
 
 
 @dataclass(frozen=True)
@@ -137,6 +138,8 @@ class StepRequest:
     order: str = "left_to_right"
     text: str = ""  # the step's words as said, for "I stopped at ..."
     slots: tuple[tuple[str, str], ...] = ()  # the step's own slots, kept with its utterance
+    motive: str | None = None  # MOTIVE: why_asking, expect_want, offers_off, offers_on, thanks_helpful, thanks
+    feedback: str | None = None  # ANSWER: what followed "no" to an offer (not_again, thanks)
 
 
 _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
@@ -206,6 +209,8 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return procedure
     if "VERIFY" in slots or "COMPARE" in slots:
         return _spatial_question(slots)
+    if "MOTIVE" in slots:
+        return Request(RequestKind.MOTIVE, NounPhrase(), motive=slots["MOTIVE"])
     if "RELATED" in slots:
         return Request(RequestKind.RELATED, noun_phrase(slots), query=slots["RELATED"])
     knowledge = _knowledge_request(slots)
@@ -226,7 +231,8 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
     if "FACT" in slots:
         return Request(RequestKind.FACT, np, asserted_name=slots.get("NAME") or slots.get("DICT"))
     if "ANSWER" in slots:
-        return Request(RequestKind.ANSWER, np, answer=_ANSWERS.get(slots["ANSWER"], slots["ANSWER"]))
+        return Request(RequestKind.ANSWER, np, answer=_ANSWERS.get(slots["ANSWER"], slots["ANSWER"]),
+                       feedback=slots.get("FEEDBACK"))
     if "FINISH" in slots:
         return Request(RequestKind.TEACH_FINISH, np, verb=_verb(slots), takes_object="ARG" in slots)
     if "NEW-ACT" in slots:

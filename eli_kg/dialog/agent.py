@@ -129,7 +129,7 @@ class Agent:
             warnings += (unreachable,)
         timings = {"parse": parsed - started, "total": time.perf_counter() - started}
         return TurnRecord(utterance, heard_text, dict(result.slots), " ".join(outcome.say), outcome.actions,
-                          outcome.decision, timings, warnings)
+                          outcome.decision, timings, warnings, turn=str(iri))
 
     def _reload_edited_files(self) -> tuple[str, ...]:
         """Pick up edits to rules/, grammar/ and ontology/; a broken file is named and the last

@@ -7,7 +7,9 @@ replays utterances and `@` user actions; `--json` prints one turn record per lin
 from __future__ import annotations
 
 import argparse
+import queue
 import sys
+import threading
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, BinaryIO
@@ -23,6 +25,7 @@ from eli_kg.last_good import last_good_folder, user_data_folder
 from eli_kg.memory import Memory, MemoryInputError
 from eli_kg.memory.errors import StoreError
 from eli_kg.memory_cli import MEMORY_HELP, ROBOT_HELP
+from eli_kg.motivation.settings import MotivationSettingsError
 from eli_kg.paths import LIFELOG_DIR
 from eli_kg.supervisor.local import open_supervisor
 
@@ -42,6 +45,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--voice", action="store_true", help="take speech from the microphone")
     parser.add_argument("--speak", action="store_true", help="speak replies with espeak-ng")
     parser.add_argument("--gui", action="store_true", help="show the pybullet GUI when a display exists")
+    parser.add_argument("--no-motivation", action="store_true",
+                        help="never act of its own accord (no offers from habits; data/motivation.toml)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -66,8 +71,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"eli chat: cannot use the supervisor: {err}", file=sys.stderr)
         return _close(None, memory, 2)
     try:
-        session = Session.open(args.scene, memory, Clock(), supervisor, gui=args.gui, last_good=last_good_folder())
-    except (RulesError, GrammarError, MemoryInputError) as err:
+        session = Session.open(args.scene, memory, Clock(), supervisor, gui=args.gui, last_good=last_good_folder(),
+                               motivation=not args.no_motivation)
+    except (RulesError, GrammarError, MemoryInputError, MotivationSettingsError) as err:
         supervisor.close()
         print(f"eli chat: {err}", file=sys.stderr)
         return _close(None, memory, 2)
@@ -121,7 +127,8 @@ class _Printer:
         else:
             for warning in record.warnings:
                 print(f"eli: {warning}", file=sys.stderr)
-            print(f"You: {record.utterance}")
+            if record.utterance is not None:  # None: the robot speaks of its own accord
+                print(f"You: {record.utterance}")
             for action in record.actions:
                 where = f" -> {action.truth}" if action.truth else ""
                 print(f"     <{action.routine}{where}{'' if action.status == 'done' else ': ' + action.status}>")
@@ -173,12 +180,15 @@ def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: 
             print(str(err), file=sys.stderr)
             return 2
         return 0
-    prompt = _prompt()
+    lines = _Lines(_prompt())
     while True:
         try:
-            text = prompt()
+            text = lines.next(IDLE_SECONDS)
         except (EOFError, KeyboardInterrupt):
             return 0
+        if text is None:  # nothing said for a while: the robot's chance to act of its own accord
+            _own_accord(session, printer)
+            continue
         text = text.strip()
         if not text:
             continue
@@ -189,10 +199,56 @@ def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: 
                     printer.turn(voice_input.turn_from_file(Path(action.path or "")))
                 else:
                     session.perform(action)
+                    if action.kind is not ActionKind.POINT:  # a clock step or a changed table
+                        _own_accord(session, printer)
             except (ValueError, KeyError) as err:
                 print(f"     [{err}]")
             continue
         printer.turn(session.say(text))
+
+
+IDLE_SECONDS = 30.0  # while waiting for input, the robot may speak of its own accord this often
+
+
+def _own_accord(session: Session, printer: _Printer) -> None:
+    record = session.own_accord()
+    if record is not None:
+        printer.turn(record)
+
+
+class _Lines:
+    """Input lines read on a thread of their own, so the session can act while it waits."""
+
+    def __init__(self, read: Callable[[], str]) -> None:
+        self._queue: queue.Queue[str | BaseException] = queue.Queue()
+        self._read = read
+        self._wanted = threading.Event()
+        self._asked = False  # the reader is reading a line for us
+        threading.Thread(target=self._reader, daemon=True).start()
+
+    def _reader(self) -> None:
+        while True:
+            self._wanted.wait()
+            self._wanted.clear()
+            try:
+                self._queue.put(self._read())
+            except BaseException as err:  # EOF, ^C or a terminal error ends the session
+                self._queue.put(err)
+                return
+
+    def next(self, timeout: float) -> str | None:
+        """The next line, or None when none came within `timeout` seconds (asked again later)."""
+        if not self._asked:
+            self._asked = True
+            self._wanted.set()
+        try:
+            item = self._queue.get(timeout=timeout)
+        except queue.Empty:
+            return None
+        self._asked = False
+        if isinstance(item, BaseException):
+            raise EOFError from item
+        return item
 
 
 class _PipedLines:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from collections.abc import Callable
 from datetime import datetime
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from rdflib import Literal, URIRef
 
@@ -27,6 +27,9 @@ from eli_kg.reasoning.facts import FactBuilder, RuleLimits
 from eli_kg.scene_bridge import SceneSnapshot
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
+
+if TYPE_CHECKING:  # the motivation engine builds on the dialog: imported for its type only
+    from eli_kg.motivation.engine import Motivation
 
 
 class Robot(Protocol):
@@ -66,6 +69,7 @@ class Services:
     procedures: ProcedureStore
     robot_id: str = "eli"
     patient: str = "patient"
+    motivation: "Motivation | None" = None  # own-accord offers (issue 17); None: switched off
 
 
 @dataclass(frozen=True)

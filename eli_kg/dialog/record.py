@@ -13,7 +13,7 @@ from eli_kg.embodiment import ActionRecord
 class TurnRecord:
     """One utterance's whole turn (DESIGN.md contract: one JSON object per line)."""
 
-    utterance: str
+    utterance: str | None  # None: what the robot says or does of its own accord
     heard: str
     slots: Mapping[str, str]
     say: str
@@ -22,9 +22,10 @@ class TurnRecord:
     timings: Mapping[str, float] = field(default_factory=dict)
     warnings: tuple[str, ...] = ()  # e.g. an edited rules file that does not parse
     parse_error: str | None = None  # outside the grammar: the parser's word-level error
+    turn: str | None = None  # the utterance's IRI in the dialog graph (provenance; not in the JSON line)
 
     def to_json(self) -> str:
-        data = {
+        data: dict[str, object] = {
             "utterance": self.utterance,
             "heard": self.heard,
             "slots": dict(self.slots),

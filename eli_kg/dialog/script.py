@@ -11,14 +11,14 @@ import shlex
 from dataclasses import dataclass
 from pathlib import Path
 
-from eli_kg.clock import parse_step
+from eli_kg.clock import parse_step, parse_time_of_day
 
 
 class ActionKind(enum.Enum):
     POINT = "point"  # @point ID
     MOVE = "move"  # @move ID X Y [YAW]
     REMOVE = "remove"  # @remove ID
-    CLOCK = "clock"  # @clock +4h
+    CLOCK = "clock"  # @clock +4h, or @clock HH:MM: the next such time of day
     SCENE = "scene"  # @scene NAME|PATH
     SAY = "say"  # @say FILE.wav
 
@@ -32,6 +32,7 @@ class UserAction:
     yaw: float | None = None
     seconds: float | None = None
     path: str | None = None
+    time_of_day: tuple[int, int] | None = None  # @clock HH:MM (local time)
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,9 @@ def parse_action(text: str) -> UserAction:
         return UserAction(kind, object_id=args[0], x=numbers[0], y=numbers[1],
                           yaw=numbers[2] if len(numbers) > 2 else None)
     if kind is ActionKind.CLOCK:
+        at = parse_time_of_day(args[0])
+        if at is not None:
+            return UserAction(kind, time_of_day=at)
         return UserAction(kind, seconds=parse_step(args[0]).total_seconds())
     if kind in (ActionKind.SCENE, ActionKind.SAY):
         return UserAction(kind, path=args[0])

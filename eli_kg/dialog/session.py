@@ -24,7 +24,7 @@ from eli_kg.commands import CommandTable
 from eli_kg.dialog.context import Services
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.replies import Replies
-from eli_kg.dialog.state import forget_conversation
+from eli_kg.dialog.state import forget_conversation, read_state
 from eli_kg.dialog.script import ActionKind, ScriptError, ScriptLine, UserAction, Utterance
 from eli_kg.embodiment import SimRobot
 from eli_kg.language import Grammar
@@ -32,6 +32,7 @@ from eli_kg.last_good import LastGoodCopies
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
+from eli_kg.motivation.engine import Motivation, learned_on_table
 from eli_kg.paths import GRAMMAR_DIR, RULES_DIR, SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
@@ -48,14 +49,17 @@ class Session:
     clock: Clock
     supervisor: SupervisorLink | None
     warnings: tuple[str, ...] = ()  # broken files replaced by their last good copies at start
+    motivation: Motivation | None = None  # own-accord offers (issue 17); None: --no-motivation
 
     @classmethod
     def open(cls, scene: Scene | str | Path, memory: Memory, clock: Clock,
              supervisor: SupervisorLink | None, gui: bool = False,
-             last_good: Path | None = None) -> "Session":
+             last_good: Path | None = None, motivation: bool = True) -> "Session":
         """With `last_good` (a folder), each rules and grammar file that loads is copied there,
         and a file that is broken at start is replaced by its copy (named in `warnings`);
-        RulesError or GrammarError when a broken file has no copy."""
+        RulesError or GrammarError when a broken file has no copy. Without `motivation` the
+        robot never acts of its own accord (`eli chat --no-motivation`); a broken
+        data/motivation.toml is a MotivationSettingsError, rules/motivation.lp a RulesError."""
         rules = RuleBook(RULES_DIR, copies=LastGoodCopies(last_good / "rules") if last_good else None)
         grammar = Grammar.load(GRAMMAR_DIR, copies=LastGoodCopies(last_good / "grammar") if last_good else None)
         scene = scene if isinstance(scene, Scene) else load_scene(scene, SCENES_DIR)
@@ -65,13 +69,31 @@ class Session:
             memory=memory, robot=robot, clock=clock, vetter=supervisor.client if supervisor else None,
             reasoner=Reasoner(rules), facts=FactBuilder(memory, robot.limits), replies=Replies.load(),
             commands=CommandTable.load(routines=ROUTINES), nouns=Nouns(memory), procedures=ProcedureStore(memory),
+            motivation=Motivation(memory) if motivation else None,
         )
         forget_conversation(memory)  # a new conversation; what was learned stays
         agent = Agent(services, grammar, robot.look)
-        return cls(memory, robot, agent, clock, supervisor, rules.start_warnings + grammar.warnings)
+        return cls(memory, robot, agent, clock, supervisor, rules.start_warnings + grammar.warnings,
+                   services.motivation)
 
     def say(self, text: str, heard: str | None = None) -> TurnRecord:
-        return self.agent.turn(text, heard)
+        record = self.agent.turn(text, heard)
+        self.observe(record)
+        return record
+
+    def observe(self, record: TurnRecord) -> None:
+        """After one of the person's turns: the motivation engine notes what was interesting."""
+        if self.motivation is not None:
+            self.motivation.observe(record, URIRef(record.turn) if record.turn else None,
+                                    learned_on_table(self.agent.scene), self.clock.now().astimezone())
+
+    def own_accord(self) -> TurnRecord | None:
+        """The robot's chance to act of its own accord: one perception cycle (a look at the
+        table), then the initiative sources; a turn record with "utterance": null, or None."""
+        if self.motivation is None:
+            return None
+        self.agent.refresh_scene()
+        return self.motivation.own_accord_turn(self.agent.services, self.agent.scene, read_state(self.memory))
 
     def perform(self, action: UserAction) -> None:
         """One thing the simulated user does between utterances."""
@@ -82,6 +104,8 @@ class Session:
             self.robot.move_object(action.object_id or "", action.x or 0.0, action.y or 0.0, action.yaw)
         elif kind is ActionKind.REMOVE:
             self.robot.remove_object(action.object_id or "")
+        elif kind is ActionKind.CLOCK and action.time_of_day is not None:
+            self.clock.advance_to_time_of_day(*action.time_of_day)
         elif kind is ActionKind.CLOCK:
             self.clock.advance(timedelta(seconds=action.seconds or 0.0))
         elif kind is ActionKind.SCENE:
@@ -107,7 +131,8 @@ class Session:
                    on_action: Callable[[UserAction], None] | None = None,
                    source: str = "script") -> Iterator[TurnRecord]:
         """The turn of each utterance; other lines are user actions, performed in order.
-        `hear` turns an `@say FILE` recording into a turn (without it @say is refused);
+        After each action (a clock step, an object moved: a perception cycle) the robot gets
+        its chance to act of its own accord, and what it says is yielded too. `hear` turns an `@say FILE` recording into a turn (without it @say is refused);
         `on_action` sees each other action just before it is performed. A recording that
         cannot be heard is a ScriptError naming `source` and the line."""
         for line in lines:
@@ -119,11 +144,15 @@ class Session:
                     record = hear(Path(item.path or ""))
                 except ValueError as err:  # an unreadable recording (AudioError) or grammar
                     raise ScriptError(source, line.number, str(err)) from None
+                self.observe(record)
                 yield record
             else:
                 if on_action is not None:
                     on_action(item)
                 self.perform(item)
+                own = self.own_accord() if item.kind is not ActionKind.POINT else None  # a gesture waits for its words
+                if own is not None:
+                    yield own
 
     def close(self) -> None:
         self.robot.close()

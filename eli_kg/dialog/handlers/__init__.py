@@ -10,6 +10,7 @@ from eli_kg.dialog.handlers.help import Help
 from eli_kg.dialog.handlers.kind import Kind
 from eli_kg.dialog.handlers.knowledge import KnowQuestion, Tell
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
+from eli_kg.dialog.handlers.motive import Motive
 from eli_kg.dialog.handlers.naming import Naming
 from eli_kg.dialog.handlers.place import Place
 from eli_kg.dialog.handlers.procedure import AddStep, Define, Instead, Meaning, Say, Sequence, UndoChange
@@ -56,6 +57,7 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.UNDO_CHANGE: UndoChange(),
     RequestKind.INSTEAD: Instead(),
     RequestKind.SAY: Say(),
+    RequestKind.MOTIVE: Motive(),
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

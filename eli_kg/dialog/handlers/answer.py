@@ -17,6 +17,7 @@ from eli_kg.dialog.handlers import referent, taught_rule
 from eli_kg.dialog import taught_caution as caution
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
+from eli_kg.motivation.answers import OWN_OFFER_QUESTION, answer_own_offer
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.clingo_runner import name_term
 
@@ -49,6 +50,8 @@ class Answer(Handler):
         handler = turn.handlers[pending.kind]
         if state.pending == blocked.MOVE_QUESTION:
             return _move_then_do(turn, handler)
+        if state.pending == OWN_OFFER_QUESTION:
+            return answer_own_offer(turn, handler)
         if state.pending == "offer":
             if answer.answer != "yes" or not state.offered_item:
                 return TurnOutcome(say=(services.replies.say("never_mind"),), decision=DecisionCode.DECLINED)

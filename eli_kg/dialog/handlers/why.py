@@ -7,6 +7,8 @@ from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.dialog.handlers.motive import why_own_offer
+from eli_kg.motivation.answers import OWN_OFFER_QUESTION
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
 from eli_kg.taught.why import how_know_words, kinds_of, why_words
@@ -22,6 +24,8 @@ class Why(Handler):
         services, ctx = turn.services, turn.ctx
         replies = services.replies
         keep = StateChange(keep_pending=ctx.state.pending is not None)  # a pending question still waits
+        if ctx.state.pending == OWN_OFFER_QUESTION and ctx.request.why in ("why_ask", "why_did"):
+            return why_own_offer(turn)  # the robot's own offer: from its desire's provenance (issue 17)
         if ctx.request.why == "how_know":
             target = referent.target_if_unique(turn)
             view = ctx.scene.objects.get(target) if target is not None else None

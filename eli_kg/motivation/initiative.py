@@ -1,0 +1,131 @@
+"""Initiative sources: what may prompt the robot to act of its own accord, one registry by name.
+
+At every clock step and perception cycle the session asks each source in
+`INITIATIVE_SOURCES` (name -> callable) for proposals over an `InitiativeContext`; the
+session vets them (an offer to hand something over goes to the supervisor first) and
+says at most one, never while its own question waits for an answer. A new source (e.g.
+standing orders) is a function `(InitiativeContext) -> tuple[OwnAct, ...]` and one line
+in the dict; it may keep what it needs in memory through `ctx.memory`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
+from datetime import date, datetime
+
+from rdflib import URIRef
+
+from eli_kg.clingo_runner import RuleText
+from eli_kg.memory import Memory
+from eli_kg.motivation.graph import Desire, MotivationGraph, SEATriple, desire_iri
+from eli_kg.motivation.rules import Moment, conclude, facts
+from eli_kg.motivation.settings import MotivationSettings
+
+OFFER = "offer"  # a question the person answers yes or no ("Would you like your Tylenol?")
+NOTICE = "notice"  # a remark, nothing asked ("I don't see the Tylenol; it's nearly nine.")
+
+
+@dataclass(frozen=True)
+class InitiativeContext:
+    """The moment a source judges: local time, the learned objects on the table, the graphs."""
+
+    now: datetime  # local time
+    on_table: frozenset[str]
+    pending: bool  # the robot's question waits: nothing may be offered now
+    memory: Memory
+    motivation: MotivationGraph
+    settings: MotivationSettings
+    program: RuleText
+    appeared: tuple[str, ...] = ()  # learned objects that came onto the table since the last cycle
+
+
+@dataclass(frozen=True)
+class OwnAct:
+    """One thing a source proposes the robot says or offers of its own accord."""
+
+    source: str
+    kind: str  # OFFER | NOTICE
+    reply: str  # the reply key in data/templates/replies.toml
+    fields: Mapping[str, str] = field(default_factory=dict)
+    item: str | None = None  # the learned name of the object the offer is about
+    command: str | None = None  # the CMD an accepted offer is carried out as (hand_give)
+    triple: URIRef | None = None  # the S-E-A triple it came from, if any
+    desire: URIRef | None = None
+
+
+InitiativeSource = Callable[[InitiativeContext], tuple[OwnAct, ...]]
+
+
+def clock_words(minute: int) -> dict[str, str]:
+    """A minute of the day as the fields of the time phrases: hour words and which phrase."""
+    hour, past = divmod(minute, 60)
+    if past > 37:  # "quarter to ten", "nearly ten"
+        hour, past = (hour + 1) % 24, past - 60
+    word = _HOURS[hour % 12]
+    if past == 0:
+        return {"time": "time_oclock", "hour": word}
+    if -15 < past < 0:
+        return {"time": "time_nearly", "hour": word}
+    if past == -15 or past == 15:
+        return {"time": "time_quarter_to" if past < 0 else "time_quarter_past", "hour": word}
+    if 0 < past < 15:
+        return {"time": "time_just_after", "hour": word}
+    if 25 <= past <= 35:
+        return {"time": "time_half_past", "hour": word}
+    return {"time": "time_about", "hour": word}
+
+
+_HOURS = ("twelve", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven")
+
+
+def habit_reason(triple: SEATriple) -> str:
+    """Why a desire was latched, kept with it: the event, and on which days at about what time."""
+    days = ",".join(day.isoformat() for day in triple.situation.days)
+    return f"{triple.event.kind} {triple.event.item} at minute {triple.situation.minute} on {days}"
+
+
+def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
+    """The paper's four rules over the S-E-A triples: latch desires, propose offers, attend."""
+    graph, today = ctx.motivation, ctx.now.date()
+    moment = Moment(ctx.now, ctx.on_table, ctx.pending)
+    found = conclude(ctx.program, facts(graph, moment, ctx.settings, today), ctx.settings)
+    for iri in found.latch:
+        triple = graph.triples[URIRef(iri)]
+        graph.put_desire(Desire(desire_iri(triple.iri, today), triple.iri, today, ctx.now, habit_reason(triple)))
+    acts: list[OwnAct] = []
+    for iri, _routine, item in found.propose:
+        triple = graph.triples[URIRef(iri)]
+        acts.append(OwnAct("habits", OFFER, "own_offer", {**clock_words(_minute(ctx.now)), "item": item}, item=item,
+                           command=triple.action.command, triple=triple.iri, desire=desire_iri(triple.iri, today)))
+    for iri, item in found.attend:
+        triple = graph.triples[URIRef(iri)]
+        usual = triple.situation.minute if triple.situation.minute is not None else _minute(ctx.now)
+        when = clock_words(_minute(ctx.now))
+        if _minute(ctx.now) < usual:  # before the usual time: "it's nearly nine"
+            when = {"time": "time_nearly", "hour": clock_words(usual)["hour"]}
+        acts.append(OwnAct("habits", NOTICE, "own_attend", {**when, "item": item}, item=item,
+                           triple=triple.iri, desire=desire_iri(triple.iri, today)))
+    return tuple(acts)
+
+
+def _minute(at: datetime) -> int:
+    return at.hour * 60 + at.minute
+
+
+def mark(graph: MotivationGraph, act: OwnAct, at: datetime, day: date, held_back: str | None = None) -> None:
+    """Note on the act's desire that it was made (or held back by the supervisor)."""
+    if act.desire is None or act.desire not in graph.desires:
+        return
+    desire = graph.desires[act.desire]
+    if held_back is not None:
+        graph.put_desire(replace(desire, held_back=held_back))
+    elif act.kind == OFFER:
+        graph.put_desire(replace(desire, offered=at))
+    else:
+        graph.put_desire(replace(desire, attended=at))
+
+
+INITIATIVE_SOURCES: dict[str, InitiativeSource] = {
+    "habits": habits,  # motivation from S-E-A triples (issue 17)
+}
