@@ -18,6 +18,7 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "supervisor": ("eli_kg.bench.supervisor", "vetting round trip on loopback"),
     "asr": ("eli_kg.bench.asr", "speech recognition real-time factor and slot accuracy"),
     "fleet": ("eli_kg.bench.fleet", "N robot processes teaching and asking on one Oxigraph server vs the embedded store"),
+    "motivation": ("eli_kg.bench.motivation", "a simulated week of a person with habits: own offers made, accepted, refused, vetoes avoided, ms per cycle"),
     "vetting": ("eli_kg.bench.vetting", "unvetted releases across randomized cases and supervisor faults; approval latency"),
 }
 

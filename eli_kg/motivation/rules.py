@@ -10,6 +10,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from datetime import date, datetime
 
+import clingo
+
 from eli_kg.clingo_runner import RuleText, clingo_string, read_rules, solve
 from eli_kg.motivation.graph import MotivationGraph, SEATriple
 from eli_kg.motivation.settings import MotivationSettings
@@ -96,12 +98,17 @@ def conclude(program: RuleText, fact_text: str, settings: MotivationSettings) ->
     shown = solve([program], fact_text, constants(settings)).shown
     found: dict[str, list[tuple[str, ...]]] = {}
     for symbol in shown:
-        found.setdefault(symbol.name, []).append(tuple(arg.string for arg in symbol.arguments))
+        found.setdefault(symbol.name, []).append(tuple(_text(arg) for arg in symbol.arguments))
     return Conclusions(record=tuple((a, b) for a, b in found.get("record", [])),
                        latch=tuple(a for (a,) in found.get("latch", [])),
                        propose=tuple((a, b, c) for a, b, c in found.get("propose", [])),
                        interested=tuple((a, b) for a, b in found.get("interested", [])),
                        attend=tuple((a, b) for a, b in found.get("attend", [])))
+
+
+def _text(symbol: clingo.Symbol) -> str:
+    """A shown argument as text: a string's contents, any other term as written."""
+    return symbol.string if symbol.type == clingo.SymbolType.String else str(symbol)
 
 
 def load_program() -> RuleText:
