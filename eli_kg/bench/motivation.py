@@ -93,11 +93,12 @@ def run(args: argparse.Namespace) -> int:
                 plan = _plan(habits, day, rng)  # (minute, item, early) the person will ask at
                 pending = {item: minute for minute, item, early in plan if not early}
                 got: set[str] = set()
+                early_done: set[str] = set()
                 for minute in _ticks(plan, habits, step, window):
                     _set_time(clock, start, day, minute)
                     for early_minute, item, early in plan:  # an early dose: asked for, hours before
-                        if early and early_minute <= minute and (item, "early") not in got:
-                            got.add((item, "early"))  # type: ignore[arg-type]
+                        if early and early_minute <= minute and item not in early_done:
+                            early_done.add(item)
                             session.say(f"Eli, give me some {item}.")
                     own = session.own_accord()
                     if own is not None and own.decision == DecisionCode.NOTICE:

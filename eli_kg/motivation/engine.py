@@ -13,10 +13,10 @@ import time
 import uuid
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from datetime import datetime
+from datetime import datetime, timedelta
 
 from rdflib import Literal, URIRef
-from rdflib.namespace import XSD
+from rdflib.namespace import PROV, XSD
 
 from eli_kg.clingo_runner import RuleText
 from eli_kg.decisions import DecisionCode
@@ -136,6 +136,7 @@ class Motivation:
                                None, on_table, now, speaker="robot")
         if self.graph.off:
             return None
+        state = self._expire_own_offer(services, state, now)
         ctx = InitiativeContext(now, on_table, state.pending is not None, services.memory, self.graph, self.settings,
                                 self.program, appeared)
         for source in self.sources.values():
@@ -146,6 +147,18 @@ class Motivation:
                     continue
                 return self._say(services, scene, state, act, now)
         return None
+
+    def _expire_own_offer(self, services: Services, state: DialogState, now: datetime) -> DialogState:
+        """An own offer nobody answered lapses after a while (no "yes" tomorrow hands it over)."""
+        if state.pending != OWN_OFFER_QUESTION or state.pending_utterance is None:
+            return state
+        made = services.memory.graph(GraphName.DIALOG).value(state.pending_utterance, PROV.generatedAtTime)
+        made_at = made.toPython() if isinstance(made, Literal) else None
+        if isinstance(made_at, datetime) and now - made_at <= timedelta(minutes=self.settings.habit.similar_minutes):
+            return state
+        with services.memory.transaction():
+            apply_change(services.memory, state, StateChange())
+        return replace(state, pending=None, pending_utterance=None, offered_item=None)
 
     def _may_offer(self, services: Services, scene: SceneSnapshot, act: OwnAct, now: datetime) -> bool:
         """An offer to hand an object over is put to the supervisor first, as the hand-over itself."""
@@ -187,6 +200,9 @@ class Motivation:
                 self.tally.offers += 1
             else:
                 self.tally.notices += 1
+                if act.item is not None:  # an object the person often asks for is missing: interesting
+                    self.record_events([(Event("missing_object", act.item), Action("none", None, None))], None,
+                                       learned_on_table(scene), now, speaker="robot")
             mark(self.graph, act, now, now.date())
         decision = DecisionCode.OFFER if act.kind == OFFER else DecisionCode.NOTICE
         assert act.kind in (OFFER, NOTICE)
