@@ -13,7 +13,7 @@ from eli_kg.dialog.chat_cli import _Lines
 from eli_kg.dialog.script import parse_script
 from eli_kg.dialog.session import Session
 from eli_kg.memory import Memory
-from eli_kg.motivation.engine import learned_on_table
+from eli_kg.dialog.own_accord import learned_on_table
 from eli_kg.motivation.graph import Action, Event
 from eli_kg.supervisor.local import open_supervisor
 

@@ -29,7 +29,7 @@ from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
 
 if TYPE_CHECKING:  # the motivation engine builds on the dialog: imported for its type only
-    from eli_kg.motivation.engine import Motivation
+    from eli_kg.dialog.own_accord import Motivation
 
 
 class Robot(Protocol):

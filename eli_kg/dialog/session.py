@@ -32,7 +32,7 @@ from eli_kg.last_good import LastGoodCopies
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
-from eli_kg.motivation.engine import Motivation, learned_on_table
+from eli_kg.dialog.own_accord import Motivation, learned_on_table
 from eli_kg.paths import GRAMMAR_DIR, RULES_DIR, SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder

@@ -34,7 +34,7 @@ from eli_kg.motivation.terms import MOTIVE
 from eli_kg.scene_bridge import SceneSnapshot
 from eli_kg.vocab import UTTERANCE_NS
 
-from eli_kg.motivation.answers import OWN_OFFER_QUESTION
+from eli_kg.dialog.own_offer import OWN_OFFER_QUESTION
 
 
 @dataclass
@@ -73,8 +73,8 @@ class Motivation:
         name = slots.get("NAME")
         command = slots.get("CMD")
         handed = [a for a in record.actions if releases_to_person(a.routine)]
-        if command and name:
-            routine = handed[0].routine if handed else "none"
+        if command and name:  # asked for by name: the same request at similar times makes a habit
+            routine = record.actions[0].routine if record.actions else "none"
             seen.append((Event("request", name), Action(routine, name, command)))
         if name and any(a.status == "done" and a.truth for a in handed):
             seen.append((Event("handover_accepted", name), Action(handed[0].routine, name, command)))
@@ -99,7 +99,8 @@ class Motivation:
         kind = self.settings.events[event.kind]
         for old in self.graph.triples.values():
             sit = old.situation
-            if old.event == event and old.action.routine == action.routine and old.action.item == action.item \
+            # the same event and action (by its command: a vetoed request ran no routine) at a similar time
+            if old.event == event and old.action.item == action.item and old.action.command == action.command \
                     and sit.minute is not None and abs(sit.minute - minute) <= habit.similar_minutes:
                 days = sit.days if today in sit.days else sit.days + (today,)
                 mean = round((sit.minute * old.count + minute) / (old.count + 1))
@@ -107,7 +108,7 @@ class Motivation:
                                     last_request=sit.last_request if sit.last_request == self._last_request else None)
                 updated = replace(old, situation=situation, count=old.count + 1, last_seen=now,
                                   interest=min(1.0, max(old.interest * kind.repeat, 0.0)),
-                                  action=replace(old.action, command=action.command or old.action.command),
+                                  action=old.action if action.routine == "none" else action,
                                   turns=old.turns + ((turn,) if turn is not None else ()))
                 self.graph.put(updated)
                 return updated
