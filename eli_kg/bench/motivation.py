@@ -132,11 +132,11 @@ def run(args: argparse.Namespace) -> int:
                                 counts.missed += 1
                             asked_days[item] += 1
                             _thank(session, rng, float(data["thanks_share"]))
-            cycles = motivation.tally.cycle_seconds
+            cycles, cpu = motivation.tally.cycle_seconds, motivation.tally.cycle_cpu_seconds
             held_back = motivation.tally.held_back
         finally:
             session.close()
-    _report(counts, days, min_days, held_back, cycles)
+    _report(counts, days, min_days, held_back, cycles, cpu)
     return 0
 
 
@@ -181,7 +181,8 @@ def _thank(session: Session, rng: random.Random, share: float) -> None:
         session.say("Eli, thank you.")
 
 
-def _report(counts: Counts, days: int, min_days: int, held_back: int, cycles: list[float]) -> None:
+def _report(counts: Counts, days: int, min_days: int, held_back: int, cycles: list[float],
+            cpu: list[float]) -> None:
     def share(part: int, whole: int) -> str:
         return f"{100.0 * part / whole:.0f}%" if whole else "n/a"
 
@@ -198,4 +199,5 @@ def _report(counts: Counts, days: int, min_days: int, held_back: int, cycles: li
     if cycles:
         ms = sorted(c * 1000 for c in cycles)
         print(f"motivation per perception cycle: median {statistics.median(ms):.2f} ms, "
-              f"p90 {ms[int(0.9 * (len(ms) - 1))]:.2f} ms over {len(ms)} cycles (target <= 2 ms median)")
+              f"p90 {ms[int(0.9 * (len(ms) - 1))]:.2f} ms over {len(ms)} cycles (target <= 2 ms median); "
+              f"CPU time median {statistics.median(c * 1000 for c in cpu):.2f} ms")

@@ -34,7 +34,7 @@ from eli_kg.motivation.terms import MOTIVE
 from eli_kg.scene_bridge import SceneSnapshot
 from eli_kg.vocab import UTTERANCE_NS
 
-from eli_kg.dialog.own_offer import OWN_OFFER_QUESTION
+from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION
 
 
 @dataclass
@@ -44,7 +44,8 @@ class Tally:
     offers: int = 0
     notices: int = 0
     held_back: int = 0  # offers the supervisor would have vetoed, so never made
-    cycle_seconds: list[float] = field(default_factory=list)
+    cycle_seconds: list[float] = field(default_factory=list)  # wall time of each own-accord chance
+    cycle_cpu_seconds: list[float] = field(default_factory=list)  # ... and this thread's CPU time
 
 
 def learned_on_table(scene: SceneSnapshot) -> frozenset[str]:
@@ -121,11 +122,12 @@ class Motivation:
     # -- the own-accord turn -------------------------------------------------------
     def own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState) -> TurnRecord | None:
         """The robot's chance to act of its own accord now; None when it has nothing to say."""
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         try:
             return self._own_accord_turn(services, scene, state)
         finally:
             self.tally.cycle_seconds.append(time.perf_counter() - started)
+            self.tally.cycle_cpu_seconds.append(time.thread_time() - cpu)
 
     def _own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState) -> TurnRecord | None:
         now = services.clock.now().astimezone()

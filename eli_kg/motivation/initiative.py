@@ -88,8 +88,11 @@ def habit_reason(triple: SEATriple) -> str:
 def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """The paper's four rules over the S-E-A triples: latch desires, propose offers, attend."""
     graph, today = ctx.motivation, ctx.now.date()
+    awake = awake_triples(graph, _minute(ctx.now), ctx.settings)
+    if not awake:
+        return ()  # no triple's time is near: the rules could conclude nothing (no solve this cycle)
     moment = Moment(ctx.now, ctx.on_table, ctx.pending)
-    found = conclude(ctx.program, facts(graph, moment, ctx.settings, today), ctx.settings)
+    found = conclude(ctx.program, facts(graph, moment, ctx.settings, today, awake), ctx.settings)
     for iri in found.latch:
         triple = graph.triples[URIRef(iri)]
         graph.put_desire(Desire(desire_iri(triple.iri, today), triple.iri, today, ctx.now, habit_reason(triple)))
@@ -107,6 +110,17 @@ def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
         acts.append(OwnAct("habits", NOTICE, "own_attend", {**when, "item": item}, item=item,
                            triple=triple.iri, desire=desire_iri(triple.iri, today)))
     return tuple(acts)
+
+
+def awake_triples(graph: MotivationGraph, minute: int, settings: MotivationSettings) -> list[SEATriple]:
+    """The triples the rules may conclude something from now: those whose time is near
+    enough for rules 2-4 (or that have no time), and the triples sharing their event (rule 4)."""
+    habit = settings.habit
+    reach = habit.similar_minutes + habit.lead_minutes + habit.attend_minutes
+    near = [t for t in graph.triples.values()
+            if t.situation.minute is None or abs(t.situation.minute - minute) <= reach]
+    events = {t.event for t in near if settings.events[t.event.kind].wanted} if near else set()
+    return near + [t for t in graph.triples.values() if t.event in events and t not in near]
 
 
 def _minute(at: datetime) -> int:

@@ -17,7 +17,7 @@ from eli_kg.dialog.handlers import referent, taught_rule
 from eli_kg.dialog import taught_caution as caution
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
-from eli_kg.dialog.own_offer import OWN_OFFER_QUESTION, answer_own_offer
+from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION, answer_own_offer
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.clingo_runner import name_term
 

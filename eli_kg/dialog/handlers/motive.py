@@ -11,7 +11,7 @@ from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import NounPhrase, Request, RequestKind
-from eli_kg.dialog.own_offer import OWN_OFFER_QUESTION, adjust, offer_triple
+from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION, adjust, offer_triple
 from eli_kg.motivation.graph import Action, Event, SEATriple
 from eli_kg.motivation.initiative import clock_words
 

@@ -8,7 +8,7 @@ from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.handlers.motive import why_own_offer
-from eli_kg.dialog.own_offer import OWN_OFFER_QUESTION
+from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
 from eli_kg.taught.why import how_know_words, kinds_of, why_words
