@@ -27,14 +27,14 @@ class Motive(Handler):
     def handle(self, turn: Turn) -> TurnOutcome:
         services, motive = turn.services, turn.ctx.request.motive
         replies, motivation = services.replies, services.motivation
-        if motivation is None:
-            return TurnOutcome(say=(replies.say("offers_unavailable"),), decision=DecisionCode.OFFERS_OFF, change=_KEEP)
-        graph, now = motivation.graph, services.clock.now().astimezone()
         if motive == "why_asking":  # about the own offer that waits; any other question is the Why handler's
-            if turn.ctx.state.pending == OWN_OFFER_QUESTION:
+            if turn.ctx.state.pending == OWN_OFFER_QUESTION and motivation is not None:
                 return why_own_offer(turn)
             why = Request(RequestKind.WHY, NounPhrase(), why="why_ask")
             return turn.handlers[RequestKind.WHY].handle(turn.about(replace(turn.ctx, request=why)))
+        if motivation is None:
+            return TurnOutcome(say=(replies.say("offers_unavailable"),), decision=DecisionCode.OFFERS_OFF, change=_KEEP)
+        graph, now = motivation.graph, services.clock.now().astimezone()
         if motive == "expect_want":
             return _expect(turn)
         if motive in ("offers_off", "offers_on"):

@@ -24,7 +24,8 @@ class Why(Handler):
         services, ctx = turn.services, turn.ctx
         replies = services.replies
         keep = StateChange(keep_pending=ctx.state.pending is not None)  # a pending question still waits
-        if ctx.state.pending == OWN_OFFER_QUESTION and ctx.request.why in ("why_ask", "why_did"):
+        if ctx.state.pending == OWN_OFFER_QUESTION and ctx.request.why in ("why_ask", "why_did") \
+                and services.motivation is not None:
             return why_own_offer(turn)  # the robot's own offer: from its desire's provenance (issue 17)
         if ctx.request.why == "how_know":
             target = referent.target_if_unique(turn)
