@@ -45,7 +45,7 @@ def week(tmp_path_factory):
     clock = FixedClock(start=datetime(2026, 1, 5, 6, 0).astimezone().astimezone(timezone.utc))
     days = {"learn": _run(folder, clock, THREE_MORNINGS)}
     # restart: day 4, before nine
-    days["day4"] = _run(folder, clock, "@clock 08:52\nYes.\nEli, why are you asking?\n")
+    days["day4"] = _run(folder, clock, "@clock 08:52\nEli, why are you asking?\nYes.\n")
     # day 5: a dose at seven, so the usual offer would be too soon
     days["day5"] = _run(folder, clock, "@clock 07:00\nEli, give me some Tylenol.\n@clock 08:52\n@clock 09:05\n")
     # day 6: offered, and refused for good; day 7 after another restart: not offered
@@ -66,7 +66,7 @@ def test_three_mornings_of_asking_bring_no_offer_yet(week):
 
 
 def test_day_four_the_robot_offers_the_tylenol_unprompted_after_a_restart(week):
-    offer, taken, why = week["day4"]
+    offer, why, taken = week["day4"]
     assert offer.utterance is None and offer.decision == "offer"
     assert offer.say == "It's nearly nine. Would you like your Tylenol?"
     assert json.loads(offer.to_json())["utterance"] is None
