@@ -21,7 +21,7 @@ from eli_kg.interpret import NounPhrase
 from eli_kg.memory import GraphName
 from eli_kg.motivation.graph import MotivationGraph
 from eli_kg.motivation.terms import MOTIVE
-from eli_kg.reasoning.facts import name_term
+from eli_kg.clingo_runner import name_term
 
 OWN_OFFER_QUESTION = "own_offer"  # eli:pendingQuestion of the robot's own offer
 
