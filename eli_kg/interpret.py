@@ -126,6 +126,8 @@ class Request:
     unbounded: bool = False  # a repetition without end ("forever"): refused
     at_start: bool = False  # ADD_STEP: "at the start" (else at the end)
     words: str | None = None  # SAY: the words to say
+    motive: str | None = None  # MOTIVE: why_asking, expect_want, offers_off, offers_on, thanks_helpful, thanks
+    feedback: str | None = None  # ANSWER: what followed "no" to an offer (not_again, thanks)
 
 
 @dataclass(frozen=True)
@@ -138,8 +140,6 @@ class StepRequest:
     order: str = "left_to_right"
     text: str = ""  # the step's words as said, for "I stopped at ..."
     slots: tuple[tuple[str, str], ...] = ()  # the step's own slots, kept with its utterance
-    motive: str | None = None  # MOTIVE: why_asking, expect_want, offers_off, offers_on, thanks_helpful, thanks
-    feedback: str | None = None  # ANSWER: what followed "no" to an offer (not_again, thanks)
 
 
 _NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}  # grammar/questions.grammar NUMBER
