@@ -121,7 +121,7 @@ class DecisionCode(enum.StrEnum):
     NOT_AGAIN = "declined:not_again"  # "no thanks, don't offer that again"
     MOTIVE_WHY = "motive:why"  # "why are you asking?" (an own offer)
     EXPECT = "motive:expect"  # "what do you expect me to want?"
-    OFFERS_OFF = "motive:off"  # "stop offering things"
+    OFFERS_OFF = "motive:off"  # "stop making offers"
     OFFERS_ON = "motive:on"  # "you can offer things again"
     THANKED = "motive:thanked"  # "thank you" / "thanks, that was helpful"
 

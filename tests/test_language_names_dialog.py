@@ -36,7 +36,7 @@ def test_a_name_typed_with_a_combining_accent_is_the_same_word_as_precomposed(se
 
 
 def test_a_name_too_long_is_refused_and_memory_keeps_what_it_knew(session):
-    long_name = "Extraordinary Superfluous Marvellous Pharmaceutical Tablets Forever"
+    long_name = "Extraordinary Superfluous Marvellous Pharmaceutical Tablets Everlasting"
     assert len(long_name) > 60
     before = (session.memory.count(GraphName.LEXICON), session.memory.count(GraphName.MODELS))
     record = session.say(f"Eli, the object on the left is called {long_name}.")

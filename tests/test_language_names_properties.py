@@ -20,7 +20,7 @@ from eli_kg.language.lexicon import name_key, normalize_name
 from eli_kg.language.parser import tokenize
 from eli_kg.learning.nouns import MAX_NAME_CHARS, Nouns
 from eli_kg.memory import GraphName, Memory
-from eli_kg.vocab import ELI
+from eli_kg.vocab import ELI, robot_iri
 from perception.types import VisualFeatures
 
 GRAMMAR = Grammar.load()
@@ -118,7 +118,8 @@ def hostile_name_changes_only_its_literal(memory: Memory, name: str) -> None:
     models = {t[1:] for t in added if t[0] is GraphName.MODELS}
     assert {(p, o) for _s, p, o in models} == {
         (RDF.type, ELI.VisualModel), (ELI.namesWord, taught.word.iri), (PROV.generatedAtTime, AT),
-        (ELI.featureVector, Literal(" ".join(f"{v:.6g}" for v in VIEW.vector)))}
+        (ELI.featureVector, Literal(" ".join(f"{v:.6g}" for v in VIEW.vector))),
+        (PROV.wasAttributedTo, robot_iri(memory.robot))}  # which robot of a fleet taught it
     assert {t[0] for t in added} == {GraphName.LEXICON, GraphName.MODELS}
     assert Nouns(memory).find_word(name).iri == taught.word.iri  # and it reads back as that word
 

@@ -56,7 +56,7 @@ def test_why_and_what_it_expects_while_the_offer_waits(habit_session):
 
 
 def test_offers_switched_off_by_talk_stay_off_until_switched_on(habit_session):
-    off = habit_session.say("Eli, stop offering things.")
+    off = habit_session.say("Eli, stop making offers.")
     assert off.say == "Okay, I won't offer anything of my own accord."
     assert [r for r in _play(habit_session, "@clock 08:52\n@clock 09:05\n") if r.utterance is None] == []
     on = habit_session.say("Eli, you can offer things again.")
