@@ -124,6 +124,11 @@ class DecisionCode(enum.StrEnum):
     OFFERS_OFF = "motive:off"  # "stop offering things"
     OFFERS_ON = "motive:on"  # "you can offer things again"
     THANKED = "motive:thanked"  # "thank you" / "thanks, that was helpful"
+    # standing orders (issue 22 item 3): set, carried out of the robot's own accord, listed, cancelled
+    ORDER_SET = "order:set"  # "if you see the Tylenol, tell me", "when the clock says nine, remind me to ..."
+    ORDER_DUE = "order:due"  # of its own accord: "I see the Tylenol.", "It's nine o'clock. Time to ..."
+    ORDER_LIST = "order:list"  # "what are you waiting for?"
+    ORDER_CANCELLED = "order:cancelled"  # "stop waiting", "forget that order"
 
 
 def coded(family: str, reason: str | None) -> str:

@@ -60,6 +60,7 @@ class RequestKind(enum.Enum):
     INSTEAD = "instead"  # "no, point at it instead", right after an action
     SAY = "say"  # a step: "say done"
     MOTIVE = "motive"  # about the robot's own offers: "why are you asking?", "thank you" (issue 17)
+    STANDING = "standing"  # standing orders (issue 22 item 3): "if you see the Tylenol, tell me", "stop waiting"
 
 
 @dataclass(frozen=True)
@@ -128,6 +129,9 @@ class Request:
     words: str | None = None  # SAY: the words to say
     motive: str | None = None  # MOTIVE: why_asking, expect_want, offers_off, offers_on, thanks_helpful, thanks
     feedback: str | None = None  # ANSWER: what followed "no" to an offer (not_again, thanks)
+    standing: str | None = None  # STANDING: watch_for | remind_at | waiting_for | stop_waiting | forget_order
+    hour: str | None = None  # STANDING remind_at: the hour said ("nine")
+    task: str | None = None  # STANDING remind_at: what to remind of, as said ("take my pills")
 
 
 @dataclass(frozen=True)
@@ -209,6 +213,9 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return procedure
     if "VERIFY" in slots or "COMPARE" in slots:
         return _spatial_question(slots)
+    if "STANDING" in slots:
+        return Request(RequestKind.STANDING, noun_phrase(slots), standing=slots["STANDING"], hour=slots.get("HOUR"),
+                       task=slots.get("TASK"))
     if "MOTIVE" in slots:
         return Request(RequestKind.MOTIVE, NounPhrase(), motive=slots["MOTIVE"])
     if "RELATED" in slots:

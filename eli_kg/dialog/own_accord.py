@@ -207,7 +207,7 @@ class Motivation:
                     self.record_events([(Event("missing_object", act.item), Action("none", None, None))], None,
                                        learned_on_table(scene), now, speaker="robot")
             mark(self.graph, act, now, now.date())
-        decision = DecisionCode.OFFER if act.kind == OFFER else DecisionCode.NOTICE
+        decision = act.decision or (DecisionCode.OFFER if act.kind == OFFER else DecisionCode.NOTICE)
         assert act.kind in (OFFER, NOTICE)
         return TurnRecord(None, "", {}, say, (), decision)
 

@@ -52,6 +52,7 @@ class OwnAct:
     command: str | None = None  # the CMD an accepted offer is carried out as (hand_give)
     triple: URIRef | None = None  # the S-E-A triple it came from, if any
     desire: URIRef | None = None
+    decision: str | None = None  # the turn record's decision, when not plain offer/notice (a standing order's)
 
 
 InitiativeSource = Callable[[InitiativeContext], tuple[OwnAct, ...]]
@@ -140,6 +141,15 @@ def mark(graph: MotivationGraph, act: OwnAct, at: datetime, day: date, held_back
         graph.put_desire(replace(desire, attended=at))
 
 
+def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
+    """Orders the person set ("if you see the Tylenol, tell me"), decided by rules/standing_orders.lp."""
+    from eli_kg.orders.source import standing_orders as due  # imported here: that module imports this one
+
+    return due(ctx)
+
+
 INITIATIVE_SOURCES: dict[str, InitiativeSource] = {
     "habits": habits,  # motivation from S-E-A triples (issue 17)
+    "standing": standing_orders,  # standing orders the person set (issue 22 item 3)
 }
+

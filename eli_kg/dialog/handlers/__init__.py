@@ -12,6 +12,7 @@ from eli_kg.dialog.handlers.knowledge import KnowQuestion, Tell
 from eli_kg.dialog.handlers.learned_verb import LearnedVerb
 from eli_kg.dialog.handlers.motive import Motive
 from eli_kg.dialog.handlers.naming import Naming
+from eli_kg.dialog.handlers.orders import Orders
 from eli_kg.dialog.handlers.place import Place
 from eli_kg.dialog.handlers.procedure import AddStep, Define, Instead, Meaning, Say, Sequence, UndoChange
 from eli_kg.dialog.handlers.question import Question
@@ -58,6 +59,7 @@ HANDLERS: dict[RequestKind, Handler] = {
     RequestKind.INSTEAD: Instead(),
     RequestKind.SAY: Say(),
     RequestKind.MOTIVE: Motive(),
+    RequestKind.STANDING: Orders(),  # standing orders (issue 22 item 3)
 }
 
 __all__ = ["HANDLERS", "Handler", "Turn"]

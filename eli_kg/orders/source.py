@@ -1,0 +1,97 @@
+"""The standing-orders initiative source: at every clock step and perception cycle, the active
+orders and what is on the table go to rules/standing_orders.lp as facts; each order it finds
+due is said of the robot's own accord ("I see the Tylenol.", "It's nine o'clock. Time to take
+your pills.") and a one-shot order ends (eli:doneAt) when said."""
+
+from __future__ import annotations
+
+from datetime import datetime, timezone
+
+from rdflib import Literal
+from rdflib.namespace import RDF, SKOS
+
+from eli_kg.clingo_runner import RuleText, name_term, read_rules, solve
+from eli_kg.decisions import DecisionCode
+from eli_kg.memory import GraphName, Memory
+from eli_kg.motivation.initiative import NOTICE, InitiativeContext, OwnAct
+from eli_kg.orders import store
+from eli_kg.orders.store import CLOCK, SEES, StandingOrder
+from eli_kg.paths import RULES_DIR
+from eli_kg.vocab import ELI, ELI_NS
+
+ORDER_RULES = RULES_DIR / "standing_orders.lp"
+_SHAPES = {"box": "box", "cylinder": "round"}  # a solid's footprint -> the shape word's value
+_EPOCH = datetime(1970, 1, 1, tzinfo=timezone.utc)
+
+
+def load_program() -> RuleText:
+    return read_rules(ORDER_RULES)  # read when orders wait (a small file; edits apply at the next cycle)
+
+
+def epoch_minute(at: datetime) -> int:
+    return int((at - _EPOCH).total_seconds() // 60)
+
+
+def order_facts(orders: list[StandingOrder], now: datetime) -> list[str]:
+    lines = [f"now({epoch_minute(now)})."]
+    for number, order in enumerate(orders):
+        if order.condition == SEES and order.watched is not None:
+            w = order.watched
+            lines.append(f"sees_order({number}).")
+            lines += [f"want({number},{attribute},{name_term(value)})." for attribute, value in
+                      (("name", w.name), ("color", w.color), ("shape", w.shape)) if value is not None]
+        elif order.condition == CLOCK and order.due is not None:
+            lines.append(f"clock_order({number},{epoch_minute(order.due)}).")
+    return lines
+
+
+def table_facts(memory: Memory) -> list[str]:
+    """What is on the table now, from the scene graph: each object's colour, shape and learned name."""
+    scene, models, lexicon = (memory.graph(g) for g in (GraphName.SCENE, GraphName.MODELS, GraphName.LEXICON))
+    lines: list[str] = []
+    for number, node in enumerate(sorted(scene.subjects(RDF.type, ELI.SceneObject), key=str)):
+        lines.append(f"object({number}).")
+        color = scene.value(node, ELI.dominantColor)
+        if color is not None and str(color).startswith(ELI_NS):
+            lines.append(f"has({number},color,{name_term(str(color)[len(ELI_NS):])}).")
+        solid = scene.value(node, ELI.solidShape)
+        if solid is not None and str(solid) in _SHAPES:
+            lines.append(f"has({number},shape,{name_term(_SHAPES[str(solid)])}).")
+        model = scene.value(node, ELI.looksLike)
+        word = models.value(model, ELI.namesWord) if model is not None else None
+        name = lexicon.value(word, SKOS.prefLabel) if word is not None else None
+        if isinstance(name, Literal):
+            lines.append(f"has({number},name,{name_term(str(name))}).")
+    return lines
+
+
+def due_orders(orders: list[StandingOrder], memory: Memory, now: datetime, program: RuleText) -> list[StandingOrder]:
+    """The orders the rules find due now."""
+    facts = order_facts(orders, now)
+    if any(order.condition == SEES for order in orders):
+        facts += table_facts(memory)
+    shown = solve([program], "\n".join(facts)).shown
+    numbers = sorted({s.arguments[0].number for s in shown if s.name == "due"})
+    return [orders[n] for n in numbers]
+
+
+def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
+    """The oldest due order as a notice (one a cycle: the session says at most one thing);
+    a one-shot order ends as it is proposed, so it is said once."""
+    orders = store.active(ctx.memory)
+    if not orders or ctx.pending:
+        return ()  # nothing waits, or a question waits: no solve this cycle
+    due = due_orders(orders, ctx.memory, ctx.now, load_program())
+    if not due:
+        return ()
+    order = due[0]
+    if order.condition == SEES and order.watched is not None:
+        act = OwnAct("standing", NOTICE, "order_seen", {"what": order.watched.words},
+                     decision=DecisionCode.ORDER_DUE)
+    else:
+        act = OwnAct("standing", NOTICE, "order_reminder", {"hour": order.hour or "", "task": order.task or ""},
+                     decision=DecisionCode.ORDER_DUE)
+    if order.one_shot:
+        with ctx.memory.transaction():
+            store.end(ctx.memory, order.iri, ctx.now)
+    return (act,)
