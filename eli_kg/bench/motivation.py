@@ -14,6 +14,7 @@ import argparse
 import random
 import statistics
 import tempfile
+import time
 import tomllib
 from dataclasses import dataclass
 from datetime import datetime, timedelta, timezone
@@ -56,6 +57,8 @@ class Counts:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--week", type=Path, default=WEEK_PATH, help="the simulated person (TOML)")
     parser.add_argument("--days", type=int, default=None, help="simulate this many days instead")
+    parser.add_argument("--orders", type=int, default=0,
+                        help="standing orders active all week (none comes due): their cost per cycle is printed")
 
 
 def _minute(text: str) -> int:
@@ -88,6 +91,7 @@ def run(args: argparse.Namespace) -> int:
             motivation = session.motivation
             assert motivation is not None
             min_days = motivation.settings.habit.min_days
+            order_seconds = _standing_orders(session, int(args.orders), clock.now().astimezone())
             asked_days: dict[str, int] = {h.item: 0 for h in habits}
             for day in range(1, days + 1):
                 plan = _plan(habits, day, rng)  # (minute, item, early) the person will ask at
@@ -137,7 +141,42 @@ def run(args: argparse.Namespace) -> int:
         finally:
             session.close()
     _report(counts, days, min_days, held_back, cycles, cpu)
+    if args.orders:
+        ms = sorted(c * 1000 for c in order_seconds)
+        print(f"standing orders ({args.orders} active) per perception cycle: median {statistics.median(ms):.2f} ms, "
+              f"p90 {ms[int(0.9 * (len(ms) - 1))]:.2f} ms over {len(ms)} cycles (target <= 2 ms median)")
     return 0
+
+
+def _standing_orders(session: Session, count: int, now: datetime) -> list[float]:
+    """`count` orders that stay active all week (things never on the table, times after it), and
+    the wall time the standing-orders source takes at each cycle (its rules run with them)."""
+    from eli_kg.motivation.initiative import InitiativeContext, OwnAct
+    from eli_kg.orders import store
+
+    seconds: list[float] = []
+    motivation = session.motivation
+    if count <= 0 or motivation is None:
+        return seconds
+    with session.memory.transaction():
+        for n in range(count):
+            if n % 2:
+                watched = store.Watched(f"thing {n}", name=f"nothing-{n}", color="purple")
+                store.put(session.memory, store.StandingOrder(store.new_iri(), store.SEES, store.TELL, now, watched))
+            else:
+                store.put(session.memory, store.StandingOrder(store.new_iri(), store.CLOCK, store.REMIND, now,
+                                                              due=now + timedelta(days=365), hour="nine", task=f"task {n}"))
+    source = motivation.sources["standing"]
+
+    def timed(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
+        started = time.perf_counter()
+        try:
+            return source(ctx)
+        finally:
+            seconds.append(time.perf_counter() - started)
+
+    motivation.sources = {**motivation.sources, "standing": timed}
+    return seconds
 
 
 def _plan(habits: list[Habit], day: int, rng: random.Random) -> list[tuple[int, str, bool]]:

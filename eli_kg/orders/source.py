@@ -78,13 +78,13 @@ def due_orders(orders: list[StandingOrder], memory: Memory, now: datetime, progr
 def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """The oldest due order as a notice (one a cycle: the session says at most one thing);
     a one-shot order ends as it is proposed, so it is said once."""
-    orders = store.active(ctx.memory)
-    if not orders or ctx.pending:
-        return ()  # nothing waits, or a question waits: no solve this cycle
-    due = due_orders(orders, ctx.memory, ctx.now, load_program())
+    if ctx.pending:
+        return ()  # a question waits: nothing may be said now (no solve this cycle)
+    orders = store.conditions(ctx.memory)
+    due = due_orders(orders, ctx.memory, ctx.now, load_program()) if orders else []
     if not due:
         return ()
-    order = due[0]
+    order = next(o for o in store.active(ctx.memory) if o.iri == due[0].iri)  # read whole: what to say
     if order.condition == SEES and order.watched is not None:
         act = OwnAct("standing", NOTICE, "order_seen", {"what": order.watched.words},
                      decision=DecisionCode.ORDER_DUE)

@@ -38,7 +38,7 @@ class StandingOrder:
     iri: URIRef
     condition: str  # SEES | CLOCK
     action: str  # TELL | REMIND
-    set_at: datetime
+    set_at: datetime | None  # None only when read for its condition alone (`conditions`)
     watched: Watched | None = None
     due: datetime | None = None
     hour: str | None = None  # "nine", as said
@@ -80,30 +80,58 @@ def put(memory: Memory, order: StandingOrder) -> None:
 
 
 def active(memory: Memory) -> list[StandingOrder]:
-    """The orders neither done nor cancelled, oldest first."""
+    """The orders neither done nor cancelled, in the order they were set, read whole."""
+    return _read(memory, _READ)
+
+
+def conditions(memory: Memory) -> list[StandingOrder]:
+    """The active orders with only what their conditions need (what to watch for, when due):
+    read at every perception cycle, where reading 50 orders whole costs milliseconds in rdflib."""
+    return _read(memory, _CONDITION)
+
+
+def _read(memory: Memory, props: tuple[URIRef, ...]) -> list[StandingOrder]:
+    # one property at a time over all orders (an index lookup each), not order by order
     graph = memory.graph(GraphName.MOTIVATION)
-    found: list[StandingOrder] = []
-    for node in graph.subjects(RDF.type, ORDER.StandingOrder):
-        o = URIRef(str(node))
-        values = {p: v.toPython() for p, v in graph.predicate_objects(o) if isinstance(v, Literal)}
-        if ORDER.doneAt in values or ORDER.cancelledAt in values:
-            continue
-        words = values.get(ORDER.watchedWords)
-        watched = Watched(str(words), _text(values.get(ORDER.watchedName)), _text(values.get(ORDER.watchedColor)),
-                          _text(values.get(ORDER.watchedShape))) if words is not None else None
-        due, set_at = values.get(ORDER.dueAt), values.get(PROV.generatedAtTime)
-        if not isinstance(set_at, datetime):
-            continue  # not an order this code wrote
-        by = graph.value(o, ORDER.orderedBy)
-        said = graph.value(o, PROV.wasGeneratedBy)
-        found.append(StandingOrder(o, str(values.get(ORDER.orderCondition)), str(values.get(ORDER.orderAction)),
-                                   set_at, watched, due if isinstance(due, datetime) else None,
-                                   _text(values.get(ORDER.dueHour)), _text(values.get(ORDER.reminderTask)),
-                                   values.get(ORDER.oneShot) is not False,
-                                   URIRef(str(by)) if by is not None else PATIENT,
-                                   URIRef(str(said)) if said is not None else None,
-                                   int(values.get(ORDER.orderNumber, 0))))
+    ended = {s for p in _ENDED for s in graph.subjects(p, None)}
+    live = [s for s in graph.subjects(RDF.type, _ORDER_CLASS) if s not in ended]
+    if not live:
+        return []
+    values: dict[object, dict[URIRef, object]] = {s: {} for s in live}  # rdflib's own terms: no copies
+    for prop in props:
+        for subject, value in graph.subject_objects(prop):
+            row = values.get(subject)
+            if row is not None:
+                row[prop] = value.toPython() if isinstance(value, Literal) else URIRef(str(value))
+    found = [order for o, row in values.items() if (order := _order(URIRef(str(o)), row)) is not None]
     return sorted(found, key=lambda order: order.number)
+
+
+_ENDED, _ORDER_CLASS = (ORDER.doneAt, ORDER.cancelledAt), ORDER.StandingOrder
+_CONDITION = (ORDER.orderCondition, ORDER.watchedName, ORDER.watchedColor, ORDER.watchedShape, ORDER.dueAt,
+              ORDER.orderNumber)
+_READ = (ORDER.orderCondition, ORDER.orderAction, PROV.generatedAtTime, ORDER.watchedWords, ORDER.watchedName,
+         ORDER.watchedColor, ORDER.watchedShape, ORDER.dueAt, ORDER.dueHour, ORDER.reminderTask, ORDER.oneShot,
+         ORDER.orderedBy, PROV.wasGeneratedBy, ORDER.orderNumber)
+
+
+# the terms as plain URIRefs: a closed namespace's attribute lookup is slow, and this runs every cycle
+(_CONDITION_P, _ACTION_P, _SET_AT_P, _WORDS_P, _NAME_P, _COLOR_P, _SHAPE_P, _DUE_P, _HOUR_P, _TASK_P, _ONE_SHOT_P,
+ _BY_P, _SAID_P, _NUMBER_P) = _READ
+
+
+def _order(o: URIRef, values: dict[URIRef, object]) -> StandingOrder | None:
+    condition = values.get(_CONDITION_P)
+    if condition not in (SEES, CLOCK):
+        return None  # not an order this code wrote
+    set_at, due, by, said, number = (values.get(p) for p in (_SET_AT_P, _DUE_P, _BY_P, _SAID_P, _NUMBER_P))
+    watched = Watched(str(values.get(_WORDS_P) or ""), _text(values.get(_NAME_P)), _text(values.get(_COLOR_P)),
+                      _text(values.get(_SHAPE_P))) if condition == SEES else None
+    return StandingOrder(o, str(condition), str(values.get(_ACTION_P)), set_at if isinstance(set_at, datetime) else None,
+                         watched, due if isinstance(due, datetime) else None, _text(values.get(_HOUR_P)),
+                         _text(values.get(_TASK_P)), values.get(_ONE_SHOT_P) is not False,
+                         by if isinstance(by, URIRef) else PATIENT, said if isinstance(said, URIRef) else None,
+                         number if isinstance(number, int) else 0)
 
 
 def end(memory: Memory, order: URIRef, at: datetime, cancelled: bool = False) -> None:
