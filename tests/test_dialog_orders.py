@@ -124,3 +124,10 @@ def test_the_next_time_the_clock_says_an_hour(hour, after):
 
 def test_the_persons_words_are_said_back_from_the_robots_side():
     assert from_robot("take my pills") == "take your pills" and from_robot("call Anna") == "call Anna"
+
+
+def test_a_reminder_holds_after_stop_offering_things(folder_and_clock):
+    folder, clock = folder_and_clock
+    records = _run(folder, clock, "fig14", "Eli, stop offering things.\n"
+                   "Eli, when the clock says nine, remind me to take my pills.\n@clock 09:00\n")
+    assert records[-1].utterance is None and records[-1].say == "It's nine o'clock. Time to take your pills."

@@ -137,8 +137,6 @@ class Motivation:
         if appeared:  # a learned object came onto the table: interesting (rule 1)
             self.record_events([(Event("new_object", name), Action("none", None, None)) for name in appeared],
                                None, on_table, now, speaker="robot")
-        if self.graph.off:
-            return None
         state = self._expire_own_offer(services, state, now)
         ctx = InitiativeContext(now, on_table, state.pending is not None, services.memory, self.graph, self.settings,
                                 self.program, appeared)

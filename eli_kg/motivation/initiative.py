@@ -89,6 +89,8 @@ def habit_reason(triple: SEATriple) -> str:
 def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """The paper's four rules over the S-E-A triples: latch desires, propose offers, attend."""
     graph, today = ctx.motivation, ctx.now.date()
+    if graph.off:
+        return ()  # "stop offering things": no offers or remarks from habits (standing orders still hold)
     awake = awake_triples(graph, _minute(ctx.now), ctx.settings)
     if not awake:
         return ()  # no triple's time is near: the rules could conclude nothing (no solve this cycle)
