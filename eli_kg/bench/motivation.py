@@ -141,20 +141,21 @@ def run(args: argparse.Namespace) -> int:
         finally:
             session.close()
     _report(counts, days, min_days, held_back, cycles, cpu)
-    if args.orders:
-        ms = sorted(c * 1000 for c in order_seconds)
+    if args.orders and order_seconds:
+        ms = sorted(wall * 1000 for wall, _cpu in order_seconds)
         print(f"standing orders ({args.orders} active) per perception cycle: median {statistics.median(ms):.2f} ms, "
-              f"p90 {ms[int(0.9 * (len(ms) - 1))]:.2f} ms over {len(ms)} cycles (target <= 2 ms median)")
+              f"p90 {ms[int(0.9 * (len(ms) - 1))]:.2f} ms over {len(ms)} cycles (target <= 2 ms median); "
+              f"CPU time median {statistics.median(cpu * 1000 for _wall, cpu in order_seconds):.2f} ms")
     return 0
 
 
-def _standing_orders(session: Session, count: int, now: datetime) -> list[float]:
+def _standing_orders(session: Session, count: int, now: datetime) -> list[tuple[float, float]]:
     """`count` orders that stay active all week (things never on the table, times after it), and
-    the wall time the standing-orders source takes at each cycle (its rules run with them)."""
+    the wall and CPU time the standing-orders source takes at each cycle (its rules run with them)."""
     from eli_kg.motivation.initiative import InitiativeContext, OwnAct
     from eli_kg.orders import store
 
-    seconds: list[float] = []
+    seconds: list[tuple[float, float]] = []
     motivation = session.motivation
     if count <= 0 or motivation is None:
         return seconds
@@ -169,11 +170,11 @@ def _standing_orders(session: Session, count: int, now: datetime) -> list[float]
     source = motivation.sources["standing"]
 
     def timed(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         try:
             return source(ctx)
         finally:
-            seconds.append(time.perf_counter() - started)
+            seconds.append((time.perf_counter() - started, time.thread_time() - cpu))
 
     motivation.sources = {**motivation.sources, "standing": timed}
     return seconds

@@ -17,10 +17,12 @@ from datetime import date, datetime
 from rdflib import URIRef
 
 from eli_kg.clingo_runner import RuleText
+from eli_kg.decisions import DecisionCode
 from eli_kg.memory import Memory
 from eli_kg.motivation.graph import Desire, MotivationGraph, SEATriple, desire_iri
 from eli_kg.motivation.rules import Moment, conclude, facts
 from eli_kg.motivation.settings import MotivationSettings
+from eli_kg.orders.source import due_now
 
 OFFER = "offer"  # a question the person answers yes or no ("Would you like your Tylenol?")
 NOTICE = "notice"  # a remark, nothing asked ("I don't see the Tylenol; it's nearly nine.")
@@ -145,9 +147,12 @@ def mark(graph: MotivationGraph, act: OwnAct, at: datetime, day: date, held_back
 
 def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """Orders the person set ("if you see the Tylenol, tell me"), decided by rules/standing_orders.lp."""
-    from eli_kg.orders.source import standing_orders as due  # imported here: that module imports this one
-
-    return due(ctx)
+    if ctx.pending:
+        return ()  # a question waits: nothing may be said now (no solve this cycle)
+    due = due_now(ctx.memory, ctx.now)
+    if due is None:
+        return ()
+    return (OwnAct("standing", NOTICE, due.reply, due.fields, decision=DecisionCode.ORDER_DUE),)
 
 
 INITIATIVE_SOURCES: dict[str, InitiativeSource] = {

@@ -1,19 +1,19 @@
-"""The standing-orders initiative source: at every clock step and perception cycle, the active
-orders and what is on the table go to rules/standing_orders.lp as facts; each order it finds
-due is said of the robot's own accord ("I see the Tylenol.", "It's nine o'clock. Time to take
+"""Which standing order is due: at every clock step and perception cycle (through the initiative
+source `standing`, eli_kg/motivation/initiative.py), the active orders and what is on the table
+go to rules/standing_orders.lp as facts; each order it finds due is said of the robot's own accord ("I see the Tylenol.", "It's nine o'clock. Time to take
 your pills.") and a one-shot order ends (eli:doneAt) when said."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import dataclass
 from datetime import datetime, timezone
 
-from rdflib import Literal
+from rdflib import Literal, URIRef
 from rdflib.namespace import RDF, SKOS
 
 from eli_kg.clingo_runner import RuleText, name_term, read_rules, solve
-from eli_kg.decisions import DecisionCode
 from eli_kg.memory import GraphName, Memory
-from eli_kg.motivation.initiative import NOTICE, InitiativeContext, OwnAct
 from eli_kg.orders import store
 from eli_kg.orders.store import CLOCK, SEES, StandingOrder
 from eli_kg.paths import RULES_DIR
@@ -75,23 +75,28 @@ def due_orders(orders: list[StandingOrder], memory: Memory, now: datetime, progr
     return [orders[n] for n in numbers]
 
 
-def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
-    """The oldest due order as a notice (one a cycle: the session says at most one thing);
-    a one-shot order ends as it is proposed, so it is said once."""
-    if ctx.pending:
-        return ()  # a question waits: nothing may be said now (no solve this cycle)
-    orders = store.conditions(ctx.memory)
-    due = due_orders(orders, ctx.memory, ctx.now, load_program()) if orders else []
+@dataclass(frozen=True)
+class DueOrder:
+    """An order to carry out now: the reply key and its fields (the session says it as a notice)."""
+
+    order: URIRef
+    reply: str
+    fields: Mapping[str, str]
+
+
+def due_now(memory: Memory, now: datetime) -> DueOrder | None:
+    """The oldest order due now (one a cycle: the session says at most one thing); a one-shot
+    order ends as it is found due, so it is said once."""
+    orders = store.conditions(memory)
+    due = due_orders(orders, memory, now, load_program()) if orders else []
     if not due:
-        return ()
-    order = next(o for o in store.active(ctx.memory) if o.iri == due[0].iri)  # read whole: what to say
+        return None  # nothing waits, or nothing holds yet
+    order = next(o for o in store.active(memory) if o.iri == due[0].iri)  # read whole: what to say
     if order.condition == SEES and order.watched is not None:
-        act = OwnAct("standing", NOTICE, "order_seen", {"what": order.watched.words},
-                     decision=DecisionCode.ORDER_DUE)
+        found = DueOrder(order.iri, "order_seen", {"what": order.watched.words})
     else:
-        act = OwnAct("standing", NOTICE, "order_reminder", {"hour": order.hour or "", "task": order.task or ""},
-                     decision=DecisionCode.ORDER_DUE)
+        found = DueOrder(order.iri, "order_reminder", {"hour": order.hour or "", "task": order.task or ""})
     if order.one_shot:
-        with ctx.memory.transaction():
-            store.end(ctx.memory, order.iri, ctx.now)
-    return (act,)
+        with memory.transaction():
+            store.end(memory, order.iri, now)
+    return found
