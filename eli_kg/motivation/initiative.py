@@ -17,10 +17,12 @@ from datetime import date, datetime
 from rdflib import URIRef
 
 from eli_kg.clingo_runner import RuleText
+from eli_kg.decisions import DecisionCode
 from eli_kg.memory import Memory
 from eli_kg.motivation.graph import Desire, MotivationGraph, SEATriple, desire_iri
 from eli_kg.motivation.rules import Moment, conclude, facts
 from eli_kg.motivation.settings import MotivationSettings
+from eli_kg.orders.source import due_now
 
 OFFER = "offer"  # a question the person answers yes or no ("Would you like your Tylenol?")
 NOTICE = "notice"  # a remark, nothing asked ("I don't see the Tylenol; it's nearly nine.")
@@ -52,6 +54,7 @@ class OwnAct:
     command: str | None = None  # the CMD an accepted offer is carried out as (hand_give)
     triple: URIRef | None = None  # the S-E-A triple it came from, if any
     desire: URIRef | None = None
+    decision: str | None = None  # the turn record's decision, when not plain offer/notice (a standing order's)
 
 
 InitiativeSource = Callable[[InitiativeContext], tuple[OwnAct, ...]]
@@ -88,6 +91,8 @@ def habit_reason(triple: SEATriple) -> str:
 def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """The paper's four rules over the S-E-A triples: latch desires, propose offers, attend."""
     graph, today = ctx.motivation, ctx.now.date()
+    if graph.off:
+        return ()  # "stop offering things": no offers or remarks from habits (standing orders still hold)
     awake = awake_triples(graph, _minute(ctx.now), ctx.settings)
     if not awake:
         return ()  # no triple's time is near: the rules could conclude nothing (no solve this cycle)
@@ -140,6 +145,18 @@ def mark(graph: MotivationGraph, act: OwnAct, at: datetime, day: date, held_back
         graph.put_desire(replace(desire, attended=at))
 
 
+def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
+    """Orders the person set ("if you see the Tylenol, tell me"), decided by rules/standing_orders.lp."""
+    if ctx.pending:
+        return ()  # a question waits: nothing may be said now (no solve this cycle)
+    due = due_now(ctx.memory, ctx.now)
+    if due is None:
+        return ()
+    return (OwnAct("standing", NOTICE, due.reply, due.fields, decision=DecisionCode.ORDER_DUE),)
+
+
 INITIATIVE_SOURCES: dict[str, InitiativeSource] = {
     "habits": habits,  # motivation from S-E-A triples (issue 17)
+    "standing": standing_orders,  # standing orders the person set (issue 22 item 3)
 }
+
