@@ -34,8 +34,11 @@ def recognizer_accepts(tmp_path: Path, jsgf: str, sentences: list[str]) -> list[
 
 
 def test_the_recognizer_accepts_the_papers_commands_learned_words_and_nothing_unaddressed(tmp_path):
-    # A short dictation list keeps pocketsphinx's FSG build (seconds for the full list) quick.
-    lexicon = Lexicon().with_word(LearnedWord("Teapot", "NAME")).with_word(LearnedWord("poke", "ACT-1"))
+    # A short dictation list keeps pocketsphinx's FSG build (seconds for the full list) quick;
+    # it is still the slowest step of the suite, so this one build also checks names of
+    # several words (tests/test_language_names_parse.py has the rest of that).
+    lexicon = Lexicon().with_word(LearnedWord("Teapot", "NAME")).with_word(LearnedWord("poke", "ACT-1")).with_word(
+        LearnedWord("Mister Robert Smith", "NAME"))
     jsgf = export_jsgf(GRAMMAR, lexicon, ["aspirin", "Tums", "nudge"], dictionary=DICTIONARY, max_free_words=1)
     sentences = [
         "eli please grab the blue bottle now",
@@ -47,10 +50,12 @@ def test_the_recognizer_accepts_the_papers_commands_learned_words_and_nothing_un
         "eli that is how you nudge something",
         "eli poke the teapot",
         "no the other one",
+        "eli give me mister robert smith",
         "grab the blue bottle",
         "eli grab the blue the bottle",
+        "eli give me mister robert",
     ]
-    assert recognizer_accepts(tmp_path, jsgf, sentences) == [True] * 9 + [False, False]
+    assert recognizer_accepts(tmp_path, jsgf, sentences) == [True] * 10 + [False, False, False]
 
 
 def test_learned_words_are_in_the_exported_grammar():

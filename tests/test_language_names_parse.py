@@ -6,7 +6,6 @@ from __future__ import annotations
 import unicodedata
 from pathlib import Path
 
-import pocketsphinx
 import pytest
 
 from eli_kg.language import Grammar, LearnedWord, Lexicon, Parser, export_jsgf, load_pronouncing_words
@@ -27,7 +26,7 @@ def slots(text: str, parser: Parser = PARSER) -> dict[str, str]:
     ("Eli, the object on the right is called Mister Robert Smith.", "Mister Robert Smith"),
     ("Eli, that is Pepto Bismol now.", "Pepto Bismol"),  # the outro is not part of the name
     ("Eli, this is Pepto Bismol, Eli.", "Pepto Bismol"),
-    ("Eli, this is Doctor Who's Sonic Screw-Driver Mark Seven.", "Doctor Who's Sonic Screw-Driver Mark Seven"),
+    ("Eli, this is Doctor Who's Sonic Screw-Driver Mark Fifty.", "Doctor Who's Sonic Screw-Driver Mark Fifty"),
 ])
 def test_a_name_of_several_words_is_dictated_whole(text, name):
     assert slots(text)["DICT"] == name
@@ -71,7 +70,7 @@ def test_names_compare_casefolded():
     assert slots("Eli, give me the STRASSE.", parser)["NAME"] == "Straße"
 
 
-def test_the_speech_grammar_holds_a_learned_name_of_several_words(tmp_path: Path):
+def test_the_speech_grammar_holds_a_learned_name_of_several_words():
     lexicon = Lexicon().with_word(LearnedWord("Mister Robert Smith", "NAME")).with_word(
         LearnedWord("Pepto Bismol", "NAME")).with_word(LearnedWord("\u00c9clair", "NAME"))
     heard = "eli give me the pepto bismol".split()
@@ -79,13 +78,11 @@ def test_the_speech_grammar_holds_a_learned_name_of_several_words(tmp_path: Path
     tree = JsgfGrammar.parse(export_jsgf(Grammar.load(), lexicon, ["aspirin"], max_free_words=1))
     assert tree.accepts(tuple(heard))
     assert not any("clair" in w for w in tree.words())
-    # pocketsphinx's own parser, with its dictionary: the words it can say are there whole
-    jsgf = export_jsgf(Grammar.load(), lexicon, ["aspirin"], dictionary=load_pronouncing_words(), max_free_words=1)
-    path = tmp_path / "eli.gram"
-    path.write_text(jsgf, encoding="utf-8")
-    parsed = pocketsphinx.Jsgf(str(path))
-    fsg = parsed.build_fsg(parsed.get_rule("eli.top"), pocketsphinx.LogMath(), 7.5)
-    assert fsg.accept("eli give me mister robert smith")
-    assert not fsg.accept("eli give me mister robert")
+    # with its dictionary, the words pocketsphinx can say are there whole (its own parser
+    # accepts "mister robert smith" and not "mister robert": tests/test_language_jsgf.py)
+    spoken = JsgfGrammar.parse(export_jsgf(Grammar.load(), lexicon, ["aspirin"], dictionary=load_pronouncing_words(),
+                                           max_free_words=1))
+    assert spoken.accepts(tuple("eli give me mister robert smith".split()))
+    assert not spoken.accepts(tuple("eli give me mister robert".split()))
     parser = PARSER.with_lexicon(lexicon)
     assert slots("eli give me mister robert smith", parser)["NAME"] == "Mister Robert Smith"
