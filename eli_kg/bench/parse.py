@@ -61,6 +61,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=5, help="random seed for the made-up names")
 
 
+def parse_seconds(parser: Parser, text: str, repeat: int) -> list[float]:
+    """Seconds of each of `repeat` parses of `text`; empty if it does not parse (said once)."""
+    result = parser.parse(text)
+    if not result.ok:
+        print(f"  NOT PARSED: {text!r}: {result.error}")
+        return []
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        parser.parse(text)
+        times.append(time.perf_counter() - start)
+    return times
+
+
 def run(args: argparse.Namespace) -> int:
     """Time every utterance, print per-utterance and overall medians (ms) and the ratio to no lexicon."""
     rng = random.Random(args.seed)
@@ -71,47 +85,26 @@ def run(args: argparse.Namespace) -> int:
     overall: list[float] = []
     print(f"parse benchmark: {len(names)} learned names, {args.repeat} parses per utterance")
     for text in utterances:
-        result = parser.parse(text)
-        if not result.ok:
-            print(f"  NOT PARSED: {text!r}: {result.error}")
+        times = parse_seconds(parser, text, args.repeat)
+        if not times:
             return 1
-        times = []
-        for _ in range(args.repeat):
-            start = time.perf_counter()
-            parser.parse(text)
-            times.append(time.perf_counter() - start)
         overall.extend(times)
         print(f"  {statistics.median(times) * 1e3:7.3f} ms  {len(tokenize(text)[0]):2d} words  {text}")
     spatial: list[float] = []
     for text in (t.format(name=rng.choice(names)) for t in SPATIAL_TEMPLATES):
-        result = parser.parse(text)
-        if not result.ok:
-            print(f"  NOT PARSED: {text!r}: {result.error}")
+        times = parse_seconds(parser, text, args.repeat)
+        if not times:
             return 1
-        for _ in range(args.repeat):
-            start = time.perf_counter()
-            parser.parse(text)
-            spatial.append(time.perf_counter() - start)
+        spatial.extend(times)
     print(f"relations and comparisons ({len(SPATIAL_TEMPLATES)} utterances): median "
           f"{statistics.median(spatial) * 1e3:.3f} ms")
-    defining: list[float] = []
-    definition = FIVE_STEP_DEFINITION.format(verb="kazomu")
-    if not parser.parse(definition).ok:
-        print(f"  NOT PARSED: {definition!r}")
+    defining = parse_seconds(parser, FIVE_STEP_DEFINITION.format(verb="kazomu"), args.repeat)
+    if not defining:
         return 1
-    for _ in range(args.repeat):
-        start = time.perf_counter()
-        parser.parse(definition)
-        defining.append(time.perf_counter() - start)
     print(f"a five-step verb defined in words: median {statistics.median(defining) * 1e3:.3f} ms to parse "
           "(eli bench turn: parsed and stored; target 20 ms)")
     bare = parser.with_lexicon(Lexicon())
-    baseline: list[float] = []
-    for text in utterances:
-        for _ in range(args.repeat):
-            start = time.perf_counter()
-            bare.parse(text)
-            baseline.append(time.perf_counter() - start)
+    baseline = [t for text in utterances for t in parse_seconds(bare, text, args.repeat)]
     cuts = statistics.quantiles(overall, n=100)
     median = statistics.median(overall)
     print(f"median {median * 1e3:.3f} ms, p90 {cuts[89] * 1e3:.3f} ms, p99 {cuts[98] * 1e3:.3f} ms (target: median <= 1 ms)")
