@@ -134,17 +134,24 @@ def test_a_silent_client_is_dropped_and_does_not_block_others(supervisor, client
 
 
 def test_a_thousand_connections_at_once_leave_the_service_serving(supervisor, client):
+    """Half the flood stays silent, half writes its frame right after connecting, as a robot's
+    client does. The silent ones may be closed to make room (16 unauthenticated per peer), but a
+    connection whose frame is already in the kernel is never picked (admission.py), so every
+    writer is answered however slowly the flood connects: a loaded machine changes nothing."""
     frame = encode(give("Tums"), "1", TOKEN)
-    socks = [socket.create_connection((supervisor.host, supervisor.port), timeout=10) for _ in range(1000)]
+    socks, writers = [], []
     try:
-        for s in socks[::2]:
-            s.sendall(frame)
-        answered = [reply_of_socket(s) for s in socks[::2]]
+        for i in range(1000):
+            s = socket.create_connection((supervisor.host, supervisor.port), timeout=10)
+            socks.append(s)
+            if i % 2 == 0:
+                s.sendall(frame)
+                writers.append(s)
+        answered = [reply_of_socket(s) for s in writers]
     finally:
         for s in socks:
             s.close()
-    assert all(isinstance(a, Verdict) and a.allows for a in answered if a is not None)
-    assert sum(a is not None for a in answered) >= 400
+    assert all(isinstance(a, Verdict) and a.allows for a in answered)
     assert client.vet(give("Tums")).allows
 
 
