@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,7 +48,10 @@ class Homography:
 
     def save(self, path: Path) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps({"image_to_table": [list(row) for row in self.matrix]}, indent=2), encoding="utf-8")
+        # written aside and renamed: two processes calibrating at once never read half a file
+        scratch = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+        scratch.write_text(json.dumps({"image_to_table": [list(row) for row in self.matrix]}, indent=2), encoding="utf-8")
+        os.replace(scratch, path)
 
     @staticmethod
     def load(path: Path) -> Homography:
