@@ -28,8 +28,9 @@ from eli_kg.interpret import RequestKind, request_from_slots, utterance_triples
 from eli_kg.memory import GraphName, Memory
 from eli_kg.motivation.graph import Action, Event, MotivationGraph, SEATriple, Situation, triple_iri
 from eli_kg.motivation.initiative import INITIATIVE_SOURCES, NOTICE, OFFER, InitiativeContext, InitiativeSource, OwnAct, mark
-from eli_kg.motivation.rules import Moment, conclude, load_program, minute_of
-from eli_kg.motivation.settings import MotivationSettings
+from eli_kg.motivation.rules import Moment, conclude, load_program
+from eli_kg.motivation.timeband import band_day, distance, mean_minute, minute_of
+from eli_kg.motivation.settings import EventInterest, MotivationSettings
 from eli_kg.motivation.terms import MOTIVE
 from eli_kg.scene_bridge import SceneSnapshot
 from eli_kg.vocab import UTTERANCE_NS
@@ -102,13 +103,14 @@ class Motivation:
             sit = old.situation
             # the same event and action (by its command: a vetoed request ran no routine) at a similar time
             if old.event == event and old.action.item == action.item and old.action.command == action.command \
-                    and sit.minute is not None and abs(sit.minute - minute) <= habit.similar_minutes:
-                days = sit.days if today in sit.days else sit.days + (today,)
-                mean = round((sit.minute * old.count + minute) / (old.count + 1))
+                    and sit.minute is not None and distance(minute, sit.minute) <= habit.similar_minutes:
+                day = band_day(now, sit.minute)  # 00:15 in a 23:50 band: the evening before's
+                days = sit.days if day in sit.days else tuple(sorted(sit.days + (day,)))
+                mean = mean_minute(sit.minute, old.count, minute)
                 situation = replace(sit, minute=mean, days=days, on_table=sit.on_table & on_table,
                                     last_request=sit.last_request if sit.last_request == self._last_request else None)
                 updated = replace(old, situation=situation, count=old.count + 1, last_seen=now,
-                                  interest=min(1.0, max(old.interest * kind.repeat, 0.0)),
+                                  interest=_again(old.interest, kind),
                                   action=old.action if action.routine == "none" else action,
                                   turns=old.turns + ((turn,) if turn is not None else ()))
                 self.graph.put(updated)
@@ -208,6 +210,13 @@ class Motivation:
         decision = act.decision or (DecisionCode.OFFER if act.kind == OFFER else DecisionCode.NOTICE)
         assert act.kind in (OFFER, NOTICE)
         return TurnRecord(None, "", {}, say, (), decision)
+
+
+def _again(interest: float, kind: EventInterest) -> float:
+    """I(E) when the event is seen again: worn by repetition; but the person asking again for
+    what they want is approval too (what one "no, thanks" on an off day took away comes back)."""
+    worn = interest * kind.repeat
+    return min(1.0, max(worn, kind.interest if kind.wanted else 0.0, 0.0))
 
 
 def _base_facts(settings: MotivationSettings, moment: Moment) -> list[str]:

@@ -15,13 +15,14 @@ from rdflib import Graph, Literal, URIRef
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
+from eli_kg.motivation.timeband import weekdays
 from eli_kg.motivation.terms import DESIRE_NS, MOTIVE, SETTINGS_IRI, TRIPLE_NS
 from eli_kg.vocab import ELI
 
 
 @dataclass(frozen=True)
 class Situation:
-    """S: when (usual minute of the day, the days seen), what was on the table, who spoke, what came before."""
+    """S: when (usual minute of the day on a circle, the days seen and so their weekdays), what was on the table, who spoke, what came before."""
 
     minute: int | None
     days: tuple[date, ...]
@@ -130,6 +131,7 @@ class MotivationGraph:
         if sit.minute is not None:
             rows.append((s, MOTIVE.timeBand, Literal(sit.minute)))
         rows += [(s, MOTIVE.onDay, Literal(day, datatype=XSD.date)) for day in sit.days]
+        rows += [(s, MOTIVE.onWeekday, Literal(name)) for name in weekdays(sit.days)]  # for queries; days decide
         rows += [(s, MOTIVE.onTable, Literal(name)) for name in sorted(sit.on_table)]
         if sit.last_request is not None:
             rows.append((s, MOTIVE.lastRequest, Literal(sit.last_request)))

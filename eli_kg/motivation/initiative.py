@@ -22,6 +22,7 @@ from eli_kg.memory import Memory
 from eli_kg.motivation.graph import Desire, MotivationGraph, SEATriple, desire_iri
 from eli_kg.motivation.rules import Moment, conclude, facts
 from eli_kg.motivation.settings import MotivationSettings
+from eli_kg.motivation.timeband import band_day, distance, minute_of, offset
 from eli_kg.orders.source import due_now
 
 OFFER = "offer"  # a question the person answers yes or no ("Would you like your Tylenol?")
@@ -90,30 +91,35 @@ def habit_reason(triple: SEATriple) -> str:
 
 def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """The paper's four rules over the S-E-A triples: latch desires, propose offers, attend."""
-    graph, today = ctx.motivation, ctx.now.date()
+    graph = ctx.motivation
     if graph.off:
         return ()  # "stop offering things": no offers or remarks from habits (standing orders still hold)
     awake = awake_triples(graph, _minute(ctx.now), ctx.settings)
     if not awake:
         return ()  # no triple's time is near: the rules could conclude nothing (no solve this cycle)
     moment = Moment(ctx.now, ctx.on_table, ctx.pending)
-    found = conclude(ctx.program, facts(graph, moment, ctx.settings, today, awake), ctx.settings)
+    found = conclude(ctx.program, facts(graph, moment, ctx.settings, awake), ctx.settings)
+
+    def day_of(triple: SEATriple) -> date:
+        return band_day(ctx.now, triple.situation.minute)
+
     for iri in found.latch:
         triple = graph.triples[URIRef(iri)]
-        graph.put_desire(Desire(desire_iri(triple.iri, today), triple.iri, today, ctx.now, habit_reason(triple)))
+        graph.put_desire(Desire(desire_iri(triple.iri, day_of(triple)), triple.iri, day_of(triple), ctx.now,
+                                habit_reason(triple)))
     acts: list[OwnAct] = []
     for iri, _routine, item in found.propose:
         triple = graph.triples[URIRef(iri)]
         acts.append(OwnAct("habits", OFFER, "own_offer", {**clock_words(_minute(ctx.now)), "item": item}, item=item,
-                           command=triple.action.command, triple=triple.iri, desire=desire_iri(triple.iri, today)))
+                           command=triple.action.command, triple=triple.iri, desire=desire_iri(triple.iri, day_of(triple))))
     for iri, item in found.attend:
         triple = graph.triples[URIRef(iri)]
         usual = triple.situation.minute if triple.situation.minute is not None else _minute(ctx.now)
         when = clock_words(_minute(ctx.now))
-        if _minute(ctx.now) < usual:  # before the usual time: "it's nearly nine"
+        if offset(_minute(ctx.now), usual) < 0:  # before the usual time: "it's nearly nine"
             when = {"time": "time_nearly", "hour": clock_words(usual)["hour"]}
         acts.append(OwnAct("habits", NOTICE, "own_attend", {**when, "item": item}, item=item,
-                           triple=triple.iri, desire=desire_iri(triple.iri, today)))
+                           triple=triple.iri, desire=desire_iri(triple.iri, day_of(triple))))
     return tuple(acts)
 
 
@@ -123,13 +129,12 @@ def awake_triples(graph: MotivationGraph, minute: int, settings: MotivationSetti
     habit = settings.habit
     reach = habit.similar_minutes + habit.lead_minutes + habit.attend_minutes
     near = [t for t in graph.triples.values()
-            if t.situation.minute is None or abs(t.situation.minute - minute) <= reach]
+            if t.situation.minute is None or distance(minute, t.situation.minute) <= reach]
     events = {t.event for t in near if settings.events[t.event.kind].wanted} if near else set()
     return near + [t for t in graph.triples.values() if t.event in events and t not in near]
 
 
-def _minute(at: datetime) -> int:
-    return at.hour * 60 + at.minute
+_minute = minute_of
 
 
 def mark(graph: MotivationGraph, act: OwnAct, at: datetime, day: date, held_back: str | None = None) -> None:

@@ -6,15 +6,17 @@ through eli_kg/clingo_runner.py, so a broken motivation.lp is named with its lin
 
 from __future__ import annotations
 
+import statistics
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from datetime import date, datetime
+from datetime import datetime
 
 import clingo
 
 from eli_kg.clingo_runner import RuleText, clingo_string, read_rules, solve
 from eli_kg.motivation.graph import MotivationGraph, SEATriple
 from eli_kg.motivation.settings import MotivationSettings
+from eli_kg.motivation.timeband import band_day, minute_of, weekday_part
 from eli_kg.paths import RULES_DIR
 
 MOTIVATION_RULES = RULES_DIR / "motivation.lp"
@@ -41,18 +43,20 @@ class Conclusions:
     attend: tuple[tuple[str, str], ...]
 
 
-def minute_of(at: datetime) -> int:
-    return at.hour * 60 + at.minute
-
-
 def decayed_interest(triple: SEATriple, now: datetime, settings: MotivationSettings) -> float:
-    """I(E) now: the triple's interest, halved every half-life since it was last seen."""
+    """I(E) now: the triple's interest, halved every half-life it is overdue: since it was last
+    seen, less its usual gap between days (a week for a Sunday habit, a day for a daily one)."""
     days = max((now - triple.last_seen).total_seconds(), 0.0) / 86400.0
-    return float(triple.interest * 0.5 ** (days / settings.habit.half_life_days))
+    seen = triple.situation.days
+    gaps = [(b - a).days for a, b in zip(seen, seen[1:])]
+    overdue = max(days - (statistics.median_low(gaps) if gaps else 0), 0.0)
+    return float(triple.interest * 0.5 ** (overdue / settings.habit.half_life_days))
 
 
-def facts(graph: MotivationGraph, moment: Moment, settings: MotivationSettings, today: date,
+def facts(graph: MotivationGraph, moment: Moment, settings: MotivationSettings,
           triples: Iterable[SEATriple] | None = None) -> str:
+    """The facts of the moment and of each triple; a triple's "today" is the day of its band's
+    occurrence nearest to now (at 00:15 a 23:50 habit is still the evening before)."""
     lines = [f"now({minute_of(moment.at)})."]
     lines += [f"on_table({clingo_string(name)})." for name in sorted(moment.on_table)]
     if moment.pending:
@@ -75,8 +79,14 @@ def facts(graph: MotivationGraph, moment: Moment, settings: MotivationSettings, 
             lines.append(f"wanted({t}).")
         if triple.not_again:
             lines.append(f"not_again({t}).")
+        today = band_day(moment.at, sit.minute)
         if today in sit.days:
             lines.append(f"seen_today({t}).")
+        week = weekday_part(sit.days, today)
+        if week.seen:
+            lines.append(f"weekday_seen({t},{week.seen}).")
+        if week.passed:
+            lines.append(f"weekday_passed({t},{week.passed}).")
         desire = graph.desire_on(triple.iri, today)
         if desire is not None:
             lines.append(f"latched({t}).")

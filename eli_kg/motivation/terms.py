@@ -20,6 +20,7 @@ class MOTIVE(DefinedNamespace):
     Desire: URIRef
     timeBand: URIRef
     onDay: URIRef
+    onWeekday: URIRef
     onTable: URIRef
     speaker: URIRef
     lastRequest: URIRef
