@@ -133,6 +133,7 @@ class Motivation:
 
     def _own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState) -> TurnRecord | None:
         now = services.clock.now().astimezone()
+        self.graph.refresh()  # a fleet's server: what the other robots learned since (one small query)
         on_table = learned_on_table(scene)
         appeared = tuple(sorted(on_table - self._table)) if self._table is not None else ()
         self._table = on_table

@@ -2,12 +2,15 @@
 
 `MotivationGraph` is the one reader and writer of the motivation graph in a session. It
 reads the graph once when opened and keeps what it wrote since, so a perception cycle
-costs no query; every change is written to memory at once (a restart reads it back).
+costs no query; every change is written to memory at once (a restart reads it back). On a
+fleet's shared server (`sparql:`) each write also moves a stamp, and `refresh` (at each
+own-accord chance) reads the graph again only when another robot moved it.
 """
 
 from __future__ import annotations
 
 import hashlib
+import uuid
 from dataclasses import dataclass
 from datetime import date, datetime
 
@@ -95,18 +98,42 @@ class MotivationGraph:
 
     def __init__(self, memory: Memory):
         self.memory = memory
-        graph = memory.graph(GraphName.MOTIVATION)
         self.triples: dict[URIRef, SEATriple] = {}
         self.desires: dict[URIRef, Desire] = {}
+        self.off = False
+        self.stamp: str | None = None  # the graph's change stamp as last read or written here
+        self.shared = memory.setting.kind == "sparql"  # a fleet's server: others write it too
+        self._read()
+
+    def _read(self) -> None:
+        graph = self.memory.graph(GraphName.MOTIVATION)
+        triples: dict[URIRef, SEATriple] = {}
+        desires: dict[URIRef, Desire] = {}
         self.off = any(o == Literal(True) for o in graph.objects(SETTINGS_IRI, MOTIVE.motivationOff))
         for node in graph.subjects(RDF.type, ELI.SEATriple):
             found = _read_triple(graph, URIRef(str(node)))
             if found is not None:
-                self.triples[found.iri] = found
+                triples[found.iri] = found
         for node in graph.subjects(RDF.type, MOTIVE.Desire):
             desire = _read_desire(graph, URIRef(str(node)))
             if desire is not None:
-                self.desires[desire.iri] = desire
+                desires[desire.iri] = desire
+        self.triples, self.desires = triples, desires
+        self.stamp = _stamp(graph)
+
+    def refresh(self) -> bool:
+        """On a fleet's shared server: read the graph again if another robot changed it (one
+        small query for its stamp; the whole graph only when the stamp moved). True if re-read."""
+        if not self.shared or _stamp(self.memory.graph(GraphName.MOTIVATION)) == self.stamp:
+            return False
+        self._read()
+        return True
+
+    def _stamped(self) -> None:
+        """Every write moves the stamp, so the fleet's other robots know to read again."""
+        self.stamp = uuid.uuid4().hex
+        self.memory.remove(GraphName.MOTIVATION, (SETTINGS_IRI, MOTIVE.graphStamp, None))
+        self.memory.add(GraphName.MOTIVATION, [(SETTINGS_IRI, MOTIVE.graphStamp, Literal(self.stamp))])
 
     # -- writing -------------------------------------------------------------------
     def put(self, triple: SEATriple) -> None:
@@ -142,6 +169,7 @@ class MotivationGraph:
         rows += [(t, PROV.wasGeneratedBy, turn) for turn in triple.turns]
         self.memory.add(graph, rows)
         self.triples[t] = triple
+        self._stamped()
 
     def put_desire(self, desire: Desire) -> None:
         graph, d = GraphName.MOTIVATION, desire.iri
@@ -159,12 +187,14 @@ class MotivationGraph:
             rows.append((d, MOTIVE.heldBack, Literal(desire.held_back)))
         self.memory.add(graph, rows)
         self.desires[d] = desire
+        self._stamped()
 
     def switch(self, on: bool) -> None:
         """The person switched own-accord offers off or on; kept in memory across sessions."""
         self.memory.remove(GraphName.MOTIVATION, (SETTINGS_IRI, MOTIVE.motivationOff, None))
         self.memory.add(GraphName.MOTIVATION, [(SETTINGS_IRI, MOTIVE.motivationOff, Literal(not on))])
         self.off = not on
+        self._stamped()
 
     # -- reading -------------------------------------------------------------------
     def desire_on(self, triple: URIRef, day: date) -> Desire | None:
@@ -172,6 +202,11 @@ class MotivationGraph:
 
     def desires_on(self, day: date) -> list[Desire]:
         return sorted((d for d in self.desires.values() if d.day == day), key=lambda d: d.at)
+
+
+def _stamp(graph: Graph) -> str | None:
+    value = graph.value(SETTINGS_IRI, MOTIVE.graphStamp)
+    return str(value) if value is not None else None
 
 
 def _one(graph: Graph, node: URIRef, prop: URIRef) -> object | None:

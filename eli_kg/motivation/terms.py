@@ -42,6 +42,7 @@ class MOTIVE(DefinedNamespace):
     heldBack: URIRef
     offerOf: URIRef
     motivationOff: URIRef
+    graphStamp: URIRef
 
 
 TRIPLE_NS = "https://w3id.org/eli-kg/motivation/triple/"
