@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 import uuid
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from datetime import datetime, timedelta
 
@@ -122,16 +122,20 @@ class Motivation:
         return fresh
 
     # -- the own-accord turn -------------------------------------------------------
-    def own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState) -> TurnRecord | None:
-        """The robot's chance to act of its own accord now; None when it has nothing to say."""
+    def own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState,
+                        look: Callable[[], SceneSnapshot] | None = None) -> TurnRecord | None:
+        """The robot's chance to act of its own accord now; None when it has nothing to say.
+        `look` is a fresh perception: before saying an object it expects is missing, the robot
+        looks again (the first look may have missed it), and says nothing if it is there."""
         started, cpu = time.perf_counter(), time.thread_time()
         try:
-            return self._own_accord_turn(services, scene, state)
+            return self._own_accord_turn(services, scene, state, look)
         finally:
             self.tally.cycle_seconds.append(time.perf_counter() - started)
             self.tally.cycle_cpu_seconds.append(time.thread_time() - cpu)
 
-    def _own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState) -> TurnRecord | None:
+    def _own_accord_turn(self, services: Services, scene: SceneSnapshot, state: DialogState,
+                         look: Callable[[], SceneSnapshot] | None) -> TurnRecord | None:
         now = services.clock.now().astimezone()
         self.graph.refresh()  # a fleet's server: what the other robots learned since (one small query)
         on_table = learned_on_table(scene)
@@ -149,6 +153,10 @@ class Motivation:
                     break  # never interrupt a question that waits for its answer
                 if act.kind == OFFER and not self._may_offer(services, scene, act, now):
                     continue
+                if act.look_first and look is not None:
+                    scene = look()  # the robot's own look for the sub-problem: is it really missing?
+                    if act.item in learned_on_table(scene):
+                        continue  # there after all: nothing to tell
                 return self._say(services, scene, state, act, now)
         return None
 

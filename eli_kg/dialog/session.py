@@ -36,6 +36,7 @@ from eli_kg.dialog.own_accord import Motivation, learned_on_table
 from eli_kg.paths import GRAMMAR_DIR, RULES_DIR, SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
+from eli_kg.scene_bridge import SceneSnapshot
 from eli_kg.supervisor.local import SupervisorLink
 
 
@@ -93,7 +94,13 @@ class Session:
         if self.motivation is None:
             return None
         self.agent.refresh_scene()
-        return self.motivation.own_accord_turn(self.agent.services, self.agent.scene, read_state(self.memory))
+        return self.motivation.own_accord_turn(self.agent.services, self.agent.scene, read_state(self.memory),
+                                               look=self.look_again)
+
+    def look_again(self) -> SceneSnapshot:
+        """A fresh perception even if nothing seems to have moved (looking for a missing object)."""
+        self.robot.needs_look = True
+        return self.agent.refresh_scene()
 
     def perform(self, action: UserAction) -> None:
         """One thing the simulated user does between utterances."""

@@ -56,6 +56,7 @@ class OwnAct:
     triple: URIRef | None = None  # the S-E-A triple it came from, if any
     desire: URIRef | None = None
     decision: str | None = None  # the turn record's decision, when not plain offer/notice (a standing order's)
+    look_first: bool = False  # about an object missing: the robot looks again before it says so
 
 
 InitiativeSource = Callable[[InitiativeContext], tuple[OwnAct, ...]]
@@ -119,7 +120,7 @@ def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
         if offset(_minute(ctx.now), usual) < 0:  # before the usual time: "it's nearly nine"
             when = {"time": "time_nearly", "hour": clock_words(usual)["hour"]}
         acts.append(OwnAct("habits", NOTICE, "own_attend", {**when, "item": item}, item=item,
-                           triple=triple.iri, desire=desire_iri(triple.iri, day_of(triple))))
+                           triple=triple.iri, desire=desire_iri(triple.iri, day_of(triple)), look_first=True))
     return tuple(acts)
 
 
