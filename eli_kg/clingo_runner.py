@@ -116,6 +116,12 @@ def check(program: RuleText, facts: str, constants: Mapping[str, int] | None = N
     _ground([program], facts, constants or {})
 
 
+def ground(programs: Sequence[RuleText], facts: str, constants: Mapping[str, int] | None = None) -> clingo.Control:
+    """The programs grounded with the facts, to be solved again and again with changed
+    externals (multi-shot); RulesError naming the file and line as `solve`."""
+    return _ground(programs, facts, constants or {})
+
+
 def solve(programs: Sequence[RuleText], facts: str, constants: Mapping[str, int] | None = None) -> Solution:
     """Ground the programs with the facts (and #const values), solve, and return the shown atoms."""
     control = _ground(programs, facts, constants or {})

@@ -26,6 +26,7 @@ from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.state import DialogState, StateChange, apply_change
 from eli_kg.interpret import RequestKind, request_from_slots, utterance_triples
 from eli_kg.memory import GraphName, Memory
+from eli_kg.motivation.cycle import CycleSolver
 from eli_kg.motivation.graph import Action, Event, MotivationGraph, SEATriple, Situation, triple_iri
 from eli_kg.motivation.initiative import INITIATIVE_SOURCES, NOTICE, OFFER, InitiativeContext, InitiativeSource, OwnAct, mark
 from eli_kg.motivation.rules import Moment, conclude, load_program
@@ -62,6 +63,7 @@ class Motivation:
         self.settings = settings or MotivationSettings.load()
         self.program = program or load_program()
         self.sources = sources
+        self.solver = CycleSolver(self.program, self.settings)  # grounded once, solved each cycle
         self.tally = Tally()
         self._table: frozenset[str] | None = None  # learned objects at the last cycle
         self._last_request: str | None = None
@@ -146,7 +148,7 @@ class Motivation:
                                None, on_table, now, speaker="robot")
         state = self._expire_own_offer(services, state, now)
         ctx = InitiativeContext(now, on_table, state.pending is not None, services.memory, self.graph, self.settings,
-                                self.program, appeared)
+                                self.program, appeared, self.solver)
         for source in self.sources.values():
             for act in source(ctx):
                 if ctx.pending:

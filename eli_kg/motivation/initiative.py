@@ -20,7 +20,8 @@ from eli_kg.clingo_runner import RuleText
 from eli_kg.decisions import DecisionCode
 from eli_kg.memory import Memory
 from eli_kg.motivation.graph import Desire, MotivationGraph, SEATriple, desire_iri
-from eli_kg.motivation.rules import Moment, conclude, facts
+from eli_kg.motivation.cycle import CycleSolver
+from eli_kg.motivation.rules import Moment, conclude, facts, triple_facts
 from eli_kg.motivation.settings import MotivationSettings
 from eli_kg.motivation.timeband import band_day, distance, minute_of, offset
 from eli_kg.orders.source import due_now
@@ -41,6 +42,7 @@ class InitiativeContext:
     settings: MotivationSettings
     program: RuleText
     appeared: tuple[str, ...] = ()  # learned objects that came onto the table since the last cycle
+    solver: CycleSolver | None = None  # the session's program kept grounded (None: one fresh solve)
 
 
 @dataclass(frozen=True)
@@ -99,7 +101,13 @@ def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     if not awake:
         return ()  # no triple's time is near: the rules could conclude nothing (no solve this cycle)
     moment = Moment(ctx.now, ctx.on_table, ctx.pending)
-    found = conclude(ctx.program, facts(graph, moment, ctx.settings, awake), ctx.settings)
+    if ctx.solver is None:
+        found = conclude(ctx.program, facts(graph, moment, ctx.settings, awake), ctx.settings)
+    else:
+        bands = frozenset(t.situation.minute for t in awake if t.situation.minute is not None)
+        needs = frozenset(name for t in awake for name in t.situation.on_table)
+        found = ctx.solver.conclude(triple_facts(graph, moment, ctx.settings, awake), bands, needs,
+                                    _minute(ctx.now), ctx.on_table, ctx.pending)
 
     def day_of(triple: SEATriple) -> date:
         return band_day(ctx.now, triple.situation.minute)

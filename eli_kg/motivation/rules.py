@@ -44,9 +44,10 @@ class Conclusions:
 
 
 def decayed_interest(triple: SEATriple, now: datetime, settings: MotivationSettings) -> float:
-    """I(E) now: the triple's interest, halved every half-life it is overdue: since it was last
-    seen, less its usual gap between days (a week for a Sunday habit, a day for a daily one)."""
-    days = max((now - triple.last_seen).total_seconds(), 0.0) / 86400.0
+    """I(E) now: the triple's interest, halved every half-life it is overdue: the whole days since
+    it was last seen, less its usual gap between days (a week for a Sunday habit, a day for a
+    daily one). Whole days: it changes once a day, not at every cycle."""
+    days = max((now - triple.last_seen).total_seconds(), 0.0) // 86400.0
     seen = triple.situation.days
     gaps = [(b - a).days for a, b in zip(seen, seen[1:])]
     overdue = max(days - (statistics.median_low(gaps) if gaps else 0), 0.0)
@@ -55,14 +56,27 @@ def decayed_interest(triple: SEATriple, now: datetime, settings: MotivationSetti
 
 def facts(graph: MotivationGraph, moment: Moment, settings: MotivationSettings,
           triples: Iterable[SEATriple] | None = None) -> str:
-    """The facts of the moment and of each triple; a triple's "today" is the day of its band's
-    occurrence nearest to now (at 00:15 a 23:50 habit is still the evening before)."""
+    """The facts of the moment and of each triple."""
+    return "\n".join([moment_facts(moment), triple_facts(graph, moment, settings, triples)])
+
+
+def moment_facts(moment: Moment) -> str:
+    """What changes from one perception cycle to the next: the minute, the table, a waiting question."""
     lines = [f"now({minute_of(moment.at)})."]
     lines += [f"on_table({clingo_string(name)})." for name in sorted(moment.on_table)]
     if moment.pending:
         lines.append("pending.")
     for kind, item in moment.happening:
         lines.append(f"happening({clingo_string(kind)},{clingo_string(item)}).")
+    return "\n".join(lines)
+
+
+def triple_facts(graph: MotivationGraph, moment: Moment, settings: MotivationSettings,
+                 triples: Iterable[SEATriple] | None = None) -> str:
+    """The triples and what came of them today (changed only by a write or a new day); a triple's
+    "today" is the day of its band's occurrence nearest to now (at 00:15 a 23:50 habit is still
+    the evening before)."""
+    lines: list[str] = []
     for kind, event in settings.events.items():
         lines.append(f"base_interest({clingo_string(kind)},{round(event.interest * 1000)}).")
     for triple in (graph.triples.values() if triples is None else triples):
@@ -105,7 +119,10 @@ def constants(settings: MotivationSettings) -> Mapping[str, int]:
 
 
 def conclude(program: RuleText, fact_text: str, settings: MotivationSettings) -> Conclusions:
-    shown = solve([program], fact_text, constants(settings)).shown
+    return conclusions(solve([program], fact_text, constants(settings)).shown)
+
+
+def conclusions(shown: Iterable[clingo.Symbol]) -> Conclusions:
     found: dict[str, list[tuple[str, ...]]] = {}
     for symbol in shown:
         found.setdefault(symbol.name, []).append(tuple(_text(arg) for arg in symbol.arguments))

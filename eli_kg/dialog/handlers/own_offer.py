@@ -21,6 +21,7 @@ from eli_kg.interpret import NounPhrase
 from eli_kg.memory import GraphName
 from eli_kg.motivation.graph import MotivationGraph
 from eli_kg.motivation.terms import MOTIVE
+from eli_kg.motivation.timeband import band_day
 from eli_kg.clingo_runner import name_term
 
 OWN_OFFER_QUESTION = "own_offer"  # eli:pendingQuestion of the robot's own offer
@@ -62,9 +63,9 @@ def adjust(graph: MotivationGraph, triple: URIRef, now: datetime, add: float = 0
     old = graph.triples.get(triple)
     if old is None:
         return
-    days = old.situation.days
-    if seen_today and now.date() not in days:
-        days = days + (now.date(),)
+    days, day = old.situation.days, band_day(now, old.situation.minute)  # 00:05 in a 23:50 band: the evening's
+    if seen_today and day not in days:
+        days = tuple(sorted(days + (day,)))
     graph.put(replace(old, interest=min(1.0, max(0.0, old.interest * scale + add)), last_seen=now if add > 0 else old.last_seen,
                       refused=old.refused + (1 if refused else 0), not_again=old.not_again or not_again,
                       count=old.count + (1 if seen_today else 0), situation=replace(old.situation, days=days)))
