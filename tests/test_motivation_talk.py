@@ -52,7 +52,9 @@ def test_why_and_what_it_expects_while_the_offer_waits(habit_session):
     assert why.say == "You asked for it at about nine on each of the last three days."
     assert expect.say == "I expect you to want your Tylenol at about nine."
     assert no.say == "Okay, never mind." and no.actions == ()
-    assert _triple(habit_session).refused == 1 and _triple(habit_session).interest == pytest.approx(0.3)
+    refused = habit_session.motivation.settings.approval.refused  # data/motivation.toml: one "no, thanks"
+    assert _triple(habit_session).refused == 1 and _triple(habit_session).interest == pytest.approx(0.6 * refused)
+    assert _triple(habit_session).interest < 0.6
 
 
 def test_offers_switched_off_by_talk_stay_off_until_switched_on(habit_session):
