@@ -18,6 +18,7 @@ from eli_kg.dialog import taught_caution as caution
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
 from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION, answer_own_offer
+from eli_kg.dialog.handlers.procedure import continue_after_answer
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.clingo_runner import name_term
 
@@ -26,6 +27,12 @@ class Answer(Handler):
     asks_when_unsure = False  # answering is harmless; what it leads to was asked about already
 
     def handle(self, turn: Turn) -> TurnOutcome:
+        outcome = self._answer(turn)
+        asked = turn.ctx.state.pending_utterance
+        # a question one step of a sequence asked: the steps after it follow the answer
+        return continue_after_answer(turn, asked, outcome) if asked is not None else outcome
+
+    def _answer(self, turn: Turn) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
         state, answer = ctx.state, ctx.request
         if state.pending is None or state.pending_utterance is None:

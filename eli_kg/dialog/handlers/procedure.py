@@ -6,14 +6,15 @@ rules pick its object, the same supervisor vets it, the same planner checks its 
 step done to "each" or "all" of some objects resolves them all first (rules/questions.lp's
 plural needs), then does the step to "it" with each in turn as the focus, left to right as
 the person sees them unless said otherwise. A step that does not succeed stops the rest, and
-the robot says where it stopped.
+the robot says where it stopped. A step that asks a question ("Do you mean this one?") leaves
+the rest waiting: the answer settles that step, then `continue_after_answer` does the rest.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
 
-from rdflib import URIRef
+from rdflib import Literal, URIRef
 from rdflib.namespace import PROV
 
 from eli_kg.decisions import DecisionCode
@@ -51,8 +52,9 @@ class Sequence(Handler):
         return run_steps(turn, turn.ctx.request.steps, turn.ctx.request.unbounded)
 
 
-def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool) -> TurnOutcome:
-    """Each step in turn, as if said alone; the first that does not succeed stops the rest."""
+def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool, first: int = 0) -> TurnOutcome:
+    """Each step in turn from `first` (the steps before it are done), as if said alone; the first
+    that does not succeed stops the rest, and one that asks a question leaves the rest for the answer."""
     services, ctx = turn.services, turn.ctx
     replies = services.replies
     if unbounded:
@@ -63,8 +65,9 @@ def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool) -> Tu
                            decision=DecisionCode.REFUSE_UNKNOWN_STEP)
     said: list[str] = []
     actions: list[ActionRecord] = []
-    done = 0
-    for index, step in enumerate(steps):
+    done = first
+    for index in range(first, len(steps)):
+        step = steps[index]
         step_ctx = _step_context(turn, ctx, index, step)
         if index and turn.handlers[step.request.kind].looks_at_table(step.request, services):
             step_ctx = replace(step_ctx, scene=turn.look())
@@ -72,6 +75,10 @@ def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool) -> Tu
         for outcome in outcomes:
             said += outcome.say
             actions += outcome.actions
+            if _asks_about(outcome, step, step_ctx.utterance) and index + 1 < len(steps):
+                # the question stays asked; its answer does this step and then the rest
+                return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=outcome.decision,
+                                   change=outcome.change)
             if not succeeded(outcome):
                 return _stopped(turn, outcome, said, actions, done, step)
             if outcome.change.focus is not None:
@@ -80,6 +87,41 @@ def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool) -> Tu
                 remember_act(services, step_ctx.utterance)
             done += 1
     return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=DecisionCode.ACT)
+
+
+def _asks_about(outcome: TurnOutcome, step: StepRequest, utterance: URIRef) -> bool:
+    """The step asked a question about itself ("which one?", "shall I move it?"), which it will
+    do once answered. A step done to each of several objects is not continued so: after the
+    answer the other objects would be left out without a word, so it stops as a failure does."""
+    change = outcome.change
+    return step.over is None and change.ask is not None and not change.keep_pending and change.ask_utterance == utterance
+
+
+def continue_after_answer(turn: Turn, step: URIRef, outcome: TurnOutcome) -> TurnOutcome:
+    """After the answer to a question a step of a sequence asked: the steps after it, once the
+    answer has done that step; otherwise the robot says that it stopped there. An answer that
+    asks again about the same step (\"the other one?\") leaves the rest waiting still."""
+    services = turn.services
+    dialog = services.memory.graph(GraphName.DIALOG)
+    parent, number = dialog.value(step, PROV.wasDerivedFrom), dialog.value(step, PROCTERMS.stepNumber)
+    if parent is None or not isinstance(number, Literal) or (outcome.change.ask is not None and
+                                                             outcome.change.ask_utterance == step):
+        return outcome  # not a step of a sequence, or still asking about it
+    sequence = turn.history.request_of(as_iri(parent))
+    asked = int(number.toPython())  # 1 the first: the index of the step after it
+    if sequence.kind not in STEPWISE or asked >= len(sequence.steps):
+        return outcome  # the last step: nothing waits
+    if not succeeded(outcome):
+        where = services.replies.say("stopped_at", step=sequence.steps[asked - 1].text or
+                                     services.replies.say("stopped_step"))
+        return replace(outcome, say=outcome.say + (where,))
+    if outcome.change.focus is not None:
+        _focus(services, outcome.change.focus)  # "it" in the next step is what this one acted on
+    if outcome.actions:
+        remember_act(services, step)
+    ctx = replace(turn.ctx, utterance=as_iri(parent), request=sequence, state=read_state(services.memory))
+    rest = run_steps(turn.about(ctx), sequence.steps, sequence.unbounded, first=asked)
+    return replace(rest, say=outcome.say + rest.say, actions=outcome.actions + rest.actions)
 
 
 def _stopped(turn: Turn, outcome: TurnOutcome, said: list[str], actions: list[ActionRecord], done: int,
@@ -100,7 +142,8 @@ def _step_context(turn: Turn, ctx: TurnContext, index: int, step: StepRequest) -
     iri = URIRef(f"{ctx.utterance}/step/{index + 1}")
     if (iri, ELI.text, None) not in memory.graph(GraphName.DIALOG):
         memory.add(GraphName.DIALOG, utterance_triples(iri, step.text, step.text, dict(step.slots), step.request,
-                                                       ctx.at) + [(iri, PROV.wasDerivedFrom, ctx.utterance)])
+                                                       ctx.at) + [(iri, PROV.wasDerivedFrom, ctx.utterance),
+                                                                  (iri, PROCTERMS.stepNumber, Literal(index + 1))])
     return replace(ctx, utterance=iri, request=step.request, state=read_state(memory))
 
 
