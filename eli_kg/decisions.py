@@ -129,6 +129,7 @@ class DecisionCode(enum.StrEnum):
     ORDER_DUE = "order:due"  # of its own accord: "I see the Tylenol.", "It's nine o'clock. Time to ..."
     ORDER_LIST = "order:list"  # "what are you waiting for?"
     ORDER_CANCELLED = "order:cancelled"  # "stop waiting", "forget that order"
+    ORDER_REFUSED = "order:refused"  # "whenever I point at something, stop": nothing it can do to what is pointed at
 
 
 def coded(family: str, reason: str | None) -> str:

@@ -131,7 +131,8 @@ class Request:
     feedback: str | None = None  # ANSWER: what followed "no" to an offer (not_again, thanks)
     standing: str | None = None  # STANDING: watch_for | remind_at | waiting_for | stop_waiting | forget_order
     hour: str | None = None  # STANDING remind_at: the hour said ("nine")
-    task: str | None = None  # STANDING remind_at: what to remind of, as said ("take my pills")
+    task: str | None = None  # STANDING remind_at: what to remind of, as said ("take my pills"); on_point: what to do
+    pointed: str | None = None  # STANDING on_point | wait_point: what to do to the object pointed at (POINTED)
 
 
 @dataclass(frozen=True)
@@ -215,7 +216,7 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return _spatial_question(slots)
     if "STANDING" in slots:
         return Request(RequestKind.STANDING, noun_phrase(slots), standing=slots["STANDING"], hour=slots.get("HOUR"),
-                       task=slots.get("TASK"))
+                       task=slots.get("TASK") or slots.get("DOING"), pointed=slots.get("POINTED"), command=slots.get("CMD"))
     if "MOTIVE" in slots:
         return Request(RequestKind.MOTIVE, NounPhrase(), motive=slots["MOTIVE"])
     if "RELATED" in slots:

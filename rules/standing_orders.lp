@@ -5,7 +5,10 @@
 %   clock_order(O,D).         O waits for the clock: due at minute D (minutes since the epoch)
 %   now(N).                   the clock, in the same minutes
 %   object(X). has(X,A,V).    what is on the table now, and each object's attributes
+%   point_order(O).           O waits for the person to point at an object
+%   pointed(X).               at a pointing gesture only: the object pointed at
 #defined sees_order/1. #defined want/3. #defined clock_order/2. #defined object/1. #defined has/3.
+#defined point_order/1. #defined pointed/1.
 
 % An object fits a "sees" order when it has every attribute the order asks for.
 miss(O,X) :- sees_order(O), object(X), want(O,A,V), not has(X,A,V).
@@ -14,5 +17,8 @@ due(O) :- fits(O,_).
 
 % A reminder is due once the clock has reached its time (a clock step may jump past it).
 due(O) :- clock_order(O,D), now(N), N >= D.
+
+% A pointing order is due at a gesture that picked out an object (never at a clock step).
+due(O) :- point_order(O), pointed(_).
 
 #show due/1.

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 import uuid
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 from pathlib import Path
 
@@ -89,8 +89,24 @@ class Agent:
         if not result.ok:
             return self._not_understood(utterance, heard_text, result, state, warnings)
         # interpret
-        slots = result.meaning  # the paper's slots, and the shape noun the frame leaves out
-        request = request_from_slots(slots)
+        return self._carry_out(utterance, heard_text, result.meaning, dict(result.slots), state, warnings, started,
+                               unsure)
+
+    def own_turn(self, slots: Mapping[str, str], focus: URIRef) -> TurnRecord:
+        """A request the robot makes of its own accord, as if the person had said it about
+        `focus` ("it"): a standing order's "grab it" when the person points. It runs as any turn
+        does (the same handler, rules and supervisor); its record has "utterance": null."""
+        started, memory = time.perf_counter(), self.services.memory
+        with memory.transaction():
+            apply_change(memory, read_state(memory), StateChange(focus=focus, keep_pending=True))
+        return self._carry_out(None, "", slots, dict(slots), read_state(memory), (), started, False)
+
+    def _carry_out(self, utterance: str | None, heard_text: str, slots: Mapping[str, str],
+                   said_slots: dict[str, str], state: DialogState, warnings: tuple[str, ...], started: float,
+                   unsure: bool) -> TurnRecord:
+        """Interpret the slots and do the rest of the turn: perceive, decide, vet, act, remember."""
+        services, memory = self.services, self.services.memory
+        request = request_from_slots(slots)  # the paper's slots, and the shape noun the frame leaves out
         handler = HANDLERS[request.kind]
         parsed = time.perf_counter()
         # perceive, when the request is about the table
@@ -103,7 +119,7 @@ class Agent:
         # A pointing gesture counts for this utterance only, so it cannot wait for a "yes".
         confirm = unsure and handler.asks_when_unsure and self.scene.pointed is None
         with memory.transaction():  # a turn that fails leaves no trace, not even its utterance
-            memory.add(GraphName.DIALOG, utterance_triples(iri, utterance, heard_text, slots, request, at))
+            memory.add(GraphName.DIALOG, utterance_triples(iri, utterance or "", heard_text, slots, request, at))
             # decide, vet, act: the handler's (handlers/), through the rules and the supervisor
             with memory.recording() as writes:  # what a lesson changes, so "that's wrong" can undo it
                 outcome = self._confirm_heard(turn, heard_text) if confirm else handler.handle(turn)
@@ -128,7 +144,7 @@ class Agent:
         if unreachable is not None:  # the turn went on from this robot's copy of memory
             warnings += (unreachable,)
         timings = {"parse": parsed - started, "total": time.perf_counter() - started}
-        return TurnRecord(utterance, heard_text, dict(result.slots), " ".join(outcome.say), outcome.actions,
+        return TurnRecord(utterance, heard_text, said_slots, " ".join(outcome.say), outcome.actions,
                           outcome.decision, timings, warnings, turn=str(iri))
 
     def _reload_edited_files(self) -> tuple[str, ...]:

@@ -46,7 +46,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--speak", action="store_true", help="speak replies with espeak-ng")
     parser.add_argument("--gui", action="store_true", help="show the pybullet GUI when a display exists")
     parser.add_argument("--no-motivation", action="store_true",
-                        help="never act of its own accord (no offers from habits; data/motivation.toml)")
+                        help="make no offers of its own (no offers from habits, data/motivation.toml); "
+                             "standing orders the person gives are still carried out")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -197,10 +198,9 @@ def _interactive(session: Session, printer: _Printer, voice: bool, voice_input: 
                 action = parse_action(text)
                 if action.kind is ActionKind.SAY:
                     printer.turn(voice_input.turn_from_file(Path(action.path or "")))
-                else:
-                    session.perform(action)
-                    if action.kind is not ActionKind.POINT:  # a clock step or a changed table
-                        _own_accord(session, printer)
+                else:  # a clock step, a changed table, a gesture: the robot's chance to act
+                    for record in session.own_accord_after(action, session.perform(action)):
+                        printer.turn(record)
             except (ValueError, KeyError) as err:
                 print(f"     [{err}]")
             continue

@@ -33,6 +33,7 @@ from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
 from eli_kg.dialog.own_accord import Motivation, learned_on_table
+from eli_kg.dialog.standing import pointed_turns, standing_turn
 from eli_kg.paths import GRAMMAR_DIR, RULES_DIR, SCENES_DIR
 from eli_kg.reasoning import Reasoner, RuleBook
 from eli_kg.reasoning.facts import FactBuilder
@@ -49,7 +50,7 @@ class Session:
     clock: Clock
     supervisor: SupervisorLink | None
     warnings: tuple[str, ...] = ()  # broken files replaced by their last good copies at start
-    motivation: Motivation | None = None  # own-accord offers (issue 17); None: --no-motivation
+    motivation: Motivation | None = None  # own-accord offers (issue 17); None: --no-motivation (orders still hold)
 
     @classmethod
     def open(cls, scene: Scene | str | Path, memory: Memory, clock: Clock,
@@ -58,8 +59,9 @@ class Session:
         """With `last_good` (a folder), each rules and grammar file that loads is copied there,
         and a file that is broken at start is replaced by its copy (named in `warnings`);
         RulesError or GrammarError when a broken file has no copy. Without `motivation` the
-        robot never acts of its own accord (`eli chat --no-motivation`); a broken
-        data/motivation.toml is a MotivationSettingsError, rules/motivation.lp a RulesError."""
+        robot makes no offers of its own (`eli chat --no-motivation`), though it still carries
+        out the standing orders the person gave; a broken data/motivation.toml is a
+        MotivationSettingsError, rules/motivation.lp a RulesError."""
         rules = RuleBook(RULES_DIR, copies=LastGoodCopies(last_good / "rules") if last_good else None)
         grammar = Grammar.load(GRAMMAR_DIR, copies=LastGoodCopies(last_good / "grammar") if last_good else None)
         scene = scene if isinstance(scene, Scene) else load_scene(scene, SCENES_DIR)
@@ -89,17 +91,32 @@ class Session:
 
     def own_accord(self) -> TurnRecord | None:
         """The robot's chance to act of its own accord: one perception cycle (a look at the
-        table), then the initiative sources; a turn record with "utterance": null, or None."""
-        if self.motivation is None:
-            return None
+        table), then the initiative sources (without motivation, the standing orders alone); a
+        turn record with "utterance": null, or None."""
         self.agent.refresh_scene()
+        if self.motivation is None:
+            return standing_turn(self.agent.services, read_state(self.memory))
         return self.motivation.own_accord_turn(self.agent.services, self.agent.scene, read_state(self.memory))
 
-    def perform(self, action: UserAction) -> None:
-        """One thing the simulated user does between utterances."""
+    def own_accord_after(self, action: UserAction, pointed: URIRef | None = None) -> tuple[TurnRecord, ...]:
+        """The robot's chance after something the user did: a gesture that picked out `pointed`
+        fires the orders waiting for one ("whenever I point at something, ...") and otherwise
+        waits for its words; a clock step or a changed table is a perception cycle."""
+        if action.kind is ActionKind.POINT:
+            return self.pointed(pointed) if pointed is not None else ()
+        own = self.own_accord()
+        return (own,) if own is not None else ()
+
+    def pointed(self, target: URIRef) -> tuple[TurnRecord, ...]:
+        """The person pointed at `target`: each standing order waiting for a gesture, done to it."""
+        return pointed_turns(self.agent, self.agent.services, read_state(self.memory), target)
+
+    def perform(self, action: UserAction) -> URIRef | None:
+        """One thing the simulated user does between utterances; for a gesture, the object
+        perception took it to point at."""
         kind = action.kind
         if kind is ActionKind.POINT:
-            self.point_at(action.object_id or "")
+            return self.point_at(action.object_id or "")
         elif kind is ActionKind.MOVE:
             self.robot.move_object(action.object_id or "", action.x or 0.0, action.y or 0.0, action.yaw)
         elif kind is ActionKind.REMOVE:
@@ -112,6 +129,7 @@ class Session:
             self.set_scene(load_scene(action.path or "", SCENES_DIR))
         else:
             raise ValueError(f"@{kind.value} is handled by the caller (it needs the speech recognizer)")
+        return None
 
     def point_at(self, object_id: str) -> URIRef | None:
         """The user's hand points at a scene-file object; perception decides which object it was."""
@@ -131,8 +149,9 @@ class Session:
                    on_action: Callable[[UserAction], None] | None = None,
                    source: str = "script") -> Iterator[TurnRecord]:
         """The turn of each utterance; other lines are user actions, performed in order.
-        After each action (a clock step, an object moved: a perception cycle) the robot gets
-        its chance to act of its own accord, and what it says is yielded too. `hear` turns an `@say FILE` recording into a turn (without it @say is refused);
+        After each action (a clock step, an object moved: a perception cycle; a gesture, for
+        the orders that wait for one) the robot gets its chance to act of its own accord, and
+        what it says or does is yielded too. `hear` turns an `@say FILE` recording into a turn (without it @say is refused);
         `on_action` sees each other action just before it is performed. A recording that
         cannot be heard is a ScriptError naming `source` and the line."""
         for line in lines:
@@ -149,10 +168,7 @@ class Session:
             else:
                 if on_action is not None:
                     on_action(item)
-                self.perform(item)
-                own = self.own_accord() if item.kind is not ActionKind.POINT else None  # a gesture waits for its words
-                if own is not None:
-                    yield own
+                yield from self.own_accord_after(item, self.perform(item))
 
     def close(self) -> None:
         self.robot.close()

@@ -28,8 +28,8 @@ LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named 
 # definition (NEWVERB, VERBNAME) scopes its ACT-0/ACT-1 so that they are not read as a step's.
 NUMBERED_SLOTS = ("STEP",)
 SCOPING_SLOTS = ("SET", "NEWVERB", "VERBNAME")
-TEXT_SLOTS = ("DO", "NEWVERB", "VERBNAME", "TASK")  # slots whose value is the words they cover (a step, a verb as said,
-# a reminder's task: grammar/orders.grammar)
+TEXT_SLOTS = ("DO", "NEWVERB", "VERBNAME", "TASK", "DOING")  # slots whose value is the words they cover (a step, a verb
+# as said, a reminder's task or what to do when the person points: grammar/orders.grammar)
 SCOPE_SEPARATOR = "-"
 NOUN_FEATURES = {"shape": "SHAPE"}  # lowercase rule -> the name interpretation reads it under
 

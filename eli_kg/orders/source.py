@@ -1,7 +1,8 @@
 """Which standing order is due: at every clock step and perception cycle (through the initiative
 source `standing`, eli_kg/motivation/initiative.py), the active orders and what is on the table
 go to rules/standing_orders.lp as facts; each order it finds due is said of the robot's own accord ("I see the Tylenol.", "It's nine o'clock. Time to take
-your pills.") and a one-shot order ends (eli:doneAt) when said."""
+your pills.") and a one-shot order ends (eli:doneAt) when said. At a pointing gesture the orders
+that wait for one are due (`due_on_pointing`); the session carries them out (eli_kg/dialog/standing.py)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from rdflib.namespace import RDF, SKOS
 from eli_kg.clingo_runner import RuleText, name_term, read_rules, solve
 from eli_kg.memory import GraphName, Memory
 from eli_kg.orders import store
-from eli_kg.orders.store import CLOCK, SEES, StandingOrder
+from eli_kg.orders.store import CLOCK, POINTED, SEES, StandingOrder
 from eli_kg.paths import RULES_DIR
 from eli_kg.vocab import ELI, ELI_NS
 
@@ -42,6 +43,8 @@ def order_facts(orders: list[StandingOrder], now: datetime) -> list[str]:
                       (("name", w.name), ("color", w.color), ("shape", w.shape)) if value is not None]
         elif order.condition == CLOCK and order.due is not None:
             lines.append(f"clock_order({number},{epoch_minute(order.due)}).")
+        elif order.condition == POINTED:
+            lines.append(f"point_order({number}).")
     return lines
 
 
@@ -65,9 +68,10 @@ def table_facts(memory: Memory) -> list[str]:
     return lines
 
 
-def due_orders(orders: list[StandingOrder], memory: Memory, now: datetime, program: RuleText) -> list[StandingOrder]:
-    """The orders the rules find due now."""
-    facts = order_facts(orders, now)
+def due_orders(orders: list[StandingOrder], memory: Memory, now: datetime, program: RuleText,
+               pointed: bool = False) -> list[StandingOrder]:
+    """The orders the rules find due now; with `pointed`, at a gesture that picked out an object."""
+    facts = order_facts(orders, now) + (["pointed(gesture)."] if pointed else [])
     if any(order.condition == SEES for order in orders):
         facts += table_facts(memory)
     shown = solve([program], "\n".join(facts)).shown
@@ -99,4 +103,18 @@ def due_now(memory: Memory, now: datetime) -> DueOrder | None:
     if order.one_shot:
         with memory.transaction():
             store.end(memory, order.iri, now)
+    return found
+
+
+def due_on_pointing(memory: Memory, now: datetime) -> list[StandingOrder]:
+    """The orders that wait for a pointing gesture, at one that picked out an object: all of them,
+    oldest first, read whole (each is carried out on that object); a one-shot order ends here."""
+    waiting = [o for o in store.conditions(memory) if o.condition == POINTED]
+    due = {o.iri for o in due_orders(waiting, memory, now, load_program(), pointed=True)} if waiting else set()
+    found = [o for o in store.active(memory) if o.iri in due]
+    ended = [o for o in found if o.one_shot]
+    if ended:
+        with memory.transaction():
+            for order in ended:
+                store.end(memory, order.iri, now)
     return found

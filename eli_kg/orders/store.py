@@ -19,8 +19,10 @@ from eli_kg.orders.terms import ORDER, ORDER_NS, PATIENT
 
 SEES = "sees"  # an object fitting the description is on the table
 CLOCK = "clock"  # the clock reaches the due time
+POINTED = "pointed"  # the person points at an object
 TELL = "tell"
 REMIND = "remind"
+DO = "do"  # carry out the pointed action on the object pointed at
 
 
 @dataclass(frozen=True)
@@ -47,6 +49,9 @@ class StandingOrder:
     by: URIRef = PATIENT
     utterance: URIRef | None = None
     number: int = 0  # eli:orderNumber: its place among all orders set on this memory
+    pointed_action: str | None = None  # POINTED orders: tell_color | tell_name | it_command
+    pointed_command: str | None = None  # ... and for it_command, the CMD ("hand_grab")
+    doing: str | None = None  # ... what it does, in the robot's words ("grab it")
 
 
 def new_iri() -> URIRef:
@@ -74,8 +79,10 @@ def put(memory: Memory, order: StandingOrder) -> None:
                                                   (ORDER.watchedShape, w.shape)) if v is not None]
     if order.due is not None:
         rows.append((o, ORDER.dueAt, Literal(order.due, datatype=XSD.dateTime)))
-    rows += [(o, p, Literal(v)) for p, v in ((ORDER.dueHour, order.hour), (ORDER.reminderTask, order.task))
-             if v is not None]
+    rows += [(o, p, Literal(v)) for p, v in ((ORDER.dueHour, order.hour), (ORDER.reminderTask, order.task),
+                                              (ORDER.pointedAction, order.pointed_action),
+                                              (ORDER.pointedCommand, order.pointed_command),
+                                              (ORDER.doingWords, order.doing)) if v is not None]
     memory.add(GraphName.MOTIVATION, rows)
 
 
@@ -112,17 +119,18 @@ _CONDITION = (ORDER.orderCondition, ORDER.watchedName, ORDER.watchedColor, ORDER
               ORDER.orderNumber)
 _READ = (ORDER.orderCondition, ORDER.orderAction, PROV.generatedAtTime, ORDER.watchedWords, ORDER.watchedName,
          ORDER.watchedColor, ORDER.watchedShape, ORDER.dueAt, ORDER.dueHour, ORDER.reminderTask, ORDER.oneShot,
-         ORDER.orderedBy, PROV.wasGeneratedBy, ORDER.orderNumber)
+         ORDER.orderedBy, PROV.wasGeneratedBy, ORDER.orderNumber, ORDER.pointedAction, ORDER.pointedCommand,
+         ORDER.doingWords)
 
 
 # the terms as plain URIRefs: a closed namespace's attribute lookup is slow, and this runs every cycle
 (_CONDITION_P, _ACTION_P, _SET_AT_P, _WORDS_P, _NAME_P, _COLOR_P, _SHAPE_P, _DUE_P, _HOUR_P, _TASK_P, _ONE_SHOT_P,
- _BY_P, _SAID_P, _NUMBER_P) = _READ
+ _BY_P, _SAID_P, _NUMBER_P, _POINTED_P, _POINTED_CMD_P, _DOING_P) = _READ
 
 
 def _order(o: URIRef, values: dict[URIRef, object]) -> StandingOrder | None:
     condition = values.get(_CONDITION_P)
-    if condition not in (SEES, CLOCK):
+    if condition not in (SEES, CLOCK, POINTED):
         return None  # not an order this code wrote
     set_at, due, by, said, number = (values.get(p) for p in (_SET_AT_P, _DUE_P, _BY_P, _SAID_P, _NUMBER_P))
     watched = Watched(str(values.get(_WORDS_P) or ""), _text(values.get(_NAME_P)), _text(values.get(_COLOR_P)),
@@ -131,7 +139,8 @@ def _order(o: URIRef, values: dict[URIRef, object]) -> StandingOrder | None:
                          watched, due if isinstance(due, datetime) else None, _text(values.get(_HOUR_P)),
                          _text(values.get(_TASK_P)), values.get(_ONE_SHOT_P) is not False,
                          by if isinstance(by, URIRef) else PATIENT, said if isinstance(said, URIRef) else None,
-                         number if isinstance(number, int) else 0)
+                         number if isinstance(number, int) else 0, _text(values.get(_POINTED_P)),
+                         _text(values.get(_POINTED_CMD_P)), _text(values.get(_DOING_P)))
 
 
 def end(memory: Memory, order: URIRef, at: datetime, cancelled: bool = False) -> None:

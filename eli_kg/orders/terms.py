@@ -30,6 +30,9 @@ class ORDER(DefinedNamespace):
     doneAt: URIRef
     cancelledAt: URIRef
     orderNumber: URIRef
+    pointedAction: URIRef
+    pointedCommand: URIRef
+    doingWords: URIRef
 
 
 ORDER_NS = "https://w3id.org/eli-kg/order/"

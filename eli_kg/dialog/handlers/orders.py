@@ -1,7 +1,8 @@
 """Standing orders by talk (issue 22 item 3): "if you see the Tylenol, tell me", "when the clock
-says nine, remind me to take my pills", "what are you waiting for?", "stop waiting", "forget
-that order". Orders are kept in memory (eli_kg/orders/store.py); the robot carries them out of
-its own accord (eli_kg/orders/source.py, an initiative source)."""
+says nine, remind me to take my pills", "whenever I point at something, tell me its color",
+"wait until I point, then grab it", "what are you waiting for?", "stop waiting", "forget that
+order". Orders are kept in memory (eli_kg/orders/store.py); the robot carries them out of its
+own accord (eli_kg/orders/source.py, an initiative source; at a pointing gesture, eli_kg/dialog/standing.py)."""
 
 from __future__ import annotations
 
@@ -12,9 +13,10 @@ from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.describe import kind_words
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
-from eli_kg.interpret import Request
+from eli_kg.interpret import Request, RequestKind, request_from_slots
 from eli_kg.orders import store
-from eli_kg.orders.store import CLOCK, REMIND, SEES, TELL, StandingOrder, Watched
+from eli_kg.dialog.standing import action_slots
+from eli_kg.orders.store import CLOCK, DO, POINTED, REMIND, SEES, TELL, StandingOrder, Watched
 
 HOURS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
          "ten": 10, "eleven": 11, "twelve": 12}  # grammar/orders.grammar's HOUR words
@@ -59,6 +61,8 @@ class Orders(Handler):
                                             hour=request.hour, task=task, utterance=turn.ctx.utterance))
             return TurnOutcome(say=(replies.say("order_set_reminder", hour=request.hour, task=task),),
                                decision=DecisionCode.ORDER_SET, change=_KEEP)
+        if request.standing in _POINTING:
+            return _on_pointing(turn, request, now)
         orders = store.active(memory)
         if request.standing == "waiting_for":
             if not orders:
@@ -80,8 +84,31 @@ class Orders(Handler):
                            decision=DecisionCode.ORDER_CANCELLED, change=_KEEP)
 
 
+_POINTING = {"on_point": "each", "wait_point": "next"}  # STANDING -> which gesture: every one, or the next
+_ACTS = frozenset({RequestKind.COMMAND, RequestKind.QUERY})  # what a pointing order may make of "it"
+
+
+def _on_pointing(turn: Turn, request: Request, now: datetime) -> TurnOutcome:
+    """'whenever I point at something, tell me its color' (every gesture, until cancelled),
+    'wait until I point, then grab it' (the next gesture only)."""
+    replies = turn.services.replies
+    slots = action_slots(request.pointed, request.command)
+    if slots is None or request_from_slots(slots).kind not in _ACTS:
+        return TurnOutcome(say=(replies.say("order_cant_on_pointing"),), decision=DecisionCode.ORDER_REFUSED,
+                           change=_KEEP)
+    doing, every = from_robot(request.task or ""), _POINTING[request.standing or ""] == "each"
+    store.put(turn.services.memory, StandingOrder(store.new_iri(), POINTED, DO, now, one_shot=not every,
+                                                  pointed_action=request.pointed, pointed_command=request.command,
+                                                  doing=doing, utterance=turn.ctx.utterance))
+    key = "order_set_pointed_each" if every else "order_set_pointed_next"
+    return TurnOutcome(say=(replies.say(key, doing=doing),), decision=DecisionCode.ORDER_SET, change=_KEEP)
+
+
 def _waiting_words(turn: Turn, order: StandingOrder) -> str:
     replies = turn.services.replies
     if order.condition == SEES and order.watched is not None:
         return replies.say("order_waiting_seen", what=order.watched.words)
+    if order.condition == POINTED:
+        key = "order_waiting_pointed_next" if order.one_shot else "order_waiting_pointed_each"
+        return replies.say(key, doing=order.doing or "")
     return replies.say("order_waiting_reminder", hour=order.hour or "", task=order.task or "")
