@@ -72,7 +72,8 @@ class CameraSpec:
     def depth_to_metres(self, buffer: np.ndarray) -> np.ndarray:
         """pybullet's normalised depth buffer to distances along the optical axis."""
         near, far = self.near, self.far
-        return (far * near / (far - (far - near) * buffer)).astype(np.float32)
+        metres: np.ndarray = (far * near / (far - (far - near) * buffer)).astype(np.float32)
+        return metres
 
     def render(self, client_id: int, sim_time: float) -> CameraFrame:
         """Render one frame with the tiny (CPU) renderer, which works headless."""

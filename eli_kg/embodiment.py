@@ -392,4 +392,5 @@ def _rgb8(rgb: np.ndarray) -> np.ndarray:
     if rgb.dtype == np.uint8:
         return rgb
     scale = 255.0 if float(np.nanmax(rgb)) <= 1.0 else 1.0
-    return np.clip(rgb * scale, 0, 255).astype(np.uint8)
+    rgb8: np.ndarray = np.clip(rgb * scale, 0, 255).astype(np.uint8)
+    return rgb8

@@ -30,7 +30,8 @@ def boost(rgb: np.ndarray, max_boost: float = 5.0) -> np.ndarray:
     r, g, b = cv2.split(rgb)
     factor = _boost_factor(r, g, b, max_boost)
     out: np.ndarray = rgb.astype(np.float32) * factor[:, :, None]
-    return np.clip(out + 0.5, 0, 255).astype(np.uint8)
+    boosted: np.ndarray = np.clip(out + 0.5, 0, 255).astype(np.uint8)
+    return boosted
 
 
 def opponent_images(rgb: np.ndarray, max_boost: float = 5.0) -> OpponentImages:

@@ -103,7 +103,8 @@ def resample(mono: np.ndarray, from_hz: int, to_hz: int) -> np.ndarray:
 
 def to_pcm16(mono: np.ndarray) -> np.ndarray:
     """Float samples in [-1, 1] to clipped int16."""
-    return np.clip(np.round(mono * 32768.0), -32768, INT16_MAX).astype(np.int16)
+    pcm: np.ndarray = np.clip(np.round(mono * 32768.0), -32768, INT16_MAX).astype(np.int16)
+    return pcm
 
 
 def read_audio(path: Path | str) -> np.ndarray:
