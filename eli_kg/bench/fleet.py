@@ -3,9 +3,12 @@
 Each robot is its own process (`python -m eli_kg.bench.fleet --robot-process ...`): a full
 simulated session on fig19 that replays a teaching-and-asking script, timing each turn from
 utterance to reply (arm motion included: teaching points at the object), and the share of
-each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The same
-script on the embedded store, one robot, is the baseline of the same run. A lesson is lost when the
-robot said "Okay. This is NAME." but NAME is not in the server's lexicon at the end.
+each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The
+baseline of the same run is the same N robot processes at once, each on its own embedded store:
+on a small machine N simulations contend for the CPU whatever the memory, so only N against N
+says what the server costs (the ratio line). A lesson is lost when the robot said
+"Okay. This is NAME." but NAME is not in the lexicon (the server's, or that robot's own store's)
+at the end.
 
 With `--restarts N` a last run has the first count's robots teach name after name while the
 server is killed (as a power cut would) and started again N times; lessons taught while it
@@ -103,33 +106,67 @@ def _line(label: str, runs: list[RobotRun], lost: int | None) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from eli_kg.memory import Memory
-    from eli_kg.memory.oxigraph_server import OxigraphServer
-
     counts = [int(n) for n in str(args.robots).split(",") if n.strip()]
     with tempfile.TemporaryDirectory(prefix="eli-bench-fleet-") as scratch:
         data = Path(scratch)
-        baseline = _collect(_robot_process(str(data / "embedded"), "embedded", 0, data), "embedded")
-        print(_line("embedded, 1 robot", [baseline], None))
         for count in counts:
-            server = OxigraphServer(data / f"server-{count}")
-            started = time.perf_counter()
-            server.start()
-            ready = time.perf_counter() - started
-            try:
-                robots = [f"robot-{i}" for i in range(count)]
-                processes = [_robot_process(server.setting, robot, i, data / f"n{count}") for i, robot in enumerate(robots)]
-                runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
-                with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
-                    kept = {str(row["label"]) for row in memory.query(LABELS).rows}
-            finally:
-                server.stop()
-            lost = sum(1 for r in runs for name in r.acknowledged if name not in kept)
-            print(_line(f"oxigraph, {count} robot{'s' if count > 1 else ''}", runs, lost)
-                  + f"   (server ready in {ready:.2f} s)")
+            embedded = _embedded_run(data / f"embedded-{count}", count)
+            served, lost, ready = _server_run(data / f"server-{count}", count)
+            robots = f"{count} robot{'s' if count > 1 else ''}"
+            print(_line(f"embedded, {robots}", embedded, _lost_embedded(data / f"embedded-{count}", embedded)))
+            print(_line(f"oxigraph, {robots}", served, lost) + f"   (server ready in {ready:.2f} s)")
+            print(f"{'':<22} server/embedded: median x{_median(served) / _median(embedded):.2f}, "
+                  f"p99 x{_p99(served) / _p99(embedded):.2f}")
         if args.restarts > 0 and counts:
             _restart_run(data / "restarts", counts[0], args.restarts, random.Random(args.seed))
     return 0
+
+
+def _embedded_run(data: Path, count: int) -> list[RobotRun]:
+    """`count` robot processes at once, each on its own embedded store folder."""
+    robots = [f"robot-{i}" for i in range(count)]
+    processes = [_robot_process(str(data / robot / "store"), robot, i, data) for i, robot in enumerate(robots)]
+    return [_collect(p, robot) for p, robot in zip(processes, robots)]
+
+
+def _lost_embedded(data: Path, runs: list[RobotRun]) -> int:
+    from eli_kg.memory import Memory
+
+    lost = 0
+    for i, run in enumerate(runs):
+        with Memory.open(str(data / f"robot-{i}" / "store"), ontology=None, robot=f"robot-{i}") as memory:
+            kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+        lost += sum(1 for name in run.acknowledged if name not in kept)
+    return lost
+
+
+def _server_run(data: Path, count: int) -> tuple[list[RobotRun], int, float]:
+    """`count` robot processes at once on one new Oxigraph server: their runs, lessons lost, and
+    the seconds the server took to answer after starting."""
+    from eli_kg.memory import Memory
+    from eli_kg.memory.oxigraph_server import OxigraphServer
+
+    server = OxigraphServer(data / "server")
+    started = time.perf_counter()
+    server.start()
+    ready = time.perf_counter() - started
+    try:
+        robots = [f"robot-{i}" for i in range(count)]
+        processes = [_robot_process(server.setting, robot, i, data) for i, robot in enumerate(robots)]
+        runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
+        with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
+            kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+    finally:
+        server.stop()
+    return runs, sum(1 for r in runs for name in r.acknowledged if name not in kept), ready
+
+
+def _median(runs: list[RobotRun]) -> float:
+    return statistics.median(s for run in runs for s in run.seconds)
+
+
+def _p99(runs: list[RobotRun]) -> float:
+    return _percentile([s for run in runs for s in run.seconds], 0.99)
 
 
 def _restart_run(data: Path, count: int, restarts: int, rng: random.Random) -> None:
