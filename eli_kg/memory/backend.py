@@ -43,6 +43,9 @@ class Backend(Protocol):
     def contains(self, graph: URIRef | None, triple: Triple) -> bool:
         """Whether one graph holds the triple."""
 
+    def missing(self, graph: URIRef | None, triples: Sequence[Triple]) -> list[Triple]:
+        """The triples of `triples` the graph does not hold, in their order (one question on a server)."""
+
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """Make the graph hold exactly these triples."""
 

@@ -81,7 +81,8 @@ def _open_backend(setting: StoreSetting, robot: str, read_only: bool = False) ->
         from eli_kg.memory.sparql_backend import SparqlEndpointBackend
 
         return SparqlEndpointBackend.connect(setting.location, setting.update_location or None,
-                                             journal_path(setting, robot))
+                                             journal_path(setting, robot),
+                                             [robot_graph(robot, name) for name in GraphName if name.per_robot])
     from eli_kg.memory.oxigraph_backend import OxigraphBackend
 
     return OxigraphBackend.open_folder(Path(setting.location), read_only=read_only)
@@ -203,7 +204,7 @@ class Memory:
         """Add triples to one graph in one bulk call."""
         graph, batch = self.iri(name), list(dict.fromkeys(triples))
         if self._depth:
-            batch = [t for t in batch if not self._backend.contains(graph, t)]
+            batch = self._backend.missing(graph, batch)
             self._undo.append(_Undo("added", graph, tuple(batch)))
         if batch:
             self._backend.add(graph, batch)

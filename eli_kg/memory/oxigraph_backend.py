@@ -165,6 +165,9 @@ class OxigraphBackend:
         s, p, o = triple
         return ox.Quad(to_ox_subject(s), to_ox_predicate(p), to_ox(o), to_ox_graph(graph)) in self._store
 
+    def missing(self, graph: URIRef | None, triples: Sequence[Triple]) -> list[Triple]:
+        return [t for t in triples if not self.contains(graph, t)]
+
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         """Write only the difference when most triples stay (a still scene); else clear and refill."""
         name = to_ox_graph(graph)

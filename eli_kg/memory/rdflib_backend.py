@@ -101,6 +101,9 @@ class DatasetBackend:
     def contains(self, graph: URIRef | None, triple: Triple) -> bool:
         return triple in self._graph(graph)
 
+    def missing(self, graph: URIRef | None, triples: Sequence[Triple]) -> list[Triple]:
+        return [t for t in triples if not self.contains(graph, t)]
+
     def replace(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         target = self._graph(graph)
         target.remove((None, None, None))

@@ -11,11 +11,20 @@ With a journal (eli_kg/memory/journal.py) each write is kept on disk before it i
 robot keeps a local copy of what it read at open and wrote since: when the server goes away
 mid-session, queries are answered from that copy, writes wait in the journal (`down` says so),
 and they are sent, in order, as soon as the server answers again.
+
+The robot's own graphs (`own_graphs`: its scene and dialog, which no other robot writes) are
+read from that copy while the server is up too: a turn asks a few dozen small questions of
+them, and each would be a round trip to a server that 16 robots keep busy. The copy stays in
+step because every write of this robot is applied to it after the server took it (write-through),
+an update whose WHERE reads other graphs has its own graphs read back from the server, and
+opening (a restart) copies everything from the server again. A query that may read any other
+graph (lexicon, visual models, procedures, knowledge: what other robots teach) goes to the
+server, so their lessons are seen at once.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Collection, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -30,8 +39,8 @@ from eli_kg.memory.errors import MemoryInputError, StoreError, StoreUnreachable
 from eli_kg.memory.journal import Journal
 from eli_kg.memory.rdflib_backend import check_query_syntax, check_update_syntax
 from eli_kg.memory.sparql_http import GRAPH_TYPES, RESULTS_TYPES, Endpoint, Reply
-from eli_kg.memory.sparql_text import inject_into_query, inject_into_where, query_form
-from eli_kg.memory.terms import from_ox, to_ox
+from eli_kg.memory.sparql_text import inject_into_query, inject_into_where, query_form, reads_only_graphs, updates_by_pattern
+from eli_kg.memory.terms import from_ox, to_ox, to_ox_predicate, to_ox_subject
 from eli_kg.vocab import PREFIXES, SKOLEM_NS
 
 _GRAPH_FORMATS = {"application/n-triples": ox.RdfFormat.N_TRIPLES, "text/turtle": ox.RdfFormat.TURTLE,
@@ -39,6 +48,7 @@ _GRAPH_FORMATS = {"application/n-triples": ox.RdfFormat.N_TRIPLES, "text/turtle"
 _RESULT_FORMATS = {"application/sparql-results+json": ox.QueryResultsFormat.JSON,
                    "application/sparql-results+xml": ox.QueryResultsFormat.XML}
 _VIRTUOSO_ASK = "__ASK_RETVAL"  # Virtuoso 7 answers ASK as a one-row SELECT of this variable
+_KEPT_CLASSES = 1000  # query texts whose "own graphs only?" answer is kept (the program's own are fewer)
 
 
 def skolem(term: Node) -> Node:
@@ -75,21 +85,24 @@ class SparqlEndpointBackend:
 
     supports_blank_nodes = True
 
-    def __init__(self, query_url: str, update_url: str | None = None, journal: Path | None = None) -> None:
+    def __init__(self, query_url: str, update_url: str | None = None, journal: Path | None = None,
+                 own_graphs: Collection[URIRef] = ()) -> None:
         self._query = Endpoint(query_url)
         self._update = Endpoint(update_url or query_url)
         self.url = query_url
         self._journal = Journal(journal) if journal is not None else None
         self._mirror: ox.Store | None = None
+        self._own = frozenset(str(graph) for graph in own_graphs)
+        self._own_only: dict[str, bool] = {}  # query text -> whether it reads this robot's graphs only
         self.down: str | None = None  # what to tell people while the server cannot be reached
 
     @classmethod
-    def connect(cls, query_url: str, update_url: str | None = None,
-                journal: Path | None = None) -> "SparqlEndpointBackend":
+    def connect(cls, query_url: str, update_url: str | None = None, journal: Path | None = None,
+                own_graphs: Collection[URIRef] = ()) -> "SparqlEndpointBackend":
         """Open and check both endpoints with requests that change nothing (ASK {} and an empty
         update), so a wrong URL or a server that is down is said at once, naming the URL; then
         send what an earlier run left in the journal and copy the server's graphs locally."""
-        backend = cls(query_url, update_url, journal)
+        backend = cls(query_url, update_url, journal, own_graphs)
         try:
             backend._query.post("query", "ASK {}")
             backend._update.post("update", "")
@@ -145,14 +158,58 @@ class SparqlEndpointBackend:
         if was_down and self._mirror is not None:
             self._copy_again()  # what the other robots wrote meanwhile
 
-    def _write(self, text: str) -> None:
+    def _write(self, text: str, by_pattern: bool = False) -> None:
+        """Journal, send, then apply to the local copy. `by_pattern`: the update has a WHERE (or
+        copies a graph), so what it writes depends on what it reads, which the copy may hold older."""
         if self._journal is None:
             self._update.post("update", text)
             return
         self._journal.append(text)
         self._flush()
-        if self._mirror is not None:
+        if self._mirror is None:
+            return
+        try:
             self._mirror.update(text)
+        except (SyntaxError, OSError, ValueError):
+            by_pattern = True  # the copy could not apply it: take the server's result instead
+        if by_pattern and self.down is None and self._own:
+            self._read_own_again()
+
+    def _read_own_again(self) -> None:
+        """This robot's graphs in the local copy replaced by the server's."""
+        assert self._mirror is not None
+        names = " ".join(f"<{graph}>" for graph in sorted(self._own))
+        try:
+            reply = self._query.post("query", f"SELECT ?g ?s ?p ?o WHERE {{ VALUES ?g {{ {names} }} GRAPH ?g {{ ?s ?p ?o }} }}")
+        except StoreUnreachable as err:
+            self._went_down(err)  # the copy keeps its own result until the server is back and copied
+            return
+        quads = [ox.Quad(row["s"], row["p"], row["o"], row["g"])
+                 for row in ox.parse_query_results(reply.body, _RESULT_FORMATS[reply.media_type])]  # type: ignore[union-attr]
+        for graph in sorted(self._own):
+            self._mirror.clear_graph(ox.NamedNode(graph))
+        self._mirror.extend(quads)
+
+    def _reads_own_only(self, text: str) -> bool:
+        """Whether a query can be answered from the local copy: it reads this robot's graphs only."""
+        if self._mirror is None or not self._own:
+            return False
+        known = self._own_only.get(text)
+        if known is None:
+            known = reads_only_graphs(text, self._own, PREFIXES)
+            if len(self._own_only) < _KEPT_CLASSES:
+                self._own_only[text] = known
+        return known
+
+    def _is_own(self, graph: URIRef | None) -> bool:
+        return self._mirror is not None and graph is not None and str(graph) in self._own
+
+    def _own_quads(self, graph: URIRef, pattern: Pattern) -> list[ox.Quad]:
+        assert self._mirror is not None
+        s, p, o = (skolem(term) if term is not None else None for term in pattern)
+        return list(self._mirror.quads_for_pattern(None if s is None else to_ox_subject(s),
+                                                   None if p is None else to_ox_predicate(p),
+                                                   None if o is None else to_ox(o), ox.NamedNode(str(graph))))
 
     def _read(self, text: str, accept: str) -> Reply:
         queued = self._journal is not None and bool(self._journal.pending)
@@ -181,41 +238,57 @@ class SparqlEndpointBackend:
         check_query_syntax(text)
         full = _with_prefixes(inject_into_query(text, {k: skolem(v) for k, v in bindings.items()}))
         form = query_form(text)
+        if self._reads_own_only(text):
+            assert self._mirror is not None
+            return self._result_answer(self._mirror.query(full, use_default_graph_as_union=True), form)
+        return self._remote(full, form)
+
+    def _remote(self, full: str, form: str) -> QueryAnswer:
         accept = GRAPH_TYPES if form in ("CONSTRUCT", "DESCRIBE") else RESULTS_TYPES
         return self._answer(self._read(full, accept), form)
 
     def _answer(self, reply: Reply, form: str) -> QueryAnswer:
         try:
             if reply.media_type in _RESULT_FORMATS:
-                result = ox.parse_query_results(reply.body, _RESULT_FORMATS[reply.media_type])
-                if isinstance(result, ox.QueryBoolean):
-                    return QueryAnswer("ask", boolean=bool(result))
-                names = tuple(var.value for var in result.variables)
-                rows = [{name: unskolem(from_ox(solution[i])) for i, name in enumerate(names) if solution[i] is not None}
-                        for solution in result]
-                if form == "ASK" and names == (_VIRTUOSO_ASK,):
-                    return QueryAnswer("ask", boolean=bool(rows) and str(rows[0].get(_VIRTUOSO_ASK)) not in ("0", "false"))
-                return QueryAnswer("select", vars=names, rows=rows)
+                return self._result_answer(ox.parse_query_results(reply.body, _RESULT_FORMATS[reply.media_type]), form)
             if reply.media_type in _GRAPH_FORMATS:
-                graph = Graph()
-                for quad in ox.parse(reply.body, format=_GRAPH_FORMATS[reply.media_type]):
-                    graph.add((unskolem(from_ox(quad.subject)), unskolem(from_ox(quad.predicate)),
-                               unskolem(from_ox(quad.object))))
-                return QueryAnswer("graph", graph=graph)
+                return self._result_answer(ox.parse(reply.body, format=_GRAPH_FORMATS[reply.media_type]), form)
         except SyntaxError as err:
             raise StoreError(f"{self.url} answered with malformed {reply.media_type}: {err}") from None
         raise StoreError(f"{self.url} answered in a format memory cannot read ({reply.media_type or 'none given'})")
 
+    @staticmethod
+    def _result_answer(result: Any, form: str) -> QueryAnswer:
+        """A parsed answer (the server's, or the local copy's own) in Memory's shape."""
+        if isinstance(result, ox.QueryBoolean):
+            return QueryAnswer("ask", boolean=bool(result))
+        if isinstance(result, ox.QuerySolutions):
+            names = tuple(var.value for var in result.variables)
+            rows = [{name: unskolem(from_ox(solution[i])) for i, name in enumerate(names) if solution[i] is not None}
+                    for solution in result]
+            if form == "ASK" and names == (_VIRTUOSO_ASK,):
+                return QueryAnswer("ask", boolean=bool(rows) and str(rows[0].get(_VIRTUOSO_ASK)) not in ("0", "false"))
+            return QueryAnswer("select", vars=names, rows=rows)
+        graph = Graph()
+        for triple in result:
+            graph.add((unskolem(from_ox(triple.subject)), unskolem(from_ox(triple.predicate)),
+                       unskolem(from_ox(triple.object))))
+        return QueryAnswer("graph", graph=graph)
+
     def _select(self, text: str) -> list[dict[str, Identifier]]:
-        return self.query(text, {}).rows
+        """A query the backend itself writes: to the server (its graphs are not this robot's)."""
+        return self._remote(_with_prefixes(text), "SELECT").rows
 
     def match(self, graph: URIRef | None, pattern: Pattern) -> list[Triple]:
+        if graph is not None and self._is_own(graph):
+            return [(unskolem(from_ox(q.subject)), unskolem(from_ox(q.predicate)), unskolem(from_ox(q.object)))
+                    for q in self._own_quads(graph, pattern)]
         names = ("s", "p", "o")
         where = " ".join(f"?{name}" if term is None else _nt(term) for name, term in zip(names, pattern))
         wanted = [f"?{name}" for name, term in zip(names, pattern) if term is None]
         body = f"GRAPH {_graph_ref(graph)} {{ {where} }}" if graph is not None else where
         if not wanted:
-            return [pattern] if self.query(f"ASK {{ {body} }}", {}).boolean else []  # type: ignore[list-item]
+            return [pattern] if self._remote(_with_prefixes(f"ASK {{ {body} }}"), "ASK").boolean else []  # type: ignore[list-item]
         rows = self._select(f"SELECT {' '.join(wanted)} WHERE {{ {body} }}")
         found: list[Triple] = []
         for row in rows:
@@ -226,7 +299,20 @@ class SparqlEndpointBackend:
     def contains(self, graph: URIRef | None, triple: Triple) -> bool:
         return bool(self.match(graph, triple))
 
+    def missing(self, graph: URIRef | None, triples: Sequence[Triple]) -> list[Triple]:
+        """One question for the lot: which of these triples the graph does not hold."""
+        if not triples:
+            return []
+        if graph is not None and self._is_own(graph):
+            return [t for t in triples if not self._own_quads(graph, t)]
+        rows = " ".join(f"({i} {_nt(s)} {_nt(p)} {_nt(o)})" for i, (s, p, o) in enumerate(triples))
+        pattern = "?s ?p ?o" if graph is None else f"GRAPH {_graph_ref(graph)} {{ ?s ?p ?o }}"
+        held = {int(str(row["i"])) for row in self._select(f"SELECT ?i WHERE {{ VALUES (?i ?s ?p ?o) {{ {rows} }} {pattern} }}")}
+        return [t for i, t in enumerate(triples) if i not in held]
+
     def count(self, graph: URIRef | None) -> int:
+        if graph is not None and self._is_own(graph):
+            return len(self._own_quads(graph, (None, None, None)))
         where = "{ ?s ?p ?o }" if graph is None else f"{{ GRAPH {_graph_ref(graph)} {{ ?s ?p ?o }} }}"
         rows = self._select(f"SELECT (COUNT(*) AS ?n) WHERE {where}")
         return int(str(rows[0]["n"])) if rows else 0
@@ -261,7 +347,7 @@ class SparqlEndpointBackend:
     def update(self, text: str, bindings: Mapping[str, Node]) -> None:
         check_update_syntax(text)
         full = inject_into_where(_with_prefixes(text), {k: skolem(v) for k, v in bindings.items()})
-        self._write(full)
+        self._write(full, by_pattern=updates_by_pattern(text))
 
     def add(self, graph: URIRef | None, triples: Sequence[Triple]) -> None:
         if triples:

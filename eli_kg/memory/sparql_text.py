@@ -7,7 +7,7 @@ newline and backslash escaped), so a value from a person can never become query 
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 
 from rdflib.term import BNode, Node
 
@@ -182,3 +182,116 @@ def rename_graphs(text: str, renames: Mapping[str, str], default_prefixes: Mappi
             last = start + length
     pieces.append(text[last:])
     return "".join(pieces)
+
+
+_BETWEEN_GRAPHS = {"OPTIONAL", "UNION", "MINUS"}  # may join GRAPH blocks without reading a graph themselves
+
+
+def reads_only_graphs(text: str, graphs: Collection[str], default_prefixes: Mapping[str, str] | None = None) -> bool:
+    """True when the query (SELECT, ASK or CONSTRUCT) can read nothing but the named graphs
+    `graphs`: every pattern of its WHERE group sits in a `GRAPH <one of them> { … }` block, with
+    only OPTIONAL/UNION/MINUS, groups, FILTER(…)/BIND(…) without patterns and VALUES between.
+    False whenever unsure (a pattern on the default graph, GRAPH ?g, FROM, SERVICE, a subquery)."""
+    tokens = _tokens(text)
+    prefixes: dict[str, str] = dict(default_prefixes or {})
+
+    def iri(index: int) -> str | None:
+        kind, word, _start = tokens[index]
+        if kind == "iri":
+            return word[1:-1]
+        prefix, colon, local = word.partition(":")
+        return prefixes[prefix] + local if kind == "word" and colon and prefix in prefixes else None
+
+    for index, (kind, word, _start) in enumerate(tokens):
+        upper = word.upper() if kind == "word" else word
+        if upper == "PREFIX" and index + 2 < len(tokens) and tokens[index + 2][0] == "iri":
+            prefixes[tokens[index + 1][1].rstrip(":")] = tokens[index + 2][1][1:-1]
+        elif upper in ("SERVICE", "FROM", "LOAD"):
+            return False
+        elif upper == "GRAPH" and (index + 1 >= len(tokens) or iri(index + 1) not in graphs):
+            return False
+    form = query_form(text)
+    groups = _top_level_groups(tokens)
+    wanted = 1 if form == "CONSTRUCT" else 0  # CONSTRUCT's first group is its template
+    if form not in ("SELECT", "ASK", "CONSTRUCT") or len(groups) <= wanted:
+        return False
+    start, end = groups[wanted]
+    later = [t[1].upper() for t in tokens[end:]]
+    if len(groups) > wanted + 1 and "VALUES" not in later:
+        return False  # only a trailing VALUES block may follow the WHERE group
+    return _only_graph_blocks(tokens, start + 1, end)
+
+
+def _top_level_groups(tokens: list[tuple[str, str, int]]) -> list[tuple[int, int]]:
+    """(index of '{', index of its '}') for each outermost brace group."""
+    groups, depth, opened = [], 0, 0
+    for index, (_kind, word, _start) in enumerate(tokens):
+        if word == "{":
+            if depth == 0:
+                opened = index
+            depth += 1
+        elif word == "}":
+            depth -= 1
+            if depth == 0:
+                groups.append((opened, index))
+    return groups
+
+
+def _closing(tokens: list[tuple[str, str, int]], index: int, opening: str, closing: str) -> int:
+    """The index of the token closing the bracket opened at `index` (len(tokens) if none)."""
+    depth = 0
+    for at in range(index, len(tokens)):
+        if tokens[at][1] == opening:
+            depth += 1
+        elif tokens[at][1] == closing:
+            depth -= 1
+            if depth == 0:
+                return at
+    return len(tokens)
+
+
+def _only_graph_blocks(tokens: list[tuple[str, str, int]], index: int, end: int) -> bool:
+    """Whether tokens[index:end] (inside a WHERE group) read graphs only through GRAPH blocks
+    (whose names the caller checked)."""
+    while index < end:
+        kind, word, _start = tokens[index]
+        upper = word.upper() if kind == "word" else word
+        if upper in ("{", "}", ".") or upper in _BETWEEN_GRAPHS:
+            index += 1
+        elif upper == "GRAPH" and index + 2 < end and tokens[index + 2][1] == "{":
+            close = _closing(tokens, index + 2, "{", "}")
+            if any(t[1].upper() == "SELECT" for t in tokens[index + 2:close]):
+                return False  # a subquery: which graph it reads is not worth guessing
+            index = close + 1
+        elif upper in ("FILTER", "BIND") and index + 1 < end:
+            at = index + 1
+            if tokens[at][1] != "(" and at + 1 < end and tokens[at][0] in ("word", "iri") \
+                    and tokens[at][1].upper() not in ("EXISTS", "NOT") and tokens[at + 1][1] == "(":
+                at += 1  # FILTER regex(…), FILTER <function>(…)
+            if tokens[at][1] != "(":
+                return False
+            close = _closing(tokens, at, "(", ")")
+            if any(t[1] == "{" for t in tokens[at:close]):
+                return False  # (NOT) EXISTS { … } on the default graph
+            index = close + 1
+        elif upper == "VALUES" and index + 1 < end:
+            at = index + 1
+            if tokens[at][1] == "(":
+                at = _closing(tokens, at, "(", ")") + 1
+            elif tokens[at][0] == "var":
+                at += 1
+            if at >= end or tokens[at][1] != "{":
+                return False
+            index = _closing(tokens, at, "{", "}") + 1
+        else:
+            return False  # a triple pattern on the default graph, a subquery, EXISTS, …
+    return True
+
+
+_PATTERN_WORDS = {"WHERE", "USING", "WITH", "ADD", "MOVE", "COPY", "LOAD"}
+
+
+def updates_by_pattern(text: str) -> bool:
+    """Whether what an update writes depends on what it reads (a WHERE, or a graph copied into
+    another), unlike INSERT DATA, DELETE DATA, DROP, CLEAR and CREATE."""
+    return any(kind == "word" and word.upper() in _PATTERN_WORDS for kind, word, _start in _tokens(text))
