@@ -94,3 +94,51 @@ def test_the_restart_bench_counts_what_robots_were_told_against_what_the_server_
     assert "1 robot, 2 kills" in last
     acknowledged = int(last.split("lessons acknowledged ")[1].split(",")[0])
     assert acknowledged >= 2 and last.endswith("lost 0")
+
+
+SCENE_A = "https://w3id.org/eli-kg/graph/robot/room-a/scene"
+COLORS = "SELECT ?o ?c WHERE { GRAPH eligraph:scene { ?o eli:colorDescription ?c } } ORDER BY ?o ?c"
+
+
+def served_scene(setting: str) -> list[tuple[str, str]]:
+    """Robot room-a's scene as the server holds it, read by another robot by its full name."""
+    with Memory.open(setting, ontology=None, robot="reader") as memory:
+        rows = memory.query(f"SELECT ?o ?c WHERE {{ GRAPH <{SCENE_A}> {{ ?o eli:colorDescription ?c }} }} ORDER BY ?o ?c").rows
+        return [(str(row["o"]), str(row["c"])) for row in rows]
+
+
+def test_a_robots_own_scene_is_read_from_its_copy_and_matches_the_server_across_a_reconnect(server, monkeypatch):
+    from rdflib import Literal, URIRef
+
+    from eli_kg.memory import GraphName
+    from eli_kg.memory import sparql_http
+    from eli_kg.vocab import ELI
+
+    requests: list[str] = []
+    post = sparql_http.Endpoint.post
+    monkeypatch.setattr(sparql_http.Endpoint, "post", lambda self, field, text, *a: requests.append(text) or post(self, field, text, *a))
+
+    def own(memory: Memory) -> list[tuple[str, str]]:
+        return [(str(row["o"]), str(row["c"])) for row in memory.query(COLORS).rows]
+
+    with Memory.open(server.setting, ontology=None) as robot:  # room-a
+        robot.replace_graph(GraphName.SCENE, [(URIRef("urn:cup"), ELI.colorDescription, Literal("red"))])
+        requests.clear()
+        assert own(robot) == [("urn:cup", "red")] and robot.count(GraphName.SCENE) == 1
+        assert requests == []  # its own graph, answered from its copy
+        assert served_scene(server.setting) == [("urn:cup", "red")]
+        server.kill()
+        robot.add(GraphName.SCENE, [(URIRef("urn:box"), ELI.colorDescription, Literal("blue"))])  # journaled
+        assert robot.unreachable() is not None and own(robot) == [("urn:box", "blue"), ("urn:cup", "red")]
+        server.start()
+        robot.remove(GraphName.SCENE, (URIRef("urn:cup"), None, None))  # the journal goes first, then this
+        assert robot.unreachable() is None
+        assert own(robot) == served_scene(server.setting) == [("urn:box", "blue")]
+        # an update whose WHERE reads a shared graph another robot wrote since room-a's copy was made
+        with Memory.open(server.setting, ontology=None, robot="room-b") as other:
+            other.add(GraphName.LEXICON, [(URIRef("urn:box"), ELI.colorDescription, Literal("green"))])
+        robot.update("INSERT { GRAPH eligraph:scene { ?o eli:colorDescription ?c } } "
+                     "WHERE { GRAPH eligraph:lexicon { ?o eli:colorDescription ?c } }")
+        assert own(robot) == served_scene(server.setting) == [("urn:box", "blue"), ("urn:box", "green")]
+    with Memory.open(server.setting, ontology=None) as again:  # a restart reads its graphs from the server
+        assert own(again) == [("urn:box", "blue"), ("urn:box", "green")]

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from rdflib import Literal, URIRef
 
 from eli_kg.memory import QuerySyntaxError
-from eli_kg.memory.sparql_text import graphs_named, inject_into_query, inject_into_where, is_query
+from eli_kg.memory.sparql_text import graphs_named, inject_into_query, inject_into_where, is_query, reads_only_graphs
 from eli_kg.memory.terms import from_ox, to_ox
 
 STORE = ox.Store()
@@ -94,3 +94,36 @@ def test_renaming_leaves_strings_and_comments_alone(text):
     query = f"SELECT ?v WHERE {{ GRAPH <{SCENE_IRI}> {{ ?s ?p ?o }} BIND({literal} AS ?v) }} # eligraph:scene\n"
     renamed = rename_graphs(query, OWN, {"eligraph": "https://w3id.org/eli-kg/graph/"})
     assert renamed == query.replace(f"GRAPH <{SCENE_IRI}>", f"GRAPH <{OWN[SCENE_IRI]}>", 1)
+
+
+ROBOT_A = {"urn:robot/a/scene", "urn:robot/a/dialog"}
+
+
+@pytest.mark.parametrize("text", [
+    "SELECT ?o WHERE { GRAPH <urn:robot/a/scene> { ?o a <urn:Cup> } }",
+    "PREFIX r: <urn:robot/a/> ASK { GRAPH r:dialog { ?s ?p ?o } }",
+    "SELECT ?o ?n WHERE { GRAPH <urn:robot/a/scene> { ?o <urn:x> ?x } FILTER(?x > 1) BIND(1 AS ?n) "
+    "OPTIONAL { GRAPH <urn:robot/a/dialog> { ?o <urn:focus> ?f FILTER NOT EXISTS { ?o <urn:gone> true } } } } "
+    "ORDER BY DESC(?n) LIMIT 1",
+    "CONSTRUCT { ?s ?p ?o } WHERE { VALUES ?s { <urn:s> } { GRAPH <urn:robot/a/scene> { ?s ?p ?o } } "
+    "UNION { GRAPH <urn:robot/a/dialog> { ?s ?p ?o } } }",
+])
+def test_a_query_reading_only_the_robots_own_graphs_is_known_as_such(text):
+    assert reads_only_graphs(text, ROBOT_A)
+
+
+@pytest.mark.parametrize("text", [
+    "SELECT ?o WHERE { ?o a <urn:Cup> }",  # the default graph: every robot's and the shared ones
+    "SELECT ?o WHERE { GRAPH <urn:robot/a/scene> { ?o <urn:word> ?w } GRAPH <urn:lexicon> { ?w ?p ?l } }",
+    "SELECT ?o WHERE { GRAPH ?g { ?o ?p ?v } }",
+    "SELECT ?o WHERE { GRAPH <urn:robot/b/scene> { ?o ?p ?v } }",  # another robot's
+    "SELECT ?o WHERE { GRAPH <urn:robot/a/scene> { ?o ?p ?v } FILTER EXISTS { ?o <urn:named> ?n } }",
+    "SELECT ?o WHERE { GRAPH <urn:robot/a/scene> { ?o ?p ?v } FILTER(EXISTS { ?o <urn:named> ?n }) }",
+    "SELECT ?o FROM <urn:robot/a/scene> WHERE { ?o ?p ?v }",
+    "SELECT ?o WHERE { GRAPH <urn:robot/a/scene> { { SELECT ?o WHERE { ?o ?p ?v } } } }",
+    "SELECT ?o WHERE { SERVICE <http://elsewhere/sparql> { GRAPH <urn:robot/a/scene> { ?o ?p ?v } } }",
+    "DESCRIBE <urn:cup>",
+    "CONSTRUCT WHERE { GRAPH <urn:robot/a/scene> { ?s ?p ?o } }",
+])
+def test_a_query_that_may_read_any_other_graph_is_not_taken_for_the_robots_own(text):
+    assert not reads_only_graphs(text, ROBOT_A)
