@@ -67,6 +67,7 @@ class RobotRun:
     seconds: tuple[float, ...]
     memory_seconds: tuple[float, ...]
     acknowledged: tuple[str, ...]
+    cpu_seconds: tuple[float, ...] = ()  # the robot process's own CPU time in each turn
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -88,7 +89,8 @@ def _collect(process: subprocess.Popen[bytes], robot: str) -> RobotRun:
     if process.returncode != 0:
         raise RuntimeError(f"robot {robot} failed: {err.decode().strip().splitlines()[-1:]}")
     report = json.loads(out.decode().strip().splitlines()[-1])
-    return RobotRun(tuple(report["seconds"]), tuple(report["memory_seconds"]), tuple(report["acknowledged"]))
+    return RobotRun(tuple(report["seconds"]), tuple(report["memory_seconds"]), tuple(report["acknowledged"]),
+                    tuple(report.get("cpu_seconds", ())))
 
 
 def _percentile(values: list[float], share: float) -> float:
@@ -111,12 +113,16 @@ def run(args: argparse.Namespace) -> int:
         data = Path(scratch)
         for count in counts:
             embedded = _embedded_run(data / f"embedded-{count}", count)
-            served, lost, ready = _server_run(data / f"server-{count}", count)
+            served, lost, ready, server_cpu = _server_run(data / f"server-{count}", count)
             robots = f"{count} robot{'s' if count > 1 else ''}"
             print(_line(f"embedded, {robots}", embedded, _lost_embedded(data / f"embedded-{count}", embedded)))
             print(_line(f"oxigraph, {robots}", served, lost) + f"   (server ready in {ready:.2f} s)")
             print(f"{'':<22} server/embedded: median x{_median(served) / _median(embedded):.2f}, "
                   f"p99 x{_p99(served) / _p99(embedded):.2f}")
+            turns = sum(len(run.seconds) for run in served)
+            server_share = "" if server_cpu is None else f" + oxigraph serve {server_cpu / turns * 1000:.0f} ms (its whole run, opens too)"
+            print(f"{'':<22} CPU per turn (mean, load-independent): embedded {_cpu(embedded) * 1000:.0f} ms; "
+                  f"on the server {_cpu(served) * 1000:.0f} ms{server_share}")
         if args.restarts > 0 and counts:
             _restart_run(data / "restarts", counts[0], args.restarts, random.Random(args.seed))
     return 0
@@ -140,9 +146,9 @@ def _lost_embedded(data: Path, runs: list[RobotRun]) -> int:
     return lost
 
 
-def _server_run(data: Path, count: int) -> tuple[list[RobotRun], int, float]:
-    """`count` robot processes at once on one new Oxigraph server: their runs, lessons lost, and
-    the seconds the server took to answer after starting."""
+def _server_run(data: Path, count: int) -> tuple[list[RobotRun], int, float, float | None]:
+    """`count` robot processes at once on one new Oxigraph server: their runs, lessons lost,
+    the seconds the server took to answer after starting, and the CPU seconds it used."""
     from eli_kg.memory import Memory
     from eli_kg.memory.oxigraph_server import OxigraphServer
 
@@ -156,9 +162,25 @@ def _server_run(data: Path, count: int) -> tuple[list[RobotRun], int, float]:
         runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
         with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
             kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+        cpu = _process_cpu(server.process.pid) if server.process is not None else None
     finally:
         server.stop()
-    return runs, sum(1 for r in runs for name in r.acknowledged if name not in kept), ready
+    return runs, sum(1 for r in runs for name in r.acknowledged if name not in kept), ready, cpu
+
+
+def _process_cpu(pid: int) -> float | None:
+    """User + system CPU seconds of a running process, from /proc (None where there is none)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def _cpu(runs: list[RobotRun]) -> float:
+    """Mean CPU seconds of a robot process per turn: what the machine must find, whatever its load."""
+    cpu = [s for run in runs for s in run.cpu_seconds]
+    return statistics.fmean(cpu) if cpu else 0.0
 
 
 def _median(runs: list[RobotRun]) -> float:
@@ -212,7 +234,7 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path, until: Path
 
     first, second = robot_names(index)
     lifelog.mkdir(parents=True, exist_ok=True)
-    seconds, memory_seconds, acknowledged = [], [], []
+    seconds, memory_seconds, cpu_seconds, acknowledged = [], [], [], []
     with Memory.open(setting, robot=robot) as memory:
         spent = _time_memory_calls(memory)
         session = Session.open("fig19", memory, FixedClock(), open_supervisor(None, lifelog))
@@ -221,14 +243,16 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path, until: Path
         try:
             for text, names in _lines(index, until):
                 spent[0] = 0.0
-                began = time.perf_counter()
+                began, began_cpu = time.perf_counter(), time.process_time()
                 record = session.say(text)
                 seconds.append(time.perf_counter() - began)
+                cpu_seconds.append(time.process_time() - began_cpu)
                 memory_seconds.append(spent[0])
                 acknowledged += [name for name in names if record.say == f"Okay. This is {name}."]
         finally:
             session.close()
-    print(json.dumps({"seconds": seconds, "memory_seconds": memory_seconds, "acknowledged": acknowledged}))
+    print(json.dumps({"seconds": seconds, "memory_seconds": memory_seconds, "cpu_seconds": cpu_seconds,
+                      "acknowledged": acknowledged}))
 
 
 def _lines(index: int, until: Path | None) -> Iterator[tuple[str, tuple[str, ...]]]:
