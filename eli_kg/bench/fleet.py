@@ -6,7 +6,9 @@ utterance to reply (arm motion included: teaching points at the object), and the
 each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The
 baseline of the same run is the same N robot processes at once, each on its own embedded store:
 on a small machine N simulations contend for the CPU whatever the memory, so only N against N
-says what the server costs (the ratio line). A lesson is lost when the robot said
+says what the server costs (the ratio line). The CPU each turn takes (the robot processes', and
+oxigraph serve's over its run) is printed too: other work on the machine moves latency, not that.
+A lesson is lost when the robot said
 "Okay. This is NAME." but NAME is not in the lexicon (the server's, or that robot's own store's)
 at the end.
 
