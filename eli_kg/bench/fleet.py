@@ -3,9 +3,14 @@
 Each robot is its own process (`python -m eli_kg.bench.fleet --robot-process ...`): a full
 simulated session on fig19 that replays a teaching-and-asking script, timing each turn from
 utterance to reply (arm motion included: teaching points at the object), and the share of
-each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The same
-script on the embedded store, one robot, is the baseline of the same run. A lesson is lost when the
-robot said "Okay. This is NAME." but NAME is not in the server's lexicon at the end.
+each turn spent in memory calls (Memory's query, add, remove, replace_graph, count). The
+baseline of the same run is the same N robot processes at once, each on its own embedded store:
+on a small machine N simulations contend for the CPU whatever the memory, so only N against N
+says what the server costs (the ratio line). The CPU each turn takes (the robot processes', and
+oxigraph serve's over its run) is printed too: other work on the machine moves latency, not that.
+A lesson is lost when the robot said
+"Okay. This is NAME." but NAME is not in the lexicon (the server's, or that robot's own store's)
+at the end.
 
 With `--restarts N` a last run has the first count's robots teach name after name while the
 server is killed (as a power cut would) and started again N times; lessons taught while it
@@ -64,6 +69,7 @@ class RobotRun:
     seconds: tuple[float, ...]
     memory_seconds: tuple[float, ...]
     acknowledged: tuple[str, ...]
+    cpu_seconds: tuple[float, ...] = ()  # the robot process's own CPU time in each turn
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -85,7 +91,8 @@ def _collect(process: subprocess.Popen[bytes], robot: str) -> RobotRun:
     if process.returncode != 0:
         raise RuntimeError(f"robot {robot} failed: {err.decode().strip().splitlines()[-1:]}")
     report = json.loads(out.decode().strip().splitlines()[-1])
-    return RobotRun(tuple(report["seconds"]), tuple(report["memory_seconds"]), tuple(report["acknowledged"]))
+    return RobotRun(tuple(report["seconds"]), tuple(report["memory_seconds"]), tuple(report["acknowledged"]),
+                    tuple(report.get("cpu_seconds", ())))
 
 
 def _percentile(values: list[float], share: float) -> float:
@@ -103,33 +110,87 @@ def _line(label: str, runs: list[RobotRun], lost: int | None) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from eli_kg.memory import Memory
-    from eli_kg.memory.oxigraph_server import OxigraphServer
-
     counts = [int(n) for n in str(args.robots).split(",") if n.strip()]
     with tempfile.TemporaryDirectory(prefix="eli-bench-fleet-") as scratch:
         data = Path(scratch)
-        baseline = _collect(_robot_process(str(data / "embedded"), "embedded", 0, data), "embedded")
-        print(_line("embedded, 1 robot", [baseline], None))
         for count in counts:
-            server = OxigraphServer(data / f"server-{count}")
-            started = time.perf_counter()
-            server.start()
-            ready = time.perf_counter() - started
-            try:
-                robots = [f"robot-{i}" for i in range(count)]
-                processes = [_robot_process(server.setting, robot, i, data / f"n{count}") for i, robot in enumerate(robots)]
-                runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
-                with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
-                    kept = {str(row["label"]) for row in memory.query(LABELS).rows}
-            finally:
-                server.stop()
-            lost = sum(1 for r in runs for name in r.acknowledged if name not in kept)
-            print(_line(f"oxigraph, {count} robot{'s' if count > 1 else ''}", runs, lost)
-                  + f"   (server ready in {ready:.2f} s)")
+            embedded = _embedded_run(data / f"embedded-{count}", count)
+            served, lost, ready, server_cpu = _server_run(data / f"server-{count}", count)
+            robots = f"{count} robot{'s' if count > 1 else ''}"
+            print(_line(f"embedded, {robots}", embedded, _lost_embedded(data / f"embedded-{count}", embedded)))
+            print(_line(f"oxigraph, {robots}", served, lost) + f"   (server ready in {ready:.2f} s)")
+            print(f"{'':<22} server/embedded: median x{_median(served) / _median(embedded):.2f}, "
+                  f"p99 x{_p99(served) / _p99(embedded):.2f}")
+            turns = sum(len(run.seconds) for run in served)
+            server_share = "" if server_cpu is None else f" + oxigraph serve {server_cpu / turns * 1000:.0f} ms (its whole run, opens too)"
+            print(f"{'':<22} CPU per turn (mean, load-independent): embedded {_cpu(embedded) * 1000:.0f} ms; "
+                  f"on the server {_cpu(served) * 1000:.0f} ms{server_share}")
         if args.restarts > 0 and counts:
             _restart_run(data / "restarts", counts[0], args.restarts, random.Random(args.seed))
     return 0
+
+
+def _embedded_run(data: Path, count: int) -> list[RobotRun]:
+    """`count` robot processes at once, each on its own embedded store folder."""
+    robots = [f"robot-{i}" for i in range(count)]
+    processes = [_robot_process(str(data / robot / "store"), robot, i, data) for i, robot in enumerate(robots)]
+    return [_collect(p, robot) for p, robot in zip(processes, robots)]
+
+
+def _lost_embedded(data: Path, runs: list[RobotRun]) -> int:
+    from eli_kg.memory import Memory
+
+    lost = 0
+    for i, run in enumerate(runs):
+        with Memory.open(str(data / f"robot-{i}" / "store"), ontology=None, robot=f"robot-{i}") as memory:
+            kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+        lost += sum(1 for name in run.acknowledged if name not in kept)
+    return lost
+
+
+def _server_run(data: Path, count: int) -> tuple[list[RobotRun], int, float, float | None]:
+    """`count` robot processes at once on one new Oxigraph server: their runs, lessons lost,
+    the seconds the server took to answer after starting, and the CPU seconds it used."""
+    from eli_kg.memory import Memory
+    from eli_kg.memory.oxigraph_server import OxigraphServer
+
+    server = OxigraphServer(data / "server")
+    started = time.perf_counter()
+    server.start()
+    ready = time.perf_counter() - started
+    try:
+        robots = [f"robot-{i}" for i in range(count)]
+        processes = [_robot_process(server.setting, robot, i, data) for i, robot in enumerate(robots)]
+        runs = [_collect(p, robot) for p, robot in zip(processes, robots)]
+        with Memory.open(server.setting, ontology=None, robot="bench-reader") as memory:
+            kept = {str(row["label"]) for row in memory.query(LABELS).rows}
+        cpu = _process_cpu(server.process.pid) if server.process is not None else None
+    finally:
+        server.stop()
+    return runs, sum(1 for r in runs for name in r.acknowledged if name not in kept), ready, cpu
+
+
+def _process_cpu(pid: int) -> float | None:
+    """User + system CPU seconds of a running process, from /proc (None where there is none)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def _cpu(runs: list[RobotRun]) -> float:
+    """Mean CPU seconds of a robot process per turn: what the machine must find, whatever its load."""
+    cpu = [s for run in runs for s in run.cpu_seconds]
+    return statistics.fmean(cpu) if cpu else 0.0
+
+
+def _median(runs: list[RobotRun]) -> float:
+    return statistics.median(s for run in runs for s in run.seconds)
+
+
+def _p99(runs: list[RobotRun]) -> float:
+    return _percentile([s for run in runs for s in run.seconds], 0.99)
 
 
 def _restart_run(data: Path, count: int, restarts: int, rng: random.Random) -> None:
@@ -175,7 +236,7 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path, until: Path
 
     first, second = robot_names(index)
     lifelog.mkdir(parents=True, exist_ok=True)
-    seconds, memory_seconds, acknowledged = [], [], []
+    seconds, memory_seconds, cpu_seconds, acknowledged = [], [], [], []
     with Memory.open(setting, robot=robot) as memory:
         spent = _time_memory_calls(memory)
         session = Session.open("fig19", memory, FixedClock(), open_supervisor(None, lifelog))
@@ -184,14 +245,16 @@ def _robot_main(setting: str, robot: str, index: int, lifelog: Path, until: Path
         try:
             for text, names in _lines(index, until):
                 spent[0] = 0.0
-                began = time.perf_counter()
+                began, began_cpu = time.perf_counter(), time.process_time()
                 record = session.say(text)
                 seconds.append(time.perf_counter() - began)
+                cpu_seconds.append(time.process_time() - began_cpu)
                 memory_seconds.append(spent[0])
                 acknowledged += [name for name in names if record.say == f"Okay. This is {name}."]
         finally:
             session.close()
-    print(json.dumps({"seconds": seconds, "memory_seconds": memory_seconds, "acknowledged": acknowledged}))
+    print(json.dumps({"seconds": seconds, "memory_seconds": memory_seconds, "cpu_seconds": cpu_seconds,
+                      "acknowledged": acknowledged}))
 
 
 def _lines(index: int, until: Path | None) -> Iterator[tuple[str, tuple[str, ...]]]:
