@@ -104,8 +104,8 @@ def sheet_corners_image(rgb: np.ndarray) -> np.ndarray:
     centre = refined_array.mean(axis=0)
     outward = refined_array - centre
     refined_array += 0.5 * np.sign(outward)
-    corners: np.ndarray = refined_array + 0.5
-    return corners
+    centred: np.ndarray = refined_array + 0.5
+    return centred
 
 
 def _match(image_corners: np.ndarray, expected_image: np.ndarray) -> np.ndarray:
