@@ -136,3 +136,54 @@ def test_what_the_reply_leaves_untold_is_a_silent_failure() -> None:
     assert not silent_failure(command, "success", done, grab, "I bumped the white box.", ("white_box",))
     assert names_an_obstacle(command, "The white box is in the way.")
     assert not names_an_obstacle(command, "Sorry, I couldn't do that.")
+
+
+def _saved_lines(count: int, seed: int, kinds: list[str], how_many: int) -> list[str]:
+    """Results as `--save` writes them, for the commands a run of that level and seed makes."""
+    import dataclasses
+    import json
+
+    from eli_kg.bench.arm_trial import CommandResult
+
+    known = load_kinds()
+    commands = clutter_commands(np.random.default_rng([seed, count]), count, [known[k] for k in kinds], how_many)
+    return [json.dumps({"objects": count, "seed": seed, **dataclasses.asdict(CommandResult(
+        kind=c.kind.name, outcome="success", said="Okay.", collateral=(), planning_seconds=0.1,
+        target_id=c.target_id, index=i))}) for i, c in enumerate(commands)]
+
+
+def test_a_run_again_with_the_same_save_file_skips_what_is_saved(capsys, tmp_path) -> None:
+    saved = tmp_path / "results.jsonl"
+    saved.write_text("\n".join(_saved_lines(3, 2, ["grab"], 4)) + "\n")
+    assert main(["bench", "arm", "--objects", "3", "--kinds", "grab", "--commands", "4", "--seed", "2",
+                 "--save", str(saved)]) == 0  # nothing left to run: no robot is started
+    out = capsys.readouterr().out
+    assert "4 commands already saved" in out and "grab   4 commands: success 4/4" in out
+    assert len(saved.read_text().splitlines()) == 4
+
+
+def test_saved_results_of_other_kinds_are_not_taken_for_this_run(capsys, tmp_path) -> None:
+    saved = tmp_path / "results.jsonl"
+    saved.write_text("\n".join(_saved_lines(3, 2, ["grab", "give"], 2)) + "\n")
+    assert main(["bench", "arm", "--objects", "3", "--kinds", "point", "--commands", "2", "--seed", "2",
+                 "--save", str(saved)]) == 2
+    assert "save to another file" in capsys.readouterr().out
+    assert len(saved.read_text().splitlines()) == 2  # unchanged
+
+
+def test_the_report_merges_parts_counts_each_command_once_and_says_what_it_covers(capsys, tmp_path) -> None:
+    first, second = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
+    lines = _saved_lines(7, 1, ["grab"], 3)
+    first.write_text("\n".join(lines[:2]) + "\n")
+    second.write_text("\n".join(lines[1:] + _saved_lines(7, 2, ["grab"], 2)) + "\n" + lines[0][:20])  # cut off
+    assert main(["bench", "arm", "--report", str(first), str(second)]) == 0
+    out = capsys.readouterr().out
+    assert "1 saved twice, counted once" in out
+    assert "objects 7: 5 commands; seed 1: 3 commands (#0-#2); seed 2: 2 commands (#0-#1)" in out
+    assert "grab   5 commands: success 5/5" in out
+
+
+def test_a_seed_range_is_checked(capsys) -> None:
+    with pytest.raises(SystemExit):
+        main(["bench", "arm", "--seed", "5-2"])
+    assert "no range of seeds" in capsys.readouterr().err
