@@ -34,6 +34,8 @@ if TYPE_CHECKING:
     from .world import World
 
 REACTION_TIME = 1.5  # seconds an offer is held still before the user reaches for it, as a person would
+OPEN_HAND_Z = 0.06  # metres: a hand held open in the zone waits this high above the table
+IN_PLACE_REACTION = 0.2  # seconds: a hand already open in the zone closes on what is put into it this soon
 
 
 @dataclass(frozen=True)
@@ -72,6 +74,8 @@ class HandState(Enum):
     """Bringing the object back to where it was handed over."""
     WAITING_FOR_REGRAB = "waiting_for_regrab"
     """Presenting the object, waiting for the robot to grip it again."""
+    HOLDING_OUT = "holding_out"
+    """Resting open in the transfer zone, waiting for the robot to bring the object into it."""
 
 
 class UserHand:
@@ -100,6 +104,9 @@ class UserHand:
         self.handoffs_done = 0
         self.takes_offers = True  # False: a user who never reaches for what the robot offers
         self.gives_back = True  # False: a user who keeps what they took (holds it away, out of the zone)
+        # True: a user who holds their hand open in the zone before the robot gets there, and
+        # closes it on what the robot brings into it without moving (the camera sees no arrival)
+        self.waits_in_zone = False
         self._offer_still_for = 0.0
 
     # --- requests ---------------------------------------------------------------------
@@ -123,11 +130,15 @@ class UserHand:
         self._park()
         self.state = HandState.WAITING_FOR_OFFER if self.takes_offers else HandState.IDLE
         self._offer_still_for = 0.0
+        if self.takes_offers and self.waits_in_zone:
+            heading = math.atan2(TRANSFER_ZONE[1] - HAND_ENTRY[1], TRANSFER_ZONE[0] - HAND_ENTRY[0])
+            tip = (TRANSFER_ZONE[0] - 0.01 * math.cos(heading), TRANSFER_ZONE[1] - 0.01 * math.sin(heading), OPEN_HAND_Z)
+            self._enter(tip, 0.0, HandState.HOLDING_OUT)
 
     def stop_waiting(self) -> None:
         """The robot gave up on a hand-off before offering anything: stop watching for an offer."""
-        if self.state is HandState.WAITING_FOR_OFFER:
-            self.state = HandState.IDLE
+        if self.state in (HandState.WAITING_FOR_OFFER, HandState.HOLDING_OUT):
+            self._leave()
 
     @property
     def busy(self) -> bool:
@@ -243,6 +254,8 @@ class UserHand:
             self.state = HandState.IDLE
         elif state is HandState.WAITING_FOR_OFFER:
             self._watch_for_offer(dt)
+        elif state is HandState.HOLDING_OUT:
+            self._watch_for_offer(dt, in_place=True)
         elif state is HandState.WAITING_FOR_RELEASE:
             held = self.world.object_in_gripper()
             touched = self.world.object_touched_by_hand()
@@ -281,7 +294,18 @@ class UserHand:
                 return object_id
         return None
 
-    def _watch_for_offer(self, dt: float) -> None:
+    def _leave(self) -> None:
+        """Out of view again: at once if parked, else back the way it came."""
+        if self.state in (HandState.IDLE, HandState.WAITING_FOR_OFFER):
+            self.state = HandState.IDLE
+            return
+        self._release()
+        self.state = HandState.LEAVING
+        self._goal = (HAND_ENTRY[0], HAND_ENTRY[1], self._tip[2])
+
+    def _watch_for_offer(self, dt: float, in_place: bool = False) -> None:
+        """Take what the robot holds still in the zone: reaching in for it, or (`in_place`,
+        the hand already open there) closing on it where it is."""
         held = self.world.object_in_gripper()
         if held is None:
             self._offer_still_for = 0.0
@@ -292,7 +316,13 @@ class UserHand:
             self._offer_still_for = 0.0
             return
         self._offer_still_for += dt
-        if self._offer_still_for < REACTION_TIME:
+        if self._offer_still_for < (IN_PLACE_REACTION if in_place else REACTION_TIME):
+            return
+        if in_place:
+            self._grab(self.world.body_id(held))
+            self._handover_point = self._tip
+            self._zone_arrivals += 1
+            self.state = HandState.WAITING_FOR_RELEASE
             return
         spec = self.world.spec(held)
         heading = math.atan2(pose.y - HAND_ENTRY[1], pose.x - HAND_ENTRY[0])

@@ -85,6 +85,9 @@ class Planner:
         self.state = state  # the real arm's joints and gripper width now
         self.margin = margin
         self.enough = enough
+        # the target as last planned safely, with its chosen grasp: how the arm is taking
+        # the object it now runs with (the zone wait draws the held object from it)
+        self.chosen: Target | None = None
 
     def close(self) -> None:
         self.checker.close()
@@ -112,6 +115,7 @@ class Planner:
         seconds = time.perf_counter() - start
         if safe:
             best = max(safe, key=lambda t: t.clearance)  # first among equals: the preferred
+            self.chosen = best.target
             return PlanResult(best.target, True, best.clearance, None, None, len(trials), seconds)
         blockers = Counter(t.blocking for t in trials if t.blocking is not None and not t.unreachable)
         if not blockers:

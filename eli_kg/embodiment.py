@@ -21,12 +21,12 @@ from actuation.hand import TRANSFER
 from actuation.obstacles import Obstacle
 from actuation.planner import planner_for
 from actuation.pose import angle_difference, wrap_angle
-from actuation.routines import ROUTINES, RoutineOutcome, RoutineResult, Surroundings, run_routine
+from actuation.routines import GRIP_LOST_FORCE, ROUTINES, RoutineOutcome, RoutineResult, Surroundings, run_routine
 from actuation.scene import Scene
 from actuation.world import World
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
-from eli_kg.zone_wait import ZoneWait
+from eli_kg.zone_wait import ZoneWait, solid_pixels
 from perception.calibration import Homography
 from perception.changes import found_again, scene_changes
 from perception.config import PerceptionConfig
@@ -45,6 +45,13 @@ SETS_BACK = ("GrabCycle", "HandOff")  # routines that end with the object set ba
 PUT_BACK_WITHIN = 0.02  # metres: set back farther than this from its place, it is taken back again
 HIGHEST_OFFER = 0.30  # metres: the hand-off's offer is held at most this high (above tall neighbours)
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
+# The object in the hand or taken from its place is drawn this much wider and taller than
+# it was perceived (it hangs a little off centre or tilted in the fingers).
+OWN_SOLID_SLACK = 0.015
+# A footprint reaching this far into the transfer zone makes a look's view of it no view of
+# the empty zone (a hand held there is seen as a large solid reaching well in); objects
+# standing at its edge are part of the still scene and may be in the view.
+ZONE_EDGE = 0.02
 
 
 def keep_hold() -> bool:
@@ -158,8 +165,14 @@ class SimRobot:
         self._attending: str | None = None  # the object the hand was last sent to
         self._reported: set[str] = set()  # disturbed objects already reported since the last look
         # Hand-off waits watch the camera for a click in the transfer zone (Fig. 8), never
-        # the simulator's own knowledge of its simulated hand.
-        self.zone_wait = ZoneWait(lambda: _rgb8(self.world.render().rgb), self.world.sim_time, self.config)
+        # the simulator's own knowledge of its simulated hand: against the empty zone as
+        # last seen (a look with nothing in the zone), its own arm and object left out.
+        self._zone_reference: np.ndarray | None = None
+        self._handing: Target | None = None  # the object the running routine takes, as perceived
+        self._arm_pixels: tuple[tuple[float, ...], np.ndarray] | None = None  # the arm's mask at some joints
+        self.zone_wait = ZoneWait(lambda: _rgb8(self.world.render().rgb), self.world.sim_time, self.config,
+                                  reference=self._zone_reference_now, own_pixels=self._own_pixels,
+                                  offering=self._offering)
         self._body = replace(self._arm_body, tick=self._tick, wait_user_click_in_zone=self.zone_wait)
 
     # -- seeing ------------------------------------------------------------------
@@ -172,6 +185,9 @@ class SimRobot:
         self.needs_look = False
         self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
         self._reported = set()
+        # the view of the zone to compare a hand-off's frames with: only from a look that shows
+        # the zone empty (a hand held there now would otherwise never be seen to be there)
+        self._zone_reference = _rgb8(frame.rgb).copy() if _zone_empty(self._percept) else None
         return self._percept
 
     def user_points_at(self, object_id: str) -> Click | None:
@@ -204,6 +220,7 @@ class SimRobot:
         releases = ROUTINES[routine].releases_to_person if routine in ROUTINES else False
         if releases:
             self.world.hand.start_fetch()
+        self._handing, self._planner.chosen = target, None
         result = run_routine(routine, replace(self._body, may_release=may_release), target, numbers,
                              surroundings=self._surroundings())
         if releases:
@@ -258,6 +275,41 @@ class SimRobot:
         result = run_routine("TableMove", self._body, replace(where, place=place.centre), surroundings=self._surroundings())
         self.needs_look = True
         return result.ok
+
+    def _zone_reference_now(self) -> np.ndarray | None:
+        """The empty zone's view, when the robot can also draw the object it hands over
+        (perceived with depth): else the zone wait snaps its background as it goes."""
+        known = self._handing is not None and self._handing.shape is not None
+        return self._zone_reference if known else None
+
+    def _offering(self) -> bool:
+        """The fingers, by their own feel, squeeze something: the object is held out."""
+        return self._arm_body.gripper_width() > GRASP_CHECK_WIDTH and self._arm_body.finger_force() >= GRIP_LOST_FORCE
+
+    def _own_pixels(self) -> np.ndarray:
+        """Where the robot itself covers the camera's view now, from its own models: the
+        arm at its joints, the object it holds (its perceived solid, where the fingers hold
+        it) and the place that object was taken from."""
+        joints, width = self.world.arm.joint_positions(), self._arm_body.gripper_width()
+        key = tuple(round(j, 3) for j in (*joints, width))
+        if self._arm_pixels is None or self._arm_pixels[0] != key:
+            self._arm_pixels = (key, self._planner.checker.arm_mask(joints, width, self.world.camera))
+        mask = self._arm_pixels[1].copy()
+        solid = self._handing.shape if self._handing is not None else None
+        if solid is None:
+            return mask
+        camera, size = self.world.camera, mask.shape
+        radius = math.hypot(solid.length, solid.width) / 2 + OWN_SOLID_SLACK
+        mask |= solid_pixels(camera.project, size, (solid.x, solid.y), radius, 0.0, solid.height + OWN_SOLID_SLACK)
+        if self._offering():
+            chosen = self._planner.chosen
+            grasp_z = chosen.grasp.z if chosen is not None and chosen.grasp is not None else (
+                self._held_grasp_z if self._held is not None else GRASP_HEIGHT)
+            hand = self._arm_body.hand_pose()
+            bottom = hand.z - grasp_z
+            mask |= solid_pixels(camera.project, size, (hand.x, hand.y), radius, bottom - OWN_SOLID_SLACK,
+                                 bottom + solid.height + OWN_SOLID_SLACK)
+        return mask
 
     @property
     def holding(self) -> Obstacle | None:
@@ -385,6 +437,20 @@ class SimRobot:
     def close(self) -> None:
         self._planner.close()
         self.world.close()
+
+
+def _zone_empty(percept: Percept) -> bool:
+    """No perceived object stands in the transfer zone (its footprint, from depth where known)."""
+    for d in percept.objects:
+        if d.solid is not None:
+            centre, reach = d.solid.centre, math.hypot(d.solid.length, d.solid.width) / 2
+        elif d.table_xy is not None:
+            centre, reach = d.table_xy, (d.width_m or 0.0) / 2
+        else:
+            return False  # somewhere it cannot place: it might be in the zone
+        if math.hypot(centre[0] - TRANSFER.x, centre[1] - TRANSFER.y) < TRANSFER.radius + reach - ZONE_EDGE:
+            return False
+    return True
 
 
 def _rgb8(rgb: np.ndarray) -> np.ndarray:

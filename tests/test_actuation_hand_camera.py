@@ -130,3 +130,30 @@ def test_a_hand_resting_just_short_of_the_zone_under_the_arm_is_a_click() -> Non
 def test_a_hand_resting_well_away_from_the_zone_is_no_click() -> None:
     wait = _zone_wait_on([None] * 4 + [(80, 200), (100, 190), (110, 185)])
     assert not any(wait() for _ in range(40))
+
+
+def test_a_hand_already_held_open_in_the_zone_gets_the_object(session):
+    """The person holds their hand open in the zone before the arm gets there and closes it
+    on the object without moving: the camera sees no arrival, only a hand that is there
+    (compared with the empty zone the robot saw, its own arm and the object left out)."""
+    world = session.robot.world
+    world.hand.waits_in_zone = True
+    world.hand.gives_back = False  # keeps it: where the object ends up shows who has it
+    record = session.say("Eli, give me the green object.")
+    assert [(a.routine, a.truth, a.status, a.reason) for a in record.actions] == [
+        ("HandOff", "green_bottle", "failed", "not_given_back")]
+    assert record.say.startswith("I let go of the green bottle")
+    assert world.object_in_gripper() is None
+    assert world.pose("green_bottle").bottom > 0.02  # in the person's hand, not on the table
+    assert session.robot.zone_wait.present_clicks == 1  # seen as already there, not as arriving
+
+
+def test_a_hand_already_open_in_the_zone_gives_the_object_back_and_it_is_put_back(session):
+    world = session.robot.world
+    world.hand.waits_in_zone = True
+    start = world.pose("green_bottle")
+    record = session.say("Eli, give me the green object.")
+    assert record.say == "Here you go Thanks."
+    assert world.hand.handoffs_done == 1
+    end = world.pose("green_bottle")
+    assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright("green_bottle")
