@@ -23,6 +23,7 @@ from actuation.planner import planner_for
 from actuation.pose import angle_difference, wrap_angle
 from actuation.routines import GRIP_LOST_FORCE, ROUTINES, RoutineOutcome, RoutineResult, Surroundings, run_routine
 from actuation.scene import Scene
+from actuation.camera import CameraFrame
 from actuation.world import World
 from eli_kg.reasoning.facts import RuleLimits
 from eli_kg.scene_bridge import OBSTACLE_PREFIX
@@ -30,7 +31,7 @@ from eli_kg.zone_wait import ZoneWait, solid_pixels
 from perception.calibration import Homography
 from perception.changes import found_again, scene_changes
 from perception.config import PerceptionConfig
-from perception.gesture import GestureTracker
+from perception.gesture import GestureTracker, find_motion, motion_mask
 from perception.pipeline import perceive
 from perception.types import BBox, Click, DetectedObject, Percept
 
@@ -52,6 +53,7 @@ OWN_SOLID_SLACK = 0.015
 # the empty zone (a hand held there is seen as a large solid reaching well in); objects
 # standing at its edge are part of the still scene and may be in the view.
 ZONE_EDGE = 0.02
+STILL_VIEW_TIMEOUT = 5.0  # simulated seconds a glance waits for the view to hold still (a person's hand leaving)
 
 
 def keep_hold() -> bool:
@@ -322,7 +324,7 @@ class SimRobot:
         The arm's own pixels, drawn from the robot's model of itself, are left unjudged."""
         if self._percept is None:
             return []
-        frame = self.world.render()
+        frame = self._still_view()
         arm = self._planner.checker.arm_mask(self.world.arm.joint_positions(), self._arm_body.gripper_width(),
                                              self.world.camera)
         arm = cv2.dilate(arm.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
@@ -336,6 +338,22 @@ class SimRobot:
                 self._reported.add(oid)
                 found.append(oid)
         return found
+
+    def _still_view(self) -> CameraFrame:
+        """A frame once the view holds still (two frames in a row alike), the arm holding
+        where it is: a person's hand on its way out of view after a hand-off hides and
+        merges objects, which a glance would take for objects moved or gone."""
+        frame = self.world.render()
+        cfg, until = self.config, self.world.sim_time() + STILL_VIEW_TIMEOUT
+        while self.world.sim_time() < until:
+            next_frame = self.world.sim_time() + FRAME_PERIOD
+            while self.world.sim_time() < next_frame:
+                self._arm_body.tick()
+            previous, frame = frame, self.world.render()
+            if find_motion(motion_mask(_rgb8(frame.rgb), _rgb8(previous.rgb), cfg.motion_threshold),
+                           cfg.motion_min_pixels) is None:
+                break
+        return frame
 
     def _surroundings(self) -> Surroundings:
         """The planner's view: the obstacles of the last look, what is held, what the hand is at."""

@@ -88,7 +88,7 @@ class ZoneWait:
         self._next_frame = -math.inf
         self._against: np.ndarray | None = None  # the reference view this wait compares with
         self._must_leave = False  # a hand in the zone is the one that just took the object
-        self._first_seen: bool | None = None  # was a hand already at the zone in the first frame?
+        self._first_seen: bool | None = None  # has a hand been at the zone ever since the first frame?
 
     def __call__(self) -> bool:
         now = self.sim_time()
@@ -130,8 +130,8 @@ class ZoneWait:
             near[grown] = reference[grown]
         seen = self._tracker.motion(near)
         at_zone = seen is not None and self._near_zone_box(*seen.corner)
-        if self._first_seen is None:
-            self._first_seen = at_zone
+        if self._first_seen is None or not at_zone:
+            self._first_seen = at_zone  # there from the first frame on, never gone in between
         if self._must_leave:
             self._must_leave = at_zone  # armed once the hand that took the object is gone from the zone
             return False

@@ -157,3 +157,61 @@ def test_a_hand_already_open_in_the_zone_gives_the_object_back_and_it_is_put_bac
     assert world.hand.handoffs_done == 1
     end = world.pose("green_bottle")
     assert math.hypot(end.x - start.x, end.y - start.y) < 0.02 and world.upright("green_bottle")
+
+
+def _zone_wait_against(tips: list[tuple[int, int] | None], offering: bool = True, with_reference: bool = True,
+                       held: tuple[int, int, int, int] | None = None):
+    """A ZoneWait fed synthetic frames against a reference view of the empty table; `held`
+    is a box (x0, y0, x1, y1) the robot's own object covers, in the zone, in every frame."""
+    import numpy as np
+
+    from eli_kg.zone_wait import ZoneWait
+    from perception.config import PerceptionConfig
+    from perception.types import BBox
+
+    height, width = 240, 320
+    empty = np.full((height, width, 3), (190, 140, 90), np.uint8)
+    frames = iter(tips)
+    clock = {"t": 0.0}
+    own = np.zeros((height, width), bool)
+    if held is not None:
+        own[held[1]:held[3], held[0]:held[2]] = True
+
+    def render() -> np.ndarray:
+        image = empty.copy()
+        if held is not None:
+            image[own] = (30, 160, 40)
+        tip = next(frames, tips[-1])
+        if tip is not None:
+            x, y = tip
+            image[y:min(height, y + 30), max(0, x - 90):x + 1] = (235, 185, 150)
+        return image
+
+    def now() -> float:
+        clock["t"] += 0.1
+        return clock["t"]
+
+    return ZoneWait(render, now, PerceptionConfig(transfer_zone=BBox(150, 60, 230, 130)),
+                    reference=lambda: empty if with_reference else None, own_pixels=lambda: own,
+                    offering=lambda: offering)
+
+
+def test_a_hand_resting_in_the_zone_from_the_first_frame_is_seen_against_the_empty_zone() -> None:
+    resting = [(190, 100)] * 3
+    wait = _zone_wait_against(resting)
+    assert any(wait() for _ in range(20)) and wait.present_clicks == 1
+    snapped = _zone_wait_against(resting, with_reference=False)  # a background snapped with the hand in it
+    assert not any(snapped() for _ in range(40))
+
+
+def test_the_robots_own_object_in_the_zone_is_no_hand() -> None:
+    wait = _zone_wait_against([None], held=(170, 70, 215, 125))
+    assert not any(wait() for _ in range(40))
+
+
+def test_waiting_for_the_object_back_the_hand_that_took_it_must_leave_and_come_again() -> None:
+    stays = _zone_wait_against([(190, 100)], offering=False)
+    assert not any(stays() for _ in range(40))
+    comes_back = _zone_wait_against([(190, 100)] * 3 + [None] * 5 + [(120, 180), (160, 140), (190, 100)],
+                                    offering=False)
+    assert any(comes_back() for _ in range(40)) and comes_back.present_clicks == 0
