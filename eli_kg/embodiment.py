@@ -33,7 +33,8 @@ from perception.changes import found_again, scene_changes
 from perception.config import PerceptionConfig
 from perception.gesture import GestureTracker, find_motion, motion_mask
 from perception.pipeline import perceive
-from perception.types import BBox, Click, DetectedObject, Percept
+from perception.table_depth import fit_table_plane
+from perception.types import BBox, Click, DepthTableModel, DetectedObject, Percept
 
 ROUND_ELONGATION = 1.3  # below this length-to-width ratio a blob counts as round
 BOX_FILL = 0.88  # a blob filling this much of its enclosing rectangle is a box (a disc fills pi/4)
@@ -170,6 +171,7 @@ class SimRobot:
         # the simulator's own knowledge of its simulated hand: against the empty zone as
         # last seen (a look with nothing in the zone), its own arm and object left out.
         self._zone_reference: np.ndarray | None = None
+        self._table_plane: DepthTableModel | None = None  # the table's depth plane, from the last look (arm parked)
         self._handing: Target | None = None  # the object the running routine takes, as perceived
         self._arm_pixels: tuple[tuple[float, ...], np.ndarray] | None = None  # the arm's mask at some joints
         self.zone_wait = ZoneWait(lambda: _rgb8(self.world.render().rgb), self.world.sim_time, self.config,
@@ -186,6 +188,7 @@ class SimRobot:
         frame = self.world.render()
         self.needs_look = False
         self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        self._table_plane = fit_table_plane(frame.depth, self.config)
         self._reported = set()
         # the view of the zone to compare a hand-off's frames with: only from a look that shows
         # the zone empty (a hand held there now would otherwise never be seen to be there)
@@ -328,7 +331,8 @@ class SimRobot:
         arm = self._planner.checker.arm_mask(self.world.arm.joint_positions(), self._arm_body.gripper_width(),
                                              self.world.camera)
         arm = cv2.dilate(arm.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
-        glance = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        # the table has not moved: its depth plane as the last look found it, with the arm out of view
+        glance = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config, self._table_plane)
         ignore = {int(i.removeprefix(OBSTACLE_PREFIX)) for i in (target.shape.id if target and target.shape else None,
                                                                  self._attending) if i and i.startswith(OBSTACLE_PREFIX)}
         found = []

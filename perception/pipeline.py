@@ -33,13 +33,15 @@ class Detection:
 
 
 def perceive(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndarray | None = None,
-             config: PerceptionConfig = PerceptionConfig()) -> Percept:
-    """Find the table and the objects on it in one RGB frame (and optional depth, metres)."""
-    return detect(rgb, homography, depth, config).percept
+             config: PerceptionConfig = PerceptionConfig(), table_plane: DepthTableModel | None = None) -> Percept:
+    """Find the table and the objects on it in one RGB frame (and optional depth, metres).
+    `table_plane`: the table's depth plane as known from an earlier frame, used instead of
+    fitting one (a frame the arm reaches into can pull the fit off by centimetres)."""
+    return detect(rgb, homography, depth, config, table_plane).percept
 
 
 def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndarray | None = None,
-           config: PerceptionConfig = PerceptionConfig()) -> Detection:
+           config: PerceptionConfig = PerceptionConfig(), table_plane: DepthTableModel | None = None) -> Detection:
     """`perceive`, also keeping the outline of each object (in the same order) for drawing."""
     _check_frame(rgb, depth)
     if homography is not None:
@@ -50,7 +52,7 @@ def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndar
     if config.table_source == "depth":
         if depth is None:
             raise ValueError("table_source 'depth' needs a depth image")
-        table = fit_table_plane(depth, config)
+        table = table_plane or fit_table_plane(depth, config)
         mask = table_mask_from_depth(depth, table)
     elif config.table_source == "color":
         opponent = opponent_images(rgb, config.max_boost)
@@ -62,7 +64,7 @@ def detect(rgb: np.ndarray, homography: np.ndarray | None = None, depth: np.ndar
     plane: DepthTableModel | None = None
     if depth is not None and homography is not None and config.focal_px is not None:
         # heights come from the depth plane even when the table was found by colour
-        plane = table if isinstance(table, DepthTableModel) else fit_table_plane(depth, config)
+        plane = table if isinstance(table, DepthTableModel) else table_plane or fit_table_plane(depth, config)
         # a blob standing on two separate footprints is two objects touching in the image
         parts = tuple(p for b in blobs.blobs for p in split_blob(b, depth, plane, config.focal_px, homography))
         blobs = replace(blobs, blobs=parts)
