@@ -145,6 +145,8 @@ class ELI(DefinedNamespace):
     wantRelation: URIRef
     landmark: URIRef
     landmark2: URIRef
+    meantLandmark: URIRef
+    meantLandmark2: URIRef
     askedRelation: URIRef
     wantNumber: URIRef
     wantCheck: URIRef

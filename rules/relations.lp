@@ -12,7 +12,7 @@
 % Thresholds (#const, from data/spatial.toml): near_gap_mm, side_cone_pct, between_off_mm, same_pct.
 
 #defined ground/2. #defined subject/1. #defined asked/1. #defined asked_compare/1. #defined at_mm/3.
-#defined footprint_mm/3. #defined want/2. #defined object/1.
+#defined footprint_mm/3. #defined want/2. #defined object/1. #defined base/1.
 
 % --- directions: each object is left of, right of, in front of or behind another, by
 % whether it lies more to the side than forward or back (side_cone_pct)
@@ -20,6 +20,13 @@ related(O,L,left_of) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, XL > XO, (XL-XO)
 related(O,L,right_of) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, XO > XL, (XO-XL)*100 >= side_cone_pct*|YL-YO|.
 related(O,L,in_front_of) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, YL > YO, (YL-YO)*side_cone_pct > 100*|XL-XO|.
 related(O,L,behind) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, YO > YL, (YO-YL)*side_cone_pct > 100*|XL-XO|.
+
+% --- "the one on the far left / far right": the extreme one of those described, in the person's
+% frame (table x), where the paper's left / middle / right (reference.lp) go by image column
+leftmost_mm(X) :- want(position,far_left), X = #min{ X2 : base(O2), at_mm(O2,X2,_) }, base(O), at_mm(O,_,_).
+rightmost_mm(X) :- want(position,far_right), X = #max{ X2 : base(O2), at_mm(O2,X2,_) }, base(O), at_mm(O,_,_).
+position(O,far_left) :- base(O), at_mm(O,X,_), leftmost_mm(X).
+position(O,far_right) :- base(O), at_mm(O,X,_), rightmost_mm(X).
 
 % --- next to: the footprints at most near_gap_mm apart (centre distance less both radii)
 radius(O,R) :- footprint_mm(O,L,_), R = L/2.

@@ -20,6 +20,7 @@ RELATION_PHRASES = {"next_to": "rel_next_to", "left_of": "rel_left_of", "right_o
                     "in_front_of": "rel_in_front_of", "behind": "rel_behind", "between": "rel_between"}
 OPPOSITE_PHRASES = {"bigger": "less_bigger", "smaller": "less_smaller", "taller": "less_taller",
                     "shorter": "less_shorter", "wider": "less_wider", "narrower": "less_narrower"}
+FAR_PHRASES = {"far_left": "np_far_left", "far_right": "np_far_right"}  # the extreme positions said back
 SHAPE_PHRASES = {"box": "shape_box", "round": "shape_bottle", "ball": "shape_ball"}  # the SHAPE feature said back
 
 
@@ -68,6 +69,8 @@ def noun_phrase_words(replies: Replies, np: NounPhrase) -> str:
     if np.position:
         if np.position == "middle":
             return replies.phrase("np_in_middle", adjectives=adjectives, noun=noun)
+        if np.position in FAR_PHRASES:
+            return replies.phrase(FAR_PHRASES[np.position], adjectives=adjectives, noun=noun)
         return replies.phrase("np_at", adjectives=adjectives, noun=noun, position=np.position)
     if adjectives or np.shape:
         return replies.phrase("np_thing", adjectives=adjectives, noun=noun)

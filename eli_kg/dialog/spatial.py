@@ -12,7 +12,8 @@ from rdflib import URIRef
 
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome, Services, TurnContext
-from eli_kg.dialog.describe import OPPOSITE_PHRASES, RELATION_PHRASES, kind_words, noun_phrase_words, object_words
+from eli_kg.dialog.describe import OPPOSITE_PHRASES, RELATION_PHRASES, kind_words, noun_phrase_words, object_words, shape_noun
+from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import NounPhrase
 from eli_kg.reasoning.decide import Decision
 
@@ -41,17 +42,50 @@ def sentence(text: str) -> str:
     return text[:1].upper() + text[1:]
 
 
+LANDMARK_QUESTIONS = ("landmark", "landmark2")  # pending "Which white thing do you mean?" about landmark 1 or 2
+
+
 def unclear_landmark(services: Services, ctx: TurnContext, decision: Decision,
                      plural_ok: bool = False) -> TurnOutcome | None:
     """Why the landmarks cannot be used, if they cannot: one not seen, or one that may be several
-    objects (two are fine for "between the two white things" when `plural_ok`)."""
+    objects (two are fine for "between the two white things" when `plural_ok`), asked which."""
     for np, found in zip(ctx.request.noun_phrase.landmarks, decision.grounds):
         if not found:
             return TurnOutcome(say=(services.replies.say("none_seen", description=noun_phrase_words(services.replies, np)),),
                                decision=DecisionCode.NONE)
-        if len(found) > 1 and not (plural_ok and len(found) == 2 and len(decision.grounds) == 1):
-            return TurnOutcome(say=(services.replies.say("landmark_unclear", what=kind_words(services.replies, np)),),
-                           decision=DecisionCode.CONFUSED_LANDMARK)
+    return ask_landmark(services, ctx, decision, ctx.utterance, plural_ok)
+
+
+def ask_landmark(services: Services, ctx: TurnContext, decision: Decision, pending_utterance: URIRef,
+                 plural_ok: bool = False) -> TurnOutcome | None:
+    """"Which white thing do you mean, the box or the bottle?" when a landmark may be several
+    objects; held open, so that the answer says which and the request is carried out
+    (handlers/landmark_answer.py). None when every landmark is one object (or, with
+    `plural_ok`, the one landmark of "between the two white things" is two)."""
+    grounds = decision.grounds
+    for index, (np, found) in enumerate(zip(ctx.request.noun_phrase.landmarks, grounds)):
+        if len(found) < 2 or (plural_ok and len(found) == 2 and len(grounds) == 1):
+            continue
+        what = kind_words(services.replies, np)
+        choices = choice_words(services, ctx, found)
+        said = services.replies.say("landmark_which", what=what, choices=choices) if choices else \
+            services.replies.say("landmark_unclear", what=what)
+        return TurnOutcome(say=(said,), decision=DecisionCode.CONFUSED_LANDMARK,
+                           change=StateChange(ask=LANDMARK_QUESTIONS[index], ask_utterance=pending_utterance,
+                                              asked_about=found))
+    return None
+
+
+def choice_words(services: Services, ctx: TurnContext, objects: Sequence[URIRef]) -> str | None:
+    """'the box or the bottle' (the shape nouns, when they tell them apart), else 'the white box or
+    the blue box'; None when even that does not."""
+    replies = services.replies
+    views = [ctx.scene.objects.get(o) for o in objects]
+    short = [object_words(replies, v) if v is None or v.model is not None
+             else replies.phrase("object_shape", shape=shape_noun(replies, v)) for v in views]
+    for words in (short, [object_words(replies, v) for v in views]):
+        if len(set(words)) == len(words):
+            return replies.phrase("list_either", rest=", ".join(words[:-1]), last=words[-1])
     return None
 
 

@@ -87,6 +87,9 @@ class Reasoner:
         """What each landmark may be: its own pattern resolved over the same scene, its landmarks first."""
         found: list[tuple[str, ...]] = []
         for ground in grounds:
+            if ground.meant:  # the person said which object it is ("Which white thing?" - "the box")
+                found.append(ground.meant)
+                continue
             inner = self._grounds(scene, ground.grounds)
             atoms = scene + ground.wants + ("needs(ground).",) + _ground_atoms(inner)
             solution = solve(self.rules.texts, "\n".join(atoms), self.constants)

@@ -33,6 +33,7 @@ class Ground:
 
     wants: tuple[str, ...]
     grounds: tuple["Ground", ...] = ()
+    meant: tuple[str, ...] = ()  # the object the person said it is, when asked which (its constant)
 
 
 @dataclass(frozen=True)
@@ -139,7 +140,7 @@ class FactBuilder:
         grounds: tuple[Ground, ...] = ()
         if utterance is not None:
             atoms += self.request_atoms(utterance)
-            grounds = self.landmarks(utterance)
+            grounds = self.landmarks(utterance, ids)
         atoms += self.taught.atoms(utterance)  # rules taught by talk (rules/taught.lp)
         atoms += list(extra_request)
         return FactBase(tuple(atoms), {v: as_iri(k) for k, v in ids.items()}, scene, grounds)
@@ -149,21 +150,31 @@ class FactBuilder:
         rows = self.memory.query(read_query(__file__, "request_pattern"), {"utterance": utterance}).rows
         return want_atoms((row["property"], row["value"]) for row in rows)
 
-    def landmarks(self, utterance: URIRef) -> tuple[Ground, ...]:
-        """The utterance's landmarks (eli:landmark, eli:landmark2) and theirs, one level down."""
+    def landmarks(self, utterance: URIRef, ids: Mapping[Identifier, str] | None = None) -> tuple[Ground, ...]:
+        """The utterance's landmarks (eli:landmark, eli:landmark2) and theirs, one level down;
+        a landmark the person said which object it is (asked which) is that object, if seen
+        (`ids`: the turn's constants of scene objects)."""
         rows = self.memory.query(read_query(__file__, "landmark_patterns"), {"utterance": utterance}).rows
         values: dict[tuple[object, object], list[tuple[object, object]]] = {}
         for row in rows:
             values.setdefault((row["first"], row.get("second")), []).append((row["property"], row["value"]))
+        meant: dict[object, str] = {}
+        if values and ids:
+            for row in self.memory.query(read_query(__file__, "landmark_meant"), {"utterance": utterance}).rows:
+                if row["object"] in ids:
+                    meant[_MEANT_OF[as_iri(row["link"])]] = ids[row["object"]]
 
         def ground(first: object, second: object) -> Ground:
             inner = tuple(ground(first, link) for link in _LINKS if second is None and (first, link) in values)
-            return Ground(tuple(want_atoms(values.get((first, second), []))), inner)
+            said = (meant[first],) if second is None and first in meant else ()
+            return Ground(tuple(want_atoms(values.get((first, second), []))), inner, said)
 
         return tuple(ground(link, None) for link in _LINKS if (link, None) in values)
 
 
 _LINKS = (ELI.landmark, ELI.landmark2)
+MEANT_LINKS = (ELI.meantLandmark, ELI.meantLandmark2)  # the person's answer to which landmark, per link
+_MEANT_OF = dict(zip(MEANT_LINKS, _LINKS))
 _WANTS = {ELI.wantShape: "shape", ELI.wantHeight: "height", ELI.wantWidth: "width", ELI.wantMost: "most",
           ELI.wantClosest: "closest", ELI.wantRelation: "relation", ELI.askedRelation: "asked_relation",
           KNOW.wantOwner: "owner"}

@@ -18,6 +18,8 @@ from eli_kg.dialog import taught_caution as caution
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.interpret import NounPhrase
 from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION, answer_own_offer
+from eli_kg.dialog.handlers.landmark_answer import answer_landmark
+from eli_kg.dialog.spatial import LANDMARK_QUESTIONS
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.clingo_runner import name_term
 
@@ -47,6 +49,8 @@ class Answer(Handler):
             return item_kinds.answer_is_medicine(services, ctx, turn.rerun_pending)
         if state.pending == teaching.RETEACH_QUESTION:
             return teaching.answer_reteach(services, about.ctx, answer.answer == "yes")
+        if state.pending in LANDMARK_QUESTIONS:
+            return answer_landmark(turn)
         handler = turn.handlers[pending.kind]
         if state.pending == blocked.MOVE_QUESTION:
             return _move_then_do(turn, handler)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.decisions import DecisionCode
-from eli_kg.dialog import acting, asking, handover
+from eli_kg.dialog import acting, asking, handover, spatial
 from eli_kg.dialog.context import TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
@@ -34,6 +34,10 @@ def _decided(turn: Turn, handler: Handler, decision: Decision, pending_utterance
     if decision.kind is DecisionKind.COUNT:
         return asking.answer_count(services, ctx, decision)
     np = ctx.request.noun_phrase
+    if decision.kind in (DecisionKind.CONFUSED, DecisionKind.SUGGEST):  # unsure which landmark? ask that first
+        asked = spatial.ask_landmark(services, ctx, decision, pending_utterance, plural_ok=np.relation == "between")
+        if asked is not None:
+            return asked
     if decision.kind is DecisionKind.NONE and (np.name or np.dictated):
         return missing_item(turn, np.name or np.dictated or "")
     return acting.unresolved(services, ctx, decision, pending_utterance)
