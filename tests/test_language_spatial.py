@@ -38,7 +38,9 @@ SENTENCES = [
     ("Eli, grab the reddest thing.", {"CMD": "hand_grab", "MOST": "most_red"}),
     ("Eli, grab the tallest bottle.", {"CMD": "hand_grab", "HEIGHT": "tall", "SHAPE": "round"}),
     ("Eli, how many big things do you see?", {"QUERY": "how_many", "SIZE": "big"}),
-    ("Eli, point at the one on the far left.", {"CMD": "hand_indicate", "POSITION": "left"}),
+    ("Eli, point at the one on the far left.", {"CMD": "hand_indicate", "POSITION": "far_left"}),
+    ("Eli, grab the far right bottle.", {"CMD": "hand_grab", "POSITION": "far_right", "SHAPE": "round"}),
+    ("Eli, point at the leftmost bottle.", {"CMD": "hand_indicate", "POSITION": "left", "SHAPE": "round"}),
     ("Eli, grab the bottle closest to me.", {"CMD": "hand_grab", "SHAPE": "round", "CLOSEST": "me"}),
     ("Eli, grab the white box.", {"CMD": "hand_grab", "COLOR": "white", "SHAPE": "box"}),
     ("Eli, grab the white bottle.", {"CMD": "hand_grab", "COLOR": "white", "SHAPE": "round"}),
@@ -127,3 +129,21 @@ def test_the_grown_grammar_parses_each_figure_sentence_to_the_papers_frame(figur
     assert result.ok, (said, result.error)
     # dictated words are carried as said, so only their case may differ
     assert {k: v.casefold() for k, v in result.slots.items()} == {k: v.casefold() for k, v in slots.items()}
+
+
+@pytest.mark.parametrize(("text", "noun_phrase"), [
+    ("the box", NounPhrase(shape="box")),
+    ("the one on the left", NounPhrase(position="left")),
+    ("the white bottle", NounPhrase(color="white", shape="round")),
+    ("Eli, the one on the far right.", NounPhrase(position="far_right")),
+])
+def test_an_answer_that_says_which_is_a_noun_phrase(text, noun_phrase):
+    """'Which white thing do you mean, the box or the bottle?' - 'the box'."""
+    request = request_from_slots(EMPTY.parse(text, expecting_answer=True).meaning)
+    assert request.kind is RequestKind.ANSWER and request.noun_phrase == noun_phrase
+
+
+@pytest.mark.parametrize("text", ["this one", "that", "yes", "No, the other one."])
+def test_the_papers_answers_keep_their_slots(text):
+    """An article starts the new answers, so "this one" still answers "Do you mean this one?"."""
+    assert "ANSWER" in EMPTY.parse(text, expecting_answer=True).slots
