@@ -11,9 +11,11 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import clingo
+import clingo.ast
 
 _CONSTANT = re.compile(r"^[a-z][a-z0-9_]*$")  # a word clingo reads as a constant
 _LOCATION = re.compile(r"^(?P<path>.*?):(?P<line>\d+):(?P<col>\d+)(?:-\d+(?::\d+)?)?: (?P<kind>\w+): (?P<msg>.*)$", re.S)
@@ -35,6 +37,19 @@ class RuleText:
 
     path: Path
     text: str
+
+    @cached_property
+    def parsed(self) -> tuple[tuple[clingo.ast.AST, ...] | None, tuple[str, ...]]:
+        """The program's statements, parsed once (a turn grounds the rules again and again, and
+        parsing their text was a third of each solve); or None and clingo's messages."""
+        statements: list[clingo.ast.AST] = []
+        messages: list[str] = []
+        try:
+            clingo.ast.parse_string(self.text, statements.append,
+                                    logger=lambda _code, message: messages.append(message), message_limit=MESSAGE_LIMIT)
+        except RuntimeError:
+            return None, tuple(messages)
+        return tuple(statements), ()
 
 
 @dataclass(frozen=True)
@@ -93,11 +108,16 @@ def _ground(programs: Sequence[RuleText], facts: str, constants: Mapping[str, in
     """Add every program then the facts, and ground; a file that fails is named with its line."""
     messages: list[str] = []
     control = _control(messages, constants)
-    for program in programs:
-        try:
-            control.add("base", [], program.text)
-        except RuntimeError:
-            raise clingo_error(program.path, messages, "clingo could not parse it") from None
+    with clingo.ast.ProgramBuilder(control) as builder:
+        for program in programs:
+            statements, errors = program.parsed
+            if statements is None:
+                raise clingo_error(program.path, errors, "clingo could not parse it")
+            try:
+                for statement in statements:
+                    builder.add(statement)
+            except RuntimeError:
+                raise clingo_error(program.path, messages, "clingo could not parse it") from None
     try:
         control.add("base", [], facts)
         control.ground([("base", [])])

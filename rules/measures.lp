@@ -11,7 +11,7 @@
 % Thresholds (#const, from data/spatial.toml): round_tall_pct, ball_low_pct, clearly_pct.
 
 #defined solid/2. #defined footprint_mm/3. #defined height_mm/2. #defined at_mm/3. #defined robot_at/2.
-#defined want/2. #defined pixels/2. #defined share/3. #defined width_mm/2. #defined object/1.
+#defined want/2. #defined needs/1. #defined pixels/2. #defined share/3. #defined width_mm/2. #defined object/1.
 
 % --- shape nouns: box/block = a rectangular footprint; bottle/can/cup = round and taller
 % than wide; ball = round and about as tall as wide. "thing" and "object" ask nothing.
@@ -55,9 +55,13 @@ rank(from_you,min) :- want(closest,you).
 
 % --- graded words: "big" = clearly bigger than most others on the table (more than half
 % of them), so "how many big things do you see?" counts every big one.
+% Grades are worked out only for the requests that use them (counts, yes/no, lists, "which"):
+% every pair of objects is compared, which a turn about one object need not pay for.
 graded(size). graded(height). graded(width).
-on_table(N) :- N = #count{ O : object(O) }.
-clearly_more(O,Q,M) :- graded(M), measure(O,M,V), measure(Q,M,W), O != Q, V*100 >= clearly_pct*W.
-clearly_less(O,Q,M) :- graded(M), measure(O,M,V), measure(Q,M,W), O != Q, V*clearly_pct <= W*100.
-grade(O,M,max) :- graded(M), measure(O,M,_), on_table(N), K = #count{ Q : clearly_more(O,Q,M) }, 2*K >= N.
-grade(O,M,min) :- graded(M), measure(O,M,_), on_table(N), K = #count{ Q : clearly_less(O,Q,M) }, 2*K >= N.
+grading_need(count). grading_need(exist). grading_need(plural). grading_need(which). grading_need(check).
+grading :- needs(G), grading_need(G).
+on_table(N) :- grading, N = #count{ O : object(O) }.
+clearly_more(O,Q,M) :- grading, graded(M), measure(O,M,V), measure(Q,M,W), O != Q, V*100 >= clearly_pct*W.
+clearly_less(O,Q,M) :- grading, graded(M), measure(O,M,V), measure(Q,M,W), O != Q, V*clearly_pct <= W*100.
+grade(O,M,max) :- grading, graded(M), measure(O,M,_), on_table(N), K = #count{ Q : clearly_more(O,Q,M) }, 2*K >= N.
+grade(O,M,min) :- grading, graded(M), measure(O,M,_), on_table(N), K = #count{ Q : clearly_less(O,Q,M) }, 2*K >= N.

@@ -14,12 +14,17 @@
 #defined ground/2. #defined subject/1. #defined asked/1. #defined asked_compare/1. #defined at_mm/3.
 #defined footprint_mm/3. #defined want/2. #defined object/1. #defined base/1.
 
+% Relations between every two objects are worked out only when the request is about one
+% (a noun phrase with a relation, or a yes/no question about one), not on every turn.
+relations_needed :- want(relation,_).
+relations_needed :- asked(_).
+
 % --- directions: each object is left of, right of, in front of or behind another, by
 % whether it lies more to the side than forward or back (side_cone_pct)
-related(O,L,left_of) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, XL > XO, (XL-XO)*100 >= side_cone_pct*|YL-YO|.
-related(O,L,right_of) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, XO > XL, (XO-XL)*100 >= side_cone_pct*|YL-YO|.
-related(O,L,in_front_of) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, YL > YO, (YL-YO)*side_cone_pct > 100*|XL-XO|.
-related(O,L,behind) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, YO > YL, (YO-YL)*side_cone_pct > 100*|XL-XO|.
+related(O,L,left_of) :- relations_needed, at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, XL > XO, (XL-XO)*100 >= side_cone_pct*|YL-YO|.
+related(O,L,right_of) :- relations_needed, at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, XO > XL, (XO-XL)*100 >= side_cone_pct*|YL-YO|.
+related(O,L,in_front_of) :- relations_needed, at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, YL > YO, (YL-YO)*side_cone_pct > 100*|XL-XO|.
+related(O,L,behind) :- relations_needed, at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, YO > YL, (YO-YL)*side_cone_pct > 100*|XL-XO|.
 
 % --- "the one on the far left / far right": the extreme one of those described, in the person's
 % frame (table x), where the paper's left / middle / right (reference.lp) go by image column
@@ -29,9 +34,9 @@ position(O,far_left) :- base(O), at_mm(O,X,_), leftmost_mm(X).
 position(O,far_right) :- base(O), at_mm(O,X,_), rightmost_mm(X).
 
 % --- next to: the footprints at most near_gap_mm apart (centre distance less both radii)
-radius(O,R) :- footprint_mm(O,L,_), R = L/2.
-radius(O,0) :- at_mm(O,_,_), not footprint_mm(O,_,_).
-related(O,L,next_to) :- at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, radius(O,RO), radius(L,RL),
+radius(O,R) :- relations_needed, footprint_mm(O,L,_), R = L/2.
+radius(O,0) :- relations_needed, at_mm(O,_,_), not footprint_mm(O,_,_).
+related(O,L,next_to) :- relations_needed, at_mm(O,XO,YO), at_mm(L,XL,YL), O != L, radius(O,RO), radius(L,RL),
                         (XO-XL)*(XO-XL) + (YO-YL)*(YO-YL) <= (near_gap_mm+RO+RL)*(near_gap_mm+RO+RL).
 
 % --- between A and B: past A and short of B along the line from A to B, and at most
