@@ -121,3 +121,18 @@ def test_a_bad_spatial_config_names_the_file_and_the_key(tmp_path: Path):
     with pytest.raises(SpatialConfigError) as err:
         read_spatial(path)
     assert str(path) in str(err.value) and "near_gap_mm" in str(err.value)
+
+
+def test_far_left_is_the_extreme_one_in_the_persons_frame_not_the_image_column(reasoner):
+    """The paper's "left" is the leftmost base point in the image; "far left" the smallest table
+    x (the person's frame). Here perspective puts o2's base point left of o1's in the image
+    while o1 lies further left on the table."""
+    scene = [line for line in SCENE if not line.startswith("image_x")] + \
+        ["image_x(o1,150). image_x(o2,140). image_x(o3,300). image_x(o4,400). image_x(o5,310)."]
+    facts = FactBase(tuple(scene) + ("needs(unique).", "want(position,far_left)."), OBJECTS, tuple(scene))
+    assert target(reasoner.decide(facts)) == "o1"
+    paper = FactBase(tuple(scene) + ("needs(unique).", "want(position,left)."), OBJECTS, tuple(scene))
+    assert target(reasoner.decide(paper)) == "o2"
+    white = FactBase(tuple(scene) + ("needs(unique).", "want(position,far_right).", "want(color,white)."),
+                     OBJECTS, tuple(scene))
+    assert target(reasoner.decide(white)) == "o4"
