@@ -139,16 +139,21 @@ class FactBuilder:
         atoms += [f"needs({need})." for need in needs]
         grounds: tuple[Ground, ...] = ()
         if utterance is not None:
-            atoms += self.request_atoms(utterance)
-            grounds = self.landmarks(utterance, ids)
+            pattern = self._pattern(utterance)
+            atoms += want_atoms(pattern)
+            if any(prop in _LINKS for prop, _ in pattern):  # landmarks only when it has some
+                grounds = self.landmarks(utterance, ids)
         atoms += self.taught.atoms(utterance)  # rules taught by talk (rules/taught.lp)
         atoms += list(extra_request)
         return FactBase(tuple(atoms), {v: as_iri(k) for k, v in ids.items()}, scene, grounds)
 
     def request_atoms(self, utterance: URIRef) -> list[str]:
         """The utterance's query pattern (its `eli:asks` node) as want/1,2 facts."""
+        return want_atoms(self._pattern(utterance))
+
+    def _pattern(self, utterance: URIRef) -> list[tuple[object, object]]:
         rows = self.memory.query(read_query(__file__, "request_pattern"), {"utterance": utterance}).rows
-        return want_atoms((row["property"], row["value"]) for row in rows)
+        return [(row["property"], row["value"]) for row in rows]
 
     def landmarks(self, utterance: URIRef, ids: Mapping[Identifier, str] | None = None) -> tuple[Ground, ...]:
         """The utterance's landmarks (eli:landmark, eli:landmark2) and theirs, one level down;
