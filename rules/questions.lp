@@ -7,7 +7,7 @@
 %   needs(check).   "is it big?", "is it red?" once "it" is resolved: about(O), want(check,P)
 
 #defined about/1. #defined needs/1. #defined want/2. #defined object/1. #defined grade/3.
-#defined dominant/2. #defined candidates/1. #defined rank/2. #defined graded/1.
+#defined dominant/2. #defined candidates/1. #defined rank/2. #defined graded/1. #defined grading/0.
 
 % --- plain size words, graded (rules/measures.lp's grade/3: "big" is clearly bigger than
 % most others on the table). Counting, lists and yes/no questions are about every object that
@@ -17,7 +17,7 @@ by_grade(M) :- rank(M,_), graded(M), needs(exist).
 by_grade(M) :- rank(M,_), graded(M), needs(plural).
 size_grade(O,big) :- grade(O,size,max).
 size_grade(O,small) :- grade(O,size,min), not grade(O,size,max).
-size_grade(O,medium) :- object(O), not size_grade(O,big), not size_grade(O,small).
+size_grade(O,medium) :- grading, object(O), not size_grade(O,big), not size_grade(O,small).
 
 % --- "is there ...?": yes when something fits (as many as asked, if a number was said)
 decision(yes) :- needs(exist), candidates(N), N > 0, not want(number,_).
