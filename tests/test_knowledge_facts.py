@@ -160,6 +160,18 @@ def test_a_rule_about_a_persons_things_holds_for_hers_only_across_a_restart(tmp_
     with robot(store, lifelog) as eli:
         refused = eli.say("Eli, grab Anna's cup.")
         assert refused.decision == "refuse:taught" and grabbed(refused) == [] and not refused.actions
+        assert refused.say == "You told me never to touch Anna's cup."  # the rule's own words, not its shape
+        assert eli.say("Eli, why not?").say == "Because you told me never to touch Anna's cup."
         assert grabbed(eli.say("Eli, grab the green cup.")) == ["green_mug"]  # not hers: allowed
         assert eli.say("Eli, you may grab Anna's cup.").decision == "forget:rule"
         assert grabbed(eli.say("Eli, grab Anna's cup.")) == ["blue_cup"]
+
+
+def test_a_rule_about_my_things_is_said_back_with_its_colour_and_noun_after_a_restart(tmp_path):
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        assert eli.say("Eli, the green cup is mine.").decision == "learn:owner"
+        assert eli.say("Eli, never give me my green cup.").decision == "learn:rule"
+    with robot(store, lifelog) as eli:
+        refused = eli.say("Eli, give me my cup.")
+        assert refused.say == "You told me never to give you your green cup." and not refused.actions

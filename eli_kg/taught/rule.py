@@ -74,6 +74,8 @@ class TaughtRule:
     protects: URIRef | None = None  # whom a prohibition was said for: the speaker
     awaiting: bool = False  # a conflict with an earlier rule is being asked about
     exception_to: URIRef | None = None
+    noun: str | None = None  # the noun said ("cup" of "never touch Anna's cup"): how it is said back
+    owner_label: str | None = None  # the owner's name as memory has it ("me": the patient); read, not stored
 
     @property
     def absolute(self) -> bool:

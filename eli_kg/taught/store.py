@@ -19,6 +19,8 @@ from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.taught.rule import FEATURES, Condition, RuleKind, TaughtRule
 from eli_kg.taught.vocab import RULE_NS, TAUGHT
+from eli_kg.learning.knowledge import ME
+from eli_kg.vocab import PATIENT_NS
 
 _RULES = read_query(__file__, "taught_rules")
 _CONDITIONS = read_query(__file__, "rule_conditions")
@@ -26,6 +28,7 @@ _SIGNATURE = read_query(__file__, "rules_signature")
 _FROM_UTTERANCE = read_query(__file__, "rules_from_utterance")
 _LAST_FIRED = read_query(__file__, "last_fired_rule")
 _TEXT = read_query(__file__, "utterance_text")
+_OWNER_LABELS = read_query(__file__, "owner_labels")
 _CLASS_OF = {RuleKind.FORBID: TAUGHT.Prohibition, RuleKind.PERMIT: TAUGHT.Permission,
              RuleKind.PROPERTY: TAUGHT.QualityRule}
 _KIND_OF = {str(v): k for k, v in _CLASS_OF.items()}
@@ -62,6 +65,8 @@ def rule_triples(rule: TaughtRule, iri: URIRef, said_by: URIRef | None = None,
         triples.append((iri, TAUGHT.awaitsConfirmation, Literal(True)))
     if rule.exception_to is not None:
         triples.append((iri, TAUGHT.exceptionTo, rule.exception_to))
+    if rule.noun:
+        triples.append((iri, TAUGHT.noun, Literal(rule.noun)))
     return triples
 
 
@@ -78,6 +83,7 @@ class RuleStore:
             feature = str(row["feature"]).rsplit("#", 1)[-1]
             pairs.setdefault(str(row["rule"]), []).append((feature, str(row["value"])))
         found: dict[str, TaughtRule] = {}
+        labels: dict[str, str] | None = None
         for row in self.memory.query(_RULES).rows:
             key = str(row["rule"])
             kind = _KIND_OF.get(str(row["type"]))
@@ -93,10 +99,19 @@ class RuleStore:
                 at=at.toPython() if isinstance(at, Literal) else None,
                 protects=as_iri(row["protects"]) if row.get("protects") is not None else None,
                 awaiting=_flag(row.get("awaiting"), False),
-                exception_to=as_iri(row["exceptionTo"]) if row.get("exceptionTo") is not None else None)
+                exception_to=as_iri(row["exceptionTo"]) if row.get("exceptionTo") is not None else None,
+                noun=_text(row.get("noun")))
+            owner = rule.condition.value("owner")
+            if owner is not None:
+                labels = self._owner_labels() if labels is None else labels
+                rule = replace(rule, owner_label=ME if owner.startswith(PATIENT_NS) else labels.get(owner))
             if with_awaiting or not rule.awaiting:
                 found[key] = rule
         return sorted(found.values(), key=lambda r: (r.order, str(r.iri)))
+
+    def _owner_labels(self) -> dict[str, str]:
+        """Person IRI -> name."""
+        return {str(r["person"]): str(r["label"]) for r in self.memory.query(_OWNER_LABELS).rows}
 
     def signature(self) -> tuple[int, int]:
         """Changes whenever a rule is added, removed or edited in a way that changes its triples' count."""

@@ -41,6 +41,7 @@ class TAUGHT(DefinedNamespace):
     order: URIRef
     protects: URIRef
     sentence: URIRef
+    noun: URIRef
     awaitsConfirmation: URIRef
     exceptionTo: URIRef
     cautionedBy: URIRef

@@ -6,6 +6,7 @@ from datetime import datetime
 
 from eli_kg.replies import Replies
 from eli_kg.taught.rule import RuleKind, TaughtRule
+from eli_kg.learning.knowledge import ME
 
 # the reply keys (data/templates/replies.toml) each verb, shape and grade is said with
 VERB_KEYS = {"hand_give": "rule_verb_hand_give", "hand_grab": "rule_verb_hand_grab",
@@ -29,6 +30,10 @@ def what_words(replies: Replies, rule: TaughtRule) -> str:
     position = condition.value("position")
     where = "" if position is None else (replies.say("rule_where_middle") if position == "middle"
                                          else replies.say("rule_where", position=position))
+    if rule.owner_label is not None:  # "Anna's cup", "your cup": whose, in the words the rule was said with
+        owner = replies.say("rule_owner_me") if rule.owner_label == ME else \
+            replies.say("rule_owner_person", name=rule.owner_label)
+        return replies.say("rule_what_owned", owner=owner, adjectives=adjectives, noun=rule.noun or noun, where=where)
     return replies.say("rule_what_things", adjectives=adjectives, noun=noun, where=where)
 
 

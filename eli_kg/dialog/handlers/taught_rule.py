@@ -17,6 +17,10 @@ from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request
+from eli_kg.language import Parser
+from eli_kg.language.closest import with_attention
+from eli_kg.language.slots import LANDMARK_SLOTS
+from eli_kg.learning.knowledge import ME
 from eli_kg.taught.compile import load_cover
 from eli_kg.learning.knowledge import Knowledge
 from eli_kg.taught.rule import Condition, RuleKind, rule_from_request
@@ -45,7 +49,8 @@ class TaughtRuleHandler(Handler):
         owner = ctx.request.noun_phrase.owner
         if owner:  # "never touch Anna's cup": the rule is about what belongs to that person
             person = Knowledge(services.memory, services.patient).person_iri(owner, ctx.at)
-            rule = replace(rule, condition=Condition(rule.condition.pairs + (("owner", str(person)),)))
+            rule = replace(rule, condition=Condition(rule.condition.pairs + (("owner", str(person)),)),
+                           noun=said_noun(turn.parser, rule.sentence), owner_label=ME if owner == ME else owner)
         rule = replace(rule, at=ctx.at.toPython(),
                        protects=speaker(services) if rule.kind is not RuleKind.PROPERTY else None)
         earlier = store.rules()
@@ -105,6 +110,24 @@ def forget_rule(services: Services, ctx: TurnContext) -> TurnOutcome:
     store.remove(rule.iri)
     return TurnOutcome(say=(replies.say("forgot_rule", rule=rule_words(replies, rule)),),
                        decision=DecisionCode.FORGET_RULE, change=_keep(ctx))
+
+
+def said_noun(parser: Parser | None, sentence: str) -> str | None:
+    """The noun the rule's noun phrase was said with ("cup", "things"), from the sentence parsed
+    again (the slots keep only its shape)."""
+    if parser is None or not sentence:
+        return None
+    result = parser.parse(sentence)
+    if not result.ok:
+        result = parser.parse(with_attention(parser, sentence))
+    stack = [result.tree] if result.ok and result.tree is not None else []
+    while stack:
+        node = stack.pop()
+        if node.label == "obj":
+            return " ".join(node.words)
+        if node.label not in LANDMARK_SLOTS:
+            stack.extend(reversed(node.children))
+    return None
 
 
 def _sentence(services: Services, ctx: TurnContext) -> str:
