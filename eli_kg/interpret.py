@@ -237,7 +237,7 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return Request(RequestKind.CORRECT, NounPhrase(), asserted_name=slots.get("DICT"),
                        misheard=slots.get("NAME"))
     if "FACT" in slots:
-        return Request(RequestKind.FACT, np, asserted_name=slots.get("NAME") or slots.get("DICT"))
+        return Request(RequestKind.FACT, np, asserted_name=slots.get("DICT2") or slots.get("NAME") or slots.get("DICT"))
     if "ANSWER" in slots:
         return Request(RequestKind.ANSWER, np, answer=_ANSWERS.get(slots["ANSWER"], slots["ANSWER"]),
                        feedback=slots.get("FEEDBACK"))
@@ -306,9 +306,10 @@ def _knowledge_request(slots: Mapping[str, str]) -> Request | None:
         return Request(RequestKind.TELL, np, owner=owner_of(slots.get("OWNER", "me")), remembered=remembered)
     if "PURPOSE" in slots:
         return Request(RequestKind.TELL, np, purpose=slots["PURPOSE"], remembered=remembered)
-    asserted = slots.get("DICT") if "FACT" in slots and "NAME" not in slots else None
+    # "the green mug is Anna's": the noun and the possessive both dictated, the possessive second
+    asserted = slots.get("DICT2") or slots.get("DICT") if "FACT" in slots and "NAME" not in slots else None
     if "FACT" in slots and "NAME" not in slots and asserted is not None and is_possessive(asserted):
-        described = replace(noun_phrase(slots), dictated=None)
+        described = replace(noun_phrase(slots), dictated=slots.get("DICT") if "DICT2" in slots else None)
         return Request(RequestKind.TELL, described, owner=owner_of(asserted), remembered=remembered)
     if slots.get("FACT") == "is" and "NAME" in slots and "DICT" in slots and _only_named(slots):
         # "the Tylenol is a pain reliever": a learned name said to be a kind is a kind, not a new name

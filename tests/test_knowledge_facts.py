@@ -143,6 +143,12 @@ def test_told_facts_parse_to_what_was_said(name, kin, color):
     wanted = request_from_slots(_PARSER.parse(f"Eli, grab {name}'s {color} cup").meaning)
     assert (wanted.kind, wanted.noun_phrase.owner, wanted.noun_phrase.color) == (RequestKind.COMMAND, name, color)
     assert request_from_slots(_PARSER.parse(f"Eli, remember that {name} is my {kin}").meaning).remembered
+    # an unknown noun is dictated too: the possessive is still the owner, the noun what it is
+    unknown = request_from_slots(_PARSER.parse(f"Eli, the {color} mug is {name}'s").meaning)
+    assert (unknown.kind, unknown.owner, unknown.noun_phrase.color, unknown.noun_phrase.dictated) == \
+        (RequestKind.TELL, name, color, "mug")
+    named = request_from_slots(_PARSER.parse(f"Eli, the {color} mug is {name}").meaning)
+    assert (named.kind, named.asserted_name) == (RequestKind.FACT, name)  # the name, not the noun
 
 
 def test_a_condition_on_a_name_parses_with_its_object_word():
@@ -175,3 +181,17 @@ def test_a_rule_about_my_things_is_said_back_with_its_colour_and_noun_after_a_re
     with robot(store, lifelog) as eli:
         refused = eli.say("Eli, give me my cup.")
         assert refused.say == "You told me never to give you your green cup." and not refused.actions
+
+
+def test_an_owner_told_of_an_unknown_noun_picks_the_object_by_its_colour_and_learns_the_noun(tmp_path):
+    """'the green mug is Anna's' with 'mug' never taught: the green one is hers, and is a mug from now on."""
+    store, lifelog = tmp_path / "memory", tmp_path / "lifelog"
+    with robot(store, lifelog) as eli:
+        told = eli.say("Eli, the green mug is Anna's.")
+        assert (told.decision, told.say) == ("learn:owner", "Okay. It's Anna's.")
+        assert [w.label for w in eli.agent.lexicon.names] == ["mug"]  # a learned name, not a grammar word
+        assert "mug" not in eli.agent.reserved
+    with robot(store, lifelog) as eli:
+        assert grabbed(eli.say("Eli, grab Anna's mug.")) == ["green_mug"]
+        assert eli.say("Eli, whose mug is it?").say == "It's Anna's."
+        assert eli.say("Eli, whose cup is the blue cup?").say == "I don't know whose it is."

@@ -32,6 +32,9 @@ TEXT_SLOTS = ("DO", "NEWVERB", "VERBNAME", "TASK", "DOING")  # slots whose value
 # as said, a reminder's task or what to do when the person points: grammar/orders.grammar)
 SCOPE_SEPARATOR = "-"
 NOUN_FEATURES = {"shape": "SHAPE"}  # lowercase rule -> the name interpretation reads it under
+# A slot the meaning keeps a second time, as DICT2: "the green mug is Anna's" dictates both the
+# noun and the possessive, and the name a naming gives is the second (issue 21).
+SECOND_SLOTS = ("DICT",)
 
 
 
@@ -47,10 +50,10 @@ def extract_slots(tree: "ParseTree") -> dict[str, str]:
 
 def extract_meaning(tree: "ParseTree") -> dict[str, str]:
     """The slots plus the noun features (SHAPE, LANDMARK-SHAPE): what interpretation reads."""
-    return _walk(tree, NOUN_FEATURES)
+    return _walk(tree, NOUN_FEATURES, SECOND_SLOTS)
 
 
-def _walk(tree: "ParseTree", features: Mapping[str, str]) -> dict[str, str]:
+def _walk(tree: "ParseTree", features: Mapping[str, str], second: tuple[str, ...] = ()) -> dict[str, str]:
     slots: dict[str, str] = {}
     numbered: dict[tuple[str, str], int] = {}  # (scope, slot) -> how many so far
     # each node with its scope and the scope of the step it is in (a landmark's own rule,
@@ -78,6 +81,8 @@ def _walk(tree: "ParseTree", features: Mapping[str, str]) -> dict[str, str]:
                 inner = name + SCOPE_SEPARATOR
             if name not in slots:
                 slots[name] = " ".join(node.words) if node.label in TEXT_SLOTS else _value(node)
+            elif node.label in second:
+                slots.setdefault(name + "2", _value(node))
         stack.extend((child, inner, inner_step) for child in reversed(node.children))
     return slots
 

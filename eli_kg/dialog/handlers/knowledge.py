@@ -9,19 +9,23 @@ none, a known look of it. Questions find the same things again.
 
 from __future__ import annotations
 
-from rdflib import URIRef
+from dataclasses import replace
+
+from rdflib import BNode, URIRef
 
 from eli_kg.decisions import DecisionCode
-from eli_kg.dialog import acting
+from eli_kg.dialog import acting, teaching
 from eli_kg.dialog.context import Services, TurnOutcome
 from eli_kg.dialog.handlers.base import Handler, Turn
 from eli_kg.dialog.state import StateChange
-from eli_kg.interpret import NounPhrase, Request, RequestKind
+from eli_kg.interpret import NounPhrase, Request, RequestKind, pattern_triples
 from eli_kg.learning.kinds import ItemKinds
 from eli_kg.learning.knowledge import ME, Knowledge, Told
+from eli_kg.memory import GraphName
 from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.decide import DecisionKind
 from eli_kg.reasoning.knowledge_facts import SeenThing, seen_things, told_about
+from eli_kg.vocab import ELI
 
 _CLASS_LABEL = read_query(__file__, "class_label")
 
@@ -60,9 +64,35 @@ class Tell(Handler):
         if decision.kind is DecisionKind.ACT and decision.target is not None:
             return self.act_on(turn, decision.target)
         said = request.noun_phrase.name or request.noun_phrase.dictated
-        if said and decision.kind is DecisionKind.NONE:  # "the red pills" not on the table: the name itself
-            return self._tell(turn, self._word(turn, said), None)
+        if said and decision.kind is DecisionKind.NONE:
+            target = self._described(turn)
+            if target is not None:  # "the green mug", "mug" not known by sight: the green one, now a mug
+                return self._learn_noun(turn, said, target)
+            return self._tell(turn, self._word(turn, said), None)  # "the red pills" not on the table: the name itself
         return acting.unresolved(services, ctx, decision, ctx.utterance)
+
+    @staticmethod
+    def _described(turn: Turn) -> URIRef | None:
+        """The one object the description picks without its noun ("the green mug": the green
+        one), when it says more than the noun; None if it picks none or several."""
+        services, ctx = turn.services, turn.ctx
+        np = replace(ctx.request.noun_phrase, name=None, dictated=None)
+        if np.is_empty or replace(np, owner=None).is_empty:
+            return None
+        described, asks = URIRef(f"{ctx.utterance}/described"), BNode()
+        services.memory.add(GraphName.DIALOG, [(described, ELI.asks, asks), *pattern_triples(asks, np)])
+        decision = services.reasoner.decide(services.facts.build(described, ("unique",)))
+        return decision.target if decision.kind is DecisionKind.ACT else None
+
+    def _learn_noun(self, turn: Turn, noun: str, target: URIRef) -> TurnOutcome:
+        """The fact told of the object, and the noun learned as what it is called (a learned
+        name, never a grammar word), unless it cannot be a name."""
+        services, ctx = turn.services, turn.ctx
+        learned = teaching.refuse_name(services, noun, turn.reserved) is None
+        if learned:
+            services.nouns.teach_name(noun, ctx.scene.objects[target].detected.features, ctx.at)
+        outcome = self.act_on(turn, target)
+        return replace(outcome, lexicon_changed=outcome.lexicon_changed or learned, models_changed=learned)
 
     def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
         services, ctx = turn.services, turn.ctx
