@@ -237,7 +237,8 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return Request(RequestKind.CORRECT, NounPhrase(), asserted_name=slots.get("DICT"),
                        misheard=slots.get("NAME"))
     if "FACT" in slots:
-        return Request(RequestKind.FACT, np, asserted_name=slots.get("DICT2") or slots.get("NAME") or slots.get("DICT"))
+        return Request(RequestKind.FACT, np, asserted_name=slots.get("NAMED") or slots.get("DICT2") or slots.get("NAME")
+                       or slots.get("DICT"))
     if "ANSWER" in slots:
         return Request(RequestKind.ANSWER, np, answer=_ANSWERS.get(slots["ANSWER"], slots["ANSWER"]),
                        feedback=slots.get("FEEDBACK"))
