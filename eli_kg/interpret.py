@@ -418,10 +418,9 @@ def _taught_rule(slots: Mapping[str, str]) -> Request | None:
     np = replace(noun_phrase(slots), quality=slots.get("HASQUALITY"))
     if "WHY" in slots:
         return Request(RequestKind.WHY, NounPhrase(), why=slots["WHY"])
-    if "HOWKNOW" in slots:
+    if "HOWKNOW" in slots:  # the noun phrase keeps its own name ("Excedrin"); the name asked about is CLAIM
         about = np if not np.is_empty else NounPhrase(pronoun=True)  # "how do you know it's Tylenol?"
-        return Request(RequestKind.WHY, replace(about, name=None, dictated=None), why="how_know",
-                       asserted_name=slots.get("NAME") or slots.get("DICT"))
+        return Request(RequestKind.WHY, about, why="how_know", asserted_name=slots.get("CLAIM"))
     if "FORGETRULE" in slots:
         return Request(RequestKind.TAUGHT_RULE, NounPhrase(), rule="forget")
     if "FORBID" in slots or "PERMIT" in slots:

@@ -27,10 +27,10 @@ LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named 
 # The numbered node gives no slot of its own, only its inner ones. A learned verb named in a
 # definition (NEWVERB, VERBNAME) scopes its ACT-0/ACT-1 so that they are not read as a step's.
 NUMBERED_SLOTS = ("STEP",)
-SCOPING_SLOTS = ("SET", "NEWVERB", "VERBNAME", "NAMED")
-TEXT_SLOTS = ("DO", "NEWVERB", "VERBNAME", "TASK", "DOING", "NAMED")  # slots whose value is the words they cover (a
-# step, a verb as said, a reminder's task or what to do when the person points: grammar/orders.grammar, a name
-# holding a grammar word: grammar/facts.grammar)
+SCOPING_SLOTS = ("SET", "NEWVERB", "VERBNAME", "NAMED", "CLAIM")
+TEXT_SLOTS = ("DO", "NEWVERB", "VERBNAME", "TASK", "DOING", "NAMED", "CLAIM")  # slots whose value is the words
+# they cover (a step, a verb as said, a reminder's task or what to do when the person points: grammar/orders.grammar,
+# a name holding a grammar word: grammar/facts.grammar, what "how do you know" asks: grammar/taught_rules.grammar)
 SCOPE_SEPARATOR = "-"
 NOUN_FEATURES = {"shape": "SHAPE"}  # lowercase rule -> the name interpretation reads it under
 # A slot the meaning keeps a second time, as DICT2: "the green mug is Anna's" dictates both the

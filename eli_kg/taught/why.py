@@ -17,6 +17,7 @@ from eli_kg.taught.words import rule_words, when_words
 _LAST = read_query(__file__, "last_decision")
 _RULES = read_query(__file__, "record_rules")
 _MODEL_TAUGHT = read_query(__file__, "model_taught")
+_KIND_LESSON = read_query(__file__, "kind_lesson")
 _KNOWLEDGE = read_query(__file__, "scene_knowledge")
 _VETOES = {"veto:intolerant": "why_veto_intolerant", "veto:too_soon": "why_veto_too_soon",
            "veto:no_known_dose": "why_veto_no_known_dose"}
@@ -68,6 +69,11 @@ def how_know_words(memory: Memory, replies: Replies, name: str, seen_name: str |
         if isinstance(first, Literal) and isinstance(first.toPython(), datetime):
             return replies.say("how_know_model", name=seen_name, when=when_words(replies, first.toPython(), now))
     if seen_name is not None and name.casefold() in (k.casefold() for k in kinds_of_seen):
+        rows = memory.query(_KIND_LESSON, {"name": Literal(seen_name)}).rows
+        at = rows[0].get("at") if rows else None
+        if isinstance(at, Literal) and isinstance(at.toPython(), datetime):  # the lesson: who said it, when
+            return replies.say("how_know_kind_when", name=seen_name, kind=name,
+                               when=when_words(replies, at.toPython(), now))
         return replies.say("how_know_kind", name=seen_name, kind=name)
     return replies.say("how_know_not", name=name)
 

@@ -30,9 +30,11 @@ class Why(Handler):
         if ctx.request.why == "how_know":
             target = referent.target_if_unique(turn)
             view = ctx.scene.objects.get(target) if target is not None else None
-            name = ctx.request.asserted_name or ""
-            # not on the table now (handed over): what it knows of the name itself
-            seen = view.model.name if view is not None and view.model is not None else (name if view is None else None)
+            name = ctx.request.asserted_name or ""  # the claim: "aspirin" of "how do you know Excedrin is aspirin?"
+            np = ctx.request.noun_phrase
+            # not on the table now (handed over): what it knows of the name said, or of the claim itself
+            seen = view.model.name if view is not None and view.model is not None else \
+                ((np.name or np.dictated or name) if view is None else None)
             said = how_know_words(services.memory, replies, name, seen, kinds_of(services.memory, seen or ""),
                                   services.clock.now())
             return TurnOutcome(say=(said,), decision=DecisionCode.WHY, change=keep)
