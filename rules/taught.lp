@@ -68,4 +68,5 @@ decision(caution,O) :- needs(unique), candidates(1), candidate(O), cautioned(O),
 
 #show fired/2.
 #show forbidden/1.
+#show cautioned/1.
 #show quality_source/3.

@@ -92,7 +92,7 @@ def run_routine(services: Services, ctx: TurnContext, routine: str, target: URIR
     arm_target = place or (target_from_detection(view.detected) if view is not None else None)
     if destination is not None and arm_target is not None:
         arm_target = replace(arm_target, place=destination)
-    forbidding = forbidding_rule(services, routine, target)  # a taught prohibition: the arm does not move
+    forbidding = forbidding_rule(services, routine, target, ctx.utterance)  # a taught prohibition: the arm does not move
     if forbidding is not None:
         return RoutineRun(ActionRecord(routine=routine, target=str(target) if target else None, truth=None,
                                        status="refused", numbers=numbers, reason=f"{TAUGHT_REFUSAL}:{forbidding.iri}"))

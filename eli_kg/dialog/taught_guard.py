@@ -13,7 +13,7 @@ from eli_kg.taught.because import rule_iri
 from eli_kg.taught.store import RuleStore
 from eli_kg.taught.rule import TaughtRule
 
-TAUGHT_REFUSAL = "taught"  # an ActionRecord's reason prefix: taught:<rule IRI>
+TAUGHT_REFUSAL = "taught"  # an ActionRecord's reason prefix: taught:<rule IRI> (a graded rule: asked about)
 
 
 def touching_commands(services: Services, routine: str) -> set[str]:
@@ -23,8 +23,10 @@ def touching_commands(services: Services, routine: str) -> set[str]:
             if spec.routine == routine and name != pointing}
 
 
-def forbidding_rule(services: Services, routine: str, target: URIRef | None) -> TaughtRule | None:
-    """The latest taught prohibition that forbids running `routine` on `target`, if one does."""
+def forbidding_rule(services: Services, routine: str, target: URIRef | None,
+                    utterance: URIRef | None = None) -> TaughtRule | None:
+    """The latest taught prohibition that holds back running `routine` on `target`, if one does:
+    an absolute one ("never"), or a graded one ("usually don't") not set aside for `utterance`."""
     if target is None:
         return None
     doing = touching_commands(services, routine)
@@ -35,10 +37,13 @@ def forbidding_rule(services: Services, routine: str, target: URIRef | None) -> 
     constant = next((c for c, iri in facts.objects.items() if iri == target), None)
     if constant is None:
         return None
-    shown = solve(services.reasoner.rules.texts, "\n".join([*facts.atoms, *taught]),
+    shown = solve(services.reasoner.rules.texts,
+                  "\n".join([*facts.atoms, *taught, *services.facts.taught.overridden(utterance)]),
                   services.reasoner.constants).shown
-    if not any(s.name == "forbidden" and s.arguments[0].name == constant for s in shown):
+    held = {s.name for s in shown if s.name in ("forbidden", "cautioned") and s.arguments[0].name == constant}
+    if not held:
         return None
     fired = {rule_iri(s.arguments[0].name) for s in shown if s.name == "fired" and s.arguments[1].name == constant}
-    rules = [r for r in RuleStore(services.memory).rules() if r.iri in fired and r.kind.value == "forbid"]
+    rules = [r for r in RuleStore(services.memory).rules() if r.iri in fired and r.kind.value == "forbid"
+             and (r.absolute or "forbidden" not in held)]
     return max(rules, key=lambda r: r.order, default=None)

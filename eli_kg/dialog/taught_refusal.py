@@ -11,6 +11,7 @@ from eli_kg.dialog.state import StateChange
 from eli_kg.reasoning.decide import Decision
 from eli_kg.embodiment import ActionRecord
 from eli_kg.taught.because import Because
+from eli_kg.dialog.taught_caution import caution_question
 from eli_kg.dialog.taught_guard import TAUGHT_REFUSAL
 from eli_kg.taught.compile import rule_id
 from eli_kg.taught.store import RuleStore
@@ -45,6 +46,8 @@ def guarded_refusal(services: Services, ctx: TurnContext, action: ActionRecord, 
     """A routine the guard stopped: the rule said back, the steps done before it kept."""
     replies = services.replies
     rule = RuleStore(services.memory).find(URIRef((action.reason or "").split(":", 1)[1]))
+    if rule is not None and not rule.absolute:  # "usually don't": asked about, as the command path asks
+        return caution_question(services, rule, target, ctx.utterance, (rule_id(rule),), done)
     said = replies.say("refuse_taught", rule=rule_words(replies, rule)) if rule else replies.say("veto_other")
     fired = (rule_id(rule),) if rule is not None else ()
     because = Because(target=target, seen_as=object_words(replies, ctx.scene.objects.get(target)) if target else None,

@@ -52,12 +52,16 @@ class TaughtFacts:
             return []
         doing = {str(row["command"]) for row in self.memory.query(_DOING, {"utterance": utterance}).rows}
         atoms = self.atoms_for(doing)
-        if atoms:  # graded rules the person said yes to setting aside for this request
-            rules = {r.iri: r for r in self.rules()}
-            atoms += [f"overridden({rule_id(rules[iri])})." for iri in
-                      (as_iri(row["rule"]) for row in self.memory.query(_OVERRIDDEN, {"utterance": utterance}).rows)
-                      if iri in rules]
-        return atoms
+        return atoms + self.overridden(utterance) if atoms else atoms
+
+    def overridden(self, utterance: URIRef | None) -> list[str]:
+        """The graded rules the person said yes to setting aside for this request."""
+        if utterance is None:
+            return []
+        rules = {r.iri: r for r in self.rules()}
+        return [f"overridden({rule_id(rules[iri])})." for iri in
+                (as_iri(row["rule"]) for row in self.memory.query(_OVERRIDDEN, {"utterance": utterance}).rows)
+                if iri in rules]
 
     def atoms_for(self, doing: set[str]) -> list[str]:
         """The rules about doing these commands, what names are, and doing/1 itself."""
