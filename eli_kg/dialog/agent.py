@@ -27,7 +27,7 @@ from eli_kg.dialog.state import DialogState, StateChange, apply_change, forget_c
 from eli_kg.interpret import Request, request_from_slots, utterance_triples
 from eli_kg.language import Grammar, Lexicon, ParseResult, Parser, lexicon_from_graph
 from eli_kg.language.closest import closest_sentence, with_attention
-from eli_kg.language.grammar import Word
+from eli_kg.language.grammar import REPLY_RULE, Word
 from eli_kg.learning.lessons import Lessons, is_lesson, net_changes
 from eli_kg.memory import GraphName
 from eli_kg.memory.query_files import read_query
@@ -84,7 +84,7 @@ class Agent:
         state = read_state(memory)
         result = self._parser.parse(heard_text, expecting_answer=state.pending is not None) \
             if heard_text.strip() else None  # nothing heard (speech outside the grammar): not for Eli
-        if result is None or result.ignored:
+        if result is None or result.ignored or (heard is not None and _spoken_answer_unasked(result, state.pending)):
             return TurnRecord(utterance, heard_text, {}, "", (), DecisionCode.IGNORED, warnings=warnings)
         if not result.ok:
             return self._not_understood(utterance, heard_text, result, state, warnings)
@@ -261,3 +261,10 @@ class Agent:
         """Re-read an earlier utterance's request from its slots in the dialog graph."""
         rows = self.services.memory.query(_SLOTS_OF, {"utterance": utterance}).rows
         return request_from_slots({str(row["name"]): str(row["value"]) for row in rows})
+
+
+def _spoken_answer_unasked(result: ParseResult, pending: str | None) -> bool:
+    """A spoken answer ("eli, the white thing") when nothing was asked: far more often speech
+    to someone else that the recognizer's language model gave an "eli" it did not have than
+    an answer, so it is left alone (typed, it gets "I didn't ask anything.")."""
+    return pending is None and result.ok and result.tree is not None and result.tree.label == REPLY_RULE
