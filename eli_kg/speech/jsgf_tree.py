@@ -124,7 +124,14 @@ class JsgfGrammar:
 
     def accepts(self, words: tuple[str, ...]) -> bool:
         """Whether a public rule derives exactly these words."""
-        return any(len(words) in _Matcher(self, words).ends(RuleRef(name), 0) for name in self.public)
+        matcher = _Matcher(self, words)
+        return any(len(words) in matcher.ends(RuleRef(name), 0) for name in self.public)
+
+    @cached_property
+    def _starts(self) -> _Starts:
+        """The words each node can start with (computed once: checking an N-best list
+        against the grown grammar otherwise tried every alternative at every word)."""
+        return _Starts(self.rules)
 
     def sentences(self, count: int, seed: int, usage: UsagePrior | None = None,
                   max_words: int = 30, silent: frozenset[str] = frozenset()) -> Iterator[tuple[str, ...]]:
@@ -237,13 +244,84 @@ class _Drawing:
     silent: frozenset[str]
 
 
+class _Starts:
+    """For every node of a grammar: the words it can start with, and whether it can say nothing.
+
+    Nodes are keyed by identity: they live as long as the grammar, and hashing a frozen
+    dataclass walks its whole subtree.
+    """
+
+    def __init__(self, rules: Mapping[str, Node]) -> None:
+        self._rules = rules
+        self._rule_first: dict[str, frozenset[str]] = dict.fromkeys(rules, frozenset())
+        self._rule_empty: dict[str, bool] = dict.fromkeys(rules, False)
+        self._memo: dict[int, tuple[frozenset[str], bool]] = {}
+        changed = True
+        while changed:   # a fixed point: rules refer to each other (right recursion)
+            changed = False
+            for name, body in rules.items():
+                first, empty = self._compute(body, {})
+                if first != self._rule_first[name] or empty != self._rule_empty[name]:
+                    self._rule_first[name], self._rule_empty[name] = first, empty
+                    changed = True
+
+    def of(self, node: Node) -> tuple[frozenset[str], bool]:
+        """(first words, can be empty) of `node`."""
+        found = self._memo.get(id(node))
+        if found is None:
+            found = self._memo[id(node)] = self._compute(node, self._memo)
+        return found
+
+    def _compute(self, node: Node, memo: dict[int, tuple[frozenset[str], bool]]) -> tuple[frozenset[str], bool]:
+        if id(node) in memo:
+            return memo[id(node)]
+        if isinstance(node, Terminal):
+            result: tuple[frozenset[str], bool] = (frozenset({node.word}), False)
+        elif isinstance(node, RuleRef):
+            result = (self._rule_first[node.name], self._rule_empty[node.name])
+        elif isinstance(node, Sequence):
+            first: set[str] = set()
+            empty = True
+            for item in node.items:
+                item_first, item_empty = self._compute(item, memo)
+                first |= item_first
+                if not item_empty:
+                    empty = False
+                    break
+            result = (frozenset(first), empty)
+        elif isinstance(node, Choice):
+            parts = [self._compute(a, memo) for a in node.alternatives]
+            result = (frozenset().union(*(f for f, _ in parts)), any(e for _, e in parts))
+        elif isinstance(node, Optional_):
+            result = (self._compute(node.item, memo)[0], True)
+        else:
+            item_first, item_empty = self._compute(node.item, memo)
+            result = (item_first, item_empty or node.at_least == 0)
+        if memo is self._memo or not isinstance(node, RuleRef):
+            memo[id(node)] = result
+        return result
+
+
 class _Matcher:
     """Which end positions a node can reach from a start position (memoized per utterance)."""
 
     def __init__(self, grammar: JsgfGrammar, words: tuple[str, ...]) -> None:
         self.grammar = grammar
         self.words = words
-        self.ends = lru_cache(maxsize=None)(self._ends)
+        self._starts = grammar._starts
+        self._memo: dict[tuple[int, int], frozenset[int]] = {}
+
+    def ends(self, node: Node, pos: int) -> frozenset[int]:
+        key = (id(node), pos)
+        found = self._memo.get(key)
+        if found is None:
+            first, empty = self._starts.of(node)
+            if pos < len(self.words) and self.words[pos] in first:
+                found = self._ends(node, pos)
+            else:   # the node cannot start here with a word: it can only say nothing
+                found = frozenset({pos}) if empty else frozenset()
+            self._memo[key] = found
+        return found
 
     def _ends(self, node: Node, pos: int) -> frozenset[int]:
         words = self.words
