@@ -18,6 +18,7 @@ from eli_kg.language import (
     load_pronouncing_words,
 )
 from eli_kg.language.jsgf import missing_words
+from eli_kg.speech.jsgf_tree import JsgfGrammar
 
 GRAMMAR = Grammar.load()
 DICTIONARY = load_pronouncing_words()
@@ -33,13 +34,14 @@ def recognizer_accepts(tmp_path: Path, jsgf: str, sentences: list[str]) -> list[
     return [fsg.accept(s) for s in sentences]
 
 
-def test_the_recognizer_accepts_the_papers_commands_learned_words_and_nothing_unaddressed(tmp_path):
-    # A short dictation list keeps pocketsphinx's FSG build (seconds for the full list) quick;
-    # it is still the slowest step of the suite, so this one build also checks names of
-    # several words (tests/test_language_names_parse.py has the rest of that).
+def test_the_recognizer_accepts_the_papers_commands_procedures_learned_words_and_nothing_unaddressed(tmp_path):
+    # pocketsphinx's FSG of the whole grammar copies every rule at each use (minutes to
+    # build, and past 10 GB with the procedures), and nothing builds it: the recognizer
+    # decodes the live grammar with n-gram models. Its parser reads the whole grammar; the
+    # FSG is built of the part these sentences' words can say (export_jsgf leaves out what
+    # needs other words), which accepts a sentence of those words exactly when the whole does.
     lexicon = Lexicon().with_word(LearnedWord("Teapot", "NAME")).with_word(LearnedWord("poke", "ACT-1")).with_word(
         LearnedWord("Mister Robert Smith", "NAME"))
-    jsgf = export_jsgf(GRAMMAR, lexicon, ["aspirin", "Tums", "nudge"], dictionary=DICTIONARY, max_free_words=1)
     sentences = [
         "eli please grab the blue bottle now",
         "quickly pick up a dark blue thing robot",
@@ -51,11 +53,22 @@ def test_the_recognizer_accepts_the_papers_commands_learned_words_and_nothing_un
         "eli poke the teapot",
         "no the other one",
         "eli give me mister robert smith",
+        "eli extend your hand and then retract your hand twice",
+        "eli grab the blue bottle and then give it to me",
         "grab the blue bottle",
         "eli grab the blue the bottle",
         "eli give me mister robert",
+        "eli extend your hand twice and",
     ]
-    assert recognizer_accepts(tmp_path, jsgf, sentences) == [True] * 10 + [False, False, False]
+    right = [True] * 12 + [False] * 4
+    dictation = ["aspirin", "Tums", "nudge"]
+    whole = export_jsgf(GRAMMAR, lexicon, dictation, dictionary=DICTIONARY, max_free_words=1)
+    (tmp_path / "whole.gram").write_text(whole, encoding="utf-8")
+    assert pocketsphinx.Jsgf(str(tmp_path / "whole.gram")).get_rule("eli.top") is not None
+    assert [JsgfGrammar.parse(whole).accepts(tuple(s.split())) for s in sentences] == right
+    said = {word for sentence in sentences for word in sentence.split()}
+    part = export_jsgf(GRAMMAR, lexicon, dictation, dictionary=DICTIONARY & said, max_free_words=1)
+    assert recognizer_accepts(tmp_path, part, sentences) == right
 
 
 def test_learned_words_are_in_the_exported_grammar():

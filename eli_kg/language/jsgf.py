@@ -30,10 +30,9 @@ from eli_kg.language.parser import tokenize
 from eli_kg.paths import GRAMMAR_DIR
 
 TOP_RULE = "top"
-# Rules the speech grammar leaves out: procedures by talk (grammar/procedures.grammar) have a
-# noun phrase in every kind of step, and pocketsphinx copies a rule at every use, so with them
-# its grammar grew past 10 GB to build. Typed, they are understood; spoken, not yet.
-TYPED_ONLY_RULES = frozenset({"procedure_request"})
+# Every rule is exported, procedures by talk too: the recognizer decodes the live grammar
+# with n-gram models trained on its sentences (eli_kg/speech/asr.py), never as pocketsphinx's
+# finite-state graph, which copies a rule at every use (past 10 GB with the procedures).
 DICTATION_RULE = "dictation"
 _JSGF_TOKEN = re.compile(r"^[a-z0-9][a-z0-9'\-.]*$")
 
@@ -189,8 +188,6 @@ def _alive_rules(
     while changed:
         changed = False
         for name, rule in grammar.rules.items():
-            if name in TYPED_ONLY_RULES:
-                continue
             if name not in alive and any(ok(exp.items) for exp in rule.expansions):
                 alive.add(name)
                 changed = True
