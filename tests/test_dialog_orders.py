@@ -13,28 +13,14 @@ from rdflib.namespace import OWL, RDF
 
 from eli_kg.clock import FixedClock
 from eli_kg.dialog.handlers.orders import from_robot, next_time_of
-from eli_kg.dialog.script import parse_script
-from eli_kg.dialog.session import Session
 from eli_kg.memory import GraphName, Memory
 from eli_kg.orders import store
 from eli_kg.orders.source import load_program
 from eli_kg.orders.terms import ORDER
 from eli_kg.clingo_runner import solve
 from eli_kg.paths import ONTOLOGY_DIR
-from eli_kg.supervisor.local import open_supervisor
 
-
-def _run(folder, clock, scene: str, script: str) -> list:
-    with Memory.open(str(folder / "memory")) as memory:
-        session = Session.open(scene, memory, clock, open_supervisor(None, folder / "lifelog"))
-        try:
-            return list(session.run_script(parse_script(script)))
-        finally:
-            session.close()
-
-
-def _said(records) -> list[tuple[str | None, str]]:
-    return [(r.utterance, r.say) for r in records]
+from scripted import run_in_folder, said
 
 
 @pytest.fixture
@@ -44,50 +30,50 @@ def folder_and_clock(tmp_path):
 
 def test_told_when_the_tylenol_comes_back_after_a_restart(folder_and_clock):
     folder, clock = folder_and_clock
-    first = _run(folder, clock, "fig19", "Eli, the object in the middle is called Tylenol.\n@remove tylenol\n"
+    first = run_in_folder(folder, clock, "fig19", "Eli, the object in the middle is called Tylenol.\n@remove tylenol\n"
                  "Eli, if you see the Tylenol, tell me.\n@clock +1m\n")
     assert first[-1].say == "Okay, I'll tell you when I see the Tylenol." and first[-1].decision == "order:set"
     # restart on the table with the Tylenol on it: said of its own accord, once
-    again = _run(folder, clock, "fig19", "@clock +1m\n@clock +1m\nEli, what are you waiting for?\n")
-    assert _said(again) == [(None, "I see the Tylenol."), ("Eli, what are you waiting for?", "I'm not waiting for anything.")]
+    again = run_in_folder(folder, clock, "fig19", "@clock +1m\n@clock +1m\nEli, what are you waiting for?\n")
+    assert said(again) == [(None, "I see the Tylenol."), ("Eli, what are you waiting for?", "I'm not waiting for anything.")]
     assert again[0].decision == "order:due"
 
 
 def test_told_when_a_red_block_is_put_on_the_table(folder_and_clock):
     folder, clock = folder_and_clock
-    records = _run(folder, clock, "fig14", "Eli, when you see the red block, tell me.\n@clock +1m\n@scene fig20\n"
+    records = run_in_folder(folder, clock, "fig14", "Eli, when you see the red block, tell me.\n@clock +1m\n@scene fig20\n"
                    "@clock +1m\n")
-    assert _said(records) == [("Eli, when you see the red block, tell me.", "Okay, I'll tell you when I see the red box."),
+    assert said(records) == [("Eli, when you see the red block, tell me.", "Okay, I'll tell you when I see the red box."),
                               (None, "I see the red box.")]
 
 
 def test_a_reminder_at_nine_is_said_once_and_survives_a_restart(folder_and_clock):
     folder, clock = folder_and_clock
-    set_it = _run(folder, clock, "fig14", "Eli, when the clock says nine, remind me to take my pills.\n@clock 08:30\n")
-    assert _said(set_it) == [("Eli, when the clock says nine, remind me to take my pills.",
+    set_it = run_in_folder(folder, clock, "fig14", "Eli, when the clock says nine, remind me to take my pills.\n@clock 08:30\n")
+    assert said(set_it) == [("Eli, when the clock says nine, remind me to take my pills.",
                               "Okay, when the clock says nine, I'll remind you to take your pills.")]
-    later = _run(folder, clock, "fig14", "@clock 09:00\n@clock +1m\n@clock 09:00\n")
-    assert _said(later) == [(None, "It's nine o'clock. Time to take your pills.")]
+    later = run_in_folder(folder, clock, "fig14", "@clock 09:00\n@clock +1m\n@clock 09:00\n")
+    assert said(later) == [(None, "It's nine o'clock. Time to take your pills.")]
 
 
 def test_what_it_waits_for_and_forgetting_the_last_order_then_all(folder_and_clock):
     folder, clock = folder_and_clock
-    _run(folder, clock, "fig14", "Eli, if you see the Tylenol, tell me.\nEli, when you see the red block, tell me.\n"
+    run_in_folder(folder, clock, "fig14", "Eli, if you see the Tylenol, tell me.\nEli, when you see the red block, tell me.\n"
          "Eli, when the clock says nine, remind me to take my pills.\n")
-    said = [r.say for r in _run(folder, clock, "fig14", "Eli, what are you waiting for?\nEli, forget that order.\n"
+    replies = [r.say for r in run_in_folder(folder, clock, "fig14", "Eli, what are you waiting for?\nEli, forget that order.\n"
                                 "Eli, what are you waiting for?\n")]
-    assert said == ["I'm waiting to see the Tylenol, to see the red box and to remind you at nine o'clock to take "
+    assert replies == ["I'm waiting to see the Tylenol, to see the red box and to remind you at nine o'clock to take "
                     "your pills.",
                     "Okay, I won't wait to remind you at nine o'clock to take your pills any more.",
                     "I'm waiting to see the Tylenol and to see the red box."]
-    said = [r.say for r in _run(folder, clock, "fig20", "Eli, stop waiting.\n@clock 09:00\n@clock +1m\n"
+    replies = [r.say for r in run_in_folder(folder, clock, "fig20", "Eli, stop waiting.\n@clock 09:00\n@clock +1m\n"
                                 "Eli, what are you waiting for?\nEli, forget that order.\n")]
-    assert said == ["Okay, I've stopped waiting.", "I'm not waiting for anything.", "I'm not waiting for anything."]
+    assert replies == ["Okay, I've stopped waiting.", "I'm not waiting for anything.", "I'm not waiting for anything."]
 
 
 def test_an_order_is_rdf_with_who_set_it_when_and_until_when(folder_and_clock):
     folder, clock = folder_and_clock
-    _run(folder, clock, "fig14", "Eli, when the clock says nine, remind me to take my pills.\n")
+    run_in_folder(folder, clock, "fig14", "Eli, when the clock says nine, remind me to take my pills.\n")
     with Memory.open(str(folder / "memory")) as memory:
         [order] = store.active(memory)
         graph = memory.graph(GraphName.MOTIVATION)
@@ -128,6 +114,6 @@ def test_the_persons_words_are_said_back_from_the_robots_side():
 
 def test_a_reminder_holds_after_stop_offering_things(folder_and_clock):
     folder, clock = folder_and_clock
-    records = _run(folder, clock, "fig14", "Eli, stop offering things.\n"
+    records = run_in_folder(folder, clock, "fig14", "Eli, stop offering things.\n"
                    "Eli, when the clock says nine, remind me to take my pills.\n@clock 09:00\n")
     assert records[-1].utterance is None and records[-1].say == "It's nine o'clock. Time to take your pills."

@@ -11,23 +11,8 @@ from datetime import datetime, timezone
 import pytest
 
 from eli_kg.clock import FixedClock
-from eli_kg.dialog.script import parse_script
-from eli_kg.dialog.session import Session
-from eli_kg.memory import Memory
-from eli_kg.supervisor.local import open_supervisor
 
-
-def _run(folder, clock, scene: str, script: str, motivation: bool = True) -> list:
-    with Memory.open(str(folder / "memory")) as memory:
-        session = Session.open(scene, memory, clock, open_supervisor(None, folder / "lifelog"), motivation=motivation)
-        try:
-            return list(session.run_script(parse_script(script)))
-        finally:
-            session.close()
-
-
-def _said(records) -> list[tuple[str | None, str]]:
-    return [(r.utterance, r.say) for r in records]
+from scripted import run_in_folder, said
 
 
 def _moved(record) -> list[tuple[str, str | None]]:
@@ -40,7 +25,7 @@ def pointing(tmp_path_factory):
     then a restart without motivation on the same memory."""
     folder = tmp_path_factory.mktemp("pointing")
     clock = FixedClock(start=datetime(2026, 1, 5, 7, 0).astimezone().astimezone(timezone.utc))
-    first = _run(folder, clock, "fig14", "\n".join([
+    first = run_in_folder(folder, clock, "fig14", "\n".join([
         "Eli, whenever I point at something, tell me its color.",  # 0
         "@point blue_block",                                        # 1: "It's blue."
         "Eli, wait until I point, then grab it.",                   # 2
@@ -49,7 +34,7 @@ def pointing(tmp_path_factory):
         "@point lettuce",                                           # 6: its color only: the grab was one-shot
         "Eli, when the clock says nine, remind me to take my pills.",  # 7
     ]) + "\n")
-    again = _run(folder, clock, "fig14", "@point blue_block\n@clock 09:00\nEli, forget that order.\n"
+    again = run_in_folder(folder, clock, "fig14", "@point blue_block\n@clock 09:00\nEli, forget that order.\n"
                  "Eli, forget that order.\n@point blue_block\nEli, what are you waiting for?\n", motivation=False)
     return first, again
 
@@ -58,7 +43,7 @@ def test_every_gesture_is_answered_with_its_objects_color(pointing):
     first, _ = pointing
     assert first[0].say == "Okay, whenever you point at something, I'll tell you its color."
     assert first[0].decision == "order:set"
-    assert _said(first[1:2]) == [(None, "It's blue.")]
+    assert said(first[1:2]) == [(None, "It's blue.")]
     assert (first[4].utterance, first[4].say) == (None, "It's white.")
     assert (first[6].utterance, first[6].say) == (None, "It's green.")
     assert all(_moved(r) == [] for r in (first[1], first[4], first[6]))  # telling moves nothing
@@ -78,7 +63,7 @@ def test_the_next_gesture_is_grabbed_once_by_the_grab_handler(pointing):
 
 def test_orders_hold_after_a_restart_without_motivation(pointing):
     _, again = pointing
-    assert _said(again) == [
+    assert said(again) == [
         (None, "It's blue."),  # the gesture order, set before the restart
         (None, "It's nine o'clock. Time to take your pills."),  # the clock order, without motivation
         ("Eli, forget that order.",
@@ -90,7 +75,7 @@ def test_orders_hold_after_a_restart_without_motivation(pointing):
 
 def test_a_taught_rule_applies_to_what_a_pointing_order_grabs(tmp_path):
     clock = FixedClock(start=datetime(2026, 1, 5, 7, 0).astimezone().astimezone(timezone.utc))
-    records = _run(tmp_path, clock, "fig20", "Eli, never grab the red things.\n"
+    records = run_in_folder(tmp_path, clock, "fig20", "Eli, never grab the red things.\n"
                    "Eli, wait until I point at something and then grab it.\n@point red_block\n"
                    "Eli, what are you waiting for?\n@point blue_block\n")
     refused = records[2]
@@ -101,7 +86,7 @@ def test_a_taught_rule_applies_to_what_a_pointing_order_grabs(tmp_path):
 
 
 def test_an_order_that_cannot_be_done_to_what_is_pointed_at_is_refused_plainly(tmp_path):
-    records = _run(tmp_path, FixedClock(), "fig20", "Eli, whenever I point at something, stop it.\n"
+    records = run_in_folder(tmp_path, FixedClock(), "fig20", "Eli, whenever I point at something, stop it.\n"
                    "Eli, what are you waiting for?\n@point red_block\n")
     assert [r.say for r in records] == ["I can't do that to what you point at.", "I'm not waiting for anything."]
     assert records[0].decision == "order:refused"

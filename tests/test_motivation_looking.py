@@ -14,15 +14,7 @@ from eli_kg.memory import Memory
 from eli_kg.paths import SCENES_DIR
 from eli_kg.supervisor.local import open_supervisor
 
-THREE_MORNINGS = """
-Eli, the object in the middle is called Tylenol.
-@clock 09:00
-Eli, give me some Tylenol.
-@clock 09:00
-Eli, give me some Tylenol.
-@clock 09:00
-Eli, give me some Tylenol.
-"""
+from scripted import THREE_MORNINGS
 
 
 def test_a_missing_tylenol_is_looked_for_again_and_told_once(tmp_path):

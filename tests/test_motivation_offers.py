@@ -10,32 +10,12 @@ import json
 import pytest
 
 from eli_kg.clock import FixedClock
-from eli_kg.dialog.script import parse_script
-from eli_kg.dialog.session import Session
 from eli_kg.memory import GraphName, Memory
 from eli_kg.motivation.terms import MOTIVE
 from eli_kg.supervisor.lifelog import read_lifelog
-from eli_kg.supervisor.local import open_supervisor
 from eli_kg.vocab import ELI
 
-THREE_MORNINGS = """
-Eli, the object in the middle is called Tylenol.
-@clock 09:00
-Eli, give me some Tylenol.
-@clock 09:00
-Eli, give me some Tylenol.
-@clock 09:00
-Eli, give me some Tylenol.
-"""
-
-
-def _run(folder, clock, script: str, motivation: bool = True) -> list:
-    with Memory.open(str(folder / "memory")) as memory:
-        session = Session.open("fig19", memory, clock, open_supervisor(None, folder / "lifelog"), motivation=motivation)
-        try:
-            return list(session.run_script(parse_script(script)))
-        finally:
-            session.close()
+from scripted import THREE_MORNINGS, run_in_folder
 
 
 @pytest.fixture(scope="module")
@@ -43,14 +23,14 @@ def week(tmp_path_factory):
     """Three mornings of asking, then days 4-7, with restarts between (one memory folder)."""
     folder = tmp_path_factory.mktemp("motivation")
     clock = FixedClock(start=datetime(2026, 1, 5, 6, 0).astimezone().astimezone(timezone.utc))
-    days = {"learn": _run(folder, clock, THREE_MORNINGS)}
+    days = {"learn": run_in_folder(folder, clock, "fig19", THREE_MORNINGS)}
     # restart: day 4, before nine
-    days["day4"] = _run(folder, clock, "@clock 08:52\nEli, why are you asking?\nYes.\n")
+    days["day4"] = run_in_folder(folder, clock, "fig19", "@clock 08:52\nEli, why are you asking?\nYes.\n")
     # day 5: a dose at seven, so the usual offer would be too soon
-    days["day5"] = _run(folder, clock, "@clock 07:00\nEli, give me some Tylenol.\n@clock 08:52\n@clock 09:05\n")
+    days["day5"] = run_in_folder(folder, clock, "fig19", "@clock 07:00\nEli, give me some Tylenol.\n@clock 08:52\n@clock 09:05\n")
     # day 6: offered, and refused for good; day 7 after another restart: not offered
-    days["day6"] = _run(folder, clock, "@clock 08:52\nNo thanks, don't offer that again.\n")
-    days["day7"] = _run(folder, clock, "@clock 08:52\n@clock 09:05\nEli, what do you expect me to want?\n")
+    days["day6"] = run_in_folder(folder, clock, "fig19", "@clock 08:52\nNo thanks, don't offer that again.\n")
+    days["day7"] = run_in_folder(folder, clock, "fig19", "@clock 08:52\n@clock 09:05\nEli, what do you expect me to want?\n")
     days["lifelog"] = read_lifelog(folder / "lifelog").events
     with Memory.open(str(folder / "memory")) as memory:
         days["triples"] = len(list(memory.graph(GraphName.MOTIVATION).subjects(None, ELI.SEATriple)))
@@ -98,5 +78,5 @@ def test_the_learned_triples_are_in_memory(week):
 
 def test_no_motivation_switches_the_extension_off_for_the_session(tmp_path):
     clock = FixedClock(start=datetime(2026, 1, 5, 6, 0).astimezone().astimezone(timezone.utc))
-    records = _run(tmp_path, clock, "@clock 09:00\nEli, what do you expect me to want?\n", motivation=False)
+    records = run_in_folder(tmp_path, clock, "fig19", "@clock 09:00\nEli, what do you expect me to want?\n", motivation=False)
     assert [r.say for r in records] == ["My own offers are switched off for this session."]
