@@ -11,11 +11,11 @@ STAMP  := $(VENV)/.installed
 .PHONY: test demo debs venv clean
 
 # The type check first: it takes seconds (its cache is .mypy_cache/), the suite minutes.
-# The suite runs on every core (pytest-xdist); a file's tests stay on one worker, so a
-# module's costly fixture (a pocketsphinx grammar build, a simulated week) is built once.
+# One pytest process: on these 2-vCPU machines two pytest-xdist workers were no faster
+# (20:52 against 17:56), so xdist is only there to ask for (`-n auto --dist loadfile`).
 test: $(STAMP) debs
 	$(BIN)/mypy
-	$(BIN)/python -m pytest -q -n auto --dist loadfile
+	$(BIN)/python -m pytest -q
 
 demo: $(STAMP)
 	$(BIN)/eli chat --scene fig14 --script data/transcripts/fig14.txt

@@ -100,7 +100,8 @@ def test_a_tiny_run_reports_every_field_per_level_and_kind_and_its_saved_results
     assert len(saved.read_text().splitlines()) == 3  # one line per command, written as it was judged
     assert main(["bench", "arm", "--report", str(saved)]) == 0
     again = capsys.readouterr().out
-    assert again.split("objects 3", 1)[1] == out.split("objects 3", 1)[1].split("wall time")[0]
+    # the report first says what the saved files cover ("objects 3: 3 commands; seed 2: ..."), then the same table
+    assert again.split("objects 3\n", 1)[1] == out.split("objects 3\n", 1)[1].split("wall time")[0]
 
 
 def test_a_malformed_saved_result_is_named_by_file_and_line(capsys, tmp_path) -> None:
