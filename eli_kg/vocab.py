@@ -159,6 +159,7 @@ class ELI(DefinedNamespace):
     movedToX: URIRef
     movedToY: URIRef
     pendingUtterance: URIRef
+    stepsDone: URIRef
     askedAbout: URIRef
     suggested: URIRef
     rejected: URIRef

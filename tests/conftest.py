@@ -4,6 +4,7 @@ Oxigraph SPARQL server (one `oxigraph serve` process for the test run, emptied f
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+import gc
 import math
 import os
 from contextlib import contextmanager
@@ -107,6 +108,9 @@ def chat_session(scene: str, store: str, lifelog: Path) -> Iterator:
             yield session
         finally:
             session.close()
+    # the store's lock goes with its last reference; one may sit in a reference cycle of the
+    # session's, so collect it now: a test may open the same folder again (a restart)
+    gc.collect()
 
 
 TEST_SCENES = Path(__file__).parent / "data" / "scenes"

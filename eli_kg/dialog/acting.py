@@ -25,6 +25,7 @@ from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
 from eli_kg.dialog.taught_caution import ask_caution
 from eli_kg.dialog.taught_refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
+from eli_kg.dialog.verb_resume import resumable, steps_done
 
 MAX_CALL_DEPTH = 8  # learned verbs calling learned verbs; deeper is refused
 CONFIRM_NAME_QUESTION = "confirm_name"  # the pending question "Is this the Tums?" (a fleet's views differ)
@@ -189,11 +190,13 @@ class ProcedureRun:
     actions: tuple[ActionRecord, ...]
     stopped_by: RoutineRun | None = None
     said: tuple[str, ...] = ()  # the words of steps that say something ("say done")
+    passed: int = 0  # steps (routines and words, called verbs' own counted in) gone by before the stop
 
 
 def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, target: URIRef | None,
-                  depth: int = 0) -> ProcedureRun:
-    """Run a learned verb's steps in order; steps bound to the argument get `target`.
+                  depth: int = 0, skip: int = 0) -> ProcedureRun:
+    """Run a learned verb's steps in order; steps bound to the argument get `target`; the
+    first `skip` steps (counted into called verbs) are passed over: they ran before a question.
 
     Each step goes through `run_routine`, so a step that hands an object over is vetted as
     that act; a refusal, veto or failure stops the rest.
@@ -204,22 +207,30 @@ def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, ta
         return ProcedureRun((too_deep,), RoutineRun(too_deep))
     actions: list[ActionRecord] = []
     said: list[str] = []
+    passed = 0
     for step in procedure.steps:
         step_target = target if step.binds_argument else None
         if step.calls is not None:
-            inner = run_procedure(services, ctx, services.procedures.read(step.calls), step_target, depth + 1)
+            inner = run_procedure(services, ctx, services.procedures.read(step.calls), step_target, depth + 1,
+                                  max(skip - passed, 0))
             actions += inner.actions
             said += inner.said
+            passed += inner.passed
             if inner.stopped_by is not None:
-                return ProcedureRun(tuple(actions), inner.stopped_by, tuple(said))
-        elif step.routine is not None:
+                return ProcedureRun(tuple(actions), inner.stopped_by, tuple(said), passed)
+            continue
+        if passed < skip:
+            passed += 1
+            continue
+        if step.routine is not None:
             run = run_routine(services, ctx, step.routine, step_target, step.numbers)
             actions.append(run.action)
             if run.vetoed or run.action.status in ("stopped", "failed") or refused_by_taught_rule(run.action):
-                return ProcedureRun(tuple(actions), run, tuple(said))
+                return ProcedureRun(tuple(actions), run, tuple(said), passed)
         elif step.says is not None:
             said.append(said_words(services, step.says))
-    return ProcedureRun(tuple(actions), said=tuple(said))
+        passed += 1
+    return ProcedureRun(tuple(actions), said=tuple(said), passed=passed)
 
 
 def said_words(services: Services, words: str) -> str:
@@ -237,12 +248,13 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     if lost is not None:  # a called verb is gone: say so, never a verb that silently does nothing
         key, verb = ("lost_verb", lost.callee) if lost.callee else ("lost_step", lost.caller)
         return TurnOutcome(say=(services.replies.say(key, verb=verb),), decision=DecisionCode.REFUSE_LOST_VERB)
-    ran = run_procedure(services, ctx, procedure, target)
+    ran = run_procedure(services, ctx, procedure, target, skip=steps_done(services, ctx.utterance))
     stop = ran.stopped_by
-    if stop is not None and refused_by_taught_rule(stop.action):
-        return guarded_refusal(services, ctx, stop.action, target, ran.actions[:-1])
+    if stop is not None and refused_by_taught_rule(stop.action):  # asked about (a graded rule): goes on from here
+        return resumable(guarded_refusal(services, ctx, stop.action, target, ran.actions[:-1]), ctx.utterance,
+                         ran.passed)
     if stop is not None and stop.vetoed:
-        return refused_hand_over(services, ctx, stop, target, ran.actions[:-1])
+        return resumable(refused_hand_over(services, ctx, stop, target, ran.actions[:-1]), ctx.utterance, ran.passed)
     if stop is not None and stop.action.reason == "blocked":
         return blocked_outcome(services, ctx, stop, target, ran.actions[:-1])
     if stop is not None:
