@@ -18,6 +18,7 @@ from rdflib.namespace import PROV, RDF
 
 from eli_kg.language.slots import LANDMARK_SLOTS, SCOPE_SEPARATOR, scoped
 from eli_kg.learning.knowledge_vocab import KNOW
+from eli_kg.taught.vocab import TAUGHT
 from eli_kg.vocab import ELI
 
 
@@ -201,6 +202,7 @@ def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
         relation=slots.get("RELATION") if relation else None,
         landmarks=landmarks,
         owner=owner_of(slots.get("OWNED_BY")),
+        quality=slots.get("HASQUALITY"),
     )
 
 
@@ -415,7 +417,9 @@ def _spatial_question(slots: Mapping[str, str]) -> Request:
 
 def _taught_rule(slots: Mapping[str, str]) -> Request | None:
     """A rule said in words, or a question why (grammar/taught_rules.grammar); None for anything else."""
-    np = replace(noun_phrase(slots), quality=slots.get("HASQUALITY"))
+    np = noun_phrase(slots)
+    if "QUALITY" in slots and ("CHECK" in slots or "WHICH" in slots or "WHAT_HAS" in slots):
+        return _quality_question(slots, np)
     if "WHY" in slots:
         return Request(RequestKind.WHY, NounPhrase(), why=slots["WHY"])
     if "HOWKNOW" in slots:  # the noun phrase keeps its own name ("Excedrin"); the name asked about is CLAIM
@@ -430,6 +434,15 @@ def _taught_rule(slots: Mapping[str, str]) -> Request | None:
         return Request(RequestKind.TAUGHT_RULE, np, rule="property", grade=slots.get("GRADE"),
                        quality=slots["QUALITY"])
     return None
+
+
+def _quality_question(slots: Mapping[str, str], np: NounPhrase) -> Request:
+    """'Is the cup fragile?' asks what the taught rules say of one object (`quality`); 'which
+    things are fragile?' / 'what is fragile?' are about every object the rules make so."""
+    quality = slots["QUALITY"]
+    if "CHECK" in slots:
+        return Request(RequestKind.QUESTION, np, query="check", quality=quality)
+    return Request(RequestKind.QUESTION, replace(np, quality=quality), query="which")
 
 
 def _verb(slots: Mapping[str, str]) -> str | None:
@@ -469,6 +482,8 @@ def utterance_triples(utterance: URIRef, text: str, heard: str, slots: Mapping[s
             triples.append((asks, prop, Literal(said)))
     if request.number is not None:
         triples.append((asks, ELI.wantNumber, Literal(request.number)))
+    if request.kind is RequestKind.QUESTION and request.quality:  # "is the cup fragile?"
+        triples.append((asks, TAUGHT.askedQuality, Literal(request.quality)))
     if request.relation:
         triples.append((asks, ELI.askedRelation, Literal(request.relation)))
     if request.asserted_name:
@@ -484,7 +499,7 @@ def pattern_triples(node: BNode, np: NounPhrase) -> list[tuple[Node, Node, Node]
                         (ELI.wantSize, np.size), (ELI.wantName, np.name or np.dictated),
                         (ELI.wantShape, np.shape), (ELI.wantHeight, np.height), (ELI.wantWidth, np.width),
                         (ELI.wantMost, np.most), (ELI.wantClosest, np.closest), (ELI.wantRelation, np.relation),
-                       (KNOW.wantOwner, np.owner)):
+                       (KNOW.wantOwner, np.owner), (TAUGHT.wantQuality, np.quality)):
         if value:
             triples.append((node, prop, Literal(value)))
     for prop, flag in ((ELI.wantPronoun, np.pronoun), (ELI.wantPointing, np.pointing),

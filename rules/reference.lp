@@ -18,7 +18,7 @@
 #defined object/1. #defined pixels/2. #defined image_x/2. #defined share/3.
 #defined dominant/2. #defined looks_like/2. #defined pointed/1. #defined focus/2.
 #defined suggested/1. #defined asked_about/1. #defined want/1. #defined want/2. #defined needs/1.
-#defined shape_ok/1. #defined relation_ok/1. #defined owner_ok/1. #defined name_unmet/2. #defined rank/2. #defined measure/3. #defined graded/1. #defined grade/3.
+#defined shape_ok/1. #defined relation_ok/1. #defined owner_ok/1. #defined quality_ok/1. #defined name_unmet/2. #defined rank/2. #defined measure/3. #defined graded/1. #defined grade/3.
 
 % minor_share: percent of pixels that lets a minor colour select ("the red one"); a #const
 % given by eli_kg/reasoning/facts.py (rule_constants) from perception/config.py MINOR_COLOR_SHARE.
@@ -54,8 +54,8 @@ deixis_ok(O) :- it(O), not someone_pointed.
 in_question(O) :- object(O), not want(within_question).
 in_question(O) :- want(within_question), asked_about(O).
 % shape nouns (rules/measures.lp), relations to landmarks (rules/relations.lp) and whose it is
-% (rules/knowledge.lp) as well
-described(O) :- in_question(O), color_ok(O), name_ok(O), shape_ok(O), relation_ok(O), owner_ok(O).
+% (rules/knowledge.lp) and the qualities taught rules give (rules/taught.lp) as well
+described(O) :- in_question(O), color_ok(O), name_ok(O), shape_ok(O), relation_ok(O), owner_ok(O), quality_ok(O).
 
 base(O) :- described(O), not want(pronoun), not want(pointing), not want(other), not want(yes).
 base(O) :- described(O), want(pronoun), it(O).

@@ -16,7 +16,7 @@
 #defined taught/5. #defined applies/2. #defined denies/1. #defined doing/1. #defined covers/2.
 #defined name_kind/2. #defined kind_label/2. #defined name_owner/2. #defined owner_iri/2. #defined shape/2.
 #defined looks_like/2. #defined dominant/2. #defined image_x/2. #defined object/1.
-#defined overridden/1. #defined candidate/1. #defined candidates/1. #defined needs/1. #defined too_big/1. #defined out_of_reach/1.
+#defined overridden/1. #defined want/2. #defined about/1. #defined candidate/1. #defined candidates/1. #defined needs/1. #defined too_big/1. #defined out_of_reach/1.
 #const holds_from = 50.
 
 % --- what an object is, as a rule's condition may ask
@@ -40,6 +40,22 @@ says(R,O,Q,no) :- taught(R,quality,Q,W,_), applies(R,O), W >= holds_from, denies
 outvoted(R,O,Q) :- says(R,O,Q,P), taught(R,_,_,_,N), says(R2,O,Q,P2), P2 != P, taught(R2,_,_,_,N2), N2 > N.
 has(O,quality,Q) :- says(R,O,Q,yes), not outvoted(R,O,Q).
 quality_source(R,O,Q) :- says(R,O,Q,_), not outvoted(R,O,Q).
+
+% --- a quality in a noun phrase: "grab the fragile thing", "which things are fragile?"
+wants_quality :- want(quality,_).
+quality_ok(O) :- object(O), not wants_quality.
+quality_ok(O) :- object(O), want(quality,Q), has(O,quality,Q).
+
+% --- "is the cup fragile?" (about(O), want(asked_quality,Q)): the general rule that gives or
+% denies it (the latest, where several do), else the latest weak one ("sometimes fragile")
+asked_quality(O,Q) :- needs(check), about(O), want(asked_quality,Q).
+firm(R,yes) :- asked_quality(O,Q), quality_source(R,O,Q), says(R,O,Q,yes).
+firm(R,no) :- asked_quality(O,Q), quality_source(R,O,Q), says(R,O,Q,no).
+weak(R) :- asked_quality(O,Q), taught(R,quality,Q,W,_), applies(R,O), W < holds_from, not denies(R).
+latest_firm(N) :- N = #max{ N2 : firm(R2,_), taught(R2,_,_,_,N2) }, firm(_,_).
+latest_weak(N) :- N = #max{ N2 : weak(R2), taught(R2,_,_,_,N2) }, weak(_).
+quality_answer(R,A) :- firm(R,A), taught(R,_,_,_,N), latest_firm(N).
+quality_answer(R,maybe) :- weak(R), taught(R,_,_,_,N), latest_weak(N), not latest_firm(_).
 
 % --- prohibitions and permissions of what is being done; the later rule wins
 covers(A,A) :- taught(_,forbid,A,_,_).
@@ -70,3 +86,4 @@ decision(caution,O) :- needs(unique), candidates(1), candidate(O), cautioned(O),
 #show forbidden/1.
 #show cautioned/1.
 #show quality_source/3.
+#show quality_answer/2.

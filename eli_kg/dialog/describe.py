@@ -64,14 +64,20 @@ def noun_phrase_words(replies: Replies, np: NounPhrase) -> str:
     """A noun phrase said back: "any white thing", "any Tylenol", "a white box", "that"."""
     if np.name or np.dictated:
         return replies.phrase("np_named", name=np.name or np.dictated)
-    adjectives = " ".join(w for w in (np.size, np.height, np.width, np.color) if w)
+    adjectives = " ".join(w for w in (np.size, np.height, np.width, np.quality, np.color) if w)
     noun = np_noun(replies, np)
     if np.position:
         if np.position == "middle":
-            return replies.phrase("np_in_middle", adjectives=adjectives, noun=noun)
+            return _article(replies.phrase("np_in_middle", adjectives=adjectives, noun=noun))
         if np.position in FAR_PHRASES:
-            return replies.phrase(FAR_PHRASES[np.position], adjectives=adjectives, noun=noun)
-        return replies.phrase("np_at", adjectives=adjectives, noun=noun, position=np.position)
+            return _article(replies.phrase(FAR_PHRASES[np.position], adjectives=adjectives, noun=noun))
+        return _article(replies.phrase("np_at", adjectives=adjectives, noun=noun, position=np.position))
     if adjectives or np.shape:
-        return replies.phrase("np_thing", adjectives=adjectives, noun=noun)
+        return _article(replies.phrase("np_thing", adjectives=adjectives, noun=noun))
     return replies.phrase("np_that")
+
+
+def _article(words: str) -> str:
+    """'a empty thing' -> 'an empty thing' (the templates say "a"; a quality or colour may start with a vowel)."""
+    head, _, rest = words.partition(" ")
+    return f"an {rest}" if head == "a" and rest[:1] in ("a", "e", "i", "o", "u") else words

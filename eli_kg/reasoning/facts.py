@@ -21,6 +21,7 @@ from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.knowledge_facts import knowledge_atoms
 from eli_kg.reasoning.spatial import load_spatial
 from eli_kg.taught.facts import TaughtFacts
+from eli_kg.taught.vocab import TAUGHT
 from eli_kg.learning.knowledge_vocab import KNOW
 from eli_kg.vocab import ELI, robot_iri
 from perception.config import MINOR_COLOR_SHARE
@@ -138,12 +139,14 @@ class FactBuilder:
         scene = tuple(atoms)
         atoms += [f"needs({need})." for need in needs]
         grounds: tuple[Ground, ...] = ()
+        qualities = False
         if utterance is not None:
             pattern = self._pattern(utterance)
             atoms += want_atoms(pattern)
             if any(prop in _LINKS for prop, _ in pattern):  # landmarks only when it has some
                 grounds = self.landmarks(utterance, ids)
-        atoms += self.taught.atoms(utterance)  # rules taught by talk (rules/taught.lp)
+            qualities = any(prop in _QUALITY_WANTS for prop, _ in pattern)
+        atoms += self.taught.atoms(utterance, qualities)  # rules taught by talk (rules/taught.lp)
         atoms += list(extra_request)
         return FactBase(tuple(atoms), {v: as_iri(k) for k, v in ids.items()}, scene, grounds)
 
@@ -182,7 +185,8 @@ MEANT_LINKS = (ELI.meantLandmark, ELI.meantLandmark2)  # the person's answer to 
 _MEANT_OF = dict(zip(MEANT_LINKS, _LINKS))
 _WANTS = {ELI.wantShape: "shape", ELI.wantHeight: "height", ELI.wantWidth: "width", ELI.wantMost: "most",
           ELI.wantClosest: "closest", ELI.wantRelation: "relation", ELI.askedRelation: "asked_relation",
-          KNOW.wantOwner: "owner"}
+          KNOW.wantOwner: "owner", TAUGHT.wantQuality: "quality", TAUGHT.askedQuality: "asked_quality"}
+_QUALITY_WANTS = (TAUGHT.wantQuality, TAUGHT.askedQuality)  # the general rules are ground for these
 
 
 def _mm(metres: object) -> int:

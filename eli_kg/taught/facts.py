@@ -36,22 +36,23 @@ class TaughtFacts:
             self._rules = (signature, tuple(self.store.rules()))
         return self._rules[1]
 
-    def program(self, doing: set[str]) -> str:
+    def program(self, doing: set[str], qualities: bool = False) -> str:
         """The rules about what is being done as clingo text, with the general rules when one
-        of them is about a quality; rules about other acts are left out of grounding."""
+        of them is about a quality or the request is (`qualities`: "grab the fragile thing",
+        "is the cup fragile?"); rules about other acts are left out of grounding."""
         rules = self.rules()
         about = [r for r in rules if r.kind is not RuleKind.PROPERTY and doing & set(self.cover.covers(r.action or ""))]
-        if not about:
+        if not about and not qualities:
             return ""
-        if any(r.condition.value("quality") for r in about):
+        if qualities or any(r.condition.value("quality") for r in about):
             about += [r for r in rules if r.kind is RuleKind.PROPERTY]
         return compile_rules(sorted(about, key=lambda r: r.order), self.cover)
 
-    def atoms(self, utterance: URIRef | None) -> list[str]:
+    def atoms(self, utterance: URIRef | None, qualities: bool = False) -> list[str]:
         if utterance is None:
             return []
         doing = {str(row["command"]) for row in self.memory.query(_DOING, {"utterance": utterance}).rows}
-        atoms = self.atoms_for(doing)
+        atoms = self.atoms_for(doing, qualities)
         return atoms + self.overridden(utterance) if atoms else atoms
 
     def overridden(self, utterance: URIRef | None) -> list[str]:
@@ -63,9 +64,10 @@ class TaughtFacts:
                 (as_iri(row["rule"]) for row in self.memory.query(_OVERRIDDEN, {"utterance": utterance}).rows)
                 if iri in rules]
 
-    def atoms_for(self, doing: set[str]) -> list[str]:
-        """The rules about doing these commands, what names are, and doing/1 itself."""
-        program = self.program(doing) if doing else ""
+    def atoms_for(self, doing: set[str], qualities: bool = False) -> list[str]:
+        """The rules about doing these commands (and the general rules, with `qualities`), what
+        names are, and doing/1 itself."""
+        program = self.program(doing, qualities) if doing or qualities else ""
         if not program.strip():
             return []
         atoms = [program]

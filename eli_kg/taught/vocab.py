@@ -46,6 +46,8 @@ class TAUGHT(DefinedNamespace):
     exceptionTo: URIRef
     cautionedBy: URIRef
     overrides: URIRef
+    wantQuality: URIRef
+    askedQuality: URIRef
     # why each decision was made
     DecisionRecord: URIRef
     decided: URIRef

@@ -9,6 +9,7 @@ from eli_kg.dialog import scene_questions
 from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.handlers import referent
 from eli_kg.dialog.handlers.base import Handler, Turn
+from eli_kg.dialog.taught_questions import answer_quality
 from eli_kg.interpret import Request
 from eli_kg.reasoning.decide import DecisionKind
 
@@ -35,4 +36,6 @@ class Question(Handler):
         return scene_questions.answer_list(services, ctx, decision)
 
     def act_on(self, turn: Turn, target: URIRef) -> TurnOutcome:
+        if turn.ctx.request.quality:  # "is the cup fragile?": what the taught rules say of it
+            return answer_quality(turn.services, turn.ctx, target)
         return scene_questions.answer_check(turn.services, turn.ctx, target)

@@ -1,0 +1,58 @@
+"""Qualities taught by general rules, asked about (issue 21 item 2): "is the cup fragile?" is
+answered from the rules with the rule and how sure it is, "which things are empty?" points at
+what the rules make so, and "grab the empty bottle" picks it; the rules survive a restart."""
+
+from __future__ import annotations
+
+from tests.conftest import chat_session
+
+
+def done(record) -> list[tuple[str, str | None]]:
+    """The routines the arm ran this turn, with the scene-file id of what each was about."""
+    return [(a.routine, a.truth) for a in record.actions if a.status == "done"]
+
+
+def test_absolute_rules_answer_which_and_pick_after_a_restart(tmp_path, lifelog_dir):
+    store = str(tmp_path / "memory")
+    with chat_session("fig19", store, lifelog_dir) as session:
+        untold = session.say("Eli, is the yellow bottle fragile?")
+        assert untold.say == "I don't know." and untold.decision == "answer:unknown"
+        assert session.say("Eli, which things are empty?").say == "I don't see an empty thing."
+        assert session.say("Eli, if something is a cup, it is fragile.").decision == "learn:rule"
+        assert session.say("Eli, all the bottles on the right are empty.").decision == "learn:rule"
+    with chat_session("fig19", store, lifelog_dir) as session:  # a restart: the rules are in memory
+        told = session.say("Eli, is the yellow bottle fragile?")
+        assert told.say == "Yes. You told me the round things are fragile." and told.decision == "answer:yes"
+        assert session.say("Eli, is the object on the left fragile?").say == "I don't know."  # a box
+        assert session.say("Eli, is the yellow bottle empty?").say == \
+            "Yes. You told me the round things on the right are empty."
+        assert session.say("Eli, is the white bottle empty?").say == "I don't know."  # in the middle
+        which = session.say("Eli, which things are empty?")
+        assert which.say == "This one: the yellow bottle." and done(which) == [("Point", "tums")]
+        assert session.say("Eli, what is fragile?").say == "There are two: a big white bottle and a yellow bottle."
+        grabbed = session.say("Eli, grab the empty bottle.")
+        assert grabbed.decision == "act" and done(grabbed) == [("GrabCycle", "tums")]
+        assert session.say("Eli, why did you do that?").say == \
+            "Because you asked for an empty bottle, and the yellow bottle is the one that fits."
+
+
+def test_graded_and_denying_rules_say_how_sure_and_the_later_rule_wins(tmp_path, lifelog_dir):
+    store = str(tmp_path / "memory")
+    with chat_session("fig19", store, lifelog_dir) as session:
+        assert session.say("Eli, cups are usually fragile.").decision == "learn:rule"
+        assert session.say("Eli, bottles are sometimes heavy.").decision == "learn:rule"
+        assert session.say("Eli, is the yellow bottle fragile?").say == \
+            "Usually: you told me the round things are usually fragile."
+    with chat_session("fig19", store, lifelog_dir) as session:
+        assert session.say("Eli, is the white bottle heavy?").say == \
+            "Sometimes: you told me the round things are sometimes heavy."
+        nothing = session.say("Eli, grab the heavy thing.")  # "sometimes" does not make it so
+        assert nothing.say == "I don't see a heavy thing." and done(nothing) == []
+        assert session.say("Eli, if something is yellow, it is never fragile.").decision == "ask:rule_conflict"
+        assert session.say("yes").decision == "learn:rule"
+        denied = session.say("Eli, is the yellow bottle fragile?")
+        assert denied.say == "No. You told me the yellow things are never fragile." and denied.decision == "answer:no"
+        assert session.say("Eli, is the white bottle fragile?").say == \
+            "Usually: you told me the round things are usually fragile."
+        which = session.say("Eli, which things are fragile?")
+        assert which.say == "This one: the white bottle." and done(which) == [("Point", "tylenol")]
