@@ -11,6 +11,8 @@
 %   kind_label(K, L).    the kind K is called L ("aspirin")
 %   name_owner(N, P).    what is called N belongs to person P (eli:belongsTo)
 %   overridden(R).       the person said yes to doing it this time despite R (a graded rule)
+%   want(quality,Q).     the noun phrase names a quality: "grab the fragile thing" (quality_ok/1, read by reference.lp)
+%   want(asked_quality,Q), about(O), needs(check).  "is the cup fragile?": quality_answer(R, yes|no|maybe)
 % holds_from: the weight from which a general rule's quality holds (#const, eli_kg/taught/rule.py).
 
 #defined taught/5. #defined applies/2. #defined denies/1. #defined doing/1. #defined covers/2.

@@ -56,3 +56,15 @@ def test_graded_and_denying_rules_say_how_sure_and_the_later_rule_wins(tmp_path,
             "Usually: you told me the round things are usually fragile."
         which = session.say("Eli, which things are fragile?")
         assert which.say == "This one: the white bottle." and done(which) == [("Point", "tylenol")]
+
+
+def test_a_refusal_says_the_absolute_rule_even_when_a_later_graded_one_also_holds_back(tmp_path, lifelog_dir):
+    with chat_session("fig14", str(tmp_path / "memory"), lifelog_dir) as session:
+        assert session.say("Eli, don't ever touch the glass things.").decision == "learn:rule"
+        assert session.say("Eli, if something is white, it is glass.").decision == "learn:rule"
+        assert session.say("Eli, usually don't give me the white bottle.").decision == "learn:rule"
+        refused = session.say("Eli, give me the white bottle.")
+        assert refused.say == "You told me never to touch the glass things."
+        assert refused.decision == "refuse:taught" and done(refused) == []
+        assert session.say("Eli, why not?").say == \
+            "Because you told me never to touch the glass things, and that the white things are glass."

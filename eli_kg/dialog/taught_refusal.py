@@ -31,7 +31,7 @@ def taught_refusal(services: Services, ctx: TurnContext, decision: Decision) -> 
     if not rules:  # the rules changed between solving and now: say so plainly
         return TurnOutcome(say=(replies.say("veto_other"),), decision=DecisionCode.REFUSE_TAUGHT,
                            change=StateChange(focus=target), because=because)
-    rule = max(rules, key=lambda r: r.order)
+    rule = max([r for r in rules if r.absolute] or rules, key=lambda r: r.order)  # the one that refuses, not a graded one
     return TurnOutcome(say=(replies.say("refuse_taught", rule=rule_words(replies, rule)),),
                        decision=DecisionCode.REFUSE_TAUGHT, change=StateChange(focus=target), because=because)
 

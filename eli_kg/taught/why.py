@@ -38,7 +38,10 @@ def why_words(memory: Memory, replies: Replies) -> str | None:
     store = RuleStore(memory)
     rules = [rule for rule in (store.find(iri) for iri in fired) if rule is not None]
     if rules and decided in ("refuse:taught", "ask:rule_caution"):
-        rule = max((r for r in rules if r.kind.value == "forbid"), key=lambda r: r.order, default=rules[-1])
+        forbidding = [r for r in rules if r.kind.value == "forbid"]
+        # a refusal is an absolute rule's doing, a question a graded one's (both may have held it back)
+        meant = [r for r in forbidding if r.absolute == (decided == "refuse:taught")] or forbidding
+        rule = max(meant, key=lambda r: r.order, default=rules[-1])
         wanted = rule.condition.value("quality")
         gave = [r for r in rules if r.kind.value == "property" and r.quality == wanted and r.holds]
         if gave:  # "... the fragile things, and that the yellow things are fragile"
