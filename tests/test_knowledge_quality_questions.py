@@ -68,3 +68,18 @@ def test_a_refusal_says_the_absolute_rule_even_when_a_later_graded_one_also_hold
         assert refused.decision == "refuse:taught" and done(refused) == []
         assert session.say("Eli, why not?").say == \
             "Because you told me never to touch the glass things, and that the white things are glass."
+
+
+def test_a_kind_said_by_another_of_its_names_scopes_a_rule(tmp_path, lifelog_dir):
+    """'pain reliever' is an alternative label of the analgesics (ontology/drugs.owl): a rule
+    about pain relievers covers what was said to be one."""
+    store = str(tmp_path / "memory")
+    with chat_session("fig19", store, lifelog_dir) as session:
+        assert session.say("Eli, the object in the middle is called Tylenol.").decision == "learn:noun"
+        assert session.say("Eli, the Tylenol is a pain reliever.").say == "Okay. Tylenol is a kind of pain reliever."
+        assert session.say("Eli, never give me a pain reliever.").decision == "learn:rule"
+        assert session.say("Eli, if something is a pain reliever, it is hot.").decision == "learn:rule"
+    with chat_session("fig19", store, lifelog_dir) as session:
+        refused = session.say("Eli, give me the Tylenol.")
+        assert refused.say == "You told me never to give you the pain reliever." and done(refused) == []
+        assert session.say("Eli, is the Tylenol hot?").say == "Yes. You told me the pain reliever is hot."
