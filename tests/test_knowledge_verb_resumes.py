@@ -30,3 +30,20 @@ def test_yes_to_a_caution_in_a_learned_verb_goes_on_from_that_step(tmp_path, lif
         assert went_on.decision == "act"
         again = session.say("Eli, serve the Tums.")  # a new request: from its first step
         assert again.decision == "ask:rule_caution" and routines(again) == [("TablePoint", "tums")]
+
+
+def test_no_to_is_it_a_medicine_in_a_learned_verb_hands_it_over_without_pointing_again(tmp_path, lifelog_dir):
+    store = str(tmp_path / "memory")
+    with chat_session("fig19", store, lifelog_dir) as session:
+        assert session.say("Eli, the object on the right is called Zorvex.").decision == "learn:noun"
+        assert session.say("Eli, the object in the middle is called Tylenol.").decision == "learn:noun"
+        session.say("Eli, let me show you how to serve something.")
+        session.say("Eli, point at the Tylenol.")
+        session.say("Eli, give me the Tylenol.")
+        assert session.say("Eli, that is how you serve something.").decision == "learn:verb"
+    with chat_session("fig19", store, lifelog_dir) as session:  # a restart: the verb is in memory
+        asked = session.say("Eli, serve the Zorvex.")
+        assert asked.say == "Is Zorvex a medicine?" and routines(asked) == [("TablePoint", "tums")]
+        went_on = session.say("no")
+        assert went_on.say == "Okay. Zorvex is not a medicine. Here you go Thanks."
+        assert routines(went_on) == [("HandOff", "tums")]

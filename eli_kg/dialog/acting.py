@@ -250,13 +250,14 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
         return TurnOutcome(say=(services.replies.say(key, verb=verb),), decision=DecisionCode.REFUSE_LOST_VERB)
     ran = run_procedure(services, ctx, procedure, target, skip=steps_done(services, ctx.utterance))
     stop = ran.stopped_by
-    if stop is not None and refused_by_taught_rule(stop.action):  # asked about (a graded rule): goes on from here
+    # a stop that asks (a graded rule, is it a medicine, shall I move it) goes on from that step once answered
+    if stop is not None and refused_by_taught_rule(stop.action):
         return resumable(guarded_refusal(services, ctx, stop.action, target, ran.actions[:-1]), ctx.utterance,
                          ran.passed)
     if stop is not None and stop.vetoed:
         return resumable(refused_hand_over(services, ctx, stop, target, ran.actions[:-1]), ctx.utterance, ran.passed)
     if stop is not None and stop.action.reason == "blocked":
-        return blocked_outcome(services, ctx, stop, target, ran.actions[:-1])
+        return resumable(blocked_outcome(services, ctx, stop, target, ran.actions[:-1]), ctx.utterance, ran.passed)
     if stop is not None:
         say = ran.said + action_words(services, ctx, stop)
     else:  # done: a verb that handed something over says so, as "give me" does; and any bump
