@@ -17,6 +17,8 @@ from eli_kg.dialog.own_accord import learned_on_table
 from eli_kg.motivation.graph import Action, Event
 from eli_kg.supervisor.local import open_supervisor
 
+from scripted import run_in_folder
+
 
 @pytest.fixture
 def habit_session(tmp_path):
@@ -89,3 +91,17 @@ def test_the_repl_gets_its_chance_while_no_line_comes():
     assert lines.next(0.05) is None  # nothing typed yet: the robot may act now
     release.set()
     assert lines.next(5) == "Eli, help."
+
+
+def test_after_midnight_a_late_habit_is_tonights_and_expected_first(tmp_path):
+    """Three nights of the Tylenol at ten to twelve and three mornings of the Tums at nine: at
+    five past midnight the night's offer is asked about as the fourth night, and it is what
+    the robot expects first (the Tums come round later, at nine)."""
+    clock = FixedClock(start=datetime(2026, 1, 5, 7, 0).astimezone().astimezone(timezone.utc))
+    days = "@clock 09:00\nEli, give me some Tums.\n@clock 23:50\nEli, give me some Tylenol.\n" * 3
+    script = ("Eli, the object in the middle is called Tylenol.\nEli, the object on the right is called Tums.\n" + days
+              + "@clock 12:00\n@clock 00:05\nEli, why are you asking?\nEli, what do you expect me to want?\n")
+    *_, offer, why, expect = run_in_folder(tmp_path, clock, "fig19", script)
+    assert (offer.utterance, offer.say) == (None, "It's just after twelve. Would you like your Tylenol?")
+    assert why.say == "You asked for it at about twelve on each of the last three days."
+    assert expect.say == "I expect you to want your Tylenol at about twelve and your Tums at about nine."

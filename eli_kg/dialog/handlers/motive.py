@@ -4,7 +4,7 @@ to want?", switching its offers off and on, and thanks (which raise a triple's i
 from __future__ import annotations
 
 from dataclasses import replace
-from datetime import date, timedelta
+from datetime import date, datetime, timedelta
 
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnOutcome
@@ -14,6 +14,7 @@ from eli_kg.interpret import NounPhrase, Request, RequestKind
 from eli_kg.dialog.handlers.own_offer import OWN_OFFER_QUESTION, adjust, offer_triple
 from eli_kg.motivation.graph import Action, Event, SEATriple
 from eli_kg.motivation.initiative import clock_words
+from eli_kg.motivation.timeband import DAY_MINUTES, band_day, minute_of, offset
 
 _KEEP = StateChange(keep_pending=True)  # talk about an offer leaves it waiting for its answer
 
@@ -60,14 +61,16 @@ def why_own_offer(turn: Turn) -> TurnOutcome:
     replies, motivation = services.replies, services.motivation
     assert motivation is not None
     triple_iri = offer_triple(services, state.pending_utterance) if state.pending == OWN_OFFER_QUESTION else None
-    if triple_iri is None:  # the latest own offer today, when none waits
-        today = services.clock.now().astimezone().date()
-        offered = [d for d in motivation.graph.desires_on(today) if d.offered is not None]
-        triple_iri = offered[-1].triple if offered else None
-    triple = motivation.graph.triples.get(triple_iri) if triple_iri is not None else None
+    now = services.clock.now().astimezone()
+    graph = motivation.graph
+    if triple_iri is None:  # the latest own offer of its band's day (at 00:05 a 23:50 habit's is yesterday's)
+        offered = [d for d in graph.desires.values() if d.offered is not None and d.triple in graph.triples
+                   and d.day == band_day(now, graph.triples[d.triple].situation.minute)]
+        triple_iri = max(offered, key=lambda d: d.offered or d.at).triple if offered else None
+    triple = graph.triples.get(triple_iri) if triple_iri is not None else None
     if triple is None or triple.situation.minute is None:
         return TurnOutcome(say=(replies.say("why_no_offer"),), decision=DecisionCode.MOTIVE_WHY, change=_KEEP)
-    today = services.clock.now().astimezone().date()
+    today = band_day(now, triple.situation.minute)  # the nights of a 23:50 habit are counted as their evenings
     days = [d for d in triple.situation.days if d < today]
     hour = clock_words(triple.situation.minute)["hour"]
     return TurnOutcome(say=(replies.say("why_habit", hour=hour, days=_days_words(turn, days, today)),),
@@ -86,13 +89,25 @@ def _expect(turn: Turn) -> TurnOutcome:
     replies, motivation = services.replies, services.motivation
     assert motivation is not None
     graph, habit = motivation.graph, motivation.settings.habit
+    now = services.clock.now().astimezone()
     wanted: list[SEATriple] = sorted(
         (t for t in graph.triples.values() if motivation.settings.events[t.event.kind].wanted and not t.not_again
          and len(t.situation.days) >= habit.min_days and t.situation.minute is not None),
-        key=lambda t: t.situation.minute or 0)
+        key=lambda t: _minutes_until(t, now, habit.similar_minutes))
     if not wanted:
         return TurnOutcome(say=(replies.say("expect_nothing"),), decision=DecisionCode.EXPECT, change=_KEEP)
     wants = [replies.say("expect_want", item=t.event.item, hour=clock_words(t.situation.minute or 0)["hour"])
              for t in wanted]
     joined = replies.listed(tuple(wants))
     return TurnOutcome(say=(replies.say("expect_list", wants=joined),), decision=DecisionCode.EXPECT, change=_KEEP)
+
+
+def _minutes_until(triple: SEATriple, now: datetime, similar: int) -> int:
+    """How long until the habit is wanted next, round the clock: 0 while its time is near and
+    the person has not had it yet (at 00:05 a 23:50 habit is wanted now, before the 09:00 one);
+    had already, or its time long past, the next day's occurrence."""
+    band = triple.situation.minute or 0
+    after = offset(minute_of(now), band)
+    if band_day(now, band) not in triple.situation.days and after <= similar:
+        return max(-after, 0)
+    return DAY_MINUTES - after
