@@ -3,7 +3,8 @@
 The person (data/bench/motivation_week.toml) asks for given objects at about given times,
 says thank you now and then, and answers the robot's own offers: "yes" when they would
 have asked within the next 30 minutes, "no, thanks" otherwise. Printed: offers made,
-accepted, refused, habitual requests anticipated by an accepted offer, missed habits,
+accepted, refused (and why: on a day the person skipped the habit, too early, after they had
+it), habitual requests anticipated by an accepted offer, missed habits,
 offers the supervisor held back (vetoes avoided), offers vetoed after "yes" (must be 0),
 and the median time the motivation engine adds to a perception cycle.
 """
@@ -46,6 +47,9 @@ class Counts:
     offers: int = 0
     accepted: int = 0
     refused: int = 0
+    refused_skipped: int = 0  # ... on a day the person does not ask for it at all (a skipped day)
+    refused_had: int = 0  # ... after the person had it that day
+    refused_early: int = 0  # ... too long before the person would have asked (over the window)
     vetoed_after_yes: int = 0
     habitual: int = 0  # requests of a habit already seen on min_days earlier days
     anticipated: int = 0  # ... met by an accepted offer before the person asked
@@ -125,6 +129,12 @@ def run(args: argparse.Namespace) -> int:
                                 _thank(session, rng, float(data["thanks_share"]))
                         else:
                             counts.refused += 1
+                            if due is None:
+                                counts.refused_skipped += 1
+                            elif item in got:
+                                counts.refused_had += 1
+                            else:
+                                counts.refused_early += 1
                             session.say("No, thanks.")
                     for item, due in pending.items():
                         if due <= minute and item not in got:  # the person asks themselves
@@ -229,6 +239,9 @@ def _report(counts: Counts, days: int, min_days: int, held_back: int, cycles: li
     print(f"simulated days: {days} (a habit is one after {min_days} days of asking)")
     print(f"offers made: {counts.offers}, accepted: {counts.accepted}, refused: {counts.refused} "
           f"({share(counts.refused, counts.offers)} of offers; target <= 10%)")
+    # why: a day the person skips is one nothing the robot knew predicts; the others are its mistakes
+    print(f"refused offers: {counts.refused_skipped} on a day the person skipped that habit, "
+          f"{counts.refused_early} more than the window before they would ask, {counts.refused_had} after they had it")
     print(f"habitual requests anticipated by an accepted offer: {counts.anticipated}/{counts.habitual} "
           f"({share(counts.anticipated, counts.habitual)}; target >= 80%); "
           f"all requests of the week: {counts.accepted}/{counts.requests} ({share(counts.accepted, counts.requests)})")
