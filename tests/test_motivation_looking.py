@@ -41,3 +41,19 @@ def test_a_missing_tylenol_is_looked_for_again_and_told_once(tmp_path):
     assert looks[0].endswith("08:30") and len(looks) == 2  # one second look each day, none once told
     notices = [(r.decision, r.say) for r in day5 if r.utterance is None]
     assert notices == [("notice", "I don't see your Tylenol on the table; it's nearly nine.")]
+
+
+def test_a_missing_dose_it_may_not_give_yet_is_not_looked_for(tmp_path):
+    """Day four the person takes the Tylenol at seven: at twenty to nine it is missing, but the
+    dose interval would hold the hand-over back, so the robot says nothing about it."""
+    clock = FixedClock(start=datetime(2026, 1, 5, 6, 0).astimezone().astimezone(timezone.utc))
+    with Memory.open(str(tmp_path / "memory")) as memory:
+        session = Session.open("fig19", memory, clock, open_supervisor(None, tmp_path / "lifelog"))
+        try:
+            list(session.run_script(parse_script(THREE_MORNINGS)))
+            day4 = list(session.run_script(parse_script(
+                "@clock 07:00\nEli, give me some Tylenol.\n@clock 08:32\n@remove tylenol\n@clock 08:40\n@clock 08:45\n")))
+        finally:
+            session.close()
+    assert day4[0].say == "Here you go Thanks."
+    assert [r.say for r in day4 if r.utterance is None] == []

@@ -58,9 +58,14 @@ def item_of(services: Services, ctx: TurnContext, target: URIRef | None) -> Item
     view = ctx.scene.objects.get(target) if target is not None else None
     if view is None or view.model is None:
         return Item(None, None)
-    word = services.nouns.find_word(view.model.name)
+    return named_item(services, view.model.name)
+
+
+def named_item(services: Services, name: str) -> Item:
+    """A learned name and what the person said it is (the object need not be in sight)."""
+    word = services.nouns.find_word(name)
     kind = ItemKinds(services.memory).kind_of(word.iri) if word is not None else None
-    return Item(view.model.name, kind)
+    return Item(name, kind)
 
 
 def visible_items(ctx: TurnContext) -> tuple[str, ...]:

@@ -21,7 +21,7 @@ from rdflib.namespace import PROV, XSD
 from eli_kg.clingo_runner import RuleText
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import Services, TurnContext
-from eli_kg.dialog.handover import hand_over_proposal, item_of, releases_to_person, vet
+from eli_kg.dialog.handover import hand_over_proposal, item_of, named_item, releases_to_person, vet
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.state import DialogState, StateChange, apply_change
 from eli_kg.interpret import RequestKind, request_from_slots, utterance_triples
@@ -155,6 +155,12 @@ class Motivation:
                     break  # never interrupt a question that waits for its answer
                 if act.kind == OFFER and not self._may_offer(services, scene, act, now):
                     continue
+                if act.look_first and not self._may_hand(services, scene, act):
+                    # "I don't see your Tylenol; it's nearly nine" of a dose it may not give now would
+                    # say it wants to give it: attended to, nothing said (an offer may still come later)
+                    with services.memory.transaction():
+                        mark(self.graph, act, now, now.date())
+                    continue
                 if act.look_first and look is not None:
                     scene = look()  # the robot's own look for the sub-problem: is it really missing?
                     if act.item in learned_on_table(scene):
@@ -191,6 +197,16 @@ class Motivation:
         with services.memory.transaction():
             mark(self.graph, act, now, now.date(), held_back=f"{verdict.kind}:{verdict.reason}")
         return False
+
+    def _may_hand(self, services: Services, scene: SceneSnapshot, act: OwnAct) -> bool:
+        """Would the supervisor let the object a notice is about be handed over now, were it on
+        the table? (Asked of the learned name: the object is missing.)"""
+        spec = services.commands.commands.get(act.command or "")
+        if spec is None or not spec.releases_to_person or act.item is None:
+            return True
+        ctx = TurnContext(URIRef(UTTERANCE_NS + "own-check"), request_from_slots({"CMD": spec.name, "NAME": act.item}),
+                          DialogState(), scene, Literal(services.clock.now(), datatype=XSD.dateTime))
+        return vet(services, hand_over_proposal(services, ctx, named_item(services, act.item))).allows
 
     def _say(self, services: Services, scene: SceneSnapshot, state: DialogState, act: OwnAct,
              now: datetime) -> TurnRecord:

@@ -54,7 +54,8 @@ class OwnAct:
     reply: str  # the reply key in data/templates/replies.toml
     fields: Mapping[str, str] = field(default_factory=dict)
     item: str | None = None  # the learned name of the object the offer is about
-    command: str | None = None  # the CMD an accepted offer is carried out as (hand_give)
+    command: str | None = None  # the CMD an accepted offer is carried out as (hand_give); of a notice, the
+    # CMD the habit asks for (a notice about a dose the supervisor would veto is not said)
     triple: URIRef | None = None  # the S-E-A triple it came from, if any
     desire: URIRef | None = None
     decision: str | None = None  # the turn record's decision, when not plain offer/notice (a standing order's)
@@ -128,7 +129,7 @@ def habits(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
         if offset(_minute(ctx.now), usual) < 0:  # before the usual time: "it's nearly nine"
             when = {"time": "time_nearly", "hour": clock_words(usual)["hour"]}
         acts.append(OwnAct("habits", NOTICE, "own_attend", {**when, "item": item}, item=item,
-                           triple=triple.iri, desire=desire_iri(triple.iri, day_of(triple)), look_first=True))
+                           command=triple.action.command, triple=triple.iri, desire=desire_iri(triple.iri, day_of(triple)), look_first=True))
     return tuple(acts)
 
 
