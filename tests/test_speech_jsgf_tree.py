@@ -48,12 +48,20 @@ def test_an_option_people_usually_say_is_drawn_as_often_as_its_chance():
 
 
 def test_alternatives_are_drawn_as_often_as_their_weights_say():
-    grammar = JsgfGrammar.parse("public <top> = grab <spec> cup; <spec> = <det> | <point>; "
-                                "<det> = the; <point> = that;")
-    ranked = [s[1] for s in grammar.sentences(2000, seed=6)]
-    weighted = [s[1] for s in grammar.sentences(2000, seed=6, usage=UsagePrior({}, {"spec": {"det": 9}}))]
+    grammar = JsgfGrammar.parse("public <top> = grab <spec> cup; <spec> = <det> the | <point> that; "
+                                "<det> = go; <point> = go;")
+    ranked = [s[2] for s in grammar.sentences(2000, seed=6)]
+    weighted = [s[2] for s in grammar.sentences(2000, seed=6, usage=UsagePrior({}, {"spec": {"det": 9}}))]
     assert 1.6 < ranked.count("the") / ranked.count("that") < 2.5        # 1 / rank: 2 to 1
     assert 7.0 < weighted.count("the") / weighted.count("that") < 11.5   # 9 to 1 (point unlisted: 1)
+
+
+def test_a_class_of_names_is_drawn_evenly_not_by_rank():
+    # "<red> | <green> | <white>": no colour is the usual one, as the first of a sentence's forms is
+    grammar = JsgfGrammar.parse("public <top> = grab the <color> cup; <color> = <red> | <green> | white; "
+                                "<red> = red; <green> = green;")
+    colours = [s[2] for s in grammar.sentences(3000, seed=6)]
+    assert all(900 < colours.count(colour) < 1100 for colour in ("red", "green", "white"))
 
 
 def test_weights_for_a_rule_without_such_an_alternative_are_refused_by_name():

@@ -59,8 +59,10 @@ DECODER_OPTIONS: dict[str, float | int | bool | str | None] = {
     "lm": None,          # no general English model: the JSGF search is added below
 }
 # ...and for the n-gram search: the second (flat-lexicon) pass costs a third of the time
-# and gained nothing measurable on the figures' utterances.
-NGRAM_OPTIONS: dict[str, float | int | bool | str] = {"fwdflat": False}
+# and gained nothing measurable on the figures' utterances. The language model's weight
+# against the acoustic model's (pocketsphinx: 6.5, set for general English): a model of one
+# grammar's sentences knows far more of what comes next, so it may weigh more.
+NGRAM_OPTIONS: dict[str, float | int | bool | str] = {"fwdflat": False, "lw": 9.0}
 MAX_VARIANTS = 20
 
 
