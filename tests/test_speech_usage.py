@@ -15,7 +15,7 @@ def live_jsgf() -> JsgfGrammar:
 def test_the_shipped_prior_names_only_rules_of_the_live_grammar():
     usage = load_usage()
     assert usage.option_chances["spec"] == 0.5 and usage.option_chances["dictation"] < 0.1
-    assert usage.alternative_weights["spec"] == {"det": 12.0, "point": 1.0}
+    assert usage.alternative_weights["spec"] == {"det": 12.0, "point": 1.0, "owned_by": 0.05}
     grammar = live_jsgf()
     named = set(usage.option_chances) | set(usage.alternative_weights)
     named |= {first for weights in usage.alternative_weights.values() for first in weights}
@@ -80,3 +80,4 @@ def test_the_shipped_prior_leaves_the_issue_20_kinds_out_of_the_usual_sentences(
     usual = usage.without_seldom()
     drawn = {w for s in live_jsgf().sentences(3000, seed=1, usage=usual) for w in s}
     assert "grab" in drawn and not {"beside", "tallest", "reddest", "between"} & drawn
+    assert not {"twice", "afterwards"} & drawn   # procedures by talk

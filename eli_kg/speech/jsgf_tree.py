@@ -55,14 +55,10 @@ class Choice:
     alternatives: tuple[Node, ...]
 
     @cached_property
-    def words_only(self) -> bool:
-        """Whether every alternative is a single word (asked once per sampled word otherwise)."""
-        return all(isinstance(a, Terminal) for a in self.alternatives)
-
-    @cached_property
     def names_only(self) -> bool:
         """Whether every alternative is a single word or a single rule reference: a class of
-        words (<red> | <green> | <blue>), not forms of a sentence listed usual first."""
+        words (<red> | <green> | <blue>), not forms of a sentence listed usual first
+        (asked once per sampled word)."""
         return all(isinstance(a, (Terminal, RuleRef)) for a in self.alternatives)
 
 
