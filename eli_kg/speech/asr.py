@@ -61,7 +61,8 @@ DECODER_OPTIONS: dict[str, float | int | bool | str | None] = {
 # ...and for the n-gram search: the second (flat-lexicon) pass costs a third of the time
 # and gained nothing measurable on the figures' utterances. The language model's weight
 # against the acoustic model's (pocketsphinx: 6.5, set for general English): a model of one
-# grammar's sentences knows far more of what comes next, so it may weigh more.
+# grammar's sentences knows far more of what comes next, so it may weigh more. Figures'
+# utterances, MBROLA voices, clean, of 150: 6.5 -> 131, 9 -> 133 right.
 NGRAM_OPTIONS: dict[str, float | int | bool | str] = {"fwdflat": False, "lw": 9.0}
 MAX_VARIANTS = 20
 
