@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from eli_kg.paths import PROJECT_ROOT
-from eli_kg.speech.asr import USAGE_FILE, Recognizer
+from eli_kg.speech.asr import CORPUS_SEED, USAGE_FILE, Recognizer
 from eli_kg.speech.audio import read_audio
 from eli_kg.speech.noise import NOISE_COLOURS, add_noise, sox_missing
 from eli_kg.speech.tts import Voice, espeak_missing, mbrola_missing, synthesize
@@ -42,6 +42,7 @@ RATES_WPM = (130, 150)
 NOISE_SNR_DB = 10.0
 FIGURE_NAMES = ("Tylenol", "Advil", "aspirin")
 FIGURE_VERBS = {"poke": "ACT-1"}   # taught in Fig. 20; takes an object
+CONDITIONS = ("clean",) + NOISE_COLOURS
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -57,6 +58,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="with --grammar live: another folder of *.grammar files (e.g. grammar/ with request kinds added)")
     parser.add_argument("--usage", type=Path, default=USAGE_FILE,
                         help="the usage prior of the recognizer's n-gram models (default: the shipped usage.toml)")
+    parser.add_argument("--conditions", default=",".join(CONDITIONS),
+                        help=f"conditions to score, comma-separated ({', '.join(CONDITIONS)})")
+    parser.add_argument("--utterances", type=Path, default=DATA / "figure_utterances.txt",
+                        help="a file of utterances, one a line, # for comments (default: the paper's figures'; "
+                             f"{(DATA / 'held_out_utterances.txt').relative_to(PROJECT_ROOT)} for sentences no "
+                             "setting was measured on)")
+    parser.add_argument("--wrong", action="store_true",
+                        help="list every utterance not heard right, with what was heard")
+    parser.add_argument("--seed", type=int, default=CORPUS_SEED,
+                        help=f"seed of the sentences the n-gram models are trained on (default {CORPUS_SEED}, the "
+                             "recognizer's own); a grammar change redraws them, so compare before and after with "
+                             "the same seeds, several of them")
 
 
 def _words(text: str) -> str:
@@ -141,15 +154,23 @@ def run(args: argparse.Namespace) -> int:
     if "diphone" in families and mbrola_missing("mb-us1"):
         print("eli bench asr: the diphone voices need mbrola and mbrola-us1..3 (make debs)")
         return 2
-    lines = (DATA / "figure_utterances.txt").read_text().splitlines()
+    conditions = tuple(c for c in args.conditions.split(",") if c)
+    if not conditions or set(conditions) - set(CONDITIONS):
+        print(f"eli bench asr: --conditions takes some of {', '.join(CONDITIONS)}, not {args.conditions!r}")
+        return 2
+    if not args.utterances.is_file():
+        print(f"eli bench asr: no utterances file {args.utterances}")
+        return 2
+    lines = args.utterances.read_text().splitlines()
     utterances = [line for line in lines if line and not line.startswith("#")]
     parser = _figure_parser(args.grammar_dir)
     same = _scorer(args.grammar, parser)
     start = time.perf_counter()
-    recognizer = Recognizer(_jsgf(args.grammar, args.grammar_dir), denoise=not args.no_denoise, usage_file=args.usage)
-    print(f"grammar: {args.grammar}, {recognizer.search} search, noise removal {'off' if args.no_denoise else 'on'}, "
-          f"built in {time.perf_counter() - start:.1f} s")
-    conditions = ("clean",) + NOISE_COLOURS
+    recognizer = Recognizer(_jsgf(args.grammar, args.grammar_dir), denoise=not args.no_denoise, usage_file=args.usage,
+                            corpus_seed=args.seed)
+    trained = f", training sentences seed {args.seed}" if recognizer.search == "ngram" else ""
+    print(f"grammar: {args.grammar}, {recognizer.search} search{trained}, noise removal "
+          f"{'off' if args.no_denoise else 'on'}, built in {time.perf_counter() - start:.1f} s")
     rtf: list[float] = []
     latency: list[float] = []
     with tempfile.TemporaryDirectory(prefix="eli-bench-asr-") as folder:
@@ -169,14 +190,18 @@ def run(args: argparse.Namespace) -> int:
                             parser.parse(heard.text, expecting_answer=True)   # to slots, as a turn would
                             latency.append(time.perf_counter() - start)
                             rtf.append(heard.real_time_factor)
-                            right[condition] += same(heard.text, text)
+                            heard_right = same(heard.text, text)
+                            right[condition] += heard_right
+                            if args.wrong and not heard_right:
+                                print(f"  wrong, {condition}, {voice_name} {rate}: {text!r} heard {heard.text!r}")
                             second[condition] += heard.second_hearing
             voices = ", ".join(VOICE_FAMILIES[family])
             print(f"{family} voices ({voices}): {count} utterances ({len(utterances)} texts x voices x rates)")
-            print(f"  right, clean: {right['clean'] / count:.1%} (target 95%){_from_second_hearing(second['clean'], count)}")
-            for colour in NOISE_COLOURS:
-                print(f"  right, {colour} noise {NOISE_SNR_DB:.0f} dB SNR: {right[colour] / count:.1%} (target 85%)"
-                      f"{_from_second_hearing(second[colour], count)}")
+            for condition in conditions:
+                said = "clean" if condition == "clean" else f"{condition} noise {NOISE_SNR_DB:.0f} dB SNR"
+                target = "95%" if condition == "clean" else "85%"
+                print(f"  right, {said}: {right[condition] / count:.1%}, {right[condition]} of {count} "
+                      f"(target {target}){_from_second_hearing(second[condition], count)}")
     print(f"real-time factor: median {statistics.median(rtf):.3f}, max {max(rtf):.3f} (target 0.1)")
     print(f"end of audio to slots: median {statistics.median(latency) * 1000:.0f} ms, max {max(latency) * 1000:.0f} ms")
     return 0

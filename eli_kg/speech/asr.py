@@ -44,7 +44,7 @@ SEARCH_NAME = "eli"          # the n-gram model of every sentence (or the gramma
 USUAL_SEARCH = "eli_usual"   # the n-gram model of the sentences usually said (UsagePrior.seldom)
 NBEST = 30                  # hypotheses checked against the grammar, best first (100: no better, slower)
 CORPUS_SENTENCES = 40000    # sentences drawn from the grammar to train the n-gram model
-CORPUS_SEED = 9             # fixed: the same grammar always gives the same model
+CORPUS_SEED = 9             # fixed (default): the same grammar always gives the same model
 DITHER_SEED = 16000         # fixed: the same recording is always heard the same way
 USAGE_FILE = Path(__file__).resolve().parent / "data" / "usage.toml"
 LM_ORDER = 4
@@ -201,9 +201,12 @@ class Recognizer:
 
     def __init__(self, jsgf: str, dictionary_words: Iterable[str] = (), *,
                  pronouncer: Pronouncer | None = None, _dictionary: frozenset[str] | None = None,
-                 search: str = "auto", denoise: bool = True, usage_file: Path = USAGE_FILE) -> None:
+                 search: str = "auto", denoise: bool = True, usage_file: Path = USAGE_FILE,
+                 corpus_seed: int = CORPUS_SEED) -> None:
         """Compile `jsgf`; `dictionary_words` are further words to make pronounceable;
-        `usage_file` is the usage prior of the n-gram search (see load_usage).
+        `usage_file` is the usage prior of the n-gram search (see load_usage); `corpus_seed`
+        seeds the sentences its n-gram models are trained on (another seed, another model of
+        the same grammar: how much a measurement owes to the draw).
 
         With `denoise` (default) background noise is taken out before decoding (see
         `recognize_pcm`).
@@ -214,6 +217,7 @@ class Recognizer:
         self.requested_search = search
         self.denoise = denoise
         self.usage_file = Path(usage_file)
+        self.corpus_seed = corpus_seed
         if denoise:
             load_noise_gate()
         self._dictionary = _dictionary if _dictionary is not None else load_dictionary_words()
@@ -250,7 +254,8 @@ class Recognizer:
     def with_grammar(self, jsgf: str) -> Recognizer:
         """A new recognizer for another grammar (e.g. after the lexicon learned a name)."""
         return Recognizer(jsgf, pronouncer=self._pronouncer, _dictionary=self._dictionary,
-                          search=self.requested_search, denoise=self.denoise, usage_file=self.usage_file)
+                          search=self.requested_search, denoise=self.denoise, usage_file=self.usage_file,
+                          corpus_seed=self.corpus_seed)
 
     def recognize_file(self, path: Path | str) -> Heard:
         """Recognize a WAV file of any rate and channel count."""
@@ -365,9 +370,9 @@ class Recognizer:
         model that can hear "grab the white thing" as it was said, without "Eli", is not
         made to hear an attention word that was not said ("eli bow white thing")."""
         unaddressed = round(CORPUS_SENTENCES * usage.unaddressed) if self._attention_words else 0
-        yield from self.grammar.sentences(CORPUS_SENTENCES - unaddressed, CORPUS_SEED, usage)
+        yield from self.grammar.sentences(CORPUS_SENTENCES - unaddressed, self.corpus_seed, usage)
         if unaddressed:
-            yield from self.grammar.sentences(unaddressed, CORPUS_SEED + 1, usage,
+            yield from self.grammar.sentences(unaddressed, self.corpus_seed + 1, usage,
                                               silent=frozenset({usage.attention}))
 
     def _add_extra_pronunciations(self) -> None:
