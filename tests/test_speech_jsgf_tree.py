@@ -56,12 +56,15 @@ def test_alternatives_are_drawn_as_often_as_their_weights_say():
     assert 7.0 < weighted.count("the") / weighted.count("that") < 11.5   # 9 to 1 (point unlisted: 1)
 
 
-def test_a_class_of_names_is_drawn_evenly_not_by_rank():
-    # "<red> | <green> | <white>": no colour is the usual one, as the first of a sentence's forms is
-    grammar = JsgfGrammar.parse("public <top> = grab the <color> cup; <color> = <red> | <green> | white; "
-                                "<red> = red; <green> = green;")
-    colours = [s[2] for s in grammar.sentences(3000, seed=6)]
-    assert all(900 < colours.count(colour) < 1100 for colour in ("red", "green", "white"))
+def test_rule_references_are_drawn_by_rank_and_a_class_listed_evenly_is_drawn_evenly():
+    # "<grab> | <stop>": the usual command is listed first; "<red> | <green> | <white>": no
+    # colour is the usual one, which only the usage prior can say
+    grammar = JsgfGrammar.parse("public <top> = grab the <color> cup; <color> = <red> | <green> | <white>; "
+                                "<red> = red; <green> = green; <white> = white;")
+    ranked = [s[2] for s in grammar.sentences(3000, seed=6)]
+    even = [s[2] for s in grammar.sentences(3000, seed=6, usage=UsagePrior({}, {"color": {"red": 1}}))]
+    assert ranked.count("red") > 1.6 * ranked.count("green") > 1.6 * 1.2 * ranked.count("white")
+    assert all(900 < even.count(colour) < 1100 for colour in ("red", "green", "white"))
 
 
 def test_weights_for_a_rule_without_such_an_alternative_are_refused_by_name():

@@ -81,3 +81,12 @@ def test_the_shipped_prior_leaves_the_issue_20_kinds_out_of_the_usual_sentences(
     drawn = {w for s in live_jsgf().sentences(3000, seed=1, usage=usual) for w in s}
     assert "grab" in drawn and not {"beside", "tallest", "reddest", "between"} & drawn
     assert not {"twice", "afterwards"} & drawn   # procedures by talk
+
+
+def test_the_usual_sentences_say_every_colour_alike_and_the_first_command_most():
+    usual = load_usage().without_seldom()
+    drawn = [" ".join(s) for s in live_jsgf().sentences(6000, seed=2, usage=usual)]
+    colours = [sum(f" {c} " in f" {s} " for s in drawn) for c in ("red", "green", "white")]
+    assert max(colours) < 1.5 * min(colours)
+    said = {word: sum(f" {word} " in f" {s} " for s in drawn) for word in ("grab", "stop")}
+    assert said["grab"] > 2 * said["stop"]

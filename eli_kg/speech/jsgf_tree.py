@@ -55,11 +55,9 @@ class Choice:
     alternatives: tuple[Node, ...]
 
     @cached_property
-    def names_only(self) -> bool:
-        """Whether every alternative is a single word or a single rule reference: a class of
-        words (<red> | <green> | <blue>), not forms of a sentence listed usual first
-        (asked once per sampled word)."""
-        return all(isinstance(a, (Terminal, RuleRef)) for a in self.alternatives)
+    def words_only(self) -> bool:
+        """Whether every alternative is a single word (asked once per sampled word otherwise)."""
+        return all(isinstance(a, Terminal) for a in self.alternatives)
 
 
 @dataclass(frozen=True)
@@ -140,12 +138,11 @@ class JsgfGrammar:
         """`count` random sentences; options are taken with OPTION_CHANCE (people
         say few of a grammar's optional words; 0.2 measured better than 0.1, 0.3 and 0.5).
 
-        Alternatives that are single words or single rule references (a class: colours,
-        commands, relations) are drawn uniformly; alternatives with structure are drawn in
-        proportion to 1 / rank, on the assumption that grammar writers list the usual form
-        first. (Colours by rank made "grab the green thing" less likely to the usual model
-        than "grab an orange thing", and "the white thing", ninth, less than "little white thing".)
-        `usage` overrides both where it knows better (see UsagePrior). The rules named in
+        Alternatives that are single words are drawn uniformly; alternatives with
+        structure, single rule references among them, are drawn in proportion to 1 / rank, on
+        the assumption that grammar writers list the usual form first (requests before replies,
+        "grab" before "stop"). `usage` overrides both where it knows better (see UsagePrior):
+        classes with no usual member, as colours, are listed there evenly. The rules named in
         `silent` say nothing (the attention word left unsaid: speech not meant for the robot).
         """
         usage = usage or UsagePrior()
@@ -191,7 +188,7 @@ class JsgfGrammar:
                 self._draw(item, drawing, out, depth + 1)
         elif isinstance(node, Choice):
             alternatives = node.alternatives
-            if node.names_only:
+            if node.words_only:
                 pick = alternatives[rng.randrange(len(alternatives))]
             else:
                 pick = rng.choices(alternatives, cum_weights=_cumulative_rank_weights(len(alternatives)))[0]
