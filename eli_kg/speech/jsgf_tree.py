@@ -139,9 +139,10 @@ class JsgfGrammar:
         say few of a grammar's optional words; 0.2 measured better than 0.1, 0.3 and 0.5).
 
         Alternatives that are single words are drawn uniformly; alternatives with
-        structure are drawn in proportion to 1 / rank, on the assumption that grammar
-        writers list the usual form first (attention word first, commands before replies).
-        `usage` overrides both where it knows better (see UsagePrior). The rules named in
+        structure, single rule references among them, are drawn in proportion to 1 / rank, on
+        the assumption that grammar writers list the usual form first (requests before replies,
+        "grab" before "stop"). `usage` overrides both where it knows better (see UsagePrior):
+        classes with no usual member, as colours, are listed there evenly. The rules named in
         `silent` say nothing (the attention word left unsaid: speech not meant for the robot).
         """
         usage = usage or UsagePrior()
