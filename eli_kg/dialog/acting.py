@@ -21,6 +21,7 @@ from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
 from eli_kg.reasoning.decide import Decision, DecisionKind
+from eli_kg.replies import Replies
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
 from eli_kg.dialog.taught_caution import ask_caution
@@ -146,19 +147,30 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
         return bumps
     if action.reason == "wrong_object":
         return (replies.say("wrong_object"),) + bumps
+    target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
+    what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
     if action.reason == "not_put_back":
-        target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
-        what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
         return (replies.say("not_put_back", what=what),) + dropped_where(services, action) + bumps
     if action.reason in ("no_hand", "dropped", "not_given_back"):
-        target = ctx.scene.objects.get(URIRef(action.target)) if action.target else None
-        what = replies.phrase("object_named", name=item) if item else object_words(replies, target)
         said = (replies.say({"no_hand": "no_hand", "dropped": "dropped", "not_given_back": "not_given_back"}[action.reason],
                             what=what),)
         return said + dropped_where(services, action) + bumps
     if action.status == "failed":
-        return (replies.say("failed"),) + bumps
+        return (failure_words(replies, action.reason, what),) + bumps
     return bumps
+
+
+# a failure reason (the routine's code) as the reply that says it in plain words
+FAILED_BECAUSE = {"missed": "failed_missed", "gripper_stuck": "failed_gripper_stuck",
+                  "gripper_blocked": "failed_gripper_blocked", "blocked": "failed_blocked",
+                  "timeout": "failed_timeout"}
+
+
+def failure_words(replies: Replies, reason: str | None, what: str) -> str:
+    """What went wrong, in plain words, from the action's failure reason ("Sorry, I couldn't
+    get a grip on the red box."); a reason with no words of its own gets the plain sorry."""
+    key = FAILED_BECAUSE.get(reason or "")
+    return replies.say(key, what=what) if key is not None else replies.say("failed")
 
 
 def perform_command(services: Services, ctx: TurnContext, spec: CommandSpec, target: URIRef | None) -> TurnOutcome:
