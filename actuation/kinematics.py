@@ -43,13 +43,21 @@ class PandaModel:
         self.upper = [i[9] for i in info] + [0.04, 0.04]
         self.ranges = [hi - lo for lo, hi in zip(self.lower, self.upper)]
         self.max_force = [i[10] for i in info]
+        self._joints: tuple[float, ...] | None = None  # as last set (None: as loaded)
+        self._width: float | None = None
 
     def set_joints(self, joints: tuple[float, ...], width: float | None = None) -> None:
-        for joint, angle in zip(ARM_JOINTS, joints):
-            p.resetJointState(self.body_id, joint, angle, physicsClientId=self.client_id)
-        if width is not None:
+        # A rehearsal sets the same joints many times over (pose, clearance, IK seed): only
+        # a change is passed to pybullet (this copy is moved by nothing else).
+        joints = tuple(joints)
+        if joints != self._joints:
+            for joint, angle in zip(ARM_JOINTS, joints):
+                p.resetJointState(self.body_id, joint, angle, physicsClientId=self.client_id)
+            self._joints = joints
+        if width is not None and width != self._width:
             for joint in FINGER_JOINTS:
                 p.resetJointState(self.body_id, joint, width / 2, physicsClientId=self.client_id)
+            self._width = width
 
     def tip(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
         """The grasp point's position and orientation for the joints set last."""

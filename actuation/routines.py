@@ -18,7 +18,7 @@ from enum import Enum
 from dataclasses import replace
 
 from .body import ArmLimits, Body, Target
-from .contact import back_off_pose, target_places, unexpected
+from .contact import FINGER_LINKS, TABLE_SURFACE, back_off_pose, target_places, unexpected
 from .grasps import expected_grip
 from .obstacles import Obstacle, nearest_obstacle
 from .planner import Planner
@@ -65,6 +65,12 @@ DEPOSIT_IN_PLACE = 0.02  # metres: a hand this close above the place sets down w
 WRONG_WIDTH = 0.012  # metres: a grip this far from the intended object's width holds something else
 WRONG_WIDTH_SHARE = 0.25  # ... or this share of that width, for large objects
 GRIP_LOST_FORCE = 2.0  # newtons: fingers squeezing less than this hold nothing any more (held: about 12 N)
+FIRM_GRIP_FORCE = 8.0  # newtons: a hold squeezing this hard is taken as firm (lifts without sliding)
+HOLD_SETTLE_TIME = 0.8  # seconds CloseHand may spend squeezing to a firm hold
+FIRM_GRIP_TICKS = 3  # control ticks in a row
+RELEASE_SPEED = 0.04  # m/s of gripper width letting go of a set-down object: fingers parting fast flick it
+HELD_LINK = -2  # Contact.link of the object held between the fingers
+SQUEEZE_SPEED = 0.01  # m/s of gripper width while squeezing: gently (a box squeezed fast turned in the fingers)
 
 
 def via_pose(target: Target, k: float = 1.0) -> HandPose:
@@ -107,28 +113,37 @@ class OpenHand(Routine):
     """Open the gripper fully (or, given a width, only as wide as that)."""
 
     def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = (),
-                 width: float = GRIPPER_MAX_OPENING) -> None:
+                 width: float = GRIPPER_MAX_OPENING, speed: float = OPEN_SPEED) -> None:
         super().__init__(body, target, numbers)
         self.width = min(width, GRIPPER_MAX_OPENING)
+        self.speed = speed
         self._until: float | None = None  # when the gripper is given up on; set on the first tick
 
     def update(self) -> Status:
         now = self.body.sim_time()
         if self._until is None:
             self._until = now + GRIPPER_TIMEOUT
-            self.body.set_gripper(self.width, OPEN_SPEED, FINGER_FORCE_LIMIT)
+            self.body.set_gripper(self.width, self.speed, FINGER_FORCE_LIMIT)
         if self.body.gripper_width() >= self.width - 0.003:
             return Status.SUCCESS
         return self.fail("gripper_blocked") if now >= self._until else Status.RUNNING
 
 
 class CloseHand(Routine):
-    """Close slowly until the finger force passes a threshold, then widen until it drops."""
+    """Close slowly until the finger force passes a threshold, widen until it drops, then
+    squeeze and wait until the fingers hold firmly (or the gripper's time is up).
+
+    Why the squeeze is felt: the widening stops a little outside the object, and a hold
+    commanded 2 mm inside that width pressed some objects with under 2 N (a 3.8 cm box:
+    1.7 N, then 4 N once lifted), so they slid in the fingers on the lift and the grip
+    check took them for dropped. Commanded 5 mm inside, the finger motors press
+    harder; the lift waits until a firm force is felt."""
 
     def __init__(self, body: Body, target: Target | None = None, numbers: Sequence[float] = ()) -> None:
         super().__init__(body, target, numbers)
-        self._phase: str | None = None  # None before the first tick, then "closing", then "widening"
+        self._phase: str | None = None  # None before the first tick, then "closing", "widening", "holding"
         self._until = 0.0  # when the current phase is given up on
+        self._firm = 0  # control ticks in a row the hold has felt firm
 
     def update(self) -> Status:
         now = self.body.sim_time()
@@ -151,9 +166,14 @@ class CloseHand(Routine):
             elif now >= self._until:
                 return self.fail("gripper_stuck")
             return Status.RUNNING
-        if force < RELAX_FORCE or now >= self._until:
-            self.body.set_gripper(max(0.0, width - HOLD_SQUEEZE), WIDEN_SPEED, HOLD_FORCE)
-            return Status.SUCCESS
+        if phase == "widening":
+            if force < RELAX_FORCE or now >= self._until:
+                self._phase, self._until = "holding", now + HOLD_SETTLE_TIME
+                self.body.set_gripper(max(0.0, width - HOLD_SQUEEZE), SQUEEZE_SPEED, HOLD_FORCE)
+            return Status.RUNNING
+        self._firm = self._firm + 1 if force >= FIRM_GRIP_FORCE else 0  # a jolt of the motors is no hold
+        if self._firm >= FIRM_GRIP_TICKS or width <= GRASP_CHECK_WIDTH or now >= self._until:
+            return Status.SUCCESS  # held firmly, or nothing to hold: the caller judges
         return Status.RUNNING
 
 
@@ -275,6 +295,23 @@ class TableLift(Steps):
         ]
 
 
+class SetDown(MoveHand):
+    """Lower the held object straight down to the set-down pose, stopping as soon as it
+    (or a fingertip) is felt on the table top.
+
+    Why: the pose assumes the object hangs in the hand as it was taken; one that sits
+    lower (regrabbed from the person's hand, or crept in the fingers while held out) meets
+    the table first, and the arm pressing on down tipped bottles over as they were let go."""
+
+    def update(self) -> Status:
+        status = super().update()
+        if status is Status.RUNNING and self._started and any(
+                c.position[2] < TABLE_SURFACE and c.link in (HELD_LINK, *FINGER_LINKS) for c in self.body.contacts()):
+            self.body.hold_still()
+            return Status.SUCCESS
+        return status
+
+
 class TableDeposit(Steps):
     """Set the held object down at the target point, let go and back off to the via point."""
 
@@ -305,8 +342,8 @@ class TableDeposit(Steps):
         return [
             *carrying,
             *felt,
-            lambda: MoveHand(self.body, down, APPROACH_SPEED),
-            lambda: OpenHand(self.body, width=opening),
+            lambda: SetDown(self.body, down, APPROACH_SPEED),
+            lambda: OpenHand(self.body, width=opening, speed=RELEASE_SPEED),
             lambda: MoveHand(self.body, via_pose(target), APPROACH_SPEED),
         ]
 

@@ -44,6 +44,7 @@ PARK_RISE = 0.25  # metres: how high the hand rises before going home when the d
 DISTURBED_DISTANCE = 0.01  # metres another object may move before it counts as disturbed
 ZONE_CLICK_GROWTH = 1.2  # the zone as seen for clicks: a little wider than where objects are offered
 SETS_BACK = ("GrabCycle", "HandOff")  # routines that end with the object set back where it stood
+PUT_BACK_AFTER = ("no_hand",)  # failures after which the object was set back all the same (HandOff)
 PUT_BACK_WITHIN = 0.02  # metres: set back farther than this from its place, it is taken back again
 HIGHEST_OFFER = 0.30  # metres: the hand-off's offer is held at most this high (above tall neighbours)
 POINT_RAY = 0.30  # metres along the hand's direction searched for what it points at
@@ -187,8 +188,10 @@ class SimRobot:
         self._park()
         frame = self.world.render()
         self.needs_look = False
-        self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config)
+        # one fit of the table's plane per look, for perception and for the glances after it
         self._table_plane = fit_table_plane(frame.depth, self.config)
+        self._percept = perceive(_rgb8(frame.rgb), self.homography.array, frame.depth, self.config,
+                                 table_plane=self._table_plane)
         self._reported = set()
         # the view of the zone to compare a hand-off's frames with: only from a look that shows
         # the zone empty (a hand held there now would otherwise never be seen to be there)
@@ -238,9 +241,10 @@ class SimRobot:
         truth = self._truth(routine)
         whereabouts = self._dropped_where(result.planned or target) if result.reason == "dropped" else None
         status, reason = result.outcome.value, result.reason
-        if result.ok and routine in SETS_BACK:
+        if routine in SETS_BACK and (result.ok or result.reason in PUT_BACK_AFTER):
             # set back where it stood? Seen, not assumed: a bottle held off centre was set
-            # down 3 cm away after a hand-off, and the robot said only "Here you go"
+            # down 3 cm away after a hand-off, and the robot said only "Here you go"; one
+            # put back after a hand that never came fell over, and it said "I put it back"
             where = self._dropped_where(result.planned or target, PUT_BACK_WITHIN)
             if where is not None and where.kind not in ("in_place", "put_back"):
                 status, reason, whereabouts = RoutineOutcome.FAILED.value, "not_put_back", where

@@ -163,7 +163,7 @@ def action_words(services: Services, ctx: TurnContext, run: RoutineRun) -> tuple
 # a failure reason (the routine's code) as the reply that says it in plain words
 FAILED_BECAUSE = {"missed": "failed_missed", "gripper_stuck": "failed_gripper_stuck",
                   "gripper_blocked": "failed_gripper_blocked", "blocked": "failed_blocked",
-                  "timeout": "failed_timeout"}
+                  "timeout": "failed_timeout", "bumped": "failed_bumped"}
 
 
 def failure_words(replies: Replies, reason: str | None, what: str) -> str:
