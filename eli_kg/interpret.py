@@ -123,7 +123,8 @@ class Request:
     amend: str | None = None  # AMEND: rename | not_view | condition
     forget: str | None = None  # FORGET: look | verb
     remembered: bool = False  # "remember that ...": said as a fact to keep
-    steps: tuple["StepRequest", ...] = ()  # SEQUENCE, DEFINE, ADD_STEP, INSTEAD: in order, repeats unrolled
+    steps: tuple["StepRequest", ...] = ()  # SEQUENCE, DEFINE, ADD_STEP, INSTEAD: in order, repeats unrolled;
+    # STANDING on_point | wait_point: the commands done to "it" after the first ("... and give it to me")
     unbounded: bool = False  # a repetition without end ("forever"): refused
     at_start: bool = False  # ADD_STEP: "at the start" (else at the end)
     words: str | None = None  # SAY: the words to say
@@ -133,6 +134,7 @@ class Request:
     hour: str | None = None  # STANDING remind_at: the hour said ("nine")
     task: str | None = None  # STANDING remind_at: what to remind of, as said ("take my pills"); on_point: what to do
     pointed: str | None = None  # STANDING on_point | wait_point: what to do to the object pointed at (POINTED)
+    pointed_at: str | None = None  # ... what the gesture must pick out, as said ("a bottle"; the noun phrase's slots)
 
 
 @dataclass(frozen=True)
@@ -216,7 +218,8 @@ def request_from_slots(slots: Mapping[str, str]) -> Request:
         return _spatial_question(slots)
     if "STANDING" in slots:
         return Request(RequestKind.STANDING, noun_phrase(slots), standing=slots["STANDING"], hour=slots.get("HOUR"),
-                       task=slots.get("TASK") or slots.get("DOING"), pointed=slots.get("POINTED"), command=slots.get("CMD"))
+                       task=slots.get("TASK") or slots.get("DOING"), pointed=slots.get("POINTED"), command=slots.get("CMD"),
+                       pointed_at=slots.get("POINTED_AT"), steps=_then_steps(slots))
     if "MOTIVE" in slots:
         return Request(RequestKind.MOTIVE, NounPhrase(), motive=slots["MOTIVE"])
     if "RELATED" in slots:
@@ -358,6 +361,24 @@ def _procedure_request(slots: Mapping[str, str]) -> Request | None:
     if "SAY" in slots:
         return Request(RequestKind.SAY, NounPhrase(), words=slots.get("WORDS"))
     return None
+
+
+def _then_steps(slots: Mapping[str, str]) -> tuple[StepRequest, ...]:
+    """A pointing order's later steps (THEN1, THEN2 ...: grammar/orders.grammar), each a command
+    done to "it"."""
+    numbered: dict[int, dict[str, str]] = {}
+    for name, value in slots.items():
+        head, _, rest = name.partition(SCOPE_SEPARATOR)
+        if rest and head.startswith("THEN") and head[4:].isdigit():
+            numbered.setdefault(int(head[4:]), {})[rest] = value
+    steps = []
+    for n in sorted(numbered):
+        command = numbered[n].get("CMD")
+        if command is not None:
+            own = (("CMD", command), ("PRON", "it"))
+            steps.append(StepRequest(Request(RequestKind.COMMAND, NounPhrase(pronoun=True), command=command),
+                                     text=numbered[n].get("THEN_DO", ""), slots=own))
+    return tuple(steps)
 
 
 def _steps(slots: Mapping[str, str]) -> tuple[tuple[StepRequest, ...], bool]:

@@ -48,12 +48,21 @@ def pointed_turns(agent: OwnTurns, services: Services, state: DialogState, targe
     turn of its own. None while the robot's question waits (the gesture may be its answer)."""
     if state.pending is not None:
         return ()
-    orders = due_on_pointing(services.memory, services.clock.now().astimezone())
+    orders = due_on_pointing(services.memory, services.clock.now().astimezone(), target)
     return tuple(agent.own_turn(slots, target) for slots in map(_slots_of, orders) if slots is not None)
 
 
 def _slots_of(order: StandingOrder) -> dict[str, str] | None:
-    return action_slots(order.pointed_action, order.pointed_command)
+    """The request the order makes about "it"; with later steps, a sequence of them ("grab it
+    and give it to me"), each step vetted as if said alone and stopped at the first that fails."""
+    first = action_slots(order.pointed_action, order.pointed_command)
+    if first is None or not order.then:
+        return first
+    slots = {"SEQUENCE": order.doing or "", "DO": "", **first}
+    for n, step in enumerate(order.then, start=1):
+        slots |= {f"STEP{n}-JOIN": "then", f"STEP{n}-DO": step.words, f"STEP{n}-CMD": step.command,
+                  f"STEP{n}-PRON": "it"}
+    return slots
 
 
 def standing_turn(services: Services, state: DialogState) -> TurnRecord | None:

@@ -37,23 +37,27 @@ def order_facts(orders: list[StandingOrder], now: datetime) -> list[str]:
     lines = [f"now({epoch_minute(now)})."]
     for number, order in enumerate(orders):
         if order.condition == SEES and order.watched is not None:
-            w = order.watched
             lines.append(f"sees_order({number}).")
-            lines += [f"want({number},{attribute},{name_term(value)})." for attribute, value in
-                      (("name", w.name), ("color", w.color), ("shape", w.shape)) if value is not None]
         elif order.condition == CLOCK and order.due is not None:
             lines.append(f"clock_order({number},{epoch_minute(order.due)}).")
         elif order.condition == POINTED:
             lines.append(f"point_order({number}).")
+        w = order.watched  # what a "sees" order looks for, or what a pointing order's gesture must pick out
+        if w is not None and order.condition in (SEES, POINTED):
+            lines += [f"want({number},{attribute},{name_term(value)})." for attribute, value in
+                      (("name", w.name), ("color", w.color), ("shape", w.shape)) if value is not None]
     return lines
 
 
-def table_facts(memory: Memory) -> list[str]:
-    """What is on the table now, from the scene graph: each object's colour, shape and learned name."""
+def table_facts(memory: Memory, pointed: URIRef | None = None) -> list[str]:
+    """What is on the table now, from the scene graph: each object's colour, shape and learned
+    name; with `pointed`, which of them the gesture picked out."""
     scene, models, lexicon = (memory.graph(g) for g in (GraphName.SCENE, GraphName.MODELS, GraphName.LEXICON))
     lines: list[str] = []
     for number, node in enumerate(sorted(scene.subjects(RDF.type, ELI.SceneObject), key=str)):
         lines.append(f"object({number}).")
+        if pointed is not None and node == pointed:
+            lines.append(f"pointed({number}).")
         color = scene.value(node, ELI.dominantColor)
         if color is not None and str(color).startswith(ELI_NS):
             lines.append(f"has({number},color,{name_term(str(color)[len(ELI_NS):])}).")
@@ -69,11 +73,14 @@ def table_facts(memory: Memory) -> list[str]:
 
 
 def due_orders(orders: list[StandingOrder], memory: Memory, now: datetime, program: RuleText,
-               pointed: bool = False) -> list[StandingOrder]:
-    """The orders the rules find due now; with `pointed`, at a gesture that picked out an object."""
-    facts = order_facts(orders, now) + (["pointed(gesture)."] if pointed else [])
-    if any(order.condition == SEES for order in orders):
-        facts += table_facts(memory)
+               pointed: URIRef | None = None) -> list[StandingOrder]:
+    """The orders the rules find due now; with `pointed`, at a gesture that picked out that object."""
+    facts = order_facts(orders, now)
+    if any(order.condition == SEES for order in orders) or pointed is not None:
+        table = table_facts(memory, pointed)
+        # an object the scene graph does not hold still satisfies the orders about any object
+        facts += table if pointed is None or any(line.startswith("pointed(") for line in table) else \
+            table + ["pointed(gesture)."]
     shown = solve([program], "\n".join(facts)).shown
     numbers = sorted({s.arguments[0].number for s in shown if s.name == "due"})
     return [orders[n] for n in numbers]
@@ -106,11 +113,12 @@ def due_now(memory: Memory, now: datetime) -> DueOrder | None:
     return found
 
 
-def due_on_pointing(memory: Memory, now: datetime) -> list[StandingOrder]:
-    """The orders that wait for a pointing gesture, at one that picked out an object: all of them,
-    oldest first, read whole (each is carried out on that object); a one-shot order ends here."""
+def due_on_pointing(memory: Memory, now: datetime, target: URIRef) -> list[StandingOrder]:
+    """The orders that wait for a pointing gesture, at one that picked out `target`: those about
+    any object and those whose description it fits, oldest first, read whole (each is carried
+    out on that object); a one-shot order ends here. The others wait for a gesture that fits."""
     waiting = [o for o in store.conditions(memory) if o.condition == POINTED]
-    due = {o.iri for o in due_orders(waiting, memory, now, load_program(), pointed=True)} if waiting else set()
+    due = {o.iri for o in due_orders(waiting, memory, now, load_program(), pointed=target)} if waiting else set()
     found = [o for o in store.active(memory) if o.iri in due]
     ended = [o for o in found if o.one_shot]
     if ended:

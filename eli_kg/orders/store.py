@@ -7,10 +7,11 @@ holds in the next on the same memory folder, and nothing is kept in a module glo
 from __future__ import annotations
 
 import uuid
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import datetime
 
-from rdflib import Literal, URIRef
+from rdflib import Graph, Literal, URIRef
+from rdflib.collection import Collection
 from rdflib.namespace import PROV, RDF, XSD
 
 from eli_kg.memory import GraphName, Memory
@@ -36,12 +37,20 @@ class Watched:
 
 
 @dataclass(frozen=True)
+class ThenStep:
+    """A later step of a pointing order ("... and give it to me"): a command done to "it"."""
+
+    command: str  # CMD, "hand_give"
+    words: str  # as the person said it, "give it to me"
+
+
+@dataclass(frozen=True)
 class StandingOrder:
     iri: URIRef
     condition: str  # SEES | CLOCK
     action: str  # TELL | REMIND
     set_at: datetime | None  # None only when read for its condition alone (`conditions`)
-    watched: Watched | None = None
+    watched: Watched | None = None  # SEES: what to look for; POINTED: what the gesture must pick out (None: anything)
     due: datetime | None = None
     hour: str | None = None  # "nine", as said
     task: str | None = None  # "take your pills"
@@ -52,6 +61,7 @@ class StandingOrder:
     pointed_action: str | None = None  # POINTED orders: tell_color | tell_name | it_command
     pointed_command: str | None = None  # ... and for it_command, the CMD ("hand_grab")
     doing: str | None = None  # ... what it does, in the robot's words ("grab it")
+    then: tuple[ThenStep, ...] = ()  # ... the steps after pointed_command, in order (read whole only)
 
 
 def new_iri() -> URIRef:
@@ -83,6 +93,13 @@ def put(memory: Memory, order: StandingOrder) -> None:
                                               (ORDER.pointedAction, order.pointed_action),
                                               (ORDER.pointedCommand, order.pointed_command),
                                               (ORDER.doingWords, order.doing)) if v is not None]
+    if order.then:  # an rdf:List of the later steps, each a node named after the order
+        nodes = [URIRef(f"{o}/then/{n}") for n in range(1, len(order.then) + 1)]
+        links = [URIRef(f"{node}/list") for node in nodes]
+        rows.append((o, ORDER.thenSteps, links[0]))
+        for node, link, after, step in zip(nodes, links, links[1:] + [RDF.nil], order.then):
+            rows += [(link, RDF.first, node), (link, RDF.rest, after), (node, RDF.type, ORDER.OrderStep),
+                     (node, ORDER.stepCommand, Literal(step.command)), (node, ORDER.stepWords, Literal(step.words))]
     memory.add(GraphName.MOTIVATION, rows)
 
 
@@ -111,7 +128,21 @@ def _read(memory: Memory, props: tuple[URIRef, ...]) -> list[StandingOrder]:
             if row is not None:
                 row[prop] = value.toPython() if isinstance(value, Literal) else URIRef(str(value))
     found = [order for o, row in values.items() if (order := _order(URIRef(str(o)), row)) is not None]
+    if _THEN_P in props:
+        found = [_with_then(graph, order, values[order.iri].get(_THEN_P)) for order in found]
     return sorted(found, key=lambda order: order.number)
+
+
+def _with_then(graph: Graph, order: StandingOrder, head: object) -> StandingOrder:
+    """The order with its later steps, read from their rdf:List (most orders have none)."""
+    if not isinstance(head, URIRef):
+        return order
+    steps: list[ThenStep] = []
+    for node in Collection(graph, head):
+        command, words = graph.value(node, ORDER.stepCommand), graph.value(node, ORDER.stepWords)
+        if command is not None:
+            steps.append(ThenStep(str(command), str(words or "")))
+    return replace(order, then=tuple(steps))
 
 
 _ENDED, _ORDER_CLASS = (ORDER.doneAt, ORDER.cancelledAt), ORDER.StandingOrder
@@ -120,12 +151,15 @@ _CONDITION = (ORDER.orderCondition, ORDER.watchedName, ORDER.watchedColor, ORDER
 _READ = (ORDER.orderCondition, ORDER.orderAction, PROV.generatedAtTime, ORDER.watchedWords, ORDER.watchedName,
          ORDER.watchedColor, ORDER.watchedShape, ORDER.dueAt, ORDER.dueHour, ORDER.reminderTask, ORDER.oneShot,
          ORDER.orderedBy, PROV.wasGeneratedBy, ORDER.orderNumber, ORDER.pointedAction, ORDER.pointedCommand,
-         ORDER.doingWords)
+         ORDER.doingWords, ORDER.thenSteps)
 
 
 # the terms as plain URIRefs: a closed namespace's attribute lookup is slow, and this runs every cycle
 (_CONDITION_P, _ACTION_P, _SET_AT_P, _WORDS_P, _NAME_P, _COLOR_P, _SHAPE_P, _DUE_P, _HOUR_P, _TASK_P, _ONE_SHOT_P,
- _BY_P, _SAID_P, _NUMBER_P, _POINTED_P, _POINTED_CMD_P, _DOING_P) = _READ
+ _BY_P, _SAID_P, _NUMBER_P, _POINTED_P, _POINTED_CMD_P, _DOING_P, _THEN_P) = _READ
+
+
+_WATCHED = (_WORDS_P, _NAME_P, _COLOR_P, _SHAPE_P)  # a pointing order with any of these is about a described object
 
 
 def _order(o: URIRef, values: dict[URIRef, object]) -> StandingOrder | None:
@@ -134,7 +168,7 @@ def _order(o: URIRef, values: dict[URIRef, object]) -> StandingOrder | None:
         return None  # not an order this code wrote
     set_at, due, by, said, number = (values.get(p) for p in (_SET_AT_P, _DUE_P, _BY_P, _SAID_P, _NUMBER_P))
     watched = Watched(str(values.get(_WORDS_P) or ""), _text(values.get(_NAME_P)), _text(values.get(_COLOR_P)),
-                      _text(values.get(_SHAPE_P))) if condition == SEES else None
+                      _text(values.get(_SHAPE_P))) if condition == SEES or any(p in values for p in _WATCHED) else None
     return StandingOrder(o, str(condition), str(values.get(_ACTION_P)), set_at if isinstance(set_at, datetime) else None,
                          watched, due if isinstance(due, datetime) else None, _text(values.get(_HOUR_P)),
                          _text(values.get(_TASK_P)), values.get(_ONE_SHOT_P) is not False,

@@ -33,6 +33,10 @@ class ORDER(DefinedNamespace):
     pointedAction: URIRef
     pointedCommand: URIRef
     doingWords: URIRef
+    thenSteps: URIRef
+    OrderStep: URIRef
+    stepCommand: URIRef
+    stepWords: URIRef
 
 
 ORDER_NS = "https://w3id.org/eli-kg/order/"

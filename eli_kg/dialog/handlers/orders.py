@@ -16,7 +16,7 @@ from eli_kg.dialog.state import StateChange
 from eli_kg.interpret import Request, RequestKind, request_from_slots
 from eli_kg.orders import store
 from eli_kg.dialog.standing import action_slots
-from eli_kg.orders.store import CLOCK, DO, POINTED, REMIND, SEES, TELL, StandingOrder, Watched
+from eli_kg.orders.store import CLOCK, DO, POINTED, REMIND, SEES, TELL, StandingOrder, ThenStep, Watched
 
 HOURS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
          "ten": 10, "eleven": 11, "twelve": 12}  # grammar/orders.grammar's HOUR words
@@ -90,18 +90,35 @@ _ACTS = frozenset({RequestKind.COMMAND, RequestKind.QUERY})  # what a pointing o
 
 def _on_pointing(turn: Turn, request: Request, now: datetime) -> TurnOutcome:
     """'whenever I point at something, tell me its color' (every gesture, until cancelled),
-    'wait until I point, then grab it' (the next gesture only)."""
+    'wait until I point, then grab it and give it to me' (the next gesture only); 'whenever I
+    point at a bottle, ...' only at a gesture whose object fits."""
     replies = turn.services.replies
     slots = action_slots(request.pointed, request.command)
+    refused = TurnOutcome(say=(replies.say("order_cant_on_pointing"),), decision=DecisionCode.ORDER_REFUSED,
+                          change=_KEEP)
     if slots is None or request_from_slots(slots).kind not in _ACTS:
-        return TurnOutcome(say=(replies.say("order_cant_on_pointing"),), decision=DecisionCode.ORDER_REFUSED,
-                           change=_KEEP)
+        return refused
+    if any(request_from_slots(dict(step.slots)).kind is not RequestKind.COMMAND for step in request.steps):
+        return refused  # a later step that is no command ("... and stop it")
+    np, watched = request.noun_phrase, None
+    if request.pointed_at:
+        if np.name is None and np.color is None and np.shape is None:  # nothing a gesture's object can be checked for
+            return TurnOutcome(say=(replies.say("order_cant_tell_pointed"),), decision=DecisionCode.ORDER_REFUSED,
+                               change=_KEEP)
+        watched = Watched(from_robot(request.pointed_at), np.name, np.color, np.shape)
     doing, every = from_robot(request.task or ""), _POINTING[request.standing or ""] == "each"
-    store.put(turn.services.memory, StandingOrder(store.new_iri(), POINTED, DO, now, one_shot=not every,
+    then = tuple(ThenStep(step.request.command or "", step.text) for step in request.steps)
+    store.put(turn.services.memory, StandingOrder(store.new_iri(), POINTED, DO, now, watched=watched, one_shot=not every,
                                                   pointed_action=request.pointed, pointed_command=request.command,
-                                                  doing=doing, utterance=turn.ctx.utterance))
+                                                  doing=doing, utterance=turn.ctx.utterance, then=then))
     key = "order_set_pointed_each" if every else "order_set_pointed_next"
-    return TurnOutcome(say=(replies.say(key, doing=doing),), decision=DecisionCode.ORDER_SET, change=_KEEP)
+    return TurnOutcome(say=(replies.say(key, doing=doing, what=_pointed_words(turn, watched)),),
+                       decision=DecisionCode.ORDER_SET, change=_KEEP)
+
+
+def _pointed_words(turn: Turn, watched: Watched | None) -> str:
+    """What a pointing order waits for, as the robot says it back: "a bottle", or "something"."""
+    return watched.words if watched is not None else turn.services.replies.phrase("pointed_anything")
 
 
 def _waiting_words(turn: Turn, order: StandingOrder) -> str:
@@ -110,5 +127,5 @@ def _waiting_words(turn: Turn, order: StandingOrder) -> str:
         return replies.say("order_waiting_seen", what=order.watched.words)
     if order.condition == POINTED:
         key = "order_waiting_pointed_next" if order.one_shot else "order_waiting_pointed_each"
-        return replies.say(key, doing=order.doing or "")
+        return replies.say(key, doing=order.doing or "", what=_pointed_words(turn, order.watched))
     return replies.say("order_waiting_reminder", hour=order.hour or "", task=order.task or "")
