@@ -150,7 +150,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _standing_orders(session: Session, count: int, now: datetime) -> list[tuple[float, float]]:
-    """`count` orders that stay active all week (things never on the table, times after it), and
+    """`count` orders that stay active all week (things never on the table, times after it,
+    gestures at things never pointed at), and
     the wall and CPU time the standing-orders source takes at each cycle (its rules run with them)."""
     from eli_kg.motivation.initiative import InitiativeContext, OwnAct
     from eli_kg.orders import store
@@ -160,10 +161,16 @@ def _standing_orders(session: Session, count: int, now: datetime) -> list[tuple[
     if count <= 0 or motivation is None:
         return seconds
     with session.memory.transaction():
-        for n in range(count):
-            if n % 2:
+        for n in range(count):  # a third each: seeing, the clock, a gesture at a described object (two steps)
+            if n % 3 == 1:
                 watched = store.Watched(f"thing {n}", name=f"nothing-{n}", color="purple")
                 store.put(session.memory, store.StandingOrder(store.new_iri(), store.SEES, store.TELL, now, watched))
+            elif n % 3 == 2:
+                watched = store.Watched(f"the thing {n}", name=f"nothing-{n}", shape="round")
+                store.put(session.memory, store.StandingOrder(
+                    store.new_iri(), store.POINTED, store.DO, now, watched, one_shot=False, pointed_action="it_command",
+                    pointed_command="hand_grab", doing="grab it and give it to you",
+                    then=(store.ThenStep("hand_give", "give it to me"),)))
             else:
                 store.put(session.memory, store.StandingOrder(store.new_iri(), store.CLOCK, store.REMIND, now,
                                                               due=now + timedelta(days=365), hour="nine", task=f"task {n}"))

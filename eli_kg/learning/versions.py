@@ -38,6 +38,7 @@ class PROCTERMS(DefinedNamespace):
     verbInFocus: URIRef
     lastAct: URIRef
     stepNumber: URIRef
+    eachWaiting: URIRef
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,8 @@ step done to "each" or "all" of some objects resolves them all first (rules/ques
 plural needs), then does the step to "it" with each in turn as the focus, left to right as
 the person sees them unless said otherwise. A step that does not succeed stops the rest, and
 the robot says where it stopped. A step that asks a question ("Do you mean this one?") leaves
-the rest waiting: the answer settles that step, then `continue_after_answer` does the rest.
+the rest waiting: the answer settles that step, then `continue_after_answer` does the rest; asked
+about one of several objects, the others after it wait too (eli_kg/dialog/each_waiting.py).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from rdflib import Literal, URIRef
 from rdflib.namespace import PROV
 
 from eli_kg.decisions import DecisionCode
-from eli_kg.dialog import acting, defining
+from eli_kg.dialog import acting, defining, each_waiting
 from eli_kg.dialog.context import Services, TurnContext, TurnOutcome
 from eli_kg.dialog.describe import noun_phrase_words
 from eli_kg.dialog.handlers.base import Handler, Turn
@@ -75,7 +76,7 @@ def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool, first
         for outcome in outcomes:
             said += outcome.say
             actions += outcome.actions
-            if _asks_about(outcome, step, step_ctx.utterance) and index + 1 < len(steps):
+            if _asks_about(outcome, step_ctx.utterance) and (index + 1 < len(steps) or step.over is not None):
                 # the question stays asked; its answer does this step and then the rest
                 return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=outcome.decision,
                                    change=outcome.change)
@@ -89,12 +90,11 @@ def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool, first
     return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=DecisionCode.ACT)
 
 
-def _asks_about(outcome: TurnOutcome, step: StepRequest, utterance: URIRef) -> bool:
-    """The step asked a question about itself ("which one?", "shall I move it?"), which it will
-    do once answered. A step done to each of several objects is not continued so: after the
-    answer the other objects would be left out without a word, so it stops as a failure does."""
+def _asks_about(outcome: TurnOutcome, utterance: URIRef) -> bool:
+    """The step asked a question about itself ("which one?", "shall I do it anyway?"), which it
+    will do once answered; a step done to each object keeps the objects after it waiting too."""
     change = outcome.change
-    return step.over is None and change.ask is not None and not change.keep_pending and change.ask_utterance == utterance
+    return change.ask is not None and not change.keep_pending and change.ask_utterance == utterance
 
 
 def continue_after_answer(turn: Turn, step: URIRef, outcome: TurnOutcome) -> TurnOutcome:
@@ -109,19 +109,39 @@ def continue_after_answer(turn: Turn, step: URIRef, outcome: TurnOutcome) -> Tur
         return outcome  # not a step of a sequence, or still asking about it
     sequence = turn.history.request_of(as_iri(parent))
     asked = int(number.toPython())  # 1 the first: the index of the step after it
-    if sequence.kind not in STEPWISE or asked >= len(sequence.steps):
+    left = each_waiting.waiting(services.memory, step)  # a step done to each: the objects after this one
+    if sequence.kind not in STEPWISE or (asked >= len(sequence.steps) and left is None):
         return outcome  # the last step: nothing waits
-    if not succeeded(outcome):
+    if left is not None:
+        each_waiting.clear(services.memory, step)
+    # "no" to a question about one of several objects leaves that one out; the others are done
+    skipped = left is not None and outcome.decision is DecisionCode.DECLINED
+    if not succeeded(outcome) and not skipped:
         where = services.replies.say("stopped_at", step=sequence.steps[asked - 1].text or
                                      services.replies.say("stopped_step"))
         return replace(outcome, say=outcome.say + (where,))
-    if outcome.change.focus is not None:
+    if outcome.change.focus is not None and not skipped:
         _focus(services, outcome.change.focus)  # "it" in the next step is what this one acted on
     if outcome.actions:
         remember_act(services, step)
     ctx = replace(turn.ctx, utterance=as_iri(parent), request=sequence, state=read_state(services.memory))
-    rest = run_steps(turn.about(ctx), sequence.steps, sequence.unbounded, first=asked)
-    return replace(rest, say=outcome.say + rest.say, actions=outcome.actions + rest.actions)
+    said, actions = list(outcome.say), list(outcome.actions)
+    if left:
+        step_ctx = _step_context(turn, ctx, asked - 1, sequence.steps[asked - 1])
+        for done in _each_of(turn, replace(step_ctx, scene=turn.look()), left):
+            said += done.say
+            actions += done.actions
+            if _asks_about(done, step):  # another of them asks: the rest wait again
+                return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=done.decision, change=done.change)
+            if not succeeded(done):
+                return _stopped(turn, done, said, actions, asked, sequence.steps[asked - 1])
+            if done.actions:
+                remember_act(services, step)
+    if asked >= len(sequence.steps):
+        return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=DecisionCode.ACT)
+    rest = run_steps(turn.about(replace(ctx, state=read_state(services.memory))), sequence.steps,
+                     sequence.unbounded, first=asked)
+    return replace(rest, say=tuple(said) + rest.say, actions=tuple(actions) + rest.actions)
 
 
 def _stopped(turn: Turn, outcome: TurnOutcome, said: list[str], actions: list[ActionRecord], done: int,
@@ -160,6 +180,13 @@ def _each(turn: Turn, ctx: TurnContext, step: StepRequest) -> list[TurnOutcome]:
         description = noun_phrase_words(services.replies, replace(over, pronoun=False))
         return [TurnOutcome(say=(services.replies.say("none_each", description=_plural(services, over, description)),),
                             decision=DecisionCode.NONE_EACH)]
+    return _each_of(turn, ctx, members)
+
+
+def _each_of(turn: Turn, ctx: TurnContext, members: list[URIRef]) -> list[TurnOutcome]:
+    """The step done to each of `members` in turn (ctx.scene the look for the first), until one
+    does not succeed; one that asks a question keeps the members after it for the answer."""
+    services = turn.services
     outcomes: list[TurnOutcome] = []
     for n, member in enumerate(members):
         _focus(services, member)
@@ -169,6 +196,9 @@ def _each(turn: Turn, ctx: TurnContext, step: StepRequest) -> list[TurnOutcome]:
             break
         outcome = _one(turn, replace(ctx, scene=scene, state=read_state(services.memory)))
         outcomes.append(outcome)
+        if _asks_about(outcome, ctx.utterance):
+            each_waiting.keep(services.memory, ctx.utterance, members[n + 1:])
+            break
         if not succeeded(outcome):
             break
     return outcomes
