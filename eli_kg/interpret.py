@@ -334,8 +334,9 @@ def _only_named(slots: Mapping[str, str]) -> bool:
 REPEATS: dict[str, int | None] = {"once": 1, "twice": 2, "thrice": 3, "four_times": 4, "five_times": 5,
                                   "six_times": 6, "forever": None}
 # Slots about the sequence or definition, not about what a step does.
-_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "ADD", "ENDS", "DEFINE", "NEWVERB",
-                 "SOMETHING", "VERBNAME", "WHETHER")
+_STEP_MARKERS = ("SEQUENCE", "DO", "JOIN", "REPEAT", "EACH", "SET", "INSTEAD", "UNDONE", "ADD", "ENDS", "DEFINE", "NEWVERB",
+                 "SOMETHING", "VERBNAME", "WHETHER", "TOLD")
+_TOLD = {"its_color": "what_color", "what_it_is": "what_is"}  # grammar/procedures.grammar TOLD -> the QUERY it asks
 
 
 def _procedure_request(slots: Mapping[str, str]) -> Request | None:
@@ -415,6 +416,8 @@ def _step(slots: Mapping[str, str], text: str) -> StepRequest:
            if name.split(SCOPE_SEPARATOR, 1)[0] not in _STEP_MARKERS}
     if "WHETHER" in slots:  # "tell me if it is a box" asks "is it a box?"
         own["CHECK"] = "is"
+    if slots.get("TOLD") in _TOLD:  # "tell me its color" asks "what color is it?"
+        own |= {"QUERY": _TOLD[slots["TOLD"]], "PRON": "it"}
     if "SET" not in slots:
         return StepRequest(request_from_slots(own), text=text, slots=tuple(own.items()))
     over = noun_phrase(scoped(slots, "SET"))

@@ -215,7 +215,8 @@ def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, ta
         elif step.routine is not None:
             run = run_routine(services, ctx, step.routine, step_target, step.numbers)
             actions.append(run.action)
-            if run.vetoed or run.action.status in ("stopped", "failed") or refused_by_taught_rule(run.action):
+            # a refused step (blocked, out of reach) stops the rest too: never a verb half done in silence
+            if run.vetoed or run.action.status in ("stopped", "failed", "refused") or refused_by_taught_rule(run.action):
                 return ProcedureRun(tuple(actions), run, tuple(said))
         elif step.says is not None:
             said.append(said_words(services, step.says))

@@ -25,9 +25,10 @@ LANDMARK_SLOTS = ("LANDMARK", "LANDMARK2")  # slots whose inner slots are named 
 # and what a step is done to in turn ("each bottle") is its SET; their inner slots are named
 # after them (STEP2-CMD, STEP1-SET-COLOR), so one command's slots never mix with another's.
 # The numbered node gives no slot of its own, only its inner ones. A learned verb named in a
-# definition (NEWVERB, VERBNAME) scopes its ACT-0/ACT-1 so that they are not read as a step's.
+# definition (NEWVERB, VERBNAME) scopes its ACT-0/ACT-1 so that they are not read as a step's,
+# and what "no, don't grab it, ..." says not to do (UNDONE) keeps its command from the step after.
 NUMBERED_SLOTS = ("STEP", "THEN")
-SCOPING_SLOTS = ("SET", "NEWVERB", "VERBNAME", "NAMED", "CLAIM")
+SCOPING_SLOTS = ("SET", "NEWVERB", "VERBNAME", "NAMED", "CLAIM", "UNDONE")
 TEXT_SLOTS = ("DO", "NEWVERB", "VERBNAME", "TASK", "DOING", "NAMED", "CLAIM", "POINTED_AT", "THEN_DO")  # slots whose value is the words
 # they cover (a step, a verb as said, a reminder's task or what to do when the person points: grammar/orders.grammar,
 # a name holding a grammar word: grammar/facts.grammar, what "how do you know" asks: grammar/taught_rules.grammar)

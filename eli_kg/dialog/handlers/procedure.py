@@ -76,8 +76,9 @@ def run_steps(turn: Turn, steps: tuple[StepRequest, ...], unbounded: bool, first
         for outcome in outcomes:
             said += outcome.say
             actions += outcome.actions
-            if _asks_about(outcome, step_ctx.utterance) and (index + 1 < len(steps) or step.over is not None):
-                # the question stays asked; its answer does this step and then the rest
+            if _asks_about(outcome, step_ctx.utterance):
+                # the question stays asked; its answer does this step and then the rest (the last
+                # step too: it has not failed, so no "I stopped before" while the question waits)
                 return TurnOutcome(say=tuple(said), actions=tuple(actions), decision=outcome.decision,
                                    change=outcome.change)
             if not succeeded(outcome):
