@@ -1,4 +1,5 @@
-"""Issue 22's Deliver sentences as a new user says them, where they went wrong before:
+"""Issue 22's Deliver sentences as a new user says them, where they went wrong before: a step
+shown wrong in a demonstration could not be fixed ("no, extend your hand twice" added to it);
 "no, don't grab it, point at it instead" did the grab again (the command not to do was read as
 the one to do); a question asked by the last step of a sequence came with "I stopped before ..."
 though nothing had stopped; "for each bottle, tell me its color" was not understood; a learned
@@ -16,7 +17,14 @@ from conftest import chat_session, moved, places, say_all, session_on
 def records(tmp_path_factory):
     folder = tmp_path_factory.mktemp("deliver")
     with chat_session("fig14", str(folder / "memory"), folder) as session:
-        return say_all(session, [
+        shown = say_all(session, [
+            "Eli, let me show you how to bow.",
+            "Eli, extend your hand.",
+            "Eli, no, extend your hand twice.",  # the step shown wrong is replaced
+            "Eli, that is how you bow.",
+            "Eli, what does bow mean?",
+        ])
+        return shown, say_all(session, [
             "Eli, grab the blue block.",                                         # 0
             "Eli, no, don't grab it, point at it instead.",                      # 1
             "Eli, point at the blue block and then point at the white thing.",   # 2: which one?
@@ -29,12 +37,22 @@ def done(record) -> list[tuple[str, str | None]]:
     return [(a.routine, a.truth) for a in record.actions if a.status == "done"]
 
 
+def test_a_step_shown_wrong_is_replaced_by_the_correction(records):
+    shown, _ = records
+    assert [routine for routine, _ in done(shown[1])] == ["ExtendHand"]
+    assert [routine for routine, _ in done(shown[2])] == ["ExtendHand", "ExtendHand"]
+    assert shown[3].decision == "learn:verb"
+    assert shown[4].say == "To bow, I extend my hand, then extend my hand."  # twice, not three times
+
+
 def test_dont_grab_it_point_at_it_instead_points(records):
+    _, records = records
     assert done(records[0]) == [("GrabCycle", "blue_block")]
     assert done(records[1]) == [("TablePoint", "blue_block")]  # pointed at, not grabbed again
 
 
 def test_a_question_of_the_last_step_is_only_asked(records):
+    _, records = records
     asked = done(records[2])
     assert asked[0] == ("TablePoint", "blue_block") and [routine for routine, _ in asked[1:]] == ["Point"]
     assert records[2].say == "Do you mean this one?"  # no "I stopped before": nothing stopped
@@ -42,6 +60,7 @@ def test_a_question_of_the_last_step_is_only_asked(records):
 
 
 def test_each_can_tell_its_color(records):
+    _, records = records
     assert records[4].say == "It's white. It's white."
     assert records[4].decision == "act" and done(records[4]) == []
 

@@ -20,9 +20,12 @@ from eli_kg.dialog.state import StateChange
 from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
+from eli_kg.learning.versions import PROCTERMS
+from eli_kg.memory import GraphName
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
+from eli_kg.vocab import DIALOG_STATE_IRI
 from eli_kg.dialog.taught_caution import ask_caution
 from eli_kg.dialog.taught_refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
 
@@ -267,6 +270,9 @@ def record_step(services: Services, ctx: TurnContext, outcome: TurnOutcome, step
     if binds and target is not None and draft.argument is None:
         services.procedures.set_argument(draft_iri, target)
     services.procedures.add_step(draft_iri, Step(step.routine, step.numbers, binds, step.calls))
+    memory = services.memory  # which utterance showed it: "no, ... instead" right after replaces it
+    memory.remove(GraphName.DIALOG, (DIALOG_STATE_IRI, PROCTERMS.lastShown, None))
+    memory.add(GraphName.DIALOG, [(DIALOG_STATE_IRI, PROCTERMS.lastShown, ctx.utterance)])
     return outcome
 
 

@@ -110,6 +110,12 @@ class ProcedureStore:
         steps = list(self.read(iri).steps) + [step]
         self._write_steps(iri, steps)
 
+    def drop_last_step(self, iri: URIRef) -> None:
+        """A draft without its last step (shown wrong: "no, extend your hand twice")."""
+        steps = list(self.read(iri).steps)
+        if steps:
+            self._write_steps(iri, steps[:-1])
+
     def _write_steps(self, iri: URIRef, steps: list[Step]) -> None:
         graph = self.memory.graph(GraphName.PROCEDURES)
         old_head = graph.value(iri, ELI.steps)

@@ -37,6 +37,7 @@ class PROCTERMS(DefinedNamespace):
     says: URIRef
     verbInFocus: URIRef
     lastAct: URIRef
+    lastShown: URIRef
     stepNumber: URIRef
     eachWaiting: URIRef
 

@@ -317,6 +317,9 @@ class Instead(Handler):
         if last is None:
             return TurnOutcome(say=(replies.say("nothing_to_correct"),), decision=DecisionCode.REFUSE_NOTHING_DONE)
         kind = dialog.value(as_iri(last), ELI.requestKind)
+        draft = ctx.state.open_procedure
+        if draft is not None and dialog.value(DIALOG_STATE_IRI, PROCTERMS.lastShown) == last:
+            services.procedures.drop_last_step(draft)  # shown wrong: the corrected steps take its place
         said: list[str] = []
         actions: list[ActionRecord] = []
         if kind is not None and str(kind) == RequestKind.PLACE.value:  # it moved something: put it back first
