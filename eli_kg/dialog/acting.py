@@ -218,8 +218,7 @@ def run_procedure(services: Services, ctx: TurnContext, procedure: Procedure, ta
         elif step.routine is not None:
             run = run_routine(services, ctx, step.routine, step_target, step.numbers)
             actions.append(run.action)
-            # a refused step (blocked, out of reach) stops the rest too: never a verb half done in silence
-            if run.vetoed or run.action.status in ("stopped", "failed", "refused") or refused_by_taught_rule(run.action):
+            if run.vetoed or run.action.status in ("stopped", "failed") or refused_by_taught_rule(run.action):
                 return ProcedureRun(tuple(actions), run, tuple(said))
         elif step.says is not None:
             said.append(said_words(services, step.says))
@@ -254,10 +253,19 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     else:  # done: a verb that handed something over says so, as "give me" does; and any bump
         handed = any(releases_to_person(a.routine) for a in ran.actions)
         thanks = (services.replies.say("here_you_go"), services.replies.say("thanks")) if handed else ()
-        say = thanks + ran.said + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
+        say = thanks + ran.said + tuple(w for a in ran.actions for w in bump_words(services, ctx, a)) + \
+            tuple(w for a in ran.actions if a.status == "refused" for w in _refused_words(services, ctx, a))
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
     return record_step(services, ctx, TurnOutcome(say=say, actions=ran.actions, decision=DecisionCode.ACT,
                                               change=StateChange(focus=target)), step, target)
+
+
+def _refused_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tuple[str, ...]:
+    """Why a step of a learned verb was not done, though the steps after it were: never in
+    silence ("The white bottle is in the way.", "Sorry, that's too big for me.")."""
+    if action.reason == "blocked":
+        return blocked_outcome(services, ctx, RoutineRun(action), None).say[:1]  # who is in the way, no offer
+    return action_words(services, ctx, RoutineRun(action))
 
 
 def record_step(services: Services, ctx: TurnContext, outcome: TurnOutcome, step: Step, target: URIRef | None) -> TurnOutcome:
