@@ -85,6 +85,7 @@ class TurnTimes:
     clingo_share: float
     publish_ms: float  # one perception cycle's rewrite of the scene graph
     definition_ms: float = 0.0  # a five-step verb defined in words: parsed and stored (issue 22)
+    definition_cpu_ms: float = 0.0  # ... the CPU time of it (on a shared machine the wall time waits for a core)
 
 
 def percept_of_20() -> Percept:
@@ -147,25 +148,27 @@ def measure(percept: Percept, filler: int, turns: int, folder: Path, rules: int 
             times.append(time.perf_counter() - t0)
         times.sort()
         p99 = times[min(len(times) - 1, round(0.99 * (len(times) - 1)))]
+        wall, cpu = definitions_ms(agent, max(5, turns // 4))
         return TurnTimes(total, statistics.median(times) * 1000, p99 * 1000, reasoner.clingo_seconds / sum(times),
-                         statistics.median(cycles) * 1000, definitions_ms(agent, max(5, turns // 4)))
+                         statistics.median(cycles) * 1000, wall, cpu)
 
 
-def definitions_ms(agent: Agent, count: int) -> float:
-    """Median ms of a five-step spoken definition, each of a new made-up verb (parse and store)."""
+def definitions_ms(agent: Agent, count: int) -> tuple[float, float]:
+    """Median ms (wall, CPU) of a five-step spoken definition, each of a new made-up verb (parse and store)."""
     import random
 
     from eli_kg.bench.parse import FIVE_STEP_DEFINITION, made_up_names
 
     verbs = made_up_names(count, random.Random(7))
-    times = []
+    times, cpu = [], []
     for verb in verbs:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         record = agent.turn(FIVE_STEP_DEFINITION.format(verb=verb.lower()))
         times.append(time.perf_counter() - t0)
+        cpu.append(time.thread_time() - c0)
         if record.decision != DecisionCode.LEARN_VERB:
             raise RuntimeError(f"the definition of {verb} was not learned: {record.say}")
-    return statistics.median(times) * 1000
+    return statistics.median(times) * 1000, statistics.median(cpu) * 1000
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -180,7 +183,7 @@ def run(args: argparse.Namespace) -> int:
     percept = percept_of_20()
     print(f"turn: {len(percept.objects)} objects perceived; {args.turns} turns per size; arm motion and rendering excluded")
     print(f"{'triples':>10} {'rules':>6} {'median ms':>10} {'p99 ms':>8} {'clingo share':>13} {'scene write ms':>15} "
-          f"{'5-step definition ms':>21}")
+          f"{'5-step definition ms':>21} {'(CPU ms)':>9}")
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         for size in sizes:
@@ -188,7 +191,7 @@ def run(args: argparse.Namespace) -> int:
                 row = measure(percept, size, args.turns, Path(folder), count)
                 rows.append(row)
                 print(f"{row.triples:>10} {count:>6} {row.median_ms:>10.2f} {row.p99_ms:>8.2f} {row.clingo_share:>12.0%} "
-                      f"{row.publish_ms:>15.2f} {row.definition_ms:>21.2f}", flush=True)
+                      f"{row.publish_ms:>15.2f} {row.definition_ms:>21.2f} {row.definition_cpu_ms:>9.2f}", flush=True)
     print("a five-step verb defined in words, parsed and stored: target median <= 20 ms")
     if len(rows) > 1:
         print(f"ratio of medians, largest to smallest: {rows[-1].median_ms / rows[0].median_ms:.2f}")
