@@ -98,7 +98,8 @@ class DueOrder:
 def due_now(memory: Memory, now: datetime) -> DueOrder | None:
     """The oldest order due now (one a cycle: the session says at most one thing); a one-shot
     order ends as it is found due, so it is said once."""
-    orders = store.conditions(memory)
+    # an order waiting for a gesture is never due at a cycle: its want/3 facts are left unground
+    orders = [o for o in store.conditions(memory) if o.condition != POINTED]
     due = due_orders(orders, memory, now, load_program()) if orders else []
     if not due:
         return None  # nothing waits, or nothing holds yet
