@@ -20,10 +20,13 @@ from eli_kg.dialog.state import StateChange
 from eli_kg.embodiment import ActionRecord
 from eli_kg.interpret import NounPhrase
 from eli_kg.learning.procedures import Procedure, Step
+from eli_kg.learning.versions import PROCTERMS
+from eli_kg.memory import GraphName
 from eli_kg.reasoning.decide import Decision, DecisionKind
 from eli_kg.replies import Replies
 from eli_kg.supervisor.protocol import Proposal, Verdict
 from eli_kg.taught.because import Because
+from eli_kg.vocab import DIALOG_STATE_IRI
 from eli_kg.dialog.taught_caution import ask_caution
 from eli_kg.dialog.taught_refusal import guarded_refusal, refused_by_taught_rule, taught_refusal
 from eli_kg.dialog.verb_resume import resumable, steps_done
@@ -275,10 +278,19 @@ def perform_learned(services: Services, ctx: TurnContext, procedure: Procedure, 
     else:  # done: a verb that handed something over says so, as "give me" does; and any bump
         handed = any(releases_to_person(a.routine) for a in ran.actions)
         thanks = (services.replies.say("here_you_go"), services.replies.say("thanks")) if handed else ()
-        say = thanks + ran.said + tuple(w for a in ran.actions for w in bump_words(services, ctx, a))
+        say = thanks + ran.said + tuple(w for a in ran.actions for w in bump_words(services, ctx, a)) + \
+            tuple(w for a in ran.actions if a.status == "refused" for w in _refused_words(services, ctx, a))
     step = Step(None, (), binds_argument=False, calls=procedure.iri)
     return record_step(services, ctx, TurnOutcome(say=say, actions=ran.actions, decision=DecisionCode.ACT,
                                               change=StateChange(focus=target)), step, target)
+
+
+def _refused_words(services: Services, ctx: TurnContext, action: ActionRecord) -> tuple[str, ...]:
+    """Why a step of a learned verb was not done, though the steps after it were: never in
+    silence ("The white bottle is in the way.", "Sorry, that's too big for me.")."""
+    if action.reason == "blocked":
+        return blocked_outcome(services, ctx, RoutineRun(action), None).say[:1]  # who is in the way, no offer
+    return action_words(services, ctx, RoutineRun(action))
 
 
 def record_step(services: Services, ctx: TurnContext, outcome: TurnOutcome, step: Step, target: URIRef | None) -> TurnOutcome:
@@ -291,6 +303,9 @@ def record_step(services: Services, ctx: TurnContext, outcome: TurnOutcome, step
     if binds and target is not None and draft.argument is None:
         services.procedures.set_argument(draft_iri, target)
     services.procedures.add_step(draft_iri, Step(step.routine, step.numbers, binds, step.calls))
+    memory = services.memory  # which utterance showed it: "no, ... instead" right after replaces it
+    memory.remove(GraphName.DIALOG, (DIALOG_STATE_IRI, PROCTERMS.lastShown, None))
+    memory.add(GraphName.DIALOG, [(DIALOG_STATE_IRI, PROCTERMS.lastShown, ctx.utterance)])
     return outcome
 
 

@@ -37,7 +37,9 @@ class PROCTERMS(DefinedNamespace):
     says: URIRef
     verbInFocus: URIRef
     lastAct: URIRef
+    lastShown: URIRef
     stepNumber: URIRef
+    eachWaiting: URIRef
 
 
 @dataclass(frozen=True)
