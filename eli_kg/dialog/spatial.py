@@ -66,14 +66,21 @@ def ask_landmark(services: Services, ctx: TurnContext, decision: Decision, pendi
     for index, (np, found) in enumerate(zip(ctx.request.noun_phrase.landmarks, grounds)):
         if len(found) < 2 or (plural_ok and len(found) == 2 and len(grounds) == 1):
             continue
-        what = kind_words(services.replies, np)
-        choices = choice_words(services, ctx, found)
-        said = services.replies.say("landmark_which", what=what, choices=choices) if choices else \
-            services.replies.say("landmark_unclear", what=what)
-        return TurnOutcome(say=(said,), decision=DecisionCode.CONFUSED_LANDMARK,
-                           change=StateChange(ask=LANDMARK_QUESTIONS[index], ask_utterance=pending_utterance,
-                                              asked_about=found))
+        return ask_which(services, ctx, np, found, index, pending_utterance)
     return None
+
+
+def ask_which(services: Services, ctx: TurnContext, np: NounPhrase, found: Sequence[URIRef], index: int,
+              pending_utterance: URIRef) -> TurnOutcome:
+    """"Which white thing do you mean, the box or the bottle?" about the `index`-th landmark (0, 1),
+    which may be any of `found`; held open for the answer (eli:meantLandmark, eli:meantLandmark2)."""
+    what = kind_words(services.replies, np)
+    choices = choice_words(services, ctx, found)
+    said = services.replies.say("landmark_which", what=what, choices=choices) if choices else \
+        services.replies.say("landmark_unclear", what=what)
+    return TurnOutcome(say=(said,), decision=DecisionCode.CONFUSED_LANDMARK,
+                       change=StateChange(ask=LANDMARK_QUESTIONS[index], ask_utterance=pending_utterance,
+                                          asked_about=tuple(found)))
 
 
 def choice_words(services: Services, ctx: TurnContext, objects: Sequence[URIRef]) -> str | None:

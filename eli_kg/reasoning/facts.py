@@ -155,6 +155,12 @@ class FactBuilder:
         rows = self.memory.query(read_query(__file__, "request_pattern"), {"utterance": utterance}).rows
         return [(row["property"], row["value"]) for row in rows]
 
+    def meant_landmarks(self, utterance: URIRef) -> dict[URIRef, URIRef]:
+        """The objects the person said the utterance's landmarks are, when asked which, by
+        link (MEANT_LINKS: eli:meantLandmark, eli:meantLandmark2)."""
+        rows = self.memory.query(read_query(__file__, "landmark_meant"), {"utterance": utterance}).rows
+        return {as_iri(row["link"]): as_iri(row["object"]) for row in rows}
+
     def landmarks(self, utterance: URIRef, ids: Mapping[Identifier, str] | None = None) -> tuple[Ground, ...]:
         """The utterance's landmarks (eli:landmark, eli:landmark2) and theirs, one level down;
         a landmark the person said which object it is (asked which) is that object, if seen

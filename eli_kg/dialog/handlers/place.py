@@ -17,7 +17,7 @@ from rdflib import URIRef
 from actuation.body import ArmLimits, Target
 from eli_kg.clingo_runner import RulesError
 from eli_kg.decisions import DecisionCode, coded
-from eli_kg.dialog import acting
+from eli_kg.dialog import acting, spatial
 from eli_kg.dialog.blocked import blocked_outcome
 from eli_kg.dialog.context import TurnOutcome, Services
 from eli_kg.dialog.describe import noun_phrase_words, object_words
@@ -28,8 +28,9 @@ from eli_kg.dialog.handover import RoutineRun, run_routine
 from eli_kg.dialog.placing import (RELATIONS_TO_LANDMARK, Footprint, LastMove, PlacementAsk, PlacingConfig,
                                    choose_spots, footprint, last_move, object_at, others_of, remember_move)
 from eli_kg.dialog.state import StateChange
-from eli_kg.interpret import PLACE_COMMAND, Request, landmark_iri
+from eli_kg.interpret import PLACE_COMMAND, NounPhrase, Request, landmark_iri
 from eli_kg.reasoning.decide import DecisionKind
+from eli_kg.reasoning.facts import MEANT_LINKS
 from eli_kg.scene_bridge import TRACK_RADIUS
 
 MOVE_ROUTINE = "TableMove"  # the routine when data/commands.toml names none for hand_place
@@ -71,7 +72,7 @@ class Place(Handler):
         landmark: int | None = None
         what = object_words(replies, view)
         if relation in RELATIONS_TO_LANDMARK:
-            found = _landmark(turn)
+            found = _landmark(turn, target)
             if isinstance(found, TurnOutcome):
                 return found
             if found == target or found not in iris:
@@ -82,18 +83,29 @@ class Place(Handler):
         return _place(turn, target, PlacementAsk(relation, moved, tuple(others), landmark), where)
 
 
-def _landmark(turn: Turn) -> URIRef | TurnOutcome:
+def _landmark(turn: Turn, target: URIRef) -> URIRef | TurnOutcome:
     """The object a relation is about ("the blue one"), resolved by the same rules as any
-    reference; when it is not one object, say so (the robot does not guess)."""
+    reference. When it may be several objects (other than the one moved) the robot does not
+    guess: it asks which ("Which white thing do you mean, the box or the bottle?"), holds the
+    question open, and the answer (eli:meantLandmark) is the landmark when the request is run again."""
     services, ctx = turn.services, turn.ctx
-    decision = services.reasoner.decide(services.facts.build(landmark_iri(ctx.utterance), ("unique",)))
+    facts = services.facts.build(landmark_iri(ctx.utterance), ("unique",))
+    meant = services.facts.meant_landmarks(ctx.utterance).get(MEANT_LINKS[0])
+    if meant is not None and meant in facts.objects.values():
+        return meant
+    decision = services.reasoner.decide(facts)
     if decision.kind in (DecisionKind.ACT, DecisionKind.CONFIRM_NAME) and decision.target is not None:
         return decision.target
+    np = ctx.request.landmark or NounPhrase()
     if decision.kind in (DecisionKind.CONFUSED, DecisionKind.SUGGEST):
-        count = decision.count or len(decision.candidates)
-        return TurnOutcome(say=(services.replies.say("confused", count=count),), decision=DecisionCode.CONFUSED_LANDMARK)
-    np = ctx.request.landmark
-    description = noun_phrase_words(services.replies, np) if np is not None else services.replies.phrase("np_that")
+        # not the object moved ("the red block next to the red thing"), in the order landmarks are asked about
+        found = sorted((o for o in decision.candidates if o != target), key=lambda o: spatial.constant_of(facts.objects, o))
+        if len(found) == 1:
+            return found[0]
+        if found:
+            return spatial.ask_which(services, ctx, np, found, 0, ctx.utterance)
+    description = noun_phrase_words(services.replies, np) if ctx.request.landmark is not None \
+        else services.replies.phrase("np_that")
     return TurnOutcome(say=(services.replies.say("none_seen", description=description),), decision=DecisionCode.NONE_LANDMARK)
 
 
