@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from conftest import chat_session
+from conftest import chat_session, moved, places, session_on
 
 
 @pytest.fixture(scope="module")
@@ -85,3 +85,26 @@ def test_a_yes_no_question_about_an_unclear_subject_is_answered_once_it_is_clear
     assert asked.say == "Do you mean this one?"
     assert pointed_at(asked)[0] in {"white_bottle", "white_box"}
     assert session.say("Yes.").say == "Yes."  # both white things stand by the can
+
+
+@pytest.fixture
+def nested():
+    """Two cups, each with a block behind it; only one cup is next to the lettuce (tests/data/scenes/nested7.toml)."""
+    yield from session_on("nested7")
+
+
+def test_a_nested_landmark_with_a_learned_name_says_which_block_to_grab(nested):
+    """Issue 20 item 1: "the block behind the cup next to the lettuce", the lettuce a name taught
+    by talk: the grab is of the red block behind the orange cup (by the physics), nothing else moved."""
+    assert nested.say("Eli, the green thing is called lettuce.").say == "Okay. This is lettuce."
+    before = places(nested)
+    unclear = nested.say("Eli, grab the block behind the cup.")  # without the lettuce: a block behind either cup
+    assert (unclear.say, unclear.actions) == \
+        ("Which bottle do you mean, the yellow bottle, the white bottle or the orange bottle?", ())
+    assert nested.say("no").say == "Okay, never mind."
+    grabbed = nested.say("Eli, grab the block behind the cup next to the lettuce.")
+    assert [(a.routine, a.status, a.truth) for a in grabbed.actions] == [("GrabCycle", "done", "red_block")], \
+        (grabbed.say, grabbed.decision)
+    assert all(not a.disturbed for a in grabbed.actions)
+    assert [oid for oid in moved(before, places(nested)) if oid != "red_block"] == []
+    assert nested.say("Eli, what color is it?").say == "It's red."
