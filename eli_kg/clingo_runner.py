@@ -53,6 +53,26 @@ class RuleText:
 
 
 @dataclass(frozen=True)
+class RuleSubset:
+    """Some of a parsed program's statements: those that can fire on a turn's facts
+    (eli_kg/reasoning/relevance.py); grounded as the whole program would be, less the dead rules."""
+
+    source: RuleText
+    statements: tuple[clingo.ast.AST, ...]
+
+    @property
+    def path(self) -> Path:
+        return self.source.path
+
+    @property
+    def parsed(self) -> tuple[tuple[clingo.ast.AST, ...] | None, tuple[str, ...]]:
+        return self.statements, ()
+
+
+Program = RuleText | RuleSubset
+
+
+@dataclass(frozen=True)
 class Solution:
     """What solving gave: how many models, and the shown atoms of all of them, in order."""
 
@@ -104,7 +124,7 @@ def _control(messages: list[str], constants: Mapping[str, int]) -> clingo.Contro
                           message_limit=MESSAGE_LIMIT)
 
 
-def _ground(programs: Sequence[RuleText], facts: str, constants: Mapping[str, int]) -> clingo.Control:
+def _ground(programs: Sequence[Program], facts: str, constants: Mapping[str, int]) -> clingo.Control:
     """Add every program then the facts, and ground; a file that fails is named with its line."""
     messages: list[str] = []
     control = _control(messages, constants)
@@ -130,7 +150,7 @@ def _ground(programs: Sequence[RuleText], facts: str, constants: Mapping[str, in
     return control
 
 
-def check(program: RuleText, facts: str, constants: Mapping[str, int] | None = None) -> None:
+def check(program: Program, facts: str, constants: Mapping[str, int] | None = None) -> None:
     """Parse one program and ground it with the facts (so an unsafe variable shows now);
     RulesError naming the file and line."""
     _ground([program], facts, constants or {})
@@ -142,7 +162,7 @@ def ground(programs: Sequence[RuleText], facts: str, constants: Mapping[str, int
     return _ground(programs, facts, constants or {})
 
 
-def solve(programs: Sequence[RuleText], facts: str, constants: Mapping[str, int] | None = None) -> Solution:
+def solve(programs: Sequence[Program], facts: str, constants: Mapping[str, int] | None = None) -> Solution:
     """Ground the programs with the facts (and #const values), solve, and return the shown atoms."""
     control = _ground(programs, facts, constants or {})
     shown: list[clingo.Symbol] = []

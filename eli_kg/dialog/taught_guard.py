@@ -7,7 +7,6 @@ from __future__ import annotations
 
 from rdflib import URIRef
 
-from eli_kg.clingo_runner import solve
 from eli_kg.dialog.context import Services
 from eli_kg.taught.because import rule_iri
 from eli_kg.taught.store import RuleStore
@@ -37,9 +36,7 @@ def forbidding_rule(services: Services, routine: str, target: URIRef | None,
     constant = next((c for c, iri in facts.objects.items() if iri == target), None)
     if constant is None:
         return None
-    shown = solve(services.reasoner.rules.texts,
-                  "\n".join([*facts.atoms, *taught, *services.facts.taught.overridden(utterance)]),
-                  services.reasoner.constants).shown
+    shown = services.reasoner.solve("\n".join([*facts.atoms, *taught, *services.facts.taught.overridden(utterance)])).shown
     held = {s.name for s in shown if s.name in ("forbidden", "cautioned") and s.arguments[0].name == constant}
     if not held:
         return None

@@ -10,8 +10,9 @@ from dataclasses import dataclass, field, replace
 import clingo
 from rdflib import URIRef
 
-from eli_kg.clingo_runner import solve
+from eli_kg.clingo_runner import Solution, solve
 from eli_kg.reasoning.facts import FactBase, Ground, rule_constants
+from eli_kg.reasoning.relevance import Relevance
 from eli_kg.reasoning.rulebook import RuleBook
 
 
@@ -61,19 +62,23 @@ class Reasoner:
     def __init__(self, rules: RuleBook, constants: Mapping[str, int] | None = None):
         self.rules = rules
         self.constants = rule_constants() if constants is None else constants
+        self.relevance = Relevance()
+
+    def solve(self, facts: str) -> Solution:
+        """The rules that can fire on these facts, ground and solved with them."""
+        return solve(self.relevance.live(self.rules.texts, facts), facts, self.constants)
 
     def decide(self, facts: FactBase) -> Decision:
         started = time.perf_counter()
         grounds = self._grounds(facts.scene, facts.grounds)
-        solution = solve(self.rules.texts, "\n".join(facts.atoms + _ground_atoms(grounds)), self.constants)
+        solution = self.solve("\n".join(facts.atoms + _ground_atoms(grounds)))
         decision = _read(solution.shown, facts.objects, time.perf_counter() - started)
         return replace(decision, grounds=tuple(tuple(facts.objects[o] for o in g) for g in grounds))
 
     def verdict(self, facts: FactBase, extra: Sequence[str]) -> Verdict:
         """Check a relation or comparison over the landmarks' objects (`extra`: subject/asked/compare)."""
         grounds = self._grounds(facts.scene, facts.grounds)
-        solution = solve(self.rules.texts, "\n".join(facts.scene + tuple(extra) + _ground_atoms(grounds)),
-                         self.constants)
+        solution = self.solve("\n".join(facts.scene + tuple(extra) + _ground_atoms(grounds)))
         shown = solution.shown
         which = next((facts.objects[s.arguments[0].name] for s in shown if s.name == "which_one"), None)
         same = any(s.name == "which_same" for s in shown)
@@ -92,7 +97,7 @@ class Reasoner:
                 continue
             inner = self._grounds(scene, ground.grounds)
             atoms = scene + ground.wants + ("needs(ground).",) + _ground_atoms(inner)
-            solution = solve(self.rules.texts, "\n".join(atoms), self.constants)
+            solution = self.solve("\n".join(atoms))
             found.append(tuple(sorted(s.arguments[0].name for s in solution.shown if s.name == "candidate")))
         return tuple(found)
 
