@@ -13,6 +13,11 @@ XSD_STRING = "http://www.w3.org/2001/XMLSchema#string"
 RDF_LANG_STRING = "http://www.w3.org/1999/02/22-rdf-syntax-ns#langString"
 
 OxTerm = ox.NamedNode | ox.BlankNode | ox.Literal
+# the datatypes memory holds most, built once: a URIRef checks its IRI each time it is made,
+# and a turn reads hundreds of numbers (the scene's coordinates, sizes and colour shares)
+_XSD = "http://www.w3.org/2001/XMLSchema#"
+_DATATYPES = {iri: URIRef(iri) for iri in (f"{_XSD}{name}" for name in
+              ("double", "decimal", "integer", "int", "boolean", "dateTime", "float", "long", "nonNegativeInteger"))}
 
 
 def to_ox(node: Node) -> OxTerm:
@@ -62,7 +67,7 @@ def from_ox(term: OxTerm | ox.Triple) -> Identifier:
         datatype = term.datatype.value
         if datatype == XSD_STRING:
             return Literal(term.value)
-        return Literal(term.value, datatype=URIRef(datatype))
+        return Literal(term.value, datatype=_DATATYPES.get(datatype) or URIRef(datatype))
     raise TypeError(f"Oxigraph term memory does not handle: {term!r}")
 
 
