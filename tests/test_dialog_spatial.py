@@ -108,3 +108,16 @@ def test_a_nested_landmark_with_a_learned_name_says_which_block_to_grab(nested):
     assert all(not a.disturbed for a in grabbed.actions)
     assert [oid for oid in moved(before, places(nested)) if oid != "red_block"] == []
     assert nested.say("Eli, what color is it?").say == "It's red."
+
+
+def test_a_learned_name_is_a_landmark_in_questions_and_references(tmp_path):
+    """Issue 20's "what is next to the Tylenol?": the landmark a name taught by talk, said back by
+    its name; the physics says what the arm pointed at."""
+    with chat_session("spatial7", "memory:", tmp_path / "lifelog") as named:
+        assert named.say("Eli, the white box is called Tylenol.").say == "Okay. This is Tylenol."
+        assert named.say("Eli, what is next to the Tylenol?").say == \
+            "The yellow bottle and the orange bottle are next to the Tylenol."
+        assert named.say("Eli, is the Tylenol next to the orange cup?").say == "Yes."
+        assert named.say("Eli, is the red block next to the Tylenol?").say == "No, it's right of the Tylenol."
+        assert pointed_at(named.say("Eli, point at the thing behind the orange cup.")) == ["red_block"]
+        assert named.say("Eli, is it left of the Tylenol?").say == "No, it's right of the Tylenol."
