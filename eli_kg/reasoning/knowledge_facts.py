@@ -75,6 +75,8 @@ def knowledge_atoms(memory: Memory, ids: Mapping[Identifier, str], term: TermFn,
     for row in memory.query(_KIND_LABELS).rows:
         kinds.setdefault(as_iri(row["word"]), set()).add(str(row["kindLabel"]))
     atoms: list[str] = []
+    if not told and not kinds:  # nothing told and no kinds: no atoms, so the scene need not be read again
+        return atoms
     for seen in seen_things(memory, knowledge):
         o = ids.get(seen.obj)
         if o is None:

@@ -11,6 +11,7 @@ not "want(color,_)"), from the facts and, to a fixpoint, from the heads of the r
 stay. The judgement only over-approximates (arity is ignored, an argument that is not a
 constant stands for all), so a rule that might fire is always kept. A program with a
 statement this cannot read (a choice, a disjunction, a pool in a head) is kept whole.
+Comments, which clingo's parser hands over as statements, are left out too.
 """
 
 from __future__ import annotations
@@ -126,6 +127,8 @@ def _analysed(programs: Sequence[RuleText]) -> tuple[_Program, ...] | None:
         rules: list[_Rule] = []
         kept: list[int] = []
         for index, statement in enumerate(statements):
+            if statement.ast_type == ast.ASTType.Comment:
+                continue  # clingo hands comments over as statements; they ground to nothing
             if statement.ast_type != ast.ASTType.Rule:
                 if statement.ast_type not in _HARMLESS:
                     return None  # e.g. #external, #minimize, theory parts: keep everything
@@ -140,7 +143,7 @@ def _analysed(programs: Sequence[RuleText]) -> tuple[_Program, ...] | None:
 
 
 _HARMLESS = frozenset({ast.ASTType.Program, ast.ASTType.ShowSignature, ast.ASTType.ShowTerm, ast.ASTType.Defined,
-                       ast.ASTType.Definition, ast.ASTType.Comment})
+                       ast.ASTType.Definition})
 
 
 def _heads(head: ast.AST) -> tuple[Signature, ...] | None:

@@ -48,7 +48,7 @@ class TaughtFacts:
         return compile_rules(sorted(about, key=lambda r: r.order), self.cover)
 
     def atoms(self, utterance: URIRef | None) -> list[str]:
-        if utterance is None:
+        if utterance is None or not self.rules():  # no rules taught: nothing to say what the turn does
             return []
         doing = {str(row["command"]) for row in self.memory.query(_DOING, {"utterance": utterance}).rows}
         atoms = self.atoms_for(doing)
