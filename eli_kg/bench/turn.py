@@ -121,10 +121,17 @@ def taught_rules(count: int) -> list[tuple[Node, Node, Node]]:
     return triples
 
 
-def measure(percept: Percept, filler: int, turns: int, folder: Path, rules: int = 0) -> TurnTimes:
-    with Memory.open(str(folder / f"turn-{filler}-{rules}")) as memory:
+def measure(percept: Percept, filler: int, turns: int, folder: Path, rules: int = 0, names: int = 0) -> TurnTimes:
+    import random
+
+    from eli_kg.bench.parse import made_up_names
+
+    with Memory.open(str(folder / f"turn-{filler}-{rules}-{names}")) as memory:
         memory.add(GraphName.LIFELOG, lifelog(filler, 50).triples)
         memory.add(GraphName.LEXICON, taught_rules(rules))
+        with memory.transaction():  # learned names the parser must index and every turn's lexicon read carries
+            for name in made_up_names(names, random.Random(3)):
+                Nouns(memory).add_name(name, Literal(FixedClock().now()))
         reasoner = TimedReasoner(RuleBook())
         robot = StillRobot()
         services = Services(memory=memory, robot=robot, clock=FixedClock(), vetter=None, reasoner=reasoner,
@@ -175,6 +182,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sizes", default="1000,1000000", help="filler triples in memory, comma-separated")
     parser.add_argument("--turns", type=int, default=200, help="timed turns per size")
     parser.add_argument("--rules", default="0", help="taught rules in memory, comma-separated (each size is run with each)")
+    parser.add_argument("--names", type=int, default=0,
+                        help="learned names in the lexicon beside each nonzero count of taught rules (issue 21's target: 500)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -182,15 +191,16 @@ def run(args: argparse.Namespace) -> int:
     rule_counts = [int(s) for s in args.rules.split(",") if s.strip()] or [0]
     percept = percept_of_20()
     print(f"turn: {len(percept.objects)} objects perceived; {args.turns} turns per size; arm motion and rendering excluded")
-    print(f"{'triples':>10} {'rules':>6} {'median ms':>10} {'p99 ms':>8} {'clingo share':>13} {'scene write ms':>15} "
+    print(f"{'triples':>10} {'rules':>6} {'names':>6} {'median ms':>10} {'p99 ms':>8} {'clingo share':>13} {'scene write ms':>15} "
           f"{'5-step definition ms':>21} {'(CPU ms)':>9}")
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         for size in sizes:
             for count in rule_counts:
-                row = measure(percept, size, args.turns, Path(folder), count)
+                names = args.names if count else 0
+                row = measure(percept, size, args.turns, Path(folder), count, names)
                 rows.append(row)
-                print(f"{row.triples:>10} {count:>6} {row.median_ms:>10.2f} {row.p99_ms:>8.2f} {row.clingo_share:>12.0%} "
+                print(f"{row.triples:>10} {count:>6} {names:>6} {row.median_ms:>10.2f} {row.p99_ms:>8.2f} {row.clingo_share:>12.0%} "
                       f"{row.publish_ms:>15.2f} {row.definition_ms:>21.2f} {row.definition_cpu_ms:>9.2f}", flush=True)
     print("a five-step verb defined in words, parsed and stored: target median <= 20 ms")
     if len(rows) > 1:
