@@ -22,6 +22,7 @@ from eli_kg.language.lexicon import LearnedWord
 from eli_kg.learning.nouns import Nouns
 from eli_kg.learning.procedures import ProcedureStore
 from eli_kg.memory import Memory
+from eli_kg.orders.store import ConditionCache
 from eli_kg.reasoning.decide import Reasoner
 from eli_kg.reasoning.facts import FactBuilder, RuleLimits
 from eli_kg.scene_bridge import SceneSnapshot
@@ -70,6 +71,7 @@ class Services:
     robot_id: str = "eli"
     patient: str = "patient"
     motivation: "Motivation | None" = None  # own-accord offers (issue 17); None: switched off
+    order_conditions: ConditionCache = field(default_factory=ConditionCache)  # standing orders read once per change
 
 
 @dataclass(frozen=True)

@@ -148,7 +148,7 @@ class Motivation:
                                None, on_table, now, speaker="robot")
         state = self._expire_own_offer(services, state, now)
         ctx = InitiativeContext(now, on_table, state.pending is not None, services.memory, self.graph, self.settings,
-                                self.program, appeared, self.solver)
+                                self.program, appeared, self.solver, services.order_conditions)
         for source in self.sources.values():
             for act in source(ctx):
                 if ctx.pending:

@@ -70,7 +70,7 @@ def standing_turn(services: Services, state: DialogState) -> TurnRecord | None:
     initiative source `standing` says them (at most one a cycle, never over a waiting question)."""
     if state.pending is not None:
         return None
-    due = due_now(services.memory, services.clock.now().astimezone())
+    due = due_now(services.memory, services.clock.now().astimezone(), services.order_conditions)
     if due is None:
         return None
     return TurnRecord(None, "", {}, services.replies.say(due.reply, **due.fields), (), DecisionCode.ORDER_DUE)

@@ -99,6 +99,7 @@ class Memory:
         self._renamed: dict[str, str] = {}  # query text -> the same naming this robot's graphs
         self._depth = 0
         self._undo: list[_Undo] = []
+        self._changed: dict[URIRef | None, int] = {}  # graph -> writes by this process (None: an update, any graph)
         self.ontology_problems: tuple[OntologyError, ...] = ()
         self._ontology_watch: FileWatch | None = None
 
@@ -182,9 +183,22 @@ class Memory:
         return self._backend.count_all() if name is None else self._backend.count(self.iri(name))
 
     # writing
+    def changes(self, name: GraphName) -> int | None:
+        """A number that grows whenever this process writes graph `name` (or runs any update), so
+        what was read from it can be kept until it grows; None for a store other processes may
+        write too (a SPARQL server), whose reads cannot be kept. (An embedded folder is locked to
+        one process; `memory:` lives in it.)"""
+        if self.setting.kind == "sparql":
+            return None
+        return self._changed.get(self.iri(name), 0) + self._changed.get(None, 0)
+
+    def _wrote(self, graph: URIRef | None) -> None:
+        self._changed[graph] = self._changed.get(graph, 0) + 1
+
     def update(self, sparql: str, bindings: Mapping[str, Identifier] | None = None) -> None:
         """Run a SPARQL 1.1 Update; bound variables are joined into each WHERE clause."""
         own = self._own(sparql)
+        self._wrote(None)  # before: a failed update may still have written part of it
         if self._depth:
             for graph in self._graphs_written_by(own):
                 self._undo.append(_Undo("replaced", graph, self._backend.snapshot(graph)))
@@ -207,6 +221,7 @@ class Memory:
             batch = self._backend.missing(graph, batch)
             self._undo.append(_Undo("added", graph, tuple(batch)))
         if batch:
+            self._wrote(graph)
             self._backend.add(graph, batch)
 
     def remove(self, name: GraphName, pattern: Pattern) -> None:
@@ -216,6 +231,7 @@ class Memory:
         if self._depth:
             self._undo.append(_Undo("removed", graph, tuple(found)))
         if found:
+            self._wrote(graph)
             self._backend.discard(graph, found)
 
     def replace_graph(self, name: GraphName, triples: Iterable[tuple[Node, Node, Node]]) -> None:
@@ -225,6 +241,7 @@ class Memory:
     def _replace(self, graph: URIRef, triples: list[Triple]) -> None:
         if self._depth:
             self._undo.append(_Undo("replaced", graph, self._backend.snapshot(graph)))
+        self._wrote(graph)
         self._backend.replace(graph, triples)
 
     @contextlib.contextmanager
@@ -258,6 +275,7 @@ class Memory:
     def _roll_back(self, mark: int) -> None:
         while len(self._undo) > mark:
             undo = self._undo.pop()
+            self._wrote(undo.graph)
             if undo.kind == "added" and undo.triples:
                 self._backend.discard(undo.graph, list(undo.triples))
             elif undo.kind == "removed" and undo.triples:

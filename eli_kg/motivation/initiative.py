@@ -25,6 +25,7 @@ from eli_kg.motivation.rules import Moment, conclude, facts, triple_facts
 from eli_kg.motivation.settings import MotivationSettings
 from eli_kg.motivation.timeband import band_day, distance, minute_of, offset
 from eli_kg.orders.source import due_now
+from eli_kg.orders.store import ConditionCache
 
 OFFER = "offer"  # a question the person answers yes or no ("Would you like your Tylenol?")
 NOTICE = "notice"  # a remark, nothing asked ("I don't see the Tylenol; it's nearly nine.")
@@ -43,6 +44,7 @@ class InitiativeContext:
     program: RuleText
     appeared: tuple[str, ...] = ()  # learned objects that came onto the table since the last cycle
     solver: CycleSolver | None = None  # the session's program kept grounded (None: one fresh solve)
+    orders: ConditionCache | None = None  # the session's read of the standing orders (None: read now)
 
 
 @dataclass(frozen=True)
@@ -164,7 +166,7 @@ def standing_orders(ctx: InitiativeContext) -> tuple[OwnAct, ...]:
     """Orders the person set ("if you see the Tylenol, tell me"), decided by rules/standing_orders.lp."""
     if ctx.pending:
         return ()  # a question waits: nothing may be said now (no solve this cycle)
-    due = due_now(ctx.memory, ctx.now)
+    due = due_now(ctx.memory, ctx.now, ctx.orders)
     if due is None:
         return ()
     return (OwnAct("standing", NOTICE, due.reply, due.fields, decision=DecisionCode.ORDER_DUE),)

@@ -16,7 +16,7 @@ from rdflib.namespace import RDF, SKOS
 from eli_kg.clingo_runner import RuleText, name_term, read_rules, solve
 from eli_kg.memory import GraphName, Memory
 from eli_kg.orders import store
-from eli_kg.orders.store import CLOCK, POINTED, SEES, StandingOrder
+from eli_kg.orders.store import CLOCK, POINTED, SEES, ConditionCache, StandingOrder
 from eli_kg.paths import RULES_DIR
 from eli_kg.vocab import ELI, ELI_NS
 
@@ -95,11 +95,12 @@ class DueOrder:
     fields: Mapping[str, str]
 
 
-def due_now(memory: Memory, now: datetime) -> DueOrder | None:
+def due_now(memory: Memory, now: datetime, cache: ConditionCache | None = None) -> DueOrder | None:
     """The oldest order due now (one a cycle: the session says at most one thing); a one-shot
-    order ends as it is found due, so it is said once."""
+    order ends as it is found due, so it is said once. `cache`: the session's read of the orders."""
     # an order waiting for a gesture is never due at a cycle: its want/3 facts are left unground
-    orders = [o for o in store.conditions(memory) if o.condition != POINTED]
+    read = cache.conditions(memory) if cache is not None else store.conditions(memory)
+    orders = [o for o in read if o.condition != POINTED]
     due = due_orders(orders, memory, now, load_program()) if orders else []
     if not due:
         return None  # nothing waits, or nothing holds yet

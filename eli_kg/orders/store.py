@@ -7,7 +7,7 @@ holds in the next on the same memory folder, and nothing is kept in a module glo
 from __future__ import annotations
 
 import uuid
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from datetime import datetime
 
 from rdflib import Graph, Literal, URIRef
@@ -112,6 +112,24 @@ def conditions(memory: Memory) -> list[StandingOrder]:
     """The active orders with only what their conditions need (what to watch for, when due):
     read at every perception cycle, where reading 50 orders whole costs milliseconds in rdflib."""
     return _read(memory, _CONDITION)
+
+
+@dataclass
+class ConditionCache:
+    """The active orders' conditions, read again only once this process has written the
+    motivation graph since (`Memory.changes`; a store other processes also write, a SPARQL
+    server, is read every time): the read is most of what 50 orders cost a perception cycle,
+    and orders change only when set, carried out or cancelled. One per session, never shared."""
+
+    _stamp: tuple[int, int] | None = None  # (which memory, its change count) of the read kept
+    _orders: list[StandingOrder] = field(default_factory=list)
+
+    def conditions(self, memory: Memory) -> list[StandingOrder]:
+        changes = memory.changes(GraphName.MOTIVATION)
+        stamp = None if changes is None else (id(memory), changes)
+        if stamp is None or stamp != self._stamp:
+            self._orders, self._stamp = conditions(memory), stamp
+        return list(self._orders)
 
 
 def _read(memory: Memory, props: tuple[URIRef, ...]) -> list[StandingOrder]:
