@@ -18,7 +18,7 @@ from rdflib.namespace import PROV, RDF
 
 from eli_kg.language.slots import LANDMARK_SLOTS, SCOPE_SEPARATOR, scoped
 from eli_kg.learning.knowledge_vocab import KNOW
-from eli_kg.taught.vocab import TAUGHT
+from eli_kg.learning.taught_vocab import TAUGHT
 from eli_kg.vocab import ELI
 
 

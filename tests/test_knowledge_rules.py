@@ -14,7 +14,7 @@ from rdflib.namespace import RDFS
 
 from eli_kg.memory import Memory
 from eli_kg.taught.store import RuleStore
-from eli_kg.taught.vocab import TAUGHT, TAUGHT_NS
+from eli_kg.learning.taught_vocab import TAUGHT, TAUGHT_NS
 from tests.conftest import chat_session
 
 ROOT = Path(__file__).resolve().parent.parent

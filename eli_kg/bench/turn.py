@@ -103,7 +103,7 @@ def taught_rules(count: int) -> list[tuple[Node, Node, Node]]:
     bench's table ("never give me the aspirin 7"), so every decision weighs them all."""
     from eli_kg.taught.rule import Condition, RuleKind, TaughtRule
     from eli_kg.taught.store import rule_triples
-    from eli_kg.taught.vocab import RULE_NS
+    from eli_kg.learning.taught_vocab import RULE_NS
 
     triples: list[tuple[Node, Node, Node]] = []
     colours = ("red", "blue", "green", "white", "yellow")

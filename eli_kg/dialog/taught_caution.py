@@ -16,7 +16,7 @@ from eli_kg.embodiment import ActionRecord
 from eli_kg.taught.because import Because, rule_iri
 from eli_kg.taught.rule import TaughtRule
 from eli_kg.taught.store import RuleStore
-from eli_kg.taught.vocab import TAUGHT
+from eli_kg.learning.taught_vocab import TAUGHT
 from eli_kg.taught.words import rule_words
 
 CAUTION_QUESTION = "rule_caution"  # eli:pendingQuestion while asking

@@ -21,7 +21,7 @@ from eli_kg.memory.query_files import read_query
 from eli_kg.reasoning.knowledge_facts import knowledge_atoms
 from eli_kg.reasoning.spatial import load_spatial
 from eli_kg.taught.facts import TaughtFacts
-from eli_kg.taught.vocab import TAUGHT
+from eli_kg.learning.taught_vocab import TAUGHT
 from eli_kg.learning.knowledge_vocab import KNOW
 from eli_kg.vocab import ELI, robot_iri
 from perception.config import MINOR_COLOR_SHARE

@@ -16,7 +16,7 @@ from rdflib.term import Node
 
 from eli_kg.memory import GraphName, Memory
 from eli_kg.supervisor.protocol import Verdict
-from eli_kg.taught.vocab import DECISION_NS, RULE_NS, TAUGHT
+from eli_kg.learning.taught_vocab import DECISION_NS, RULE_NS, TAUGHT
 from eli_kg.vocab import DIALOG_STATE_IRI
 
 _LAST_TURN = """PREFIX taught: <https://w3id.org/eli-kg/taught#>

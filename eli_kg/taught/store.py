@@ -18,7 +18,7 @@ from rdflib.term import Node
 from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.taught.rule import FEATURES, Condition, RuleKind, TaughtRule
-from eli_kg.taught.vocab import RULE_NS, TAUGHT
+from eli_kg.learning.taught_vocab import RULE_NS, TAUGHT
 from eli_kg.learning.knowledge import ME
 from eli_kg.vocab import PATIENT_NS
 

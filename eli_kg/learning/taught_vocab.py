@@ -1,4 +1,4 @@
-"""The taught-rules vocabulary as a closed rdflib namespace, mirroring ontology/taught_rules.ttl.
+"""The taught-rules vocabulary (beside learning/knowledge_vocab.py: both are read by interpret.py, below eli_kg/taught/) as a closed rdflib namespace, mirroring ontology/taught_rules.ttl.
 
 A misspelled term raises instead of minting an IRI; tests/test_knowledge_rules.py checks that
 this class and the Turtle file agree both ways.
