@@ -38,6 +38,9 @@ decision(no,color) :- needs(check), not holds, about(O), want(check,C), not size
 % "tell me if it is a box" (issue 22, grammar/procedures.grammar): a shape of rules/measures.lp
 shape_word(box). shape_word(round). shape_word(ball).
 holds :- needs(check), about(O), want(check,S), shape_word(S), shape(O,S).
-decision(no,shape) :- needs(check), not holds, about(O), want(check,S), shape_word(S).
+% "No, it's a bottle.": the shape it has instead (box | round | ball), or none the depth image showed
+has_shape :- about(O), shape(O,_).
+decision(no,G) :- needs(check), not holds, about(O), want(check,S), shape_word(S), shape(O,G).
+decision(no,shape) :- needs(check), not holds, about(O), want(check,S), shape_word(S), not has_shape.
 
 #show size_grade/2.

@@ -54,7 +54,7 @@ def test_a_failure_midway_stops_the_rest_and_says_where(records):
 
 
 def test_a_question_for_each_object(records):
-    assert records[5].say == "Yes. Yes. No."  # two blocks, then the Tylenol bottle
+    assert records[5].say == "Yes. Yes. No, it's a bottle."  # two blocks, then the Tylenol bottle: the shape seen instead
 
 
 def test_a_repeated_command(records):

@@ -103,6 +103,26 @@ def test_yes_no_about_one_object_says_what_it_is_instead(named):
     assert named.say("Eli, is the yellow thing yellow?").say == "Yes."
 
 
+@pytest.mark.parametrize(("question", "answer"), [
+    ("Eli, is the red thing a box?", "Yes."),
+    ("Eli, is the yellow thing a box?", "No, it's a can."),
+    ("Eli, is the green thing a bottle?", "No, it's a ball."),
+    ("Eli, is the blue thing round?", "No, it's a box."),
+    ("Eli, is the blue thing a ball?", "No, it's a box."),
+    ("Eli, is the Tylenol a box?", "No, it's a bottle."),
+])
+def test_a_shape_question_says_the_shape_seen_instead(named, question, answer):
+    assert named.say(question).say == answer
+
+
+def test_is_it_a_box_is_about_what_was_pointed_at(named):
+    assert pointed_at(named.say("Eli, which object is the biggest?")) == ["white_box"]
+    assert named.say("Eli, is it a box?").say == "Yes."
+    assert pointed_at(named.say("Eli, which one is the Tylenol?")) == ["tylenol"]
+    assert named.say("Eli, is it a box?").say == "No, it's a bottle."
+    assert named.say("Eli, is it blue?").say == "No, it's white with a little red."
+
+
 def test_a_yes_no_about_an_unclear_object_asks_which(named):
     assert named.say("Eli, is the white thing big?").say == "I'm confused. Which of the 3 things do you mean?"
 

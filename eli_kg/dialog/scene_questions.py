@@ -13,7 +13,7 @@ from rdflib import URIRef
 
 from eli_kg.decisions import DecisionCode
 from eli_kg.dialog.context import TurnOutcome, Services, TurnContext
-from eli_kg.dialog.describe import noun_phrase_words, object_words
+from eli_kg.dialog.describe import SHAPE_PHRASES, noun_phrase_words, object_words, shape_noun
 from eli_kg.dialog.handover import run_routine
 from eli_kg.dialog.listing import colors_of, list_objects
 from eli_kg.dialog.state import StateChange
@@ -106,7 +106,8 @@ def check_facts(services: Services, ctx: TurnContext, target: URIRef) -> FactBas
 
 
 def answer_check(services: Services, ctx: TurnContext, target: URIRef) -> TurnOutcome:
-    """'Is it big?' -> 'Yes.' / 'No, it's small.'; 'is it red?' -> 'No, it's white with a little red.'"""
+    """'Is it big?' -> 'Yes.' / 'No, it's small.'; 'is it red?' -> 'No, it's white with a little red.';
+    'is it a box?' -> 'No, it's a bottle.'"""
     replies = services.replies
     decision = services.reasoner.decide(check_facts(services, ctx, target))
     focus = StateChange(focus=target)
@@ -117,6 +118,10 @@ def answer_check(services: Services, ctx: TurnContext, target: URIRef) -> TurnOu
         return TurnOutcome(say=(replies.say("no_color", color=color),), decision=DecisionCode.ANSWER_NO, change=focus)
     if decision.reason in ("big", "small", "medium"):
         return TurnOutcome(say=(replies.say(NO_SIZE_REPLIES.get(decision.reason or "", "no_size_medium")),), decision=DecisionCode.ANSWER_NO, change=focus)
+    if decision.reason in SHAPE_PHRASES:  # the shape the rules found instead; a round one is named as seen
+        view = ctx.scene.objects[target]
+        shape = shape_noun(replies, view) if decision.reason == "round" else replies.phrase(SHAPE_PHRASES[decision.reason])
+        return TurnOutcome(say=(replies.say("no_shape", shape=shape),), decision=DecisionCode.ANSWER_NO, change=focus)
     if decision.reason == "shape":
-        return TurnOutcome(say=(replies.say("no_shape"),), decision=DecisionCode.ANSWER_NO, change=focus)
+        return TurnOutcome(say=(replies.say("no_shape_unknown"),), decision=DecisionCode.ANSWER_NO, change=focus)
     return TurnOutcome(say=(replies.say("dont_know"),), decision=DecisionCode.ANSWER_UNKNOWN, change=focus)
