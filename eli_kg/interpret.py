@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from rdflib import BNode, Literal, URIRef
 from rdflib.term import Node
@@ -86,6 +86,9 @@ class NounPhrase:
     landmarks: tuple["NounPhrase", ...] = ()  # what the relation is to (LANDMARK, LANDMARK2)
     quality: str | None = None  # a taught quality said as an adjective: "the glass things" (HASQUALITY)
     owner: str | None = None  # whose: "me" ("my cup") or a person's name ("Anna's cup")
+    # the shape noun as said ("cup" for shape round), for asking back in the person's word; it
+    # does not change which object is meant, so two noun phrases differing only in it are equal
+    noun: str | None = field(default=None, compare=False)
 
     @property
     def is_empty(self) -> bool:
@@ -206,6 +209,21 @@ def noun_phrase(slots: Mapping[str, str], relation: bool = True) -> NounPhrase:
         owner=owner_of(slots.get("OWNED_BY")),
         quality=slots.get("HASQUALITY"),
     )
+
+
+def with_nouns(request: Request, nouns: Mapping[str, str]) -> Request:
+    """The request with each noun phrase's shape noun as said (ParseResult.nouns: SHAPE,
+    LANDMARK-SHAPE, LANDMARK-LANDMARK-SHAPE ...); the meaning is unchanged."""
+    if not nouns:
+        return request
+    landmark = _said(request.landmark, nouns, "LANDMARK" + SCOPE_SEPARATOR) if request.landmark else None
+    return replace(request, noun_phrase=_said(request.noun_phrase, nouns, ""), landmark=landmark)
+
+
+def _said(np: NounPhrase, nouns: Mapping[str, str], scope: str) -> NounPhrase:
+    landmarks = tuple(_said(lm, nouns, f"{scope}{name}{SCOPE_SEPARATOR}")
+                      for lm, name in zip(np.landmarks, LANDMARK_SLOTS))
+    return replace(np, noun=nouns.get(scope + "SHAPE") if np.shape else None, landmarks=landmarks)
 
 
 def request_from_slots(slots: Mapping[str, str]) -> Request:

@@ -53,6 +53,8 @@ def test_a_referring_expression_picks_the_object_the_person_means(session, line,
     ("Eli, is the red block taller than the green thing?", "No, it's shorter than the green ball."),
     ("Eli, is the blue block next to the bottle?",
      "Which bottle do you mean, the white bottle, the yellow bottle or the orange bottle?"),
+    ("Eli, is the blue block next to the cup?",  # asked back in the person's word, the meaning the same
+     "Which cup do you mean, the white bottle, the yellow bottle or the orange bottle?"),
     ("Eli, how many big things do you see?", "I see two."),  # graded: the white box and the orange cup
     ("Eli, how many bottles do you see?", "I see three."),
     ("Eli, how many bottles are next to the white box?", "I see two."),
@@ -100,7 +102,7 @@ def test_a_nested_landmark_with_a_learned_name_says_which_block_to_grab(nested):
     before = places(nested)
     unclear = nested.say("Eli, grab the block behind the cup.")  # without the lettuce: a block behind either cup
     assert (unclear.say, unclear.actions) == \
-        ("Which bottle do you mean, the yellow bottle, the white bottle or the orange bottle?", ())
+        ("Which cup do you mean, the yellow bottle, the white bottle or the orange bottle?", ())  # the person's noun
     assert nested.say("no").say == "Okay, never mind."
     grabbed = nested.say("Eli, grab the block behind the cup next to the lettuce.")
     assert [(a.routine, a.status, a.truth) for a in grabbed.actions] == [("GrabCycle", "done", "red_block")], \

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from eli_kg.interpret import NounPhrase, RequestKind, request_from_slots
+from eli_kg.interpret import NounPhrase, RequestKind, request_from_slots, with_nouns
 from eli_kg.language import Grammar, LearnedWord, Lexicon, Parser
 from test_language_paper_figures import COMMANDS
 
@@ -80,6 +80,17 @@ def test_a_yes_no_question_asks_about_the_relation_not_with_it():
     request = request_from_slots(EMPTY.parse("Eli, is the blue block next to the cup?").meaning)
     assert request.kind is RequestKind.VERIFY and request.relation == "next_to"
     assert request.noun_phrase == NounPhrase(color="blue", shape="box", landmarks=(NounPhrase(shape="round"),))
+
+
+def test_the_shape_noun_said_is_kept_beside_the_shape_meant():
+    """"the block behind the cup": the meaning is a box behind something round; the words said
+    are kept apart (ParseResult.nouns), so a question back says "cup", not "bottle"."""
+    result = EMPTY.parse("Eli, grab the block behind the cup next to the lettuce.")
+    assert result.nouns == {"SHAPE": "block", "LANDMARK-SHAPE": "cup"}
+    request = with_nouns(request_from_slots(result.meaning), result.nouns)
+    assert request.noun_phrase.noun == "block" and request.noun_phrase.landmarks[0].noun == "cup"
+    assert request.noun_phrase.landmarks[0].shape == "round"
+    assert EMPTY.parse("Eli, grab the blue thing.").nouns == {}
 
 
 COLORS = ["red", "blue", "green", "white", "yellow"]

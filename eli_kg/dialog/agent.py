@@ -24,7 +24,7 @@ from eli_kg.dialog.handlers.procedure import STEPWISE, remember_act
 from eli_kg.dialog.record import TurnRecord
 from eli_kg.dialog.watch import FileWatch
 from eli_kg.dialog.state import DialogState, StateChange, apply_change, forget_conversation, read_state
-from eli_kg.interpret import Request, request_from_slots, utterance_triples
+from eli_kg.interpret import Request, request_from_slots, utterance_triples, with_nouns
 from eli_kg.language import Grammar, Lexicon, ParseResult, Parser, lexicon_from_graph
 from eli_kg.language.closest import closest_sentence, with_attention
 from eli_kg.language.grammar import REPLY_RULE, Word
@@ -90,7 +90,7 @@ class Agent:
             return self._not_understood(utterance, heard_text, result, state, warnings)
         # interpret
         return self._carry_out(utterance, heard_text, result.meaning, dict(result.slots), state, warnings, started,
-                               unsure)
+                               unsure, result.nouns)
 
     def own_turn(self, slots: Mapping[str, str], focus: URIRef) -> TurnRecord:
         """A request the robot makes of its own accord, as if the person had said it about
@@ -103,10 +103,12 @@ class Agent:
 
     def _carry_out(self, utterance: str | None, heard_text: str, slots: Mapping[str, str],
                    said_slots: dict[str, str], state: DialogState, warnings: tuple[str, ...], started: float,
-                   unsure: bool) -> TurnRecord:
-        """Interpret the slots and do the rest of the turn: perceive, decide, vet, act, remember."""
+                   unsure: bool, nouns: Mapping[str, str] | None = None) -> TurnRecord:
+        """Interpret the slots and do the rest of the turn: perceive, decide, vet, act, remember.
+        `nouns`: the shape nouns as said (ParseResult.nouns), for asking back in the person's words."""
         services, memory = self.services, self.services.memory
-        request = request_from_slots(slots)  # the paper's slots, and the shape noun the frame leaves out
+        # the paper's slots, and the shape noun the frame leaves out (meant, and as said)
+        request = with_nouns(request_from_slots(slots), nouns or {})
         handler = HANDLERS[request.kind]
         parsed = time.perf_counter()
         # perceive, when the request is about the table

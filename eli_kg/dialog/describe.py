@@ -53,11 +53,13 @@ def np_noun(replies: Replies, np: NounPhrase) -> str:
     return replies.phrase(SHAPE_PHRASES.get(np.shape or "", "shape_unknown"))
 
 
-def kind_words(replies: Replies, np: NounPhrase) -> str:
-    """What a noun phrase says an object is, without an article: 'white box', 'Tylenol'."""
+def kind_words(replies: Replies, np: NounPhrase, as_said: bool = False) -> str:
+    """What a noun phrase says an object is, without an article: 'white box', 'Tylenol';
+    `as_said`: with the shape noun the person used ('white cup'), to ask them back."""
     if np.name or np.dictated:
         return np.name or np.dictated or ""
-    return " ".join([w for w in (np.size, np.height, np.width, np.color) if w] + [np_noun(replies, np)])
+    noun = np.noun if as_said and np.noun else np_noun(replies, np)
+    return " ".join([w for w in (np.size, np.height, np.width, np.color) if w] + [noun])
 
 
 def noun_phrase_words(replies: Replies, np: NounPhrase) -> str:

@@ -74,7 +74,7 @@ def ask_which(services: Services, ctx: TurnContext, np: NounPhrase, found: Seque
               pending_utterance: URIRef) -> TurnOutcome:
     """"Which white thing do you mean, the box or the bottle?" about the `index`-th landmark (0, 1),
     which may be any of `found`; held open for the answer (eli:meantLandmark, eli:meantLandmark2)."""
-    what = kind_words(services.replies, np)
+    what = kind_words(services.replies, np, as_said=True)  # "Which cup ..." when the person said cup
     choices = choice_words(services, ctx, found)
     said = services.replies.say("landmark_which", what=what, choices=choices) if choices else \
         services.replies.say("landmark_unclear", what=what)

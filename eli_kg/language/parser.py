@@ -36,7 +36,7 @@ from eli_kg.language.grammar import (
 )
 from eli_kg.language.lexicon import CATEGORIES, Lexicon, fold_word
 from eli_kg.language.messages import message
-from eli_kg.language.slots import extract_meaning, extract_slots
+from eli_kg.language.slots import extract_meaning, extract_nouns, extract_slots
 
 DICTATION_COST = 1.0  # per dictated word: a known word always wins over dictation
 FREE_WORD_COST = 1.1  # per filler word of `*`: dearer than dictation, so names are kept as said
@@ -91,6 +91,11 @@ class ParseResult:
     def meaning(self) -> dict[str, str]:
         """The slots plus the noun features the paper's frame leaves out (SHAPE): what is meant."""
         return extract_meaning(self.tree) if self.tree is not None else dict(self.slots)
+
+    @property
+    def nouns(self) -> dict[str, str]:
+        """The shape nouns as the person said them, by SHAPE slot: {"LANDMARK-SHAPE": "cup"}."""
+        return extract_nouns(self.tree) if self.tree is not None else {}
 
 
 @dataclass(frozen=True)

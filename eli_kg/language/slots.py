@@ -55,7 +55,16 @@ def extract_meaning(tree: "ParseTree") -> dict[str, str]:
     return _walk(tree, NOUN_FEATURES, SECOND_SLOTS)
 
 
-def _walk(tree: "ParseTree", features: Mapping[str, str], second: tuple[str, ...] = ()) -> dict[str, str]:
+def extract_nouns(tree: "ParseTree") -> dict[str, str]:
+    """The shape nouns as said, under the SHAPE slots they fill ("cup" for SHAPE=round): a
+    question back to the person uses their word, while the meaning stays the shape."""
+    nouns = set(NOUN_FEATURES.values())
+    return {name: words for name, words in _walk(tree, NOUN_FEATURES, said=True).items()
+            if name.rsplit(SCOPE_SEPARATOR, 1)[-1] in nouns}
+
+
+def _walk(tree: "ParseTree", features: Mapping[str, str], second: tuple[str, ...] = (),
+          said: bool = False) -> dict[str, str]:
     slots: dict[str, str] = {}
     numbered: dict[tuple[str, str], int] = {}  # (scope, slot) -> how many so far
     # each node with its scope and the scope of the step it is in (a landmark's own rule,
@@ -67,7 +76,7 @@ def _walk(tree: "ParseTree", features: Mapping[str, str], second: tuple[str, ...
         if node.label in features:
             name = scope + features[node.label]
             if name not in slots and node.value is not None:
-                slots[name] = node.value
+                slots[name] = " ".join(node.words) if said else node.value
         elif is_slot_name(node.label):
             landmark = node.label.rsplit(SCOPE_SEPARATOR, 1)[-1] in LANDMARK_SLOTS
             name = step + node.label if landmark and SCOPE_SEPARATOR in node.label else scope + node.label
