@@ -32,6 +32,7 @@ from .kinematics import IK_REST_JOINTS
 from .obstacles import TABLE_ID, Obstacle
 from .pose import angle_difference
 from .rehearsal import Rehearsal
+from .rise_past import rise_heights, rising
 from .routine import Routine, Status
 
 PLAN_MARGIN = 0.005  # metres every part of the arm (and what it holds) keeps from every obstacle (transits: more)
@@ -65,6 +66,7 @@ class PlanResult:
     reason: str | None  # "blocked" | "out_of_reach" when not safe
     rehearsed: int
     seconds: float  # wall-clock planning time (for benchmarks, never for meaning)
+    rise: float | None = None  # a height the hand rises to first, to pass above a neighbour (rise_past.py)
 
 
 @dataclass(frozen=True)
@@ -95,10 +97,12 @@ class Planner:
     def plan(self, name: str, make: RoutineFactory, target: Target | None, limits: ArmLimits,
              obstacles: Sequence[Obstacle], grasps: bool, held: Obstacle | None = None,
              attending: str | None = None, held_grasp_z: float = GRASP_HEIGHT, *,
-             from_above: bool = False, level_approach: bool = False, points: bool = False) -> PlanResult:
+             from_above: bool = False, level_approach: bool = False, points: bool = False,
+             reach: float | None = None) -> PlanResult:
         """Rehearse routine `name` (built by `make`) for each candidate and choose one.
         `grasps`, `from_above`, `level_approach` and `points` are its spec's (RoutineSpec):
-        which other candidates to try after the paper's own."""
+        which other candidates to try after the paper's own. `reach`: a move of the hand
+        along its pointing by that many metres, which may rise first past a neighbour."""
         start = time.perf_counter()
         self.checker.set_obstacles(obstacles)
         ignore = _ignored(target, obstacles, held, attending)
@@ -112,6 +116,13 @@ class Planner:
                 if trial.ok and trial.clearance >= self.enough:
                     break
         safe = [t for t in trials if t.ok]
+        if not safe and target is None and reach is not None:
+            risen = self._risen(make, trials[0].blocking, obstacles, attending, reach, limits, ignore, held,
+                                 held_grasp_z)
+            if risen is not None:
+                z, trial = risen
+                return PlanResult(None, True, trial.clearance, None, None, len(trials) + 1,
+                                  time.perf_counter() - start, rise=z)
         seconds = time.perf_counter() - start
         if safe:
             best = max(safe, key=lambda t: t.clearance)  # first among equals: the preferred
@@ -164,6 +175,17 @@ class Planner:
                 continue
             scored.append((-min(found.distance, self.enough), index, candidate))
         return [c for _, _, c in sorted(scored, key=lambda s: (s[0], s[1]))]
+
+    def _risen(self, make: RoutineFactory, blocking: str | None, obstacles: Sequence[Obstacle],
+               attending: str | None, reach: float, limits: ArmLimits,
+               ignore: frozenset[str], held: Obstacle | None, held_grasp_z: float) -> tuple[float, _Trial] | None:
+        """The lowest rise above the neighbour that blocked the straight move, if one is safe."""
+        here = self.checker.panda.hand_pose(self.state()[0])
+        for z in rise_heights(blocking, obstacles, here, reach, attending):
+            trial = self._rehearse(rising(make, z), None, limits, ignore, held, held_grasp_z, False)
+            if trial.ok:
+                return z, trial
+        return None
 
     def _rehearse(self, make: RoutineFactory, candidate: Target | None, limits: ArmLimits, ignore: frozenset[str],
                   held: Obstacle | None, held_grasp_z: float, grasps: bool) -> _Trial:

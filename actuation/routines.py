@@ -22,6 +22,7 @@ from .contact import FINGER_LINKS, TABLE_SURFACE, back_off_pose, target_places, 
 from .grasps import expected_grip
 from .obstacles import Obstacle, nearest_obstacle
 from .planner import Planner
+from .rise_past import RiseFirst
 from .constants import (
     APPROACH_PITCH,
     APPROACH_SPEED,
@@ -497,6 +498,7 @@ class RoutineSpec:
     from_above: bool = False  # points straight down from above the object, so any approach yaw will do
     level_approach: bool = False  # brings the hand level to the object without grasping it (a way round may be planned)
     releases_to_person: bool = False  # lets go of the object into the person's hand
+    extends: bool = False  # moves the hand k x EXTEND_STEP along its pointing (may rise first past a neighbour)
 
 
 ROUTINES: dict[str, RoutineSpec] = {
@@ -512,7 +514,7 @@ ROUTINES: dict[str, RoutineSpec] = {
                              summary="grab, lift, and set the object back"),
     "TableMove": RoutineSpec(routine=TableMove, needs_target=True, grasps=True,
                              summary="grab the object and set it down at its place"),
-    "ExtendHand": RoutineSpec(routine=ExtendHand, needs_target=False, numbers=("k",),
+    "ExtendHand": RoutineSpec(routine=ExtendHand, needs_target=False, numbers=("k",), extends=True,
                               summary="move the hand k x 3 in along its direction"),
     "OpenHand": RoutineSpec(routine=OpenHand, needs_target=False, summary="open the gripper"),
     "CloseHand": RoutineSpec(routine=CloseHand, needs_target=False, summary="close the gripper until it feels a force"),
@@ -637,12 +639,16 @@ def run_routine(
         plan = surroundings.planner.plan(name, lambda b, t: spec.routine(b, t, values), target, body.limits,
                                          obstacles, spec.grasps, surroundings.held, surroundings.attending,
                                          surroundings.held_grasp_z, from_above=spec.from_above,
-                                         level_approach=spec.level_approach, points=spec.points)
+                                         level_approach=spec.level_approach, points=spec.points,
+                                         reach=values[0] * EXTEND_STEP if spec.extends and values else
+                                         EXTEND_STEP if spec.extends else None)
         if not plan.safe:
             return RoutineResult(name, RoutineOutcome.REFUSED, plan.reason, 0.0, 0, blocking=plan.blocking,
                                  clearance=plan.clearance, plan_seconds=plan.seconds)
         target, clearance, plan_seconds = plan.target, plan.clearance, plan.seconds
     routine = spec.routine(body, target, values)
+    if surroundings is not None and plan.rise is not None:  # past a neighbour: straight up first, as rehearsed
+        routine = RiseFirst(body, plan.rise, lambda: spec.routine(body, target, values))
     # touching the target is expected where it stands and where it is taken to (a hand-off's zone, a move's place)
     places = target_places(target, (TRANSFER.x, TRANSFER.y) if name == "HandOff" else
                            target.place if target is not None and name == "TableMove" else None)
