@@ -60,8 +60,8 @@ def test_definitions_in_words_are_acknowledged(knocked):
 
 def test_knock_points_at_its_object_then_extends_twice_after_a_restart(knocked):
     _, ran = knocked
-    assert routines(ran[0]) == [("TablePoint", (1.0,)), ("ExtendHand", (1.0,)), ("ExtendHand", (1.0,))][:len(ran[0].actions)]
-    assert len(ran[0].actions) >= 2
+    assert routines(ran[0]) == [("TablePoint", (1.0,)), ("ExtendHand", (1.0,)), ("ExtendHand", (1.0,))]
+    assert [a.status for a in ran[0].actions] == ["done"] * 3  # the extends pass the red box (issue 22)
     assert ran[0].actions[0].truth == "tylenol"
 
 
