@@ -21,6 +21,7 @@ from .routine import Relative, Routine, Steps
 
 PATH_HALF_WIDTH = 0.03  # metres either side of the hand's line that the fingers sweep (the path itself)
 RISE_CLEARANCES = (0.03, 0.06)  # metres the grasp point goes above the neighbour's top, tried in turn
+ATTENDED_CLEARANCE = 0.03  # metres more above the pointed object: 3 cm over its cap, the real arm's dip brushed it over
 MAX_RISE = 0.15  # metres: the most the hand rises to pass above a neighbour
 
 
@@ -41,8 +42,11 @@ def rise_heights(blocker: str | None, obstacles: Sequence[Obstacle], here: HandP
     found = next((o for o in obstacles if o.id == blocker), None)
     if blocker == TABLE_ID or found is None or in_path(found, here, reach):
         return []
-    top = max([found.height] + [o.height for o in obstacles if o.id == attending and in_path(o, here, reach)])
-    return [top + c for c in RISE_CLEARANCES if here.z < top + c <= here.z + MAX_RISE]
+    # the object the hand is at is not an obstacle to the rehearsal (it may be touched):
+    # passing above it keeps ATTENDED_CLEARANCE more, as no clearance to it is measured
+    attended = [o.height + ATTENDED_CLEARANCE for o in obstacles if o.id == attending and in_path(o, here, reach)]
+    heights = [max([found.height + c] + [a + c for a in attended]) for c in RISE_CLEARANCES]
+    return [z for z in heights if here.z < z <= here.z + MAX_RISE]
 
 
 class RiseFirst(Steps):
