@@ -8,7 +8,7 @@ from __future__ import annotations
 from rdflib import URIRef
 
 from eli_kg.clingo_runner import clingo_string
-from eli_kg.memory import Memory, as_iri
+from eli_kg.memory import GraphName, Memory, as_iri
 from eli_kg.memory.query_files import read_query
 from eli_kg.clingo_runner import name_term
 from eli_kg.taught.compile import compile_rules, doing_atoms, load_cover, rule_id
@@ -28,12 +28,19 @@ class TaughtFacts:
         self.memory = memory
         self.cover = cover or load_cover()
         self._rules: tuple[tuple[int, int], tuple[TaughtRule, ...]] | None = None
+        self._lexicon_changes: int | None = None  # Memory.changes of the lexicon when the rules were read
+        self._compiled: dict[tuple[TaughtRule, ...], str] = {}  # the clingo text of a choice of the rules read
 
     def rules(self) -> tuple[TaughtRule, ...]:
-        """Every applied rule (rules awaiting confirmation left out), read again only when changed."""
+        """Every applied rule (rules awaiting confirmation left out), read again only when changed:
+        not even their signature is asked while this process has not written the lexicon since."""
+        changes = self.memory.changes(GraphName.LEXICON)
+        if self._rules is not None and changes is not None and changes == self._lexicon_changes:
+            return self._rules[1]
         signature = self.store.signature()
         if self._rules is None or self._rules[0] != signature:
-            self._rules = (signature, tuple(self.store.rules()))
+            self._rules, self._compiled = (signature, tuple(self.store.rules())), {}
+        self._lexicon_changes = changes
         return self._rules[1]
 
     def program(self, doing: set[str], qualities: bool = False) -> str:
@@ -46,7 +53,11 @@ class TaughtFacts:
             return ""
         if qualities or any(r.condition.value("quality") for r in about):
             about += [r for r in rules if r.kind is RuleKind.PROPERTY]
-        return compile_rules(sorted(about, key=lambda r: r.order), self.cover)
+        chosen = sorted(about, key=lambda r: r.order)
+        key = tuple(chosen)  # the rules themselves (frozen): equal rules, equal text
+        if key not in self._compiled:
+            self._compiled[key] = compile_rules(chosen, self.cover)
+        return self._compiled[key]
 
     def atoms(self, utterance: URIRef | None, qualities: bool = False) -> list[str]:
         if utterance is None or not self.rules():  # no rules taught: nothing to say what the turn does
